@@ -1,0 +1,111 @@
+cmake_minimum_required(VERSION 3.20)
+project(vibrogas VERSION 0.1.0 LANGUAGES C)
+
+option(VG_OPENMP "Build with OpenMP" ON)
+option(VG_WERROR "Treat warnings as errors" OFF)
+option(VG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VG_SHARED "Build libvibrogas as a shared library" OFF)
+option(VG_BUILD_TESTS "Build the test suite" ON)
+option(VG_BUILD_BENCH "Build the benchmarks" ON)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O2 -g -DNDEBUG")
+set(CMAKE_C_FLAGS_DEBUG "-O1 -g")
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(GSL REQUIRED)
+find_package(ZLIB REQUIRED)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+if(VG_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS C)
+endif()
+
+# Git hash at configure time (for --version and run.json).
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE VG_GITHASH
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0 OR VG_GITHASH STREQUAL "")
+  set(VG_GITHASH "unknown")
+endif()
+configure_file(include/vibrogas/version.h.in ${CMAKE_BINARY_DIR}/include/vibrogas/version.h @ONLY)
+
+set(VG_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+  -Wpointer-arith -Wcast-qual -Wwrite-strings -Wvla -Wformat=2 -Wundef)
+add_library(vg_flags INTERFACE)
+target_compile_options(vg_flags INTERFACE ${VG_WARNINGS} -ffp-contract=off)
+target_compile_definitions(vg_flags INTERFACE _POSIX_C_SOURCE=200809L)
+if(VG_WERROR)
+  target_compile_options(vg_flags INTERFACE -Werror)
+endif()
+if(VG_SANITIZE)
+  target_compile_options(vg_flags INTERFACE -fsanitize=address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(vg_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The library: every .c under src/<module>/, except the CLI.
+file(GLOB VG_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*/*.c)
+list(FILTER VG_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+if(VG_SHARED)
+  add_library(vibrogas SHARED ${VG_LIB_SOURCES})
+else()
+  add_library(vibrogas STATIC ${VG_LIB_SOURCES})
+endif()
+set_target_properties(vibrogas PROPERTIES C_VISIBILITY_PRESET hidden
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR} POSITION_INDEPENDENT_CODE ON)
+target_include_directories(vibrogas
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+         $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${RANDOM123_INCLUDE_DIR})
+target_compile_definitions(vibrogas PRIVATE VG_GITHASH="${VG_GITHASH}")
+target_link_libraries(vibrogas PRIVATE vg_flags GSL::gsl ZLIB::ZLIB PkgConfig::INIH m)
+if(VG_OPENMP)
+  target_link_libraries(vibrogas PRIVATE OpenMP::OpenMP_C)
+endif()
+# A static library must carry its private dependencies to whoever links it.
+if(NOT VG_SHARED)
+  target_link_libraries(vibrogas INTERFACE GSL::gsl ZLIB::ZLIB PkgConfig::INIH m)
+  if(VG_OPENMP)
+    target_link_libraries(vibrogas INTERFACE OpenMP::OpenMP_C)
+  endif()
+endif()
+
+# The command-line tool, built as build/vibrogas.
+file(GLOB VG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
+add_executable(vibrogas-cli ${VG_CLI_SOURCES})
+set_target_properties(vibrogas-cli PROPERTIES OUTPUT_NAME vibrogas
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(vibrogas-cli PRIVATE ${CMAKE_SOURCE_DIR}/src/cli ${RANDOM123_INCLUDE_DIR})
+target_link_libraries(vibrogas-cli PRIVATE vibrogas vg_flags GSL::gsl PkgConfig::INIH m)
+if(VG_OPENMP)
+  target_link_libraries(vibrogas-cli PRIVATE OpenMP::OpenMP_C)
+endif()
+
+if(VG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VG_BUILD_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+# Installation: library, headers, pkg-config file and the executable.
+install(TARGETS vibrogas vibrogas-cli
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/vibrogas DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+install(FILES ${CMAKE_BINARY_DIR}/include/vibrogas/version.h
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vibrogas)
+configure_file(cmake/vibrogas.pc.in ${CMAKE_BINARY_DIR}/vibrogas.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/vibrogas.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -1,0 +1,73 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Entry point of the vibrogas tool: global options and command dispatch. */
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+#include "vibrogas/core.h"
+
+int cli_argc;
+char **cli_argv;
+
+typedef struct command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *summary;
+} command;
+
+static const command commands[] = {
+    {"transport", cmd_transport, "transport coefficients kappa*, mu*, zeta*, a2, a, e"},
+    {"refstate", cmd_refstate, "closed-form 1D reference state profiles"},
+    {"marginal", cmd_marginal, "marginal stability curve Delta_c(xi_x*) (WKB, exact)"},
+    {"dsmc", cmd_dsmc, "DSMC of the inelastic Boltzmann equation in the box"},
+    {"md", cmd_md, "event-driven MD of inelastic hard disks in the box"},
+    {"sweep", cmd_sweep, "sweep Delta, measure |f1| and locate Delta_c"},
+    {"paper", cmd_paper, "regenerate the data and figures of the paper"},
+};
+static const size_t n_commands = sizeof commands / sizeof commands[0];
+
+static void usage(FILE *fp)
+{
+    fprintf(fp, "usage: vibrogas [--help] [--version] COMMAND [OPTIONS]\n\n"
+                "Dilute granular gas driven by a vibrating wall: theory, DSMC and MD.\n\n"
+                "commands:\n");
+    for (size_t i = 0; i < n_commands; ++i)
+        fprintf(fp, "  %-10s %s\n", commands[i].name, commands[i].summary);
+    fprintf(fp, "\nRun 'vibrogas COMMAND --help' for the options of a command.\n");
+}
+
+int main(int argc, char **argv)
+{
+    gsl_set_error_handler_off();
+    cli_argc = argc;
+    cli_argv = argv;
+    if (argc < 2) {
+        usage(stderr);
+        return VG_EXIT_USAGE;
+    }
+    const char *name = argv[1];
+    if (!strcmp(name, "--help") || !strcmp(name, "-h") || !strcmp(name, "help")) {
+        usage(stdout);
+        return VG_EXIT_OK;
+    }
+    if (!strcmp(name, "--version") || !strcmp(name, "-V")) {
+        printf("vibrogas %s (git %s, %s, max threads %d)\n", vg_version(), vg_githash(),
+#ifdef _OPENMP
+               "OpenMP",
+#else
+               "no OpenMP",
+#endif
+               vg_max_threads());
+        return VG_EXIT_OK;
+    }
+    for (size_t i = 0; i < n_commands; ++i)
+        if (!strcmp(name, commands[i].name))
+            return commands[i].run(argc - 1, argv + 1);
+    if (name[0] == '-')
+        cli_error("unknown option '%s' (see 'vibrogas --help')", name);
+    else
+        cli_error("unknown command '%s' (see 'vibrogas --help')", name);
+    return VG_EXIT_USAGE;
+}
