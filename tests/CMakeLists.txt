@@ -26,3 +26,4 @@ endfunction()
 
 vg_add_test(test_core LABELS unit)
 vg_add_test(test_cli LABELS cli)
+vg_add_test(test_rng LABELS unit)

@@ -1,0 +1,100 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file refstate.h
+ * The closed-form one-dimensional reference state of the paper (Eqs. 2.14,
+ * 2.19, 2.20) for the vibrating (sawtooth) or thermal wall, the x <-> xi
+ * mapping, and the conversions between physical and dimensionless parameters.
+ *
+ * Notation: xi_star = xi_x*, the scaled length of the box (Eq. 2.18);
+ * Delta = L_y / L_x; lambda_bar = 1/(2 sqrt(2) sigma n_bar) (Eq. 3.4).
+ */
+#ifndef VIBROGAS_REFSTATE_H
+#define VIBROGAS_REFSTATE_H
+
+#include "vibrogas/core.h"
+#include "vibrogas/transport.h"
+#include "vibrogas/walls.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Physical parameters of a box (any consistent units). */
+typedef struct vg_phys_params {
+    double alpha;   /**< Restitution, 0 < alpha <= 1. */
+    double n_part;  /**< Number of (real) particles N (may be non-integer in theory). */
+    double sigma;   /**< Disk diameter. */
+    double m;       /**< Particle mass. */
+    double lx, ly;  /**< Box lengths. */
+    double v_b;     /**< Sawtooth wall speed (sawtooth wall). */
+    double t_wall;  /**< Wall temperature (thermal wall). */
+    vg_wall_kind wall;
+    vg_sonine sonine;
+} vg_phys_params;
+
+/** The paper's dimensionless set. */
+typedef struct vg_dimless_params {
+    double alpha;
+    double xi_x;          /**< xi_x* = sqrt(a) L_x / lambda_bar (Eq. 2.18). */
+    double xi_y;          /**< xi_y* = sqrt(a) L_y / lambda_bar (Eq. 3.7a). */
+    double delta;         /**< L_y / L_x. */
+    double lx_over_lambda;/**< L_x / lambda_bar. */
+} vg_dimless_params;
+
+/** Physical -> dimensionless. VG_EINVAL on non-positive lengths, N, sigma or bad alpha. */
+VG_API vg_status vg_params_to_dimless(const vg_phys_params *p, vg_dimless_params *out);
+
+/**
+ * Dimensionless -> physical lengths: given alpha, xi_x, delta (in @p d; xi_y and
+ * lx_over_lambda are recomputed into @p d as well) and sigma, n_part in @p p,
+ * sets p->lx and p->ly. Round trip with vg_params_to_dimless is exact to ~1e-15.
+ */
+VG_API vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p);
+
+/** L_x / lambda_bar for MD variables: (8 sqrt 2 / pi) nu L_x / sigma (physics.md 2.1). */
+VG_API double vg_lx_over_lambda_md(double nu, double lx_over_sigma);
+
+/** The reference state for one box. */
+typedef struct vg_refstate {
+    double xi_star;  /**< xi_x*. */
+    double t0;       /**< T_0R, temperature at the wall x = 0. */
+    double p;        /**< p_R, uniform pressure. */
+    double n_bar;    /**< Mean density N/(L_x L_y). */
+    double lx;       /**< L_x. */
+    double sigma;    /**< sigma. */
+    double sqrt_a;   /**< sqrt(a(alpha)). */
+    vg_wall_kind wall;
+} vg_refstate;
+
+/**
+ * Builds the reference state of @p p (wall sawtooth: T_0R = (e/tanh xi*)^2 with
+ * e scaled by v_b and m; thermal: T_0R = T_w). VG_EINVAL for alpha = 1 with a
+ * sawtooth wall (no steady state) or invalid parameters.
+ */
+VG_API vg_status vg_refstate_new(const vg_phys_params *p, vg_refstate *out);
+
+/** T_R(xi) (Eq. 2.14). */
+VG_API double vg_refstate_T(const vg_refstate *r, double xi);
+/** n_R(xi) = p_R / T_R. */
+VG_API double vg_refstate_n(const vg_refstate *r, double xi);
+/** lambda_R(xi) = T_R / (2 sqrt 2 sigma p_R). */
+VG_API double vg_refstate_lambda(const vg_refstate *r, double xi);
+/** x(xi) in physical length units (closed form, physics.md 3.4). */
+VG_API double vg_refstate_x(const vg_refstate *r, double xi);
+/** xi(x), inverse of vg_refstate_x (Newton with bisection safeguard), |error| < 1e-14 xi*. */
+VG_API double vg_refstate_xi(const vg_refstate *r, double x);
+
+/** Shape functions that depend on xi* only (no physical scales). */
+/** x/L_x as a function of xi (closed form). */
+VG_API double vg_ref_x_over_lx(double xi_star, double xi);
+/** Inverse of vg_ref_x_over_lx. */
+VG_API double vg_ref_xi_of_x(double xi_star, double x_over_lx);
+/** n_R(xi)/n_bar = (2xi* + sinh 2xi*) / (4 xi* cosh^2(xi* - xi)). */
+VG_API double vg_ref_n_over_nbar(double xi_star, double xi);
+/** T_R(xi)/T_0R = [cosh(xi* - xi)/cosh xi*]^2. */
+VG_API double vg_ref_T_over_T0(double xi_star, double xi);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

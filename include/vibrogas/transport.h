@@ -1,0 +1,49 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file transport.h
+ * Navier-Stokes transport coefficients of the dilute inelastic hard-disk gas
+ * (d = 2) in the first Sonine approximation, in the paper's normalisation
+ * (Eqs. 2.5-2.8, 2.17, 2.20; docs/theory.md). Pure functions of alpha.
+ */
+#ifndef VIBROGAS_TRANSPORT_H
+#define VIBROGAS_TRANSPORT_H
+
+#include "vibrogas/core.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Which Sonine treatment to use. */
+typedef enum vg_sonine {
+    VG_SONINE_FULL = 0,   /**< Full first Sonine approximation with a2(alpha) (default). */
+    VG_SONINE_MAXWELL = 1 /**< a2 = 0 everywhere (Maxwellian reference), for sensitivity. */
+} vg_sonine;
+
+/** All reduced coefficients at one alpha. */
+typedef struct vg_transport {
+    double alpha;     /**< Normal restitution coefficient, 0 < alpha <= 1. */
+    double a2;        /**< HCS fourth cumulant (Sonine coefficient), a2 = <c^4>/2 - 1. */
+    double zeta_star; /**< Reduced cooling rate zeta* = zeta / (p/eta0). */
+    double kappa_star;/**< Reduced thermal conductivity kappa* = kappa / kappa0. */
+    double mu_star;   /**< Reduced coefficient mu* = mu n / (T kappa0). */
+    double eta_star;  /**< Reduced shear viscosity eta* = eta / eta0. */
+    double a;         /**< a(alpha) = pi zeta* / (16 (kappa* - mu*)), Eq. (2.17). */
+    double e;         /**< e(alpha) = sqrt(2 a m / pi) v_b / zeta* for m = v_b = 1, Eq. (2.20); inf at alpha = 1. */
+} vg_transport;
+
+/**
+ * Computes every coefficient at @p alpha. Returns VG_EINVAL (and leaves @p out
+ * untouched) unless 0 < alpha <= 1.
+ */
+VG_API vg_status vg_transport_eval(double alpha, vg_sonine sonine, vg_transport *out);
+
+/** a2(alpha) (full Sonine); NaN outside (0, 1]. */
+VG_API double vg_transport_a2(double alpha);
+/** a(alpha) of Eq. (2.17); NaN outside (0, 1]. */
+VG_API double vg_transport_a(double alpha, vg_sonine sonine);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,252 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Grid field accumulators and energy time series shared by both engines. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vibrogas/io.h"
+#include "vibrogas/sample.h"
+
+/* Sums per bin, stored as 5 consecutive arrays of nb doubles in one block. */
+enum { S_COUNT = 0, S_VX, S_VY, S_VXX, S_VYY, S_NSUM };
+
+struct vg_sample {
+    vg_sample_config cfg;
+    size_t nb;
+    double *sum; /* S_NSUM * nb */
+    uint64_t snapshots;
+    double inv_dx, inv_dy;
+};
+
+vg_status vg_sample_new(const vg_sample_config *cfg, vg_sample **out)
+{
+    *out = NULL;
+    if (cfg->mx < 1 || cfg->my < 1)
+        return VG_FAIL(VG_EINVAL, "sampling grid %zux%zu, need at least 1x1", cfg->mx, cfg->my);
+    if (cfg->mx > 100000 || cfg->my > 100000 || cfg->mx * cfg->my > 100000000)
+        return VG_FAIL(VG_EINVAL, "sampling grid %zux%zu is too large", cfg->mx, cfg->my);
+    if (!(cfg->lx > 0 && cfg->ly > 0 && isfinite(cfg->lx) && isfinite(cfg->ly)))
+        return VG_FAIL(VG_EINVAL, "sampling box %g x %g, need positive sizes", cfg->lx, cfg->ly);
+    if (!(cfg->mass > 0 && isfinite(cfg->mass)))
+        return VG_FAIL(VG_EINVAL, "particle mass %g, need > 0", cfg->mass);
+    vg_sample *s = calloc(1, sizeof *s);
+    if (!s)
+        return VG_FAIL(VG_ENOMEM, "allocating a sampler");
+    s->cfg = *cfg;
+    s->nb = cfg->mx * cfg->my;
+    s->sum = calloc(S_NSUM * s->nb, sizeof *s->sum);
+    if (!s->sum) {
+        size_t nb = s->nb;
+        free(s);
+        return VG_FAIL(VG_ENOMEM, "allocating %zu sampling bins", nb);
+    }
+    s->inv_dx = (double)cfg->mx / cfg->lx;
+    s->inv_dy = (double)cfg->my / cfg->ly;
+    *out = s;
+    return VG_OK;
+}
+
+void vg_sample_free(vg_sample *s)
+{
+    if (!s)
+        return;
+    free(s->sum);
+    free(s);
+}
+
+void vg_sample_reset(vg_sample *s)
+{
+    memset(s->sum, 0, S_NSUM * s->nb * sizeof *s->sum);
+    s->snapshots = 0;
+}
+
+const vg_sample_config *vg_sample_config_get(const vg_sample *s)
+{
+    return &s->cfg;
+}
+
+static size_t bin_index(double v, double inv, size_t m)
+{
+    double f = v * inv;
+    if (!(f > 0.0))
+        return 0; /* also NaN */
+    size_t i = (size_t)f;
+    return i < m ? i : m - 1;
+}
+
+void vg_sample_add(vg_sample *s, size_t n, const double *x, const double *y, const double *vx,
+                   const double *vy)
+{
+    const size_t nb = s->nb, mx = s->cfg.mx, my = s->cfg.my;
+    double *c = s->sum + S_COUNT * nb, *sx = s->sum + S_VX * nb, *sy = s->sum + S_VY * nb;
+    double *sxx = s->sum + S_VXX * nb, *syy = s->sum + S_VYY * nb;
+    for (size_t i = 0; i < n; ++i) {
+        size_t b = bin_index(y[i], s->inv_dy, my) * mx + bin_index(x[i], s->inv_dx, mx);
+        c[b] += 1.0;
+        sx[b] += vx[i];
+        sy[b] += vy[i];
+        sxx[b] += vx[i] * vx[i];
+        syy[b] += vy[i] * vy[i];
+    }
+    s->snapshots++;
+}
+
+uint64_t vg_sample_snapshots(const vg_sample *s)
+{
+    return s->snapshots;
+}
+
+vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
+{
+    if (s->snapshots == 0)
+        return VG_FAIL(VG_ESTATE, "no snapshot sampled yet");
+    const size_t nb = s->nb;
+    const double *c = s->sum + S_COUNT * nb, *sx = s->sum + S_VX * nb, *sy = s->sum + S_VY * nb;
+    const double *sxx = s->sum + S_VXX * nb, *syy = s->sum + S_VYY * nb;
+    double total = 0.0;
+    for (size_t b = 0; b < nb; ++b)
+        total += c[b];
+    const double mean = total / (double)nb, m = s->cfg.mass;
+    for (size_t b = 0; b < nb; ++b) {
+        double ux = NAN, uy = NAN, tx = NAN, ty = NAN;
+        if (c[b] > 0) {
+            ux = sx[b] / c[b];
+            uy = sy[b] / c[b];
+            tx = m * (sxx[b] / c[b] - ux * ux);
+            ty = m * (syy[b] / c[b] - uy * uy);
+        }
+        if (f->n)
+            f->n[b] = mean > 0 ? c[b] / mean : 0.0;
+        if (f->ux)
+            f->ux[b] = ux;
+        if (f->uy)
+            f->uy[b] = uy;
+        if (f->Tx)
+            f->Tx[b] = tx;
+        if (f->Ty)
+            f->Ty[b] = ty;
+        if (f->T)
+            f->T[b] = 0.5 * (tx + ty);
+    }
+    return VG_OK;
+}
+
+void vg_sample_counts(const vg_sample *s, double *counts)
+{
+    memcpy(counts, s->sum + S_COUNT * s->nb, s->nb * sizeof *counts);
+}
+
+vg_status vg_sample_write_csv(const vg_sample *s, const char *path, double length_scale,
+                              double temp_scale)
+{
+    const size_t nb = s->nb, mx = s->cfg.mx;
+    double *buf = malloc(6 * nb * sizeof *buf);
+    if (!buf)
+        return VG_FAIL(VG_ENOMEM, "allocating field buffers");
+    vg_fields f = {buf, buf + nb, buf + 2 * nb, buf + 3 * nb, buf + 4 * nb, buf + 5 * nb};
+    vg_status rc = vg_sample_fields(s, &f);
+    if (rc != VG_OK) {
+        free(buf);
+        return rc;
+    }
+    vg_afile *af = NULL;
+    if ((rc = vg_afile_open(path, &af)) != VG_OK) {
+        free(buf);
+        return rc;
+    }
+    FILE *fp = vg_afile_stream(af);
+    const double dx = s->cfg.lx / (double)mx, dy = s->cfg.ly / (double)s->cfg.my;
+    const double vs = sqrt(temp_scale);
+    fputs("x,y,n,T,Tx,Ty,ux,uy\n", fp);
+    for (size_t b = 0; b < nb; ++b) {
+        size_t ix = b % mx, iy = b / mx;
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                (ix + 0.5) * dx * length_scale, (iy + 0.5) * dy * length_scale, f.n[b],
+                f.T[b] * temp_scale, f.Tx[b] * temp_scale, f.Ty[b] * temp_scale, f.ux[b] * vs,
+                f.uy[b] * vs);
+    }
+    free(buf);
+    return vg_afile_commit(af);
+}
+
+const double *vg_sample_raw(const vg_sample *s, size_t *len)
+{
+    *len = S_NSUM * s->nb;
+    return s->sum;
+}
+
+vg_status vg_sample_restore(vg_sample *s, const double *raw, size_t len, uint64_t snapshots)
+{
+    if (len != S_NSUM * s->nb)
+        return VG_FAIL(VG_EFORMAT, "sampler state has %zu values, expected %zu", len,
+                       (size_t)(S_NSUM * s->nb));
+    memcpy(s->sum, raw, len * sizeof *raw);
+    s->snapshots = snapshots;
+    return VG_OK;
+}
+
+/* ---- time series ---- */
+
+struct vg_series {
+    vg_series_row *rows;
+    size_t n_rows, cap_rows;
+};
+
+vg_status vg_series_new(vg_series **out)
+{
+    *out = calloc(1, sizeof **out);
+    return *out ? VG_OK : VG_FAIL(VG_ENOMEM, "allocating a time series");
+}
+
+void vg_series_free(vg_series *s)
+{
+    if (!s)
+        return;
+    free(s->rows);
+    free(s);
+}
+
+vg_status vg_series_append(vg_series *s, const vg_series_row *row)
+{
+    if (s->n_rows == s->cap_rows) {
+        size_t cap = s->cap_rows ? 2 * s->cap_rows : 256;
+        vg_series_row *r = realloc(s->rows, cap * sizeof *r);
+        if (!r)
+            return VG_FAIL(VG_ENOMEM, "growing a time series to %zu rows", cap);
+        s->rows = r;
+        s->cap_rows = cap;
+    }
+    s->rows[s->n_rows++] = *row;
+    return VG_OK;
+}
+
+size_t vg_series_length(const vg_series *s)
+{
+    return s->n_rows;
+}
+
+const vg_series_row *vg_series_at(const vg_series *s, size_t i)
+{
+    return i < s->n_rows ? &s->rows[i] : NULL;
+}
+
+void vg_series_clear(vg_series *s)
+{
+    s->n_rows = 0;
+}
+
+vg_status vg_series_write_csv(const vg_series *s, const char *path)
+{
+    vg_afile *af = NULL;
+    vg_status rc = vg_afile_open(path, &af);
+    if (rc != VG_OK)
+        return rc;
+    FILE *fp = vg_afile_stream(af);
+    fputs("t,kinetic_energy,wall_power,dissipation,collisions\n", fp);
+    for (size_t i = 0; i < s->n_rows; ++i) {
+        const vg_series_row *r = &s->rows[i];
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%llu\n", r->t, r->kinetic_energy, r->wall_power,
+                r->dissipation, (unsigned long long)r->collisions);
+    }
+    return vg_afile_commit(af);
+}
