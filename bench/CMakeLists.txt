@@ -1,0 +1,18 @@
+# Benchmarks: built as build/bench_<name>, run on demand (`make bench`), never by ctest.
+# vg_add_bench(NAME [SOURCES extra.c ...])
+function(vg_add_bench name)
+  cmake_parse_arguments(B "" "" "SOURCES" ${ARGN})
+  add_executable(${name} ${name}.c ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE vibrogas vg_flags GSL::gsl m)
+  if(VG_OPENMP)
+    target_link_libraries(${name} PRIVATE OpenMP::OpenMP_C)
+  endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${RANDOM123_INCLUDE_DIR})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+endfunction()
+
+file(GLOB VG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c)
+foreach(src ${VG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  vg_add_bench(${name})
+endforeach()
