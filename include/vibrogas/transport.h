@@ -23,12 +23,14 @@ typedef enum vg_sonine {
 /** All reduced coefficients at one alpha. */
 typedef struct vg_transport {
     double alpha;     /**< Normal restitution coefficient, 0 < alpha <= 1. */
-    double a2;        /**< HCS fourth cumulant (Sonine coefficient), a2 = <c^4>/2 - 1. */
+    double a2;        /**< HCS fourth cumulant (Sonine coefficient), a2 = <c^4>/2 - 1 with
+                           c = v/sqrt(2T/m); the value the coefficients use, so 0 for
+                           VG_SONINE_MAXWELL (vg_transport_a2() always gives the full one). */
     double zeta_star; /**< Reduced cooling rate zeta* = zeta / (p/eta0). */
     double kappa_star;/**< Reduced thermal conductivity kappa* = kappa / kappa0. */
     double mu_star;   /**< Reduced coefficient mu* = mu n / (T kappa0). */
     double eta_star;  /**< Reduced shear viscosity eta* = eta / eta0. */
-    double a;         /**< a(alpha) = pi zeta* / (16 (kappa* - mu*)), Eq. (2.17). */
+    double a;         /**< a(alpha) = pi zeta* / (16 (kappa* - mu*)), Eq. (2.17); 0 at alpha = 1. */
     double e;         /**< e(alpha) = sqrt(2 a m / pi) v_b / zeta* for m = v_b = 1, Eq. (2.20); inf at alpha = 1. */
 } vg_transport;
 
@@ -38,10 +40,23 @@ typedef struct vg_transport {
  */
 VG_API vg_status vg_transport_eval(double alpha, vg_sonine sonine, vg_transport *out);
 
+/**
+ * Same as vg_transport_eval() in @p d = 2 or 3 dimensions (physics.md 1.4; d = 3 is the
+ * BDKS gas, for checks). a and e (Eqs. 2.17, 2.20) are d = 2 results and are NaN for
+ * d = 3. VG_EINVAL for a bad alpha, d or @p sonine.
+ */
+VG_API vg_status vg_transport_eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out);
+
 /** a2(alpha) (full Sonine); NaN outside (0, 1]. */
 VG_API double vg_transport_a2(double alpha);
 /** a(alpha) of Eq. (2.17); NaN outside (0, 1]. */
 VG_API double vg_transport_a(double alpha, vg_sonine sonine);
+/**
+ * e(alpha) of Eq. (2.20) for mass @p m and wall speed @p v_b: sqrt(2 a m / pi) v_b / zeta*,
+ * in units of sqrt(mass) x velocity (T_0R = (e / tanh xi*)^2 is then in mass x velocity^2).
+ * +inf at alpha = 1 (zeta* = 0: no steady state); NaN for alpha outside (0, 1] or m, v_b <= 0.
+ */
+VG_API double vg_transport_e(double alpha, vg_sonine sonine, double m, double v_b);
 
 #ifdef __cplusplus
 }
