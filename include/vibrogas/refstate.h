@@ -41,17 +41,27 @@ typedef struct vg_dimless_params {
     double lx_over_lambda;/**< L_x / lambda_bar. */
 } vg_dimless_params;
 
-/** Physical -> dimensionless. VG_EINVAL on non-positive lengths, N, sigma or bad alpha. */
+/**
+ * Physical -> dimensionless (uses alpha, sonine, n_part, sigma, lx, ly of @p p). VG_EINVAL on
+ * non-positive lengths, N, sigma, a bad alpha, or an alpha where a(alpha) < 0 (kappa* < mu*:
+ * alpha below about 0.3186 with the full Sonine coefficients, 0.2 with a2 = 0). alpha = 1 is
+ * accepted and gives xi_x* = xi_y* = 0.
+ */
 VG_API vg_status vg_params_to_dimless(const vg_phys_params *p, vg_dimless_params *out);
 
 /**
  * Dimensionless -> physical lengths: given alpha, xi_x, delta (in @p d; xi_y and
  * lx_over_lambda are recomputed into @p d as well) and sigma, n_part in @p p,
- * sets p->lx and p->ly. Round trip with vg_params_to_dimless is exact to ~1e-15.
+ * sets p->lx and p->ly (and p->alpha = d->alpha; p->sonine selects a(alpha)). Round trip with
+ * vg_params_to_dimless is exact to ~1e-15. VG_EINVAL also for alpha = 1 (a = 0: xi_x* carries
+ * no information on L_x).
  */
 VG_API vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p);
 
-/** L_x / lambda_bar for MD variables: (8 sqrt 2 / pi) nu L_x / sigma (physics.md 2.1). */
+/**
+ * L_x / lambda_bar for MD variables: (8 sqrt 2 / pi) nu L_x / sigma (physics.md 2.1), with the
+ * area fraction nu = N pi sigma^2/(4 L_x L_y). NaN unless both arguments are > 0.
+ */
 VG_API double vg_lx_over_lambda_md(double nu, double lx_over_sigma);
 
 /** The reference state for one box. */
@@ -68,8 +78,10 @@ typedef struct vg_refstate {
 
 /**
  * Builds the reference state of @p p (wall sawtooth: T_0R = (e/tanh xi*)^2 with
- * e scaled by v_b and m; thermal: T_0R = T_w). VG_EINVAL for alpha = 1 with a
- * sawtooth wall (no steady state) or invalid parameters.
+ * e = vg_transport_e(alpha, sonine, m, v_b), so T_0R is in units of m v_b^2; thermal:
+ * T_0R = T_w, m and v_b unused). VG_EINVAL for alpha = 1 (sawtooth: no steady state; thermal:
+ * the state is uniform and xi_x* = 0), for a(alpha) <= 0, xi_x* > 300, a periodic wall, or
+ * invalid parameters (as vg_params_to_dimless, plus m, v_b > 0 or T_w > 0).
  */
 VG_API vg_status vg_refstate_new(const vg_phys_params *p, vg_refstate *out);
 
@@ -81,11 +93,18 @@ VG_API double vg_refstate_n(const vg_refstate *r, double xi);
 VG_API double vg_refstate_lambda(const vg_refstate *r, double xi);
 /** x(xi) in physical length units (closed form, physics.md 3.4). */
 VG_API double vg_refstate_x(const vg_refstate *r, double xi);
-/** xi(x), inverse of vg_refstate_x (Newton with bisection safeguard), |error| < 1e-14 xi*. */
+/**
+ * xi(x), inverse of vg_refstate_x for 0 <= x <= L_x (GSL Newton from xi* x/L_x, Brent on
+ * [0, xi*] as a safeguard); NaN outside. |error| < 1e-14 xi* for xi* <= 3; for larger xi* the
+ * error grows like (2 xi* + sinh 2 xi*) DBL_EPSILON near x = L_x, where dx/dxi is small.
+ */
 VG_API double vg_refstate_xi(const vg_refstate *r, double x);
 
-/** Shape functions that depend on xi* only (no physical scales). */
-/** x/L_x as a function of xi (closed form). */
+/*
+ * Shape functions that depend on xi* only (no physical scales). Each returns NaN unless
+ * 0 < xi_star <= 300 and its other argument is finite (x_over_lx in [0, 1]).
+ */
+/** x/L_x = [2 xi + sinh 2xi* - sinh 2(xi* - xi)] / (2 xi* + sinh 2xi*) (physics.md 3.4). */
 VG_API double vg_ref_x_over_lx(double xi_star, double xi);
 /** Inverse of vg_ref_x_over_lx. */
 VG_API double vg_ref_xi_of_x(double xi_star, double x_over_lx);
