@@ -81,6 +81,53 @@ int cli_set(cli_opt *opt, const char *value, const char *origin);
 /* Finds an option by long name, NULL if absent. */
 cli_opt *cli_find(cli_opt *opts, size_t n_opts, const char *name);
 
+/*
+ * INI configuration (src/cli/config.c). cli_parse() handles "--config FILE"
+ * for every command: the file is applied first, then the command line, so
+ * the command line wins. Keys are long option names ('_' may stand for '-'),
+ * outside any section or in a [COMMAND] section; sections of other commands
+ * are skipped. Flags take true/false, yes/no, on/off or 1/0. Each key may
+ * appear once. Errors are one line naming file, line and key:
+ *   vibrogas: error: run.ini:3: unknown key 'alpah'
+ *   vibrogas: error: run.ini:5: alpha must be in (0, 1], got 1.5
+ * String values are copied into storage that lives until exit.
+ * Both functions return 0 on success, -1 after printing the error.
+ */
+int cli_config_file(const char *command, cli_opt *opts, size_t n_opts, const char *path);
+/* As cli_config_file on @p len bytes of @p text; @p name stands for the file in messages. */
+int cli_config_string(const char *command, cli_opt *opts, size_t n_opts, const char *text,
+                      size_t len, const char *name);
+/* Frees the stored config strings (invalidates CLI_STRING values set from a file). */
+void cli_config_release(void);
+
+/*
+ * Output-directory policy for a fresh run (src/cli/outdir.c): refuses a
+ * directory holding a previous run's run.json or an unfinished run's
+ * checkpoint.vgck unless @p force (exit status 2, the message names --force
+ * and --resume); creates the directory and proves it writable (exit status 1
+ * otherwise), so a command fails at start and not after hours of computing.
+ * With @p force a stale checkpoint.vgck is removed so that a later --resume
+ * cannot continue the previous run into the new results. Call before any
+ * work. Returns VG_EXIT_OK or the exit status to return, after printing the
+ * one-line error.
+ */
+int cli_prepare_outdir(const char *dir, int force);
+/* For --resume DIR: the directory must exist and be writable (exit status 1 otherwise). */
+int cli_prepare_resume(const char *dir);
+
+/*
+ * Signals (src/cli/signals.c). cli_signals_install() makes SIGINT and SIGTERM
+ * set cli_signal_flag (to the signal number) and nothing else; a second
+ * signal of the same kind kills the process as usual. Long loops check
+ * cli_interrupted() between steps, write a checkpoint and return
+ * VG_EXIT_SIGNAL (130). The library itself installs no handlers.
+ */
+#include <signal.h>
+extern volatile sig_atomic_t cli_signal_flag;
+void cli_signals_install(void);
+/* Non-zero once SIGINT or SIGTERM arrived (the signal number). */
+int cli_interrupted(void);
+
 /* Prints "usage: vibrogas COMMAND SYNOPSIS", @p about, and the option table. */
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts);

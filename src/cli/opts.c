@@ -277,11 +277,22 @@ int cli_set(cli_opt *o, const char *value, const char *origin)
     return 0;
 }
 
+/* One option occurrence on the command line, applied after the config file. */
+typedef struct parsed_arg {
+    cli_opt *opt;
+    const char *value;
+} parsed_arg;
+
 int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char **argv)
 {
-    struct option *lo = calloc(n_opts + 2, sizeof *lo);
+    /* "--config FILE" is built in unless the table has its own "config" option. */
+    const int builtin_config = cli_find(opts, n_opts, "config") == NULL;
+    struct option *lo = calloc(n_opts + 3, sizeof *lo);
+    parsed_arg *args = calloc(argc > 0 ? (size_t)argc : 1, sizeof *args);
     char shorts[2 * 64 + 4] = "+h";
-    if (!lo) {
+    if (!lo || !args) {
+        free(lo);
+        free(args);
         cli_error("out of memory parsing options");
         return CLI_PARSE_ERROR;
     }
@@ -301,14 +312,36 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
     lo[n_opts].name = "help";
     lo[n_opts].has_arg = no_argument;
     lo[n_opts].val = 'h';
+    if (builtin_config) {
+        lo[n_opts + 1].name = "config";
+        lo[n_opts + 1].has_arg = required_argument;
+        lo[n_opts + 1].val = 255;
+    }
     optind = 0;
     opterr = 0;
     int rc = CLI_PARSE_OK;
     int c;
+    size_t n_args = 0;
+    const char *config = NULL;
+    /* Pass 1: getopt semantics decide what is an option and what is its value. */
     while ((c = getopt_long(argc, argv, shorts, lo, NULL)) != -1) {
         if (c == 'h') {
             rc = CLI_PARSE_HELP;
             break;
+        }
+        if (c == 255) {
+            if (config) {
+                cli_error("--config given twice ('%s' and '%s')", config, optarg);
+                rc = CLI_PARSE_ERROR;
+                break;
+            }
+            if (!optarg || !*optarg) {
+                cli_error("--config needs a file name");
+                rc = CLI_PARSE_ERROR;
+                break;
+            }
+            config = optarg;
+            continue;
         }
         cli_opt *o = NULL;
         if (c >= 256)
@@ -329,17 +362,24 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
             rc = CLI_PARSE_ERROR;
             break;
         }
-        char origin[80];
-        snprintf(origin, sizeof origin, "--%s", o->name);
-        if (cli_set(o, optarg, origin) != 0) {
-            rc = CLI_PARSE_ERROR;
-            break;
-        }
+        args[n_args].opt = o;
+        args[n_args].value = optarg;
+        n_args++;
     }
     if (rc == CLI_PARSE_OK && optind < argc) {
         cli_error("unexpected argument '%s' (see 'vibrogas %s --help')", argv[optind], command);
         rc = CLI_PARSE_ERROR;
     }
+    /* Pass 2: the config file first, then the command line, so the command line wins. */
+    if (rc == CLI_PARSE_OK && config && cli_config_file(command, opts, n_opts, config) != 0)
+        rc = CLI_PARSE_ERROR;
+    for (size_t i = 0; rc == CLI_PARSE_OK && i < n_args; ++i) {
+        char origin[80];
+        snprintf(origin, sizeof origin, "--%s", args[i].opt->name);
+        if (cli_set(args[i].opt, args[i].value, origin) != 0)
+            rc = CLI_PARSE_ERROR;
+    }
+    free(args);
     free(lo);
     return rc;
 }
@@ -358,5 +398,11 @@ void cli_help(FILE *fp, const char *command, const char *synopsis, const char *a
                      opts[i].metavar ? opts[i].metavar : "");
         fprintf(fp, "  %-28s %s\n", left, opts[i].help);
     }
+    int own_config = 0;
+    for (size_t i = 0; i < n_opts; ++i)
+        own_config |= !strcmp(opts[i].name, "config");
+    if (!own_config)
+        fprintf(fp, "  %-28s %s\n", "    --config FILE",
+                "read options from an INI file (keys = long option names; command line wins)");
     fprintf(fp, "  %-28s %s\n", "-h, --help", "show this help and exit");
 }

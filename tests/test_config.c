@@ -1,0 +1,264 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Option layer: INI config files (--config), command line precedence, output-directory policy. */
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "vg_test.h"
+#include "vibrogas/io.h"
+
+/* The tool's globals live in main.c, which this test does not link. */
+int cli_argc;
+char **cli_argv;
+
+static double alpha;
+static size_t n_part;
+static const char *out_dir;
+static int verbose, wall;
+static size_t grid[2];
+static double checkpoint_every;
+static const char *const walls[] = {"sawtooth", "thermal", "periodic", NULL};
+
+static cli_opt opts[] = {
+    {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution", CLI_LO_OPEN | CLI_HI_CLOSED, 0, 1, NULL,
+     0},
+    {"particles", 'n', CLI_SIZE, &n_part, "N", "particles", CLI_LO_CLOSED, 1, 0, NULL, 0},
+    {"out", 'o', CLI_STRING, &out_dir, "DIR", "output", 0, 0, 0, NULL, 0},
+    {"verbose", 'v', CLI_FLAG, &verbose, NULL, "chatty", 0, 0, 0, NULL, 0},
+    {"wall", 0, CLI_CHOICE, &wall, "KIND", "wall", 0, 0, 0, walls, 0},
+    {"grid", 0, CLI_GRID, grid, "MX:MY", "grid", CLI_LO_CLOSED, 1, 0, NULL, 0},
+    {"checkpoint-every", 0, CLI_DOUBLE, &checkpoint_every, "T", "interval", CLI_LO_CLOSED, 0, 0,
+     NULL, 0},
+};
+enum { N_OPTS = sizeof opts / sizeof opts[0] };
+
+static void reset(void)
+{
+    alpha = 0.9;
+    n_part = 100;
+    out_dir = "out";
+    verbose = 0;
+    wall = 0;
+    grid[0] = grid[1] = 1;
+    checkpoint_every = 0;
+    for (size_t i = 0; i < N_OPTS; ++i)
+        opts[i].seen = 0;
+}
+
+static char errbuf[4096];
+static char errpath[4096];
+
+/*
+ * Runs cli_parse on a space-separated command line with stderr captured in
+ * errbuf (without its trailing newline).
+ */
+static int parse(const char *line)
+{
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", line);
+    char *argv[64];
+    int argc = 0;
+    static char name[] = "dsmc";
+    argv[argc++] = name;
+    for (char *tok = strtok(buf, " "); tok && argc < 63; tok = strtok(NULL, " "))
+        argv[argc++] = tok;
+    argv[argc] = NULL;
+    reset();
+    fflush(stderr);
+    int saved = dup(STDERR_FILENO);
+    FILE *cap = fopen(errpath, "w+");
+    dup2(fileno(cap), STDERR_FILENO);
+    int rc = cli_parse("dsmc", opts, N_OPTS, argc, argv);
+    fflush(stderr);
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+    rewind(cap);
+    size_t k = fread(errbuf, 1, sizeof errbuf - 1, cap);
+    errbuf[k] = '\0';
+    fclose(cap);
+    /* One line at most. */
+    char *nl = strchr(errbuf, '\n');
+    int lines = 0;
+    for (char *p = errbuf; *p; ++p)
+        lines += *p == '\n';
+    if (nl && nl[1] == '\0')
+        *nl = '\0';
+    if (lines > 1)
+        printf("more than one error line: %s\n", errbuf);
+    return rc;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "w");
+    if (fp) {
+        fputs(text, fp);
+        fclose(fp);
+    }
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    const char *tmp = vg_test_tmpdir("config");
+    vg_test(tmp != NULL, "temporary directory");
+    if (!tmp)
+        return vg_test_summary("test_config");
+    char dir[4096], ini[4096];
+    snprintf(dir, sizeof dir, "%s", tmp);
+    vg_io_join(errpath, sizeof errpath, dir, "stderr.txt");
+    vg_io_join(ini, sizeof ini, dir, "run.ini");
+    if (chdir(dir) != 0)
+        return vg_test_summary("test_config");
+
+    /* Command line only: domain errors keep their documented form. */
+    vg_test_int(parse("--alpha 1.5"), CLI_PARSE_ERROR, "alpha 1.5 rejected");
+    vg_test(!strcmp(errbuf, "vibrogas: error: --alpha must be in (0, 1], got 1.5"),
+            "argv domain message: %s", errbuf);
+    vg_test_int(parse("--alpha 0.83 -n 2500 --out runs/a --wall thermal"), CLI_PARSE_OK,
+                "argv accepted");
+    vg_test(alpha == 0.83 && n_part == 2500 && !strcmp(out_dir, "runs/a") && wall == 1,
+            "argv values applied");
+
+    /* A full config: top-level keys, own section, another command's section, comments. */
+    write_file("run.ini", "; sweep setup\n"
+                          "alpha = 0.7\n"
+                          "\n"
+                          "[md]\n"
+                          "alpha = 0.2   ; not ours\n"
+                          "[dsmc]\n"
+                          "particles = 4000\n"
+                          "out = results/run 1\n"
+                          "verbose = yes\n"
+                          "wall = periodic\n"
+                          "grid = 8:4\n"
+                          "checkpoint_every = 2.5\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_OK, "config file accepted: %s", errbuf);
+    vg_test(alpha == 0.7, "top-level key applied (alpha = %g)", alpha);
+    vg_test(n_part == 4000 && verbose == 1 && wall == 2 && grid[0] == 8 && grid[1] == 4,
+            "section keys applied, [md] section skipped");
+    vg_test(out_dir && !strcmp(out_dir, "results/run 1"), "string value kept after parsing");
+    vg_test(checkpoint_every == 2.5, "underscore stands for '-' in keys");
+    vg_test(opts[0].seen && opts[1].seen, "options from the file count as given");
+
+    /* The command line wins, wherever --config appears in it. */
+    vg_test_int(parse("--alpha 0.83 --config run.ini"), CLI_PARSE_OK, "argv + config");
+    vg_test(alpha == 0.83 && n_part == 4000, "command line wins (before --config)");
+    vg_test_int(parse("--config=run.ini -a 0.61 --out x"), CLI_PARSE_OK, "config + argv");
+    vg_test(alpha == 0.61 && !strcmp(out_dir, "x"), "command line wins (after --config)");
+
+    /* Errors name file, line and key. */
+    write_file("run.ini", "[dsmc]\nparticles = 10\nalpah = 0.5\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "unknown key rejected");
+    vg_test(!strcmp(errbuf, "vibrogas: error: run.ini:3: unknown key 'alpah'"),
+            "unknown key message: %s", errbuf);
+    write_file("run.ini", "# comment\n\n[dsmc]\nparticles = 10\nalpha = 1.5\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "bad value rejected");
+    vg_test(!strcmp(errbuf, "vibrogas: error: run.ini:5: alpha must be in (0, 1], got 1.5"),
+            "bad value message: %s", errbuf);
+    vg_test_int(parse("--alpha 0.5 --config run.ini"), CLI_PARSE_ERROR,
+                "a bad file value is an error even when argv overrides it");
+    write_file("run.ini", "particles = lots\n");
+    parse("--config run.ini");
+    vg_test(!strcmp(errbuf, "vibrogas: error: run.ini:1: particles expects a non-negative "
+                            "integer, got 'lots'"),
+            "type error message: %s", errbuf);
+    write_file("run.ini", "alpha = 0.5\nthis line has no equals sign\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "syntax error rejected");
+    vg_test(strstr(errbuf, "run.ini:2: syntax error") != NULL, "syntax error message: %s",
+            errbuf);
+    write_file("run.ini", "alpha = 0.5\n[dsmc]\nalpha = 0.6\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "duplicate key rejected");
+    vg_test(strstr(errbuf, "run.ini:3: key 'alpha' set twice (first on line 1)") != NULL,
+            "duplicate key message: %s", errbuf);
+    write_file("run.ini", "[dsmcc]\nalpha = 0.6\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "unknown section rejected");
+    vg_test(strstr(errbuf, "run.ini:1: unknown section [dsmcc]") != NULL,
+            "unknown section message: %s", errbuf);
+    write_file("run.ini", "verbose = maybe\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "bad flag value rejected");
+    vg_test(strstr(errbuf, "run.ini:1: verbose must be true or false, got 'maybe'") != NULL,
+            "flag message: %s", errbuf);
+    write_file("run.ini", "verbose = off\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_OK, "flag off accepted");
+    vg_test(verbose == 0, "flag off");
+    write_file("run.ini", "config = other.ini\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "nested config rejected");
+    vg_test(strstr(errbuf, "run.ini:1: unknown key 'config'") != NULL, "nested message: %s",
+            errbuf);
+    write_file("run.ini", "out =\n");
+    vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "empty string value rejected");
+    vg_test(strstr(errbuf, "run.ini:1: out needs a non-empty value") != NULL,
+            "empty value message: %s", errbuf);
+    {
+        char longline[400];
+        memset(longline, 'x', sizeof longline);
+        memcpy(longline, "out = ", 6);
+        longline[sizeof longline - 2] = '\n';
+        longline[sizeof longline - 1] = '\0';
+        char text[512];
+        snprintf(text, sizeof text, "alpha = 0.5\n%s", longline);
+        write_file("run.ini", text);
+        vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "over-long line rejected");
+        vg_test(strstr(errbuf, "run.ini:2: line too long") != NULL, "long line message: %s",
+                errbuf);
+    }
+    vg_test_int(parse("--config missing.ini"), CLI_PARSE_ERROR, "missing file rejected");
+    vg_test(strstr(errbuf, "cannot read config file 'missing.ini'") != NULL,
+            "missing file message: %s", errbuf);
+    write_file("run.ini", "alpha = 0.5\n");
+    vg_test_int(parse("--config run.ini --config run.ini"), CLI_PARSE_ERROR, "two --config");
+    vg_test_int(parse("--config run.ini --help"), CLI_PARSE_HELP, "--help still wins");
+
+    /* The same reader on a string (the fuzzing entry point). */
+    reset();
+    const char text[] = "[dsmc]\nalpha=0.25\n";
+    vg_test_int(cli_config_string("dsmc", opts, N_OPTS, text, sizeof text - 1, "mem.ini"), 0,
+                "string config");
+    vg_test(alpha == 0.25, "string config applied");
+
+    /* Output directories. */
+    vg_test_int(cli_prepare_outdir("fresh/run", 0), VG_EXIT_OK, "fresh directory accepted");
+    vg_test(vg_io_exists("fresh/run"), "directory created at start");
+    write_file("fresh/run/run.json", "{}\n");
+    write_file("fresh/run/checkpoint.vgck", "x");
+    fflush(stderr);
+    vg_test_int(cli_prepare_outdir("fresh/run", 0), VG_EXIT_USAGE,
+                "previous results refused without --force");
+    vg_test_int(cli_prepare_outdir("fresh/run", 1), VG_EXIT_OK, "--force accepted");
+    vg_test(vg_io_exists("fresh/run/run.json") && !vg_io_exists("fresh/run/checkpoint.vgck"),
+            "--force removes only the stale checkpoint");
+    vg_io_mkdir_p("fresh/run2");
+    write_file("fresh/run2/checkpoint.vgck", "x");
+    vg_test_int(cli_prepare_outdir("fresh/run2", 0), VG_EXIT_USAGE,
+                "unfinished run's checkpoint refused without --force");
+    write_file("plainfile", "not a directory\n");
+    /* Works as root too: no permission bits involved. */
+    vg_test_int(cli_prepare_outdir("plainfile/sub", 0), VG_EXIT_RUNTIME,
+                "unwritable directory is an error at start");
+    vg_test_int(cli_prepare_resume("fresh/run"), VG_EXIT_OK, "resume directory accepted");
+    vg_test_int(cli_prepare_resume("nowhere"), VG_EXIT_RUNTIME, "missing resume directory");
+
+    /* Signals only set the flag; a second one kills as usual (in a child process). */
+    pid_t pid = fork();
+    if (pid == 0) {
+        cli_signals_install();
+        int ok = cli_interrupted() == 0;
+        raise(SIGTERM);
+        ok = ok && cli_interrupted() == SIGTERM;
+        if (!ok)
+            _exit(3);
+        raise(SIGTERM);
+        _exit(4); /* not reached if the second signal killed */
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    vg_test(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM,
+            "first SIGTERM sets the flag, the second kills (status %d)", status);
+    cli_config_release();
+    return vg_test_summary("test_config");
+}
