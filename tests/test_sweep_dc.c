@@ -1,0 +1,106 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Delta_c estimators on synthetic |f1|(Delta) curves with known thresholds. */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "vg_test.h"
+#include "vibrogas/sweep.h"
+
+static void test_threshold(void)
+{
+    /* |f1|/floor = exp(k (Delta - d0)): ln-linear, so the interpolated crossing of
+       the factor-10 level is exact, d0 + ln(10)/k. Points given unsorted. */
+    const double k = 8.0, d0 = 2.2, fl = 1e-3;
+    const double ds[] = {2.6, 2.0, 2.4, 2.2, 2.8, 2.3, 2.5};
+    vg_sweep_point p[7];
+    for (int i = 0; i < 7; ++i) {
+        p[i].delta = ds[i];
+        p[i].noise_floor = fl;
+        p[i].f1 = fl * exp(k * (ds[i] - d0));
+        p[i].f1_err = 0.0;
+    }
+    vg_sweep_dc dc;
+    vg_test_int(vg_sweep_dc_threshold(p, 7, 10.0, &dc), VG_OK, "threshold ok");
+    vg_test(dc.found, "threshold found");
+    vg_test_abs(dc.value, d0 + log(10.0) / k, 1e-12, "crossing of 10x floor (exact for ln-linear)");
+    vg_test_abs(dc.lo, 2.4, 0.0, "bracket lower end");
+    vg_test_abs(dc.hi, 2.5, 0.0, "bracket upper end");
+    /* No error bars: only the bracket term, width/sqrt(12). */
+    vg_test_abs(dc.err, 0.1 / sqrt(12.0), 1e-12, "error = bracket/sqrt(12) without f1 errors");
+    vg_sweep_dc_threshold(p, 7, 20.0, &dc);
+    vg_test_abs(dc.value, d0 + log(20.0) / k, 1e-12, "crossing of 20x floor");
+    /* All points above: not found (Delta_c below the grid). */
+    vg_sweep_dc_threshold(p, 7, 0.1, &dc); /* lowest ratio is exp(-1.6) = 0.2 */
+    vg_test(!dc.found, "no point below the level: not found");
+    vg_sweep_dc_threshold(p, 7, 1e6, &dc);
+    vg_test(!dc.found, "no point above the level: not found");
+    /* A noisy point above the level below threshold does not fool it: the last point
+       below the level decides. */
+    p[1].f1 = 50.0 * fl; /* Delta = 2.0 spuriously high */
+    vg_sweep_dc_threshold(p, 7, 10.0, &dc);
+    vg_test_abs(dc.value, d0 + log(10.0) / k, 1e-12, "isolated high point below onset ignored");
+}
+
+static void test_pitchfork(gsl_rng *r)
+{
+    /* Noise-free pitchfork with the noise bias: |f1|^2 = A (Delta - dc) + (pi/2) fl^2
+       above dc, |f1| = fl below. The fit must return dc exactly. */
+    const double A = 0.01, dc = 2.55, fl = 1e-3;
+    vg_sweep_point p[12];
+    size_t n = 0;
+    for (double d = 2.0; d < 3.05; d += 0.1, ++n) {
+        p[n].delta = d;
+        p[n].noise_floor = fl;
+        p[n].f1 = d > dc ? sqrt(A * (d - dc) + 0.5 * VG_PI * fl * fl) : fl;
+        p[n].f1_err = 0.1 * p[n].f1;
+    }
+    vg_sweep_dc f;
+    vg_test_int(vg_sweep_dc_pitchfork(p, n, 3.0, 5, &f), VG_OK, "pitchfork ok");
+    vg_test(f.found, "pitchfork found");
+    vg_test_abs(f.value, dc, 1e-10, "pitchfork Delta_c exact on noise-free data");
+    vg_test_rel(f.slope, A, 1e-9, "pitchfork slope A");
+    vg_test_int((long long)f.n_used, 5, "five points above 3x floor used");
+    /* Noisy data: f1 with 5 % Gaussian errors. Over many realisations the estimates
+       scatter around dc, and the reported error matches the scatter within 30 %. */
+    const size_t R = 400;
+    double *est = malloc(R * sizeof *est), sum_err = 0.0;
+    size_t m = 0;
+    for (size_t k = 0; k < R; ++k) {
+        vg_sweep_point q[12];
+        for (size_t i = 0; i < n; ++i) {
+            q[i] = p[i];
+            q[i].f1 = fabs(p[i].f1 * (1.0 + 0.05 * gsl_ran_gaussian(r, 1.0)));
+            q[i].f1_err = 0.05 * p[i].f1;
+        }
+        vg_sweep_dc_pitchfork(q, n, 3.0, 5, &f);
+        if (f.found) {
+            est[m++] = f.value;
+            sum_err += f.err;
+        }
+    }
+    vg_test(m == R, "pitchfork found in every noisy realisation (%zu)", m);
+    double mean = gsl_stats_mean(est, 1, m), sd = gsl_stats_sd(est, 1, m);
+    vg_test_abs(mean, dc, 4.0 * sd / sqrt((double)m) + 0.01, "noisy fit unbiased");
+    vg_test_rel(sum_err / (double)m, sd, 0.30, "reported fit error matches the scatter");
+    free(est);
+    /* Fewer than two points above: not found. */
+    vg_test_int(vg_sweep_dc_pitchfork(p, 7, 3.0, 5, &f), VG_OK, "pitchfork on 7 points ok");
+    vg_test(!f.found, "one point above threshold: no fit");
+    vg_test(vg_sweep_dc_pitchfork(p, n, 3.0, 1, &f) == VG_EINVAL, "max_points 1 rejected");
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 777);
+    test_threshold();
+    test_pitchfork(r);
+    gsl_rng_free(r);
+    return vg_test_summary("test_sweep_dc");
+}
