@@ -37,3 +37,5 @@ vg_add_test(test_config LABELS unit cli SOURCES ../src/cli/opts.c ../src/cli/con
 vg_add_test(test_dsmc LABELS unit invariant threads TIMEOUT 60)
 vg_add_test(test_cli_theory LABELS cli)
 vg_add_test(test_sweep_dc LABELS unit)
+vg_add_test(test_stability LABELS unit)
+vg_add_test(test_stability_cli LABELS cli)
