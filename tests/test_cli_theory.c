@@ -32,15 +32,12 @@ static double field(size_t row, int col)
     const char *p = out;
     for (size_t r = 0; r < row && p; ++r) {
         p = strchr(p, '\n');
-        if (p)
-            ++p;
+        if (p) ++p;
     }
-    if (!p || !*p)
-        return NAN;
+    if (!p || !*p) return NAN;
     for (int c = 0; c < col && p; ++c) {
         p = strpbrk(p, ",\n");
-        if (!p || *p == '\n')
-            return NAN;
+        if (!p || *p == '\n') return NAN;
         ++p;
     }
     return p ? strtod(p, NULL) : NAN;
@@ -61,7 +58,8 @@ int main(void)
 
     /* transport: one alpha; values against the physics.md 1.6 table (6 decimals). */
     vg_test_int(run("transport --alpha 0.95", 0), 0, "transport --alpha 0.95 exits 0");
-    vg_test(strncmp(out, "alpha,kappa_star,mu_star,zeta_star,a2,a,e\n", 42) == 0, "transport header");
+    vg_test(strncmp(out, "alpha,kappa_star,mu_star,zeta_star,a2,a,e\n", 42) == 0,
+            "transport header");
     vg_test_int((long long)count_lines(out), 2, "header + one row");
     vg_test_abs(field(1, 1), 0.999869, 5e-7, "kappa*(0.95) = 0.999869");
     vg_test_abs(field(1, 2), 0.086844, 5e-7, "mu*(0.95) = 0.086844");
@@ -132,7 +130,8 @@ int main(void)
         vg_test_int((long long)count_lines(ref), 10, "--points 9 gives 9 rows");
     }
     /* --lx-over-lambda 10 at alpha = 0.95: xi* = 1.0221 (physics.md 2.2). */
-    vg_test_int(run("refstate --alpha 0.95 --lx-over-lambda 10 --points 2", 0), 0, "--lx-over-lambda");
+    vg_test_int(run("refstate --alpha 0.95 --lx-over-lambda 10 --points 2", 0), 0,
+                "--lx-over-lambda");
     vg_test_abs(field(2, 1), 1.0221, 5e-5, "xi_x*(0.95, 10 lambda_bar) = 1.0221");
     vg_test_int(run("refstate --alpha 0.95 --lx-over-lambda 10 --points 2 --sonine maxwell", 0), 0,
                 "--sonine maxwell");

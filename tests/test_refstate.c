@@ -60,8 +60,14 @@ static double d1_backward(double (*f)(double), double x, double h)
 /* A box with "high-entropy" physical parameters at the given xi_x* and Delta. */
 static vg_phys_params box(double alpha, double xi_x, double delta, vg_wall_kind wall)
 {
-    vg_phys_params p = {.alpha = alpha, .n_part = 1234.5, .sigma = 1.3, .m = 0.7, .v_b = 2.1,
-                        .t_wall = 3.7, .wall = wall, .sonine = VG_SONINE_FULL};
+    vg_phys_params p = {.alpha = alpha,
+                        .n_part = 1234.5,
+                        .sigma = 1.3,
+                        .m = 0.7,
+                        .v_b = 2.1,
+                        .t_wall = 3.7,
+                        .wall = wall,
+                        .sonine = VG_SONINE_FULL};
     vg_dimless_params d = {.alpha = alpha, .xi_x = xi_x, .delta = delta};
     vg_status st = vg_params_from_dimless(&d, &p);
     vg_test_int(st, VG_OK, "box(alpha = %g, xi = %g, Delta = %g) built", alpha, xi_x, delta);
@@ -99,11 +105,13 @@ static void check_physics(double alpha, double xi_x, vg_wall_kind wall)
     vg_test(worst < 1e-6, "Eq. (2.10) residual %.2e < 1e-6 (alpha %g, xi* %g, %s)", worst, alpha,
             xi_x, vg_wall_kind_name(wall));
 
-    /* Eq. (2.11): no heat flux through the elastic wall at x = L_x; scale p v_b (or p sqrt(T0/m)). */
+    /* Eq. (2.11): no heat flux through the elastic wall at x = L_x; scale p v_b (or p sqrt(T0/m)).
+     */
     const double h = 1e-4 * ell; /* smaller than the local length at both ends */
     const double qscale = r.p * sqrt(r.t0 / p.m);
-    const double q_end = -kmu * kappa0(r.t0 * vg_ref_T_over_T0(r.xi_star, r.xi_star), p.m,
-                                       p.sigma) * d1_backward(T_of_x, L, h);
+    const double q_end = -kmu *
+                         kappa0(r.t0 * vg_ref_T_over_T0(r.xi_star, r.xi_star), p.m, p.sigma) *
+                         d1_backward(T_of_x, L, h);
     vg_test_abs(q_end / qscale, 0.0, 1e-8, "q_x(L_x) = 0 (Eq. 2.11), %s", vg_wall_kind_name(wall));
     const double q0 = -kmu * kappa0(T_of_x(0.0), p.m, p.sigma) * d1_forward(T_of_x, 0.0, h);
     if (wall == VG_WALL_SAWTOOTH)
@@ -215,8 +223,13 @@ int main(void)
     }
     {
         /* L_x = 10 lambda_bar at alpha = 0.95: sigma = 1, N = 1000, L_y = 2 sqrt2 sigma N / 10. */
-        vg_phys_params p = {.alpha = 0.95, .n_part = 1000, .sigma = 1, .m = 1, .v_b = 1,
-                            .wall = VG_WALL_SAWTOOTH, .sonine = VG_SONINE_FULL};
+        vg_phys_params p = {.alpha = 0.95,
+                            .n_part = 1000,
+                            .sigma = 1,
+                            .m = 1,
+                            .v_b = 1,
+                            .wall = VG_WALL_SAWTOOTH,
+                            .sonine = VG_SONINE_FULL};
         p.ly = 2 * SQRT2 * 1000 / 10.0;
         p.lx = p.ly / 4.0;
         vg_dimless_params d;
@@ -239,9 +252,16 @@ int main(void)
         vg_test_abs(sqrt(vg_transport_a(0.925, VG_SONINE_FULL)) * L, 0.4568, 5e-5, "xi* = 0.4568");
         vg_test_abs(sqrt(vg_transport_a(0.925, VG_SONINE_MAXWELL)) * L, 0.4498, 5e-5,
                     "a2 = 0: xi* = 0.4498");
-        /* Same box through vg_params_to_dimless with N = 4 nu L_x L_y/(pi sigma^2) (Delta = 6.4). */
-        vg_phys_params p = {.alpha = 0.925, .sigma = 1, .lx = 100, .ly = 640, .m = 1, .v_b = 1,
-                            .wall = VG_WALL_SAWTOOTH, .sonine = VG_SONINE_FULL};
+        /* Same box through vg_params_to_dimless with N = 4 nu L_x L_y/(pi sigma^2) (Delta = 6.4).
+         */
+        vg_phys_params p = {.alpha = 0.925,
+                            .sigma = 1,
+                            .lx = 100,
+                            .ly = 640,
+                            .m = 1,
+                            .v_b = 1,
+                            .wall = VG_WALL_SAWTOOTH,
+                            .sonine = VG_SONINE_FULL};
         vg_dimless_params d;
         p.n_part = 4 * 0.01 * p.lx * p.ly / VG_PI;
         vg_params_to_dimless(&p, &d);
@@ -259,7 +279,11 @@ int main(void)
 
     /* Round trips of the conversions, exact to 1e-12. */
     {
-        vg_phys_params p = {.alpha = 0.83, .n_part = 4321.7, .sigma = 0.37, .lx = 23.9, .ly = 71.3,
+        vg_phys_params p = {.alpha = 0.83,
+                            .n_part = 4321.7,
+                            .sigma = 0.37,
+                            .lx = 23.9,
+                            .ly = 71.3,
                             .sonine = VG_SONINE_FULL};
         vg_dimless_params d;
         vg_test_int(vg_params_to_dimless(&p, &d), VG_OK, "to_dimless");
@@ -276,10 +300,12 @@ int main(void)
         vg_test_rel(d3.xi_x, d.xi_x, 1e-12, "dimless -> phys -> dimless xi_x*");
         vg_test_rel(d3.delta, d.delta, 1e-12, "dimless -> phys -> dimless Delta");
         /* Independent: xi_x* = 2 sqrt(2a) sigma N/L_y (Eq. 2.18). */
-        vg_test_rel(d.xi_x, 2 * sqrt(2 * vg_transport_a(0.83, VG_SONINE_FULL)) * p.sigma * p.n_part /
-                                p.ly, 1e-14, "Eq. (2.18): xi_x* = 2 sqrt(2a) sigma N/L_y");
-        vg_test_rel(d.xi_y, 2 * sqrt(2 * vg_transport_a(0.83, VG_SONINE_FULL)) * p.sigma * p.n_part /
-                                p.lx, 1e-14, "Eq. (3.7a): xi_y* = 2 sqrt(2a) sigma N/L_x");
+        vg_test_rel(d.xi_x,
+                    2 * sqrt(2 * vg_transport_a(0.83, VG_SONINE_FULL)) * p.sigma * p.n_part / p.ly,
+                    1e-14, "Eq. (2.18): xi_x* = 2 sqrt(2a) sigma N/L_y");
+        vg_test_rel(d.xi_y,
+                    2 * sqrt(2 * vg_transport_a(0.83, VG_SONINE_FULL)) * p.sigma * p.n_part / p.lx,
+                    1e-14, "Eq. (3.7a): xi_y* = 2 sqrt(2a) sigma N/L_x");
     }
 
     /* Shape identical for both walls. */

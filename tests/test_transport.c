@@ -7,17 +7,25 @@
 #include "vg_test.h"
 #include "vibrogas/transport.h"
 
-/* physics.md 1.6, full first Sonine: alpha, a2, zeta*, kappa*, mu*, kappa*-mu*, eta*, a, sqrt(a), e.
- * Values from the independent Python reference implementation quoted there. */
+/* physics.md 1.6, full first Sonine: alpha, a2, zeta*, kappa*, mu*, kappa*-mu*, eta*, a, sqrt(a),
+ * e. Values from the independent Python reference implementation quoted there. */
 static const double full[][10] = {
-    {0.50, 0.082902, 0.380829, 1.834161, 1.415196, 0.418965, 1.193084, 1.784770e-1, 0.422465, 0.88512},
-    {0.70, 0.002186, 0.255105, 1.277985, 0.627405, 0.650581, 1.094539, 7.699221e-2, 0.277475, 0.86785},
-    {0.80, -0.021939, 0.179260, 1.115333, 0.375199, 0.740133, 1.056993, 4.755565e-2, 0.218073, 0.97064},
-    {0.90, -0.026862, 0.094522, 1.020457, 0.175646, 0.844812, 1.025803, 2.196851e-2, 0.148218, 1.25115},
-    {0.925, -0.023841, 0.071865, 1.007759, 0.130722, 0.877037, 1.018884, 1.608896e-2, 0.126842, 1.40828},
-    {0.95, -0.018611, 0.048580, 0.999869, 0.086844, 0.913025, 1.012288, 1.044729e-2, 0.102212, 1.67875},
-    {0.97, -0.012598, 0.029480, 0.997246, 0.052135, 0.945111, 1.007233, 6.124596e-3, 0.078260, 2.11811},
-    {0.99, -0.004721, 0.009941, 0.998145, 0.017444, 0.980700, 1.002366, 1.990362e-3, 0.044613, 3.58070},
+    {0.50, 0.082902, 0.380829, 1.834161, 1.415196, 0.418965, 1.193084, 1.784770e-1, 0.422465,
+     0.88512},
+    {0.70, 0.002186, 0.255105, 1.277985, 0.627405, 0.650581, 1.094539, 7.699221e-2, 0.277475,
+     0.86785},
+    {0.80, -0.021939, 0.179260, 1.115333, 0.375199, 0.740133, 1.056993, 4.755565e-2, 0.218073,
+     0.97064},
+    {0.90, -0.026862, 0.094522, 1.020457, 0.175646, 0.844812, 1.025803, 2.196851e-2, 0.148218,
+     1.25115},
+    {0.925, -0.023841, 0.071865, 1.007759, 0.130722, 0.877037, 1.018884, 1.608896e-2, 0.126842,
+     1.40828},
+    {0.95, -0.018611, 0.048580, 0.999869, 0.086844, 0.913025, 1.012288, 1.044729e-2, 0.102212,
+     1.67875},
+    {0.97, -0.012598, 0.029480, 0.997246, 0.052135, 0.945111, 1.007233, 6.124596e-3, 0.078260,
+     2.11811},
+    {0.99, -0.004721, 0.009941, 0.998145, 0.017444, 0.980700, 1.002366, 1.990362e-3, 0.044613,
+     3.58070},
 };
 /* physics.md 1.6, a2 = 0: alpha, zeta*, kappa*, mu*, a, sqrt(a), e. */
 static const double maxw[][7] = {
@@ -132,7 +140,8 @@ int main(void)
 
     /* kappa* - mu* > 0, so a(alpha) > 0 and the reference state exists, only above a threshold
      * alpha_c: physics.md 1.6 says "for all alpha in (0, 1]", which these formulas do not give.
-     * With a2 = 0 the threshold is exact: kappa* - mu* = kappa* (2 nu_kappa* - 5 zeta*)/(2 nu_kappa*
+     * With a2 = 0 the threshold is exact: kappa* - mu* = kappa* (2 nu_kappa* - 5 zeta*)/(2
+     * nu_kappa*
      * - 3 zeta*) and 2 nu_kappa* - 5 zeta* = (1 + alpha)(1/2 - 5(1 - alpha)/8) vanishes at
      * alpha = 1/5. With the full a2 it is alpha_c = 0.31857 (found here by bisection). */
     {
@@ -145,18 +154,17 @@ int main(void)
                 !isfinite(t.eta_star) || !(t.eta_star > 0.0))
                 ok = 0, worst = alpha;
         }
-        vg_test(ok, "full: kappa* - mu* > 0 on a 1e-5 grid of [0.35, 1] (first bad: %g)",
-                worst);
+        vg_test(ok, "full: kappa* - mu* > 0 on a 1e-5 grid of [0.35, 1] (first bad: %g)", worst);
         ok = 1;
         for (int i = 20001; i <= 100000; ++i) {
             const double alpha = i / 100000.0;
             vg_transport_eval(alpha, VG_SONINE_MAXWELL, &t);
-            if (!(t.kappa_star - t.mu_star > 0.0))
-                ok = 0, worst = alpha;
+            if (!(t.kappa_star - t.mu_star > 0.0)) ok = 0, worst = alpha;
         }
         vg_test(ok, "a2 = 0: kappa* - mu* > 0 on (0.2, 1] (first bad: %g)", worst);
         vg_transport_eval(0.2, VG_SONINE_MAXWELL, &t);
-        vg_test_abs(t.kappa_star - t.mu_star, 0.0, 1e-14, "a2 = 0: kappa* - mu* = 0 at alpha = 1/5");
+        vg_test_abs(t.kappa_star - t.mu_star, 0.0, 1e-14,
+                    "a2 = 0: kappa* - mu* = 0 at alpha = 1/5");
         vg_transport_eval(0.19, VG_SONINE_MAXWELL, &t);
         vg_test(t.kappa_star - t.mu_star < 0.0 && t.a < 0.0, "a2 = 0: a < 0 below alpha = 1/5");
         /* Bisection for the full-Sonine threshold. */
@@ -185,7 +193,8 @@ int main(void)
     vg_transport_eval_dim(1.0, 3, VG_SONINE_FULL, &t);
     vg_test(t.kappa_star == 1.0 && t.eta_star == 1.0 && t.mu_star == 0.0, "d = 3 elastic limit");
     vg_transport_eval_dim(0.83, 3, VG_SONINE_FULL, &t);
-    vg_test_rel(t.a2, 16 * 0.17 * (1 - 2 * 0.83 * 0.83) / (81 - 17 * 0.83 + 30 * 0.83 * 0.83 * 0.17),
+    vg_test_rel(t.a2,
+                16 * 0.17 * (1 - 2 * 0.83 * 0.83) / (81 - 17 * 0.83 + 30 * 0.83 * 0.83 * 0.17),
                 1e-14, "d = 3 a2(0.83) = van Noije-Ernst closed form");
 
     /* Invalid input. */

@@ -36,7 +36,8 @@ int cmd_refstate(int argc, char **argv)
     const char *out = "-";
     cli_opt opts[] = {
         {"alpha", 'a', CLI_DOUBLE, &alpha, "A",
-         "restitution coefficient (default 0.95; enters only through a(alpha) with --lx-over-lambda)",
+         "restitution coefficient (default 0.95; enters only through a(alpha) with "
+         "--lx-over-lambda)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
         {"xi", 0, CLI_DOUBLE, &xi, "XI", "scaled box length xi_x* (Eq. 2.18)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 300.0, NULL, 0},
@@ -46,13 +47,14 @@ int cmd_refstate(int argc, char **argv)
         {"wall", 0, CLI_CHOICE, &wall, "vibrating|sawtooth|thermal",
          "driving wall at x = 0 (default vibrating = sawtooth); the profiles are the same", CLI_ANY,
          0, 0, wall_names, 0},
-        {"points", 'n', CLI_SIZE, &points, "N", "number of equally spaced x/L_x in [0, 1] (default 101)",
-         CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0, 1e7, NULL, 0},
+        {"points", 'n', CLI_SIZE, &points, "N",
+         "number of equally spaced x/L_x in [0, 1] (default 101)", CLI_LO_CLOSED | CLI_HI_CLOSED,
+         2.0, 1e7, NULL, 0},
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "a(alpha) with a2 (full, default) or a2 = 0 (used with --lx-over-lambda)", CLI_ANY, 0, 0,
          sonine_names, 0},
-        {"out", 'o', CLI_STRING, &out, "FILE", "write the CSV to FILE atomically (default '-': stdout)",
-         CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "FILE",
+         "write the CSV to FILE atomically (default '-': stdout)", CLI_ANY, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
@@ -72,8 +74,7 @@ int cmd_refstate(int argc, char **argv)
                  about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     const int have_xi = opts[1].seen, have_l = opts[2].seen;
     if (have_xi == have_l) {
         cli_error("give exactly one of --xi and --lx-over-lambda (see 'vibrogas refstate --help')");

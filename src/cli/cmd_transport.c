@@ -20,8 +20,8 @@ static int write_rows(FILE *fp, const cli_range *alpha, vg_sonine sonine)
             cli_error("transport at alpha = %g: %s", al, vg_errmsg());
             return VG_EXIT_RUNTIME;
         }
-        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.alpha, t.kappa_star,
-                t.mu_star, t.zeta_star, t.a2, t.a, t.e);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", t.alpha, t.kappa_star, t.mu_star,
+                t.zeta_star, t.a2, t.a, t.e);
     }
     return VG_EXIT_OK;
 }
@@ -38,8 +38,8 @@ int cmd_transport(int argc, char **argv)
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "first Sonine coefficients with a2 (full, default) or with a2 = 0", CLI_ANY, 0, 0,
          sonine_names, 0},
-        {"out", 'o', CLI_STRING, &out, "FILE", "write the CSV to FILE atomically (default '-': stdout)",
-         CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "FILE",
+         "write the CSV to FILE atomically (default '-': stdout)", CLI_ANY, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
@@ -55,8 +55,7 @@ int cmd_transport(int argc, char **argv)
                  about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     if (!opts[0].seen) {
         cli_error("--alpha is required (see 'vibrogas transport --help')");
         return VG_EXIT_USAGE;

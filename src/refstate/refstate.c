@@ -40,23 +40,20 @@ static double map_denom(double xi_star)
 
 double vg_ref_x_over_lx(double xi_star, double xi)
 {
-    if (!xi_star_ok(xi_star) || !isfinite(xi))
-        return NAN;
+    if (!xi_star_ok(xi_star) || !isfinite(xi)) return NAN;
     return map_numer(xi_star, xi) / map_denom(xi_star);
 }
 
 double vg_ref_n_over_nbar(double xi_star, double xi)
 {
-    if (!xi_star_ok(xi_star) || !isfinite(xi))
-        return NAN;
+    if (!xi_star_ok(xi_star) || !isfinite(xi)) return NAN;
     const double c = cosh(xi_star - xi);
     return map_denom(xi_star) / (4.0 * xi_star * c * c);
 }
 
 double vg_ref_T_over_T0(double xi_star, double xi)
 {
-    if (!xi_star_ok(xi_star) || !isfinite(xi))
-        return NAN;
+    if (!xi_star_ok(xi_star) || !isfinite(xi)) return NAN;
     const double r = cosh(xi_star - xi) / cosh(xi_star);
     return r * r;
 }
@@ -96,8 +93,7 @@ static double xi_of_x_brent(map_params *mp)
         return NAN;
     }
     for (int it = 0; it < 200; ++it) {
-        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS)
-            break;
+        if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
         const double lo = gsl_root_fsolver_x_lower(s), hi = gsl_root_fsolver_x_upper(s);
         root = gsl_root_fsolver_root(s);
         if (gsl_root_test_interval(lo, hi, 2.0 * DBL_EPSILON * mp->xi_star, 0.0) == GSL_SUCCESS)
@@ -109,12 +105,9 @@ static double xi_of_x_brent(map_params *mp)
 
 double vg_ref_xi_of_x(double xi_star, double x_over_lx)
 {
-    if (!xi_star_ok(xi_star) || !(x_over_lx >= 0.0 && x_over_lx <= 1.0))
-        return NAN;
-    if (x_over_lx == 0.0)
-        return 0.0;
-    if (x_over_lx == 1.0)
-        return xi_star;
+    if (!xi_star_ok(xi_star) || !(x_over_lx >= 0.0 && x_over_lx <= 1.0)) return NAN;
+    if (x_over_lx == 0.0) return 0.0;
+    if (x_over_lx == 1.0) return xi_star;
     map_params mp = {xi_star, x_over_lx, map_denom(xi_star)};
     /* Newton from the chord value xi* x/Lx: the map is increasing and concave on [0, xi*], so
      * the iterates approach the root monotonically after the first step. */
@@ -125,11 +118,9 @@ double vg_ref_xi_of_x(double xi_star, double x_over_lx)
     if (s && gsl_root_fdfsolver_set(s, &fdf, xi) == GSL_SUCCESS) {
         for (int it = 0; it < 100; ++it) {
             const double prev = xi;
-            if (gsl_root_fdfsolver_iterate(s) != GSL_SUCCESS)
-                break;
+            if (gsl_root_fdfsolver_iterate(s) != GSL_SUCCESS) break;
             xi = gsl_root_fdfsolver_root(s);
-            if (!isfinite(xi))
-                break;
+            if (!isfinite(xi)) break;
             if (gsl_root_test_delta(xi, prev, 0.5 * DBL_EPSILON * xi_star, 0.0) == GSL_SUCCESS) {
                 converged = 1;
                 break;
@@ -154,12 +145,12 @@ static vg_status check_alpha_sonine(double alpha, vg_sonine sonine)
     return VG_OK;
 }
 
-/* a(alpha) >= 0 or a failure: below alpha_c (about 0.3186 full, 0.2 with a2 = 0) kappa* - mu* < 0. */
+/* a(alpha) >= 0 or a failure: below alpha_c (about 0.3186 full, 0.2 with a2 = 0) kappa* - mu* < 0.
+ */
 static vg_status positive_a(double alpha, vg_sonine sonine, double *a)
 {
     vg_status st = check_alpha_sonine(alpha, sonine);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     *a = vg_transport_a(alpha, sonine);
     if (!(*a >= 0.0) || !isfinite(*a))
         return VG_FAIL(VG_EINVAL,
@@ -171,16 +162,14 @@ static vg_status positive_a(double alpha, vg_sonine sonine, double *a)
 
 vg_status vg_params_to_dimless(const vg_phys_params *p, vg_dimless_params *out)
 {
-    if (!p || !out)
-        return VG_FAIL(VG_EINVAL, "params_to_dimless: NULL argument");
+    if (!p || !out) return VG_FAIL(VG_EINVAL, "params_to_dimless: NULL argument");
     double a;
     vg_status st = positive_a(p->alpha, p->sonine, &a);
-    if (st != VG_OK)
-        return st;
-    if (!pos_finite(p->n_part) || !pos_finite(p->sigma) || !pos_finite(p->lx) ||
-        !pos_finite(p->ly))
-        return VG_FAIL(VG_EINVAL, "need N, sigma, L_x, L_y > 0 and finite (N = %g, sigma = %g, "
-                                  "L_x = %g, L_y = %g)",
+    if (st != VG_OK) return st;
+    if (!pos_finite(p->n_part) || !pos_finite(p->sigma) || !pos_finite(p->lx) || !pos_finite(p->ly))
+        return VG_FAIL(VG_EINVAL,
+                       "need N, sigma, L_x, L_y > 0 and finite (N = %g, sigma = %g, "
+                       "L_x = %g, L_y = %g)",
                        p->n_part, p->sigma, p->lx, p->ly);
     const double n_bar = p->n_part / (p->lx * p->ly);
     const double lambda_bar = 1.0 / (2.0 * SQRT2 * p->sigma * n_bar); /* Eq. (3.4) */
@@ -195,12 +184,10 @@ vg_status vg_params_to_dimless(const vg_phys_params *p, vg_dimless_params *out)
 
 vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p)
 {
-    if (!p || !d)
-        return VG_FAIL(VG_EINVAL, "params_from_dimless: NULL argument");
+    if (!p || !d) return VG_FAIL(VG_EINVAL, "params_from_dimless: NULL argument");
     double a;
     vg_status st = positive_a(d->alpha, p->sonine, &a);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     if (!(a > 0.0))
         return VG_FAIL(VG_EINVAL, "alpha = 1 gives a = 0: xi_x* = 0 for every box, so L_x cannot "
                                   "be recovered from xi_x*");
@@ -220,8 +207,7 @@ vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p)
 
 double vg_lx_over_lambda_md(double nu, double lx_over_sigma)
 {
-    if (!pos_finite(nu) || !pos_finite(lx_over_sigma))
-        return NAN;
+    if (!pos_finite(nu) || !pos_finite(lx_over_sigma)) return NAN;
     /* n_bar sigma^2 = 4 nu/pi and L_x/lambda_bar = 2 sqrt2 sigma n_bar L_x (physics.md 2.1). */
     return 8.0 * SQRT2 / VG_PI * nu * lx_over_sigma;
 }
@@ -231,12 +217,10 @@ double vg_lx_over_lambda_md(double nu, double lx_over_sigma)
 
 vg_status vg_refstate_new(const vg_phys_params *p, vg_refstate *out)
 {
-    if (!p || !out)
-        return VG_FAIL(VG_EINVAL, "refstate_new: NULL argument");
+    if (!p || !out) return VG_FAIL(VG_EINVAL, "refstate_new: NULL argument");
     vg_dimless_params d;
     vg_status st = vg_params_to_dimless(p, &d);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     if (p->alpha == 1.0)
         return VG_FAIL(VG_EINVAL,
                        p->wall == VG_WALL_SAWTOOTH
@@ -295,12 +279,12 @@ double vg_refstate_lambda(const vg_refstate *r, double xi)
 
 double vg_refstate_x(const vg_refstate *r, double xi)
 {
-    if (!isfinite(xi))
-        return NAN;
+    if (!isfinite(xi)) return NAN;
     /* physics.md 3.4: x = T_0R [2xi + sinh 2xi* - sinh 2(xi* - xi)]/(8 sqrt2 sigma sqrt(a) p_R
      * cosh^2 xi*); uses p_R itself, so x(xi*) = L_x checks Eq. (2.19). */
     const double ch = cosh(r->xi_star);
-    return r->t0 * map_numer(r->xi_star, xi) / (8.0 * SQRT2 * r->sigma * r->sqrt_a * r->p * ch * ch);
+    return r->t0 * map_numer(r->xi_star, xi) /
+           (8.0 * SQRT2 * r->sigma * r->sqrt_a * r->p * ch * ch);
 }
 
 double vg_refstate_xi(const vg_refstate *r, double x)

@@ -16,7 +16,8 @@ static double a2_dim(double alpha, int d)
 }
 
 /* Fills every reduced coefficient at alpha in d dimensions; a2 is set to zero for the Maxwellian
- * variant. a and e (Eqs. 2.17, 2.20) are defined for d = 2 only, NaN otherwise. alpha must be valid. */
+ * variant. a and e (Eqs. 2.17, 2.20) are defined for d = 2 only, NaN otherwise. alpha must be
+ * valid. */
 static void eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
 {
     const double dd = (double)d;
@@ -29,10 +30,9 @@ static void eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
         3.0 / (4.0 * dd) * (eps + 2.0 * dd / 3.0) * (1.0 + alpha) * (1.0 - a2 / 32.0);
     const double eta = 1.0 / (nu_eta - 0.5 * zeta);
     /* Heat-flux collision frequency, kappa* and mu*. */
-    const double nu_kappa =
-        (1.0 + alpha) / dd *
-        ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
-         (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
+    const double nu_kappa = (1.0 + alpha) / dd *
+                            ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
+                             (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
     const double kappa = (dd - 1.0) / dd * (1.0 + 2.0 * a2) / (nu_kappa - 2.0 * zeta);
     const double mu = (2.0 * zeta * kappa + (dd - 1.0) * a2 / dd) / (2.0 * nu_kappa - 3.0 * zeta);
 
@@ -59,12 +59,9 @@ static int alpha_ok(double alpha)
 
 vg_status vg_transport_eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
 {
-    if (!out)
-        return VG_FAIL(VG_EINVAL, "transport: NULL output");
-    if (!alpha_ok(alpha))
-        return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", alpha);
-    if (d < 2 || d > 3)
-        return VG_FAIL(VG_EINVAL, "dimension d = %d, need 2 or 3", d);
+    if (!out) return VG_FAIL(VG_EINVAL, "transport: NULL output");
+    if (!alpha_ok(alpha)) return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", alpha);
+    if (d < 2 || d > 3) return VG_FAIL(VG_EINVAL, "dimension d = %d, need 2 or 3", d);
     if (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL)
         return VG_FAIL(VG_EINVAL, "unknown Sonine variant %d", (int)sonine);
     eval_dim(alpha, d, sonine, out);
@@ -84,8 +81,7 @@ double vg_transport_a2(double alpha)
 double vg_transport_a(double alpha, vg_sonine sonine)
 {
     vg_transport t;
-    if (!alpha_ok(alpha) || (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL))
-        return NAN;
+    if (!alpha_ok(alpha) || (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL)) return NAN;
     eval_dim(alpha, 2, sonine, &t);
     return t.a;
 }
