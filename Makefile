@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 OUT       ?= out
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test check asan bench validate install clean format format-check
+.PHONY: all deps configure build run test check asan fuzz memcheck bench validate install clean format format-check
 
 all: build
 
@@ -36,6 +36,20 @@ asan: deps
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE slow
 
+# libFuzzer harnesses (clang, ASan + UBSan) for the option/config parser and the
+# checkpoint reader, FUZZ_SECONDS each; fails on any crash, leak or sanitizer report.
+FUZZ_SECONDS ?= 60
+fuzz:
+	scripts/fuzz.sh $(FUZZ_SECONDS)
+
+# The fast test suite under valgrind memcheck (on demand): MEMCHECK_TESTS=regex for a subset.
+MEMCHECK_BUILD ?= build-memcheck
+MEMCHECK_TESTS ?= .
+memcheck: deps
+	cmake -S . -B $(MEMCHECK_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVG_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(MEMCHECK_BUILD) -j $(JOBS)
+	scripts/memcheck.sh $(MEMCHECK_BUILD) '$(MEMCHECK_TESTS)'
+
 bench: build
 	@if [ -x bench/run-all.sh ]; then bench/run-all.sh $(BUILD); else echo "no benchmarks yet"; fi
 
@@ -49,4 +63,4 @@ format-check:
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD)
+	rm -rf $(BUILD) $(ASAN_BUILD) $(MEMCHECK_BUILD) build-fuzz

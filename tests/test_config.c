@@ -58,7 +58,8 @@ static char errpath[4096];
  */
 static int parse(const char *line)
 {
-    char buf[2048];
+    /* Static: string options point into argv, which must outlive parsing. */
+    static char buf[2048];
     snprintf(buf, sizeof buf, "%s", line);
     char *argv[64];
     int argc = 0;
