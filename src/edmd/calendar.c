@@ -1,0 +1,251 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Event calendar of the MD engine: binary heap for the current time bucket plus O(1) bucket lists. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "edmd_impl.h"
+
+vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb)
+{
+    *c = (vg_cal){0};
+    c->n = n;
+    c->nb = nb ? nb : 1;
+    c->key = malloc((size_t)n * sizeof *c->key);
+    c->loc = malloc((size_t)n * sizeof *c->loc);
+    c->next = malloc((size_t)n * sizeof *c->next);
+    c->prev = malloc((size_t)n * sizeof *c->prev);
+    c->bucket = malloc((size_t)n * sizeof *c->bucket);
+    c->heap = malloc(((size_t)n + 1) * sizeof *c->heap);
+    c->head = malloc(((size_t)c->nb + 1) * sizeof *c->head);
+    if (!c->key || !c->loc || !c->next || !c->prev || !c->bucket || !c->heap || !c->head) {
+        vg_cal_clear(c);
+        return VG_FAIL(VG_ENOMEM, "event calendar for %u particles", (unsigned)n);
+    }
+    vg_cal_reset(c, 0.0, 1.0);
+    return VG_OK;
+}
+
+void vg_cal_clear(vg_cal *c)
+{
+    free(c->key);
+    free(c->loc);
+    free(c->next);
+    free(c->prev);
+    free(c->bucket);
+    free(c->heap);
+    free(c->head);
+    *c = (vg_cal){0};
+}
+
+void vg_cal_reset(vg_cal *c, double t0, double w)
+{
+    for (uint32_t i = 0; i < c->n; ++i)
+        c->loc[i] = CAL_NONE;
+    for (uint32_t b = 0; b <= c->nb; ++b)
+        c->head[b] = CAL_NONE;
+    c->n_heap = 0;
+    c->t0 = t0;
+    c->w = w > 0 ? w : 1.0;
+    c->cur = 0;
+}
+
+uint32_t vg_cal_size(const vg_cal *c)
+{
+    uint32_t k = 0;
+    for (uint32_t i = 0; i < c->n; ++i)
+        k += c->loc[i] != CAL_NONE;
+    return k;
+}
+
+/* --- heap (1-based implicit binary heap of (key, id)) ----------------------------------------- */
+
+static void sift_up(vg_cal *c, uint32_t k)
+{
+    cal_node x = c->heap[k];
+    while (k > 1 && c->heap[k >> 1].t > x.t) {
+        c->heap[k] = c->heap[k >> 1];
+        c->loc[c->heap[k].id] = k;
+        k >>= 1;
+    }
+    c->heap[k] = x;
+    c->loc[x.id] = k;
+}
+
+static void sift_down(vg_cal *c, uint32_t k)
+{
+    cal_node x = c->heap[k];
+    uint32_t n = c->n_heap;
+    for (;;) {
+        uint32_t l = k << 1;
+        if (l > n)
+            break;
+        if (l < n && c->heap[l + 1].t < c->heap[l].t)
+            ++l;
+        if (!(c->heap[l].t < x.t))
+            break;
+        c->heap[k] = c->heap[l];
+        c->loc[c->heap[k].id] = k;
+        k = l;
+    }
+    c->heap[k] = x;
+    c->loc[x.id] = k;
+}
+
+static void heap_push(vg_cal *c, uint32_t id, double t)
+{
+    uint32_t k = ++c->n_heap;
+    c->heap[k].t = t;
+    c->heap[k].id = id;
+    sift_up(c, k);
+}
+
+static void heap_remove(vg_cal *c, uint32_t k)
+{
+    uint32_t last = c->n_heap--;
+    if (k != last) {
+        double told = c->heap[k].t;
+        c->heap[k] = c->heap[last];
+        c->loc[c->heap[k].id] = k;
+        if (c->heap[k].t < told)
+            sift_up(c, k);
+        else
+            sift_down(c, k);
+    }
+}
+
+/* --- buckets -------------------------------------------------------------------------------- */
+
+/* Absolute bucket index of time t (saturating; times before t0 go to bucket 0). */
+static uint64_t bucket_of(const vg_cal *c, double t)
+{
+    double b = floor((t - c->t0) / c->w);
+    if (!(b > 0))
+        return 0;
+    if (b > 1.8e19)
+        return UINT64_MAX;
+    return (uint64_t)b;
+}
+
+static void list_push(vg_cal *c, uint32_t b, uint32_t id)
+{
+    uint32_t h = c->head[b];
+    c->next[id] = h;
+    c->prev[id] = CAL_NONE;
+    if (h != CAL_NONE)
+        c->prev[h] = id;
+    c->head[b] = id;
+    c->bucket[id] = b;
+    c->loc[id] = CAL_IN_LIST;
+}
+
+static void list_remove(vg_cal *c, uint32_t id)
+{
+    uint32_t b = c->bucket[id], nx = c->next[id], pv = c->prev[id];
+    if (pv != CAL_NONE)
+        c->next[pv] = nx;
+    else
+        c->head[b] = nx;
+    if (nx != CAL_NONE)
+        c->prev[nx] = pv;
+    c->loc[id] = CAL_NONE;
+}
+
+/* Files id (absent) by its key: heap if in the current bucket or earlier, else its bucket. */
+static void place(vg_cal *c, uint32_t id)
+{
+    double t = c->key[id];
+    uint64_t b = bucket_of(c, t);
+    if (b <= c->cur)
+        heap_push(c, id, t);
+    else if (b - c->cur < c->nb)
+        list_push(c, (uint32_t)(b % c->nb), id);
+    else
+        list_push(c, c->nb, id);
+}
+
+void vg_cal_set(vg_cal *c, uint32_t id, double t)
+{
+    uint32_t l = c->loc[id];
+    c->key[id] = t;
+    if (l != CAL_NONE && l != CAL_IN_LIST) {
+        if (bucket_of(c, t) <= c->cur) { /* stays in the heap: move it */
+            double told = c->heap[l].t;
+            c->heap[l].t = t;
+            if (t < told)
+                sift_up(c, l);
+            else
+                sift_down(c, l);
+            return;
+        }
+        heap_remove(c, l);
+        c->loc[id] = CAL_NONE;
+    } else if (l == CAL_IN_LIST) {
+        list_remove(c, id);
+    }
+    place(c, id);
+}
+
+/* Moves the overflow list's entries that now fall inside the window into buckets or the heap. */
+static void refile_overflow(vg_cal *c)
+{
+    uint32_t i = c->head[c->nb];
+    c->head[c->nb] = CAL_NONE;
+    while (i != CAL_NONE) {
+        uint32_t nx = c->next[i];
+        c->loc[i] = CAL_NONE;
+        place(c, i);
+        i = nx;
+    }
+}
+
+/* Advances the current bucket until the heap is non-empty (or everything is empty). */
+static void refill(vg_cal *c)
+{
+    uint32_t scanned = 0;
+    int force = 0;
+    while (c->n_heap == 0) {
+        if (scanned > c->nb) {
+            /* A whole cycle of empty buckets: jump to the earliest overflow key. */
+            uint32_t h = c->head[c->nb];
+            if (h == CAL_NONE)
+                return; /* calendar empty */
+            double tmin = INFINITY;
+            for (uint32_t i = h; i != CAL_NONE; i = c->next[i])
+                tmin = fmin(tmin, c->key[i]);
+            if (!isfinite(tmin))
+                return; /* only never-happening events left */
+            uint64_t b = bucket_of(c, tmin);
+            c->cur = b > 0 ? b - 1 : 0;
+            scanned = 0;
+            force = 1;
+        }
+        c->cur++;
+        scanned++;
+        /* Each time the window has moved on by a full cycle, re-file the overflow. */
+        if (c->cur % c->nb == 0 || force) {
+            refile_overflow(c);
+            force = 0;
+        }
+        uint32_t b = (uint32_t)(c->cur % c->nb);
+        uint32_t i = c->head[b];
+        c->head[b] = CAL_NONE;
+        while (i != CAL_NONE) {
+            uint32_t nx = c->next[i];
+            c->loc[i] = CAL_NONE;
+            heap_push(c, i, c->key[i]);
+            i = nx;
+        }
+    }
+}
+
+uint32_t vg_cal_top(vg_cal *c, double *t)
+{
+    if (c->n_heap == 0)
+        refill(c);
+    if (c->n_heap == 0) {
+        *t = INFINITY;
+        return CAL_NONE;
+    }
+    *t = c->heap[1].t;
+    return c->heap[1].id;
+}

@@ -1,0 +1,885 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Event-driven MD of inelastic hard disks: lazy positions, cell lists, one calendar entry per particle. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../rng/rng_inline.h"
+#include "edmd_impl.h"
+
+#define NONE UINT32_MAX
+
+struct vg_edmd {
+    vg_edmd_config cfg;
+    uint32_t n;
+    edmd_particle *p;
+    uint32_t *head;        /* first particle of each cell */
+    uint32_t ncx, ncy;     /* cells along x and y */
+    double cwx, cwy;       /* cell sides */
+    double lx, ly;
+    double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
+    int periodic;
+    int reorder;           /* renumber in cell order at each sync */
+    vg_cal cal;
+    double now;            /* local clock; absolute time = t_base + now */
+    double t_base;
+    uint64_t next_sync;
+    vg_rng rng_wall;       /* thermal wall draws (stream 1) */
+    vg_edmd_stats st;
+    vg_status failed;      /* sticky error after collapse or overlap */
+};
+
+vg_edmd_config vg_edmd_config_default(void)
+{
+    vg_edmd_config c;
+    memset(&c, 0, sizeof c);
+    c.n_particles = 0;
+    c.nu = 0.01;
+    c.lx = 100.0;
+    c.ly = 640.0;
+    c.alpha = 0.925;
+    c.wall = vg_wall_config_default();
+    c.t_init = 1.0;
+    c.tc = 0.0;
+    c.cell_size = 0.0;
+    c.collapse_dt = 1e-9;
+    c.collapse_count = 1000;
+    c.sync_events = 0;
+    c.debug = 0;
+    c.reorder = -1;
+    c.seed = 0;
+    return c;
+}
+
+/* --- cells ----------------------------------------------------------------------------------- */
+
+static void cell_insert(vg_edmd *s, uint32_t i, uint32_t c)
+{
+    edmd_particle *p = &s->p[i];
+    uint32_t h = s->head[c];
+    p->cell = c;
+    p->prev = NONE;
+    p->next = h;
+    if (h != NONE)
+        s->p[h].prev = i;
+    s->head[c] = i;
+}
+
+static void cell_remove(vg_edmd *s, uint32_t i)
+{
+    edmd_particle *p = &s->p[i];
+    if (p->prev != NONE)
+        s->p[p->prev].next = p->next;
+    else
+        s->head[p->cell] = p->next;
+    if (p->next != NONE)
+        s->p[p->next].prev = p->prev;
+}
+
+static uint32_t cell_coord(double x, double w, uint32_t nc)
+{
+    double c = floor(x / w);
+    if (!(c > 0))
+        return 0;
+    if (c >= nc)
+        return nc - 1;
+    return (uint32_t)c;
+}
+
+/* --- prediction ------------------------------------------------------------------------------ */
+
+/* Brings particle i to the current time (no velocity change). */
+static inline void advance(vg_edmd *s, edmd_particle *p)
+{
+    double dt = s->now - p->t;
+    p->x += p->vx * dt;
+    p->y += p->vy * dt;
+    p->t = s->now;
+}
+
+/* Earliest wall contact or cell crossing of p (already at the current time). */
+static void predict_own(vg_edmd *s, edmd_particle *p)
+{
+    uint32_t cx = p->cell % s->ncx, cy = p->cell / s->ncx;
+    double tx = INFINITY, ty = INFINITY;
+    uint8_t ex = EV_NONE, ey = EV_NONE;
+    if (p->vx > 0) {
+        if (s->periodic || cx + 1 < s->ncx) {
+            tx = ((cx + 1) * s->cwx - p->x) / p->vx;
+            ex = EV_CROSS_XP;
+        } else {
+            tx = (s->hi_x - p->x) / p->vx;
+            ex = EV_WALL_XL;
+        }
+    } else if (p->vx < 0) {
+        if (s->periodic || cx > 0) {
+            tx = (cx * s->cwx - p->x) / p->vx;
+            ex = EV_CROSS_XM;
+        } else {
+            tx = (s->lo_x - p->x) / p->vx;
+            ex = EV_WALL_X0;
+        }
+    }
+    if (p->vy > 0) {
+        if (s->periodic || cy + 1 < s->ncy) {
+            ty = ((cy + 1) * s->cwy - p->y) / p->vy;
+            ey = EV_CROSS_YP;
+        } else {
+            ty = (s->hi_y - p->y) / p->vy;
+            ey = EV_WALL_YL;
+        }
+    } else if (p->vy < 0) {
+        if (s->periodic || cy > 0) {
+            ty = (cy * s->cwy - p->y) / p->vy;
+            ey = EV_CROSS_YM;
+        } else {
+            ty = (s->lo_y - p->y) / p->vy;
+            ey = EV_WALL_Y0;
+        }
+    }
+    if (!(tx > 0))
+        tx = 0; /* round-off: already on the boundary */
+    if (!(ty > 0))
+        ty = 0;
+    if (ex == EV_NONE)
+        tx = INFINITY;
+    if (ey == EV_NONE)
+        ty = INFINITY;
+    if (tx <= ty) {
+        p->t_own = s->now + tx;
+        p->own_type = ex;
+    } else {
+        p->t_own = s->now + ty;
+        p->own_type = ey;
+    }
+}
+
+/*
+ * Contact time of p (at the current time) with j, whose image is shifted by (sx, sy); INFINITY
+ * if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation (physics.md 6.1).
+ */
+static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
+                               double sx, double sy)
+{
+    double dtq = s->now - q->t;
+    double rx = p->x - (q->x + q->vx * dtq + sx);
+    double ry = p->y - (q->y + q->vy * dtq + sy);
+    double vx = p->vx - q->vx, vy = p->vy - q->vy;
+    double b = rx * vx + ry * vy;
+    if (b >= 0)
+        return INFINITY;
+    double c = rx * rx + ry * ry - 1.0;
+    if (c <= 0)
+        return s->now; /* touching or overlapping by round-off and approaching: collide now */
+    double v2 = vx * vx + vy * vy;
+    double d = b * b - v2 * c;
+    if (d < 0)
+        return INFINITY;
+    return s->now + c / (sqrt(d) - b);
+}
+
+/* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i. */
+static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
+{
+    edmd_particle *p = &s->p[i];
+    int cx = (int)(p->cell % s->ncx), cy = (int)(p->cell / s->ncx);
+    int ncx = (int)s->ncx, ncy = (int)s->ncy;
+    double best = p->t_cand;
+    uint32_t bj = p->cand;
+    for (int dy = dy0; dy <= dy1; ++dy) {
+        int jy = cy + dy;
+        double sy = 0;
+        if (jy < 0) {
+            if (!s->periodic)
+                continue;
+            jy += ncy;
+            sy = -s->ly;
+        } else if (jy >= ncy) {
+            if (!s->periodic)
+                continue;
+            jy -= ncy;
+            sy = s->ly;
+        }
+        for (int dx = dx0; dx <= dx1; ++dx) {
+            int jx = cx + dx;
+            double sx = 0;
+            if (jx < 0) {
+                if (!s->periodic)
+                    continue;
+                jx += ncx;
+                sx = -s->lx;
+            } else if (jx >= ncx) {
+                if (!s->periodic)
+                    continue;
+                jx -= ncx;
+                sx = s->lx;
+            }
+            for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE;
+                 j = s->p[j].next) {
+                if (j == i)
+                    continue;
+                double t = pair_time(s, p, &s->p[j], sx, sy);
+                if (t < best) {
+                    best = t;
+                    bj = j;
+                }
+            }
+        }
+    }
+    if (bj != p->cand || best != p->t_cand) {
+        p->t_cand = best;
+        p->cand = bj;
+        if (bj != NONE)
+            p->cand_count = s->p[bj].count;
+    }
+}
+
+static inline void schedule(vg_edmd *s, uint32_t i)
+{
+    edmd_particle *p = &s->p[i];
+    vg_cal_set(&s->cal, i, p->t_cand < p->t_own ? p->t_cand : p->t_own);
+}
+
+/* Full re-prediction of i (at the current time): all neighbour cells and its own event. */
+static void predict_all(vg_edmd *s, uint32_t i)
+{
+    edmd_particle *p = &s->p[i];
+    p->t_cand = INFINITY;
+    p->cand = NONE;
+    scan_block(s, i, -1, 1, -1, 1);
+    predict_own(s, p);
+    schedule(s, i);
+}
+
+/* --- events ---------------------------------------------------------------------------------- */
+
+static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
+{
+    edmd_particle *p = &s->p[i], *q = &s->p[j];
+    advance(s, p);
+    advance(s, q);
+    double rx = p->x - q->x, ry = p->y - q->y;
+    if (s->periodic) {
+        if (rx > 0.5 * s->lx)
+            rx -= s->lx;
+        else if (rx < -0.5 * s->lx)
+            rx += s->lx;
+        if (ry > 0.5 * s->ly)
+            ry -= s->ly;
+        else if (ry < -0.5 * s->ly)
+            ry += s->ly;
+    }
+    double r = sqrt(rx * rx + ry * ry);
+    if (s->cfg.debug && fabs(r - 1.0) > 1e-8)
+        return VG_FAIL(VG_EPHYS, "collision of %u and %u at distance %.12g sigma (t = %g)", (unsigned)i,
+                       (unsigned)j, r, s->t_base + s->now);
+    double nx = rx / r, ny = ry / r;
+    double gn = (p->vx - q->vx) * nx + (p->vy - q->vy) * ny;
+    if (gn < 0) {
+        double alpha = s->cfg.alpha;
+        if (s->cfg.tc > 0 && (s->now - p->t_last < s->cfg.tc || s->now - q->t_last < s->cfg.tc)) {
+            alpha = 1.0;
+            s->st.tc_collisions++;
+        }
+        double dv = 0.5 * (1.0 + alpha) * gn;
+        p->vx -= dv * nx;
+        p->vy -= dv * ny;
+        q->vx += dv * nx;
+        q->vy += dv * ny;
+        s->st.dissipated += 0.25 * (1.0 - alpha * alpha) * gn * gn;
+        s->st.virial -= dv * r;
+        s->st.collisions++;
+        p->count++;
+        q->count++;
+        /* Collapse watch (physics.md 6.4): collisions piling up in vanishing time. */
+        edmd_particle *pp[2] = {p, q};
+        for (int k = 0; k < 2; ++k) {
+            if (s->now - pp[k]->t_last < s->cfg.collapse_dt) {
+                if (++pp[k]->rapid >= s->cfg.collapse_count && s->cfg.collapse_count > 0)
+                    return VG_FAIL(VG_EPHYS,
+                                   "inelastic collapse at t = %.10g: %u collisions of one disk within "
+                                   "%g of each other (try the TC model, --tc)",
+                                   s->t_base + s->now, (unsigned)pp[k]->rapid, s->cfg.collapse_dt);
+            } else {
+                pp[k]->rapid = 0;
+            }
+            pp[k]->t_last = s->now;
+        }
+    }
+    predict_all(s, i);
+    predict_all(s, j);
+    return VG_OK;
+}
+
+static void cross(vg_edmd *s, uint32_t i)
+{
+    edmd_particle *p = &s->p[i];
+    advance(s, p);
+    uint32_t cx = p->cell % s->ncx, cy = p->cell / s->ncx;
+    int type = p->own_type;
+    cell_remove(s, i);
+    switch (type) {
+    case EV_CROSS_XP:
+        if (++cx == s->ncx) {
+            cx = 0;
+            p->x -= s->lx;
+        }
+        break;
+    case EV_CROSS_XM:
+        if (cx-- == 0) {
+            cx = s->ncx - 1;
+            p->x += s->lx;
+        }
+        break;
+    case EV_CROSS_YP:
+        if (++cy == s->ncy) {
+            cy = 0;
+            p->y -= s->ly;
+        }
+        break;
+    default: /* EV_CROSS_YM */
+        if (cy-- == 0) {
+            cy = s->ncy - 1;
+            p->y += s->ly;
+        }
+        break;
+    }
+    cell_insert(s, i, cy * s->ncx + cx);
+    predict_own(s, p);
+    /* Only the newly adjacent row or column of cells can hold new partners; the kept
+     * candidate stays correct (a stale one is redone when it comes up). */
+    switch (type) {
+    case EV_CROSS_XP:
+        scan_block(s, i, 1, 1, -1, 1);
+        break;
+    case EV_CROSS_XM:
+        scan_block(s, i, -1, -1, -1, 1);
+        break;
+    case EV_CROSS_YP:
+        scan_block(s, i, -1, 1, 1, 1);
+        break;
+    default:
+        scan_block(s, i, -1, 1, -1, -1);
+        break;
+    }
+    schedule(s, i);
+    s->st.crossings++;
+}
+
+static void wall(vg_edmd *s, uint32_t i)
+{
+    edmd_particle *p = &s->p[i];
+    advance(s, p);
+    switch (p->own_type) {
+    case EV_WALL_X0:
+        p->x = s->lo_x;
+        vg_wall_drive(&s->cfg.wall, 1.0, &p->vx, &p->vy, &s->rng_wall, &s->st.drive);
+        break;
+    case EV_WALL_XL:
+        p->x = s->hi_x;
+        s->st.impulse_xl += 2.0 * p->vx;
+        p->vx = -p->vx;
+        s->st.wall_hits++;
+        break;
+    case EV_WALL_Y0:
+        p->y = s->lo_y;
+        p->vy = -p->vy;
+        s->st.wall_hits++;
+        break;
+    default: /* EV_WALL_YL */
+        p->y = s->hi_y;
+        p->vy = -p->vy;
+        s->st.wall_hits++;
+        break;
+    }
+    p->count++;
+    predict_all(s, i);
+}
+
+/* Rebuilds the calendar from the particles' keys, with the bucket width fitted to the spread. */
+static void rebuild_calendar(vg_edmd *s)
+{
+    double sum = 0;
+    size_t k = 0;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        double key = p->t_cand < p->t_own ? p->t_cand : p->t_own;
+        if (isfinite(key)) {
+            sum += key - s->now;
+            ++k;
+        }
+    }
+    double mean = k ? sum / (double)k : 1.0;
+    /* The buckets span about three mean look-ahead times, so few keys overflow. */
+    double w = 3.0 * mean / s->cal.nb;
+    if (!(w > 0))
+        w = 1.0;
+    vg_cal_reset(&s->cal, s->now, w);
+    for (uint32_t i = 0; i < s->n; ++i)
+        schedule(s, i);
+}
+
+/*
+ * Renumbers the particles in cell order (row-major cells, list order inside a cell), so that
+ * neighbours sit close in memory: at N ~ 1e6 this removes most cache misses of the pair scans.
+ * Partner indices, cell lists and the calendar (rebuilt by the caller) follow the new labels.
+ */
+static vg_status reorder(vg_edmd *s)
+{
+    uint32_t n = s->n;
+    uint32_t *old_of = malloc((size_t)n * sizeof *old_of);
+    uint32_t *new_of = malloc((size_t)n * sizeof *new_of);
+    if (!old_of || !new_of) {
+        free(old_of);
+        free(new_of);
+        return VG_FAIL(VG_ENOMEM, "reordering %u disks", (unsigned)n);
+    }
+    uint32_t k = 0;
+    size_t nc = (size_t)s->ncx * s->ncy;
+    for (size_t c = 0; c < nc; ++c)
+        for (uint32_t i = s->head[c]; i != NONE; i = s->p[i].next) {
+            old_of[k] = i;
+            new_of[i] = k++;
+        }
+    /* Permute in place by following cycles (no second copy of the particle array). */
+    for (uint32_t i = 0; i < n; ++i) {
+        if (old_of[i] == i || old_of[i] == NONE)
+            continue;
+        edmd_particle tmp = s->p[i];
+        uint32_t j = i;
+        for (;;) {
+            uint32_t from = old_of[j];
+            old_of[j] = NONE;
+            if (from == i) {
+                s->p[j] = tmp;
+                break;
+            }
+            s->p[j] = s->p[from];
+            j = from;
+        }
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+        edmd_particle *p = &s->p[i];
+        if (p->cand != NONE)
+            p->cand = new_of[p->cand];
+        if (p->next != NONE)
+            p->next = new_of[p->next];
+        if (p->prev != NONE)
+            p->prev = new_of[p->prev];
+    }
+    for (size_t c = 0; c < nc; ++c)
+        if (s->head[c] != NONE)
+            s->head[c] = new_of[s->head[c]];
+    free(old_of);
+    free(new_of);
+    return VG_OK;
+}
+
+/* Brings every particle to the current time and moves the clock origin there. */
+static vg_status sync_all(vg_edmd *s)
+{
+    double t0 = s->now;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        advance(s, p);
+        p->t = 0;
+        p->t_cand -= t0;
+        p->t_own -= t0;
+        p->t_last -= t0;
+    }
+    s->t_base += t0;
+    s->now = 0;
+    if (s->reorder) {
+        vg_status rc = reorder(s);
+        if (rc)
+            return rc;
+    }
+    rebuild_calendar(s);
+    if (s->cfg.debug) {
+        double dmin;
+        vg_status rc = vg_edmd_check_overlaps(s, 1e-9, &dmin);
+        if (rc)
+            return rc;
+    }
+    return VG_OK;
+}
+
+vg_status vg_edmd_step(vg_edmd *s)
+{
+    if (s->failed)
+        return VG_FAIL(s->failed, "simulation stopped after an earlier error");
+    double t;
+    uint32_t i = vg_cal_top(&s->cal, &t);
+    if (i == CAL_NONE || !isfinite(t))
+        return VG_FAIL(VG_ESTATE, "no event left to process (all disks at rest)");
+    if (t > s->now)
+        s->now = t;
+    s->st.events++;
+    edmd_particle *p = &s->p[i];
+    vg_status rc = VG_OK;
+    if (p->t_cand <= p->t_own) {
+        uint32_t j = p->cand;
+        if (s->p[j].count != p->cand_count) {
+            /* The partner changed course since the prediction: redo i's collisions. */
+            advance(s, p);
+            p->t_cand = INFINITY;
+            p->cand = NONE;
+            scan_block(s, i, -1, 1, -1, 1);
+            schedule(s, i);
+            s->st.stale++;
+        } else {
+            rc = collide(s, i, j);
+        }
+    } else if (p->own_type <= EV_CROSS_YP) {
+        cross(s, i);
+    } else {
+        wall(s, i);
+    }
+    if (rc == VG_OK && s->st.events >= s->next_sync) {
+        s->next_sync = s->st.events + s->cfg.sync_events;
+        rc = sync_all(s);
+    }
+    if (rc)
+        s->failed = rc;
+    return rc;
+}
+
+vg_status vg_edmd_run_until(vg_edmd *s, double t_abs)
+{
+    for (;;) {
+        double t;
+        uint32_t i = vg_cal_top(&s->cal, &t);
+        if (i == CAL_NONE || s->t_base + t > t_abs)
+            break;
+        vg_status rc = vg_edmd_step(s);
+        if (rc)
+            return rc;
+    }
+    double tl = t_abs - s->t_base;
+    if (tl > s->now)
+        s->now = tl;
+    return VG_OK;
+}
+
+/* --- set-up ---------------------------------------------------------------------------------- */
+
+static vg_status check_config(const vg_edmd_config *c)
+{
+    if (!(c->alpha > 0.0 && c->alpha <= 1.0))
+        return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", c->alpha);
+    vg_status rc = vg_wall_config_check(&c->wall);
+    if (rc)
+        return rc;
+    int periodic = c->wall.kind == VG_WALL_PERIODIC;
+    double lmin = periodic ? 3.0 : 1.0;
+    if (!(c->lx > lmin && isfinite(c->lx)) || !(c->ly > lmin && isfinite(c->ly)))
+        return VG_FAIL(VG_EINVAL, "box %g x %g sigma, need both > %g sigma%s", c->lx, c->ly, lmin,
+                       periodic ? " in a periodic box" : "");
+    if (c->n_particles == 0 && !(c->nu > 0 && c->nu < 0.7))
+        return VG_FAIL(VG_EINVAL, "area fraction nu = %g, need 0 < nu < 0.7", c->nu);
+    if (!(c->t_init > 0 && isfinite(c->t_init)))
+        return VG_FAIL(VG_EINVAL, "initial temperature %g, need > 0", c->t_init);
+    if (!(c->tc >= 0 && isfinite(c->tc)))
+        return VG_FAIL(VG_EINVAL, "TC contact time %g, need >= 0", c->tc);
+    if (!(c->cell_size == 0 || (c->cell_size >= 1.0 && isfinite(c->cell_size))))
+        return VG_FAIL(VG_EINVAL, "cell size %g sigma, need 0 (automatic) or >= 1", c->cell_size);
+    if (!(c->collapse_dt >= 0 && isfinite(c->collapse_dt)))
+        return VG_FAIL(VG_EINVAL, "collapse_dt = %g, need >= 0", c->collapse_dt);
+    return VG_OK;
+}
+
+/* Places disks on a square lattice, random occupation and jitter: no overlaps by construction. */
+static vg_status place_disks(vg_edmd *s, vg_rng *rng)
+{
+    double wx = s->periodic ? s->lx : s->lx - 1.0, wy = s->periodic ? s->ly : s->ly - 1.0;
+    double x0 = s->periodic ? 0.0 : 0.5, y0 = s->periodic ? 0.0 : 0.5;
+    /* Sites at x0 + (k + 1/2) a with spacing a >= 1 and jitter below (a - 1)/2 each way: any two
+     * centres are >= 1 apart (also across a periodic edge) and inside the allowed range. */
+    uint64_t nx = (uint64_t)floor(wx), ny = (uint64_t)floor(wy);
+    uint64_t mx = (uint64_t)ceil(sqrt((double)s->n * wx / wy));
+    if (mx < 1)
+        mx = 1;
+    if (mx > nx)
+        mx = nx;
+    uint64_t my = mx ? (s->n + mx - 1) / mx : 0;
+    if (my > ny) {
+        my = ny;
+        mx = my ? (s->n + my - 1) / my : 0;
+    }
+    if (mx == 0 || my == 0 || mx > nx || mx * my < s->n)
+        return VG_FAIL(VG_EINVAL, "%u disks do not fit on a lattice in a %g x %g box", (unsigned)s->n,
+                       s->lx, s->ly);
+    double ax = wx / (double)mx, ay = wy / (double)my;
+    uint64_t n_sites = mx * my;
+    uint32_t *site = malloc(n_sites * sizeof *site);
+    if (!site)
+        return VG_FAIL(VG_ENOMEM, "placement of %u disks", (unsigned)s->n);
+    for (uint64_t k = 0; k < n_sites; ++k)
+        site[k] = (uint32_t)k;
+    double jx = 0.999 * (ax - 1.0), jy = 0.999 * (ay - 1.0);
+    for (uint32_t i = 0; i < s->n; ++i) {
+        uint32_t k = i + vg_rng_below_i(rng, (uint32_t)(n_sites - i));
+        uint32_t tmp = site[i];
+        site[i] = site[k];
+        site[k] = tmp;
+        uint32_t sx = site[i] % (uint32_t)mx, sy = site[i] / (uint32_t)mx;
+        edmd_particle *p = &s->p[i];
+        p->x = x0 + (sx + 0.5) * ax + (vg_rng_uniform_i(rng) - 0.5) * jx;
+        p->y = y0 + (sy + 0.5) * ay + (vg_rng_uniform_i(rng) - 0.5) * jy;
+    }
+    free(site);
+    return VG_OK;
+}
+
+static void draw_velocities(vg_edmd *s, vg_rng *rng)
+{
+    double sd = sqrt(s->cfg.t_init);
+    double mx = 0, my = 0;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        s->p[i].vx = sd * vg_rng_normal_i(rng);
+        s->p[i].vy = sd * vg_rng_normal_i(rng);
+        mx += s->p[i].vx;
+        my += s->p[i].vy;
+    }
+    if (s->periodic && s->n > 1) {
+        /* Zero total momentum, then exactly E = (N - 1) T_init (2(N-1) degrees of freedom). */
+        mx /= s->n;
+        my /= s->n;
+        double e = 0;
+        for (uint32_t i = 0; i < s->n; ++i) {
+            s->p[i].vx -= mx;
+            s->p[i].vy -= my;
+            e += 0.5 * (s->p[i].vx * s->p[i].vx + s->p[i].vy * s->p[i].vy);
+        }
+        double f = sqrt((s->n - 1) * s->cfg.t_init / e);
+        for (uint32_t i = 0; i < s->n; ++i) {
+            s->p[i].vx *= f;
+            s->p[i].vy *= f;
+        }
+    }
+}
+
+static void predict_everything(vg_edmd *s)
+{
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        p->t_cand = INFINITY;
+        p->cand = NONE;
+        p->count++;
+    }
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        advance(s, p);
+        scan_block(s, i, -1, 1, -1, 1);
+        predict_own(s, p);
+    }
+    rebuild_calendar(s);
+}
+
+vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
+{
+    *out = NULL;
+    vg_status rc = check_config(cfg);
+    if (rc)
+        return rc;
+    vg_edmd_config c = *cfg;
+    if (c.n_particles == 0)
+        c.n_particles = (size_t)llround(4.0 * c.nu * c.lx * c.ly / VG_PI);
+    if (c.n_particles < 1 || c.n_particles > UINT32_MAX - 2)
+        return VG_FAIL(VG_EINVAL, "N = %zu disks, need 1 <= N < 2^32 - 2", c.n_particles);
+    int periodic = c.wall.kind == VG_WALL_PERIODIC;
+    double area_free = periodic ? c.lx * c.ly : (c.lx - 1.0) * (c.ly - 1.0);
+    if (c.n_particles * VG_PI / 4.0 > 0.7 * area_free)
+        return VG_FAIL(VG_EINVAL, "%zu disks in %g x %g: area fraction above 0.7", c.n_particles, c.lx, c.ly);
+    c.nu = c.n_particles * VG_PI / (4.0 * c.lx * c.ly);
+    /* Cell side: at least sigma (pairs only in adjacent cells); otherwise 0.35 lambda_bar +
+     * 0.5 sigma, which balances pair checks against crossings (measured with bench_edmd:
+     * about 10 sigma at nu = 0.01, 1.5 sigma at nu = 0.1). */
+    double ell = c.cell_size;
+    if (ell == 0) {
+        double nbar = c.n_particles / (c.lx * c.ly);
+        ell = fmax(1.0, 0.35 / (2.0 * sqrt(2.0) * nbar) + 0.5);
+    }
+    double ncx_d = floor(c.lx / ell), ncy_d = floor(c.ly / ell);
+    if (ncx_d < 1)
+        ncx_d = 1;
+    if (ncy_d < 1)
+        ncy_d = 1;
+    if (periodic && (ncx_d < 3 || ncy_d < 3))
+        return VG_FAIL(VG_EINVAL, "periodic box %g x %g needs at least 3 cells of %g sigma each way", c.lx,
+                       c.ly, ell);
+    if (ncx_d * ncy_d > 4.0 * c.n_particles + 1e6 || ncx_d * ncy_d > (double)(UINT32_MAX / 2))
+        return VG_FAIL(VG_EINVAL, "cell size %g sigma gives too many cells for %zu disks", ell, c.n_particles);
+    if (c.seed == 0)
+        c.seed = vg_rng_entropy_seed();
+
+    vg_edmd *s = calloc(1, sizeof *s);
+    if (!s)
+        return VG_FAIL(VG_ENOMEM, "MD simulation handle");
+    s->cfg = c;
+    s->n = (uint32_t)c.n_particles;
+    s->periodic = periodic;
+    s->reorder = c.reorder < 0 ? s->n >= 32768 : c.reorder > 0;
+    s->lx = c.lx;
+    s->ly = c.ly;
+    s->ncx = (uint32_t)ncx_d;
+    s->ncy = (uint32_t)ncy_d;
+    s->cwx = c.lx / s->ncx;
+    s->cwy = c.ly / s->ncy;
+    s->lo_x = 0.5;
+    s->hi_x = c.lx - 0.5;
+    s->lo_y = 0.5;
+    s->hi_y = c.ly - 0.5;
+    s->p = calloc(s->n, sizeof *s->p);
+    s->head = malloc((size_t)s->ncx * s->ncy * sizeof *s->head);
+    uint32_t nb = s->n / 8 > 64 ? s->n / 8 : 64;
+    if (!s->p || !s->head || vg_cal_init(&s->cal, s->n, nb) != VG_OK) {
+        vg_edmd_free(s);
+        return VG_FAIL(VG_ENOMEM, "MD state for %u disks", (unsigned)c.n_particles);
+    }
+    for (size_t k = 0; k < (size_t)s->ncx * s->ncy; ++k)
+        s->head[k] = NONE;
+    vg_rng init;
+    vg_rng_init(&init, c.seed, 0);
+    vg_rng_init(&s->rng_wall, c.seed, 1);
+    rc = place_disks(s, &init);
+    if (rc) {
+        vg_edmd_free(s);
+        return rc;
+    }
+    draw_velocities(s, &init);
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        p->t = 0;
+        p->t_last = -INFINITY;
+        uint32_t cx = cell_coord(p->x, s->cwx, s->ncx), cy = cell_coord(p->y, s->cwy, s->ncy);
+        cell_insert(s, i, cy * s->ncx + cx);
+    }
+    s->now = 0;
+    if (s->reorder && (rc = reorder(s)) != VG_OK) {
+        vg_edmd_free(s);
+        return rc;
+    }
+    if (c.sync_events == 0) /* automatic: about 20 events per particle, at least 2^20 */
+        c.sync_events = s->n > 52428 ? (uint64_t)s->n * 20 : (uint64_t)1 << 20;
+    s->cfg.sync_events = c.sync_events;
+    s->next_sync = c.sync_events;
+    predict_everything(s);
+    *out = s;
+    return VG_OK;
+}
+
+void vg_edmd_free(vg_edmd *s)
+{
+    if (!s)
+        return;
+    free(s->p);
+    free(s->head);
+    vg_cal_clear(&s->cal);
+    free(s);
+}
+
+/* --- queries --------------------------------------------------------------------------------- */
+
+double vg_edmd_time(const vg_edmd *s) { return s->t_base + s->now; }
+size_t vg_edmd_n_particles(const vg_edmd *s) { return s->n; }
+const vg_edmd_config *vg_edmd_config_get(const vg_edmd *s) { return &s->cfg; }
+uint64_t vg_edmd_seed(const vg_edmd *s) { return s->cfg.seed; }
+vg_edmd_stats vg_edmd_stats_get(const vg_edmd *s) { return s->st; }
+
+void vg_edmd_state(const vg_edmd *s, double *x, double *y, double *vx, double *vy)
+{
+    for (uint32_t i = 0; i < s->n; ++i) {
+        const edmd_particle *p = &s->p[i];
+        double dt = s->now - p->t;
+        double xi = p->x + p->vx * dt, yi = p->y + p->vy * dt;
+        if (s->periodic) {
+            xi -= s->lx * floor(xi / s->lx);
+            yi -= s->ly * floor(yi / s->ly);
+        }
+        if (x)
+            x[i] = xi;
+        if (y)
+            y[i] = yi;
+        if (vx)
+            vx[i] = p->vx;
+        if (vy)
+            vy[i] = p->vy;
+    }
+}
+
+double vg_edmd_kinetic_energy(const vg_edmd *s)
+{
+    double e = 0;
+    for (uint32_t i = 0; i < s->n; ++i)
+        e += s->p[i].vx * s->p[i].vx + s->p[i].vy * s->p[i].vy;
+    return 0.5 * e;
+}
+
+vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
+{
+    double dmin2 = INFINITY;
+    uint32_t bi = NONE, bj = NONE;
+    int ncx = (int)s->ncx, ncy = (int)s->ncy;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        const edmd_particle *p = &s->p[i];
+        double dti = s->now - p->t;
+        double xi = p->x + p->vx * dti, yi = p->y + p->vy * dti;
+        int cx = (int)(p->cell % s->ncx), cy = (int)(p->cell / s->ncx);
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                int jx = cx + dx, jy = cy + dy;
+                if (!s->periodic && (jx < 0 || jx >= ncx || jy < 0 || jy >= ncy))
+                    continue;
+                jx = (jx + ncx) % ncx;
+                jy = (jy + ncy) % ncy;
+                for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE; j = s->p[j].next) {
+                    if (j <= i)
+                        continue;
+                    const edmd_particle *q = &s->p[j];
+                    double dtj = s->now - q->t;
+                    double rx = xi - (q->x + q->vx * dtj), ry = yi - (q->y + q->vy * dtj);
+                    if (s->periodic) {
+                        rx -= s->lx * nearbyint(rx / s->lx);
+                        ry -= s->ly * nearbyint(ry / s->ly);
+                    }
+                    double d2 = rx * rx + ry * ry;
+                    if (d2 < dmin2) {
+                        dmin2 = d2;
+                        bi = i;
+                        bj = j;
+                    }
+                }
+            }
+    }
+    double dmin = sqrt(dmin2);
+    if (min_dist)
+        *min_dist = dmin;
+    if (dmin < 1.0 - tol)
+        return VG_FAIL(VG_EPHYS, "disks %u and %u overlap: centre distance %.12g sigma at t = %g",
+                       (unsigned)bi, (unsigned)bj, dmin, s->t_base + s->now);
+    return VG_OK;
+}
+
+vg_status vg_edmd_set_velocities(vg_edmd *s, const double *vx, const double *vy)
+{
+    for (uint32_t i = 0; i < s->n; ++i) {
+        if (!isfinite(vx[i]) || !isfinite(vy[i]))
+            return VG_FAIL(VG_EINVAL, "velocity of disk %u is not finite", (unsigned)i);
+    }
+    for (uint32_t i = 0; i < s->n; ++i) {
+        advance(s, &s->p[i]);
+        s->p[i].vx = vx[i];
+        s->p[i].vy = vy[i];
+    }
+    predict_everything(s);
+    return VG_OK;
+}
+
+size_t vg_edmd_memory(const vg_edmd *s)
+{
+    size_t b = sizeof *s + (size_t)s->n * sizeof *s->p + (size_t)s->ncx * s->ncy * sizeof *s->head;
+    b += (size_t)s->cal.n * (sizeof(double) + 4 * sizeof(uint32_t) + sizeof(cal_node));
+    b += ((size_t)s->cal.nb + 1) * sizeof(uint32_t);
+    return b;
+}

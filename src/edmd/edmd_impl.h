@@ -1,0 +1,86 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private interface of the event-driven MD engine: the event calendar and the particle record. */
+#ifndef VIBROGAS_EDMD_IMPL_H
+#define VIBROGAS_EDMD_IMPL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vibrogas/edmd.h"
+
+/* ---------------------------------------------------------------------------------------------
+ * Event calendar: one key (event time) per id 0..n-1, smallest key first.
+ *
+ * Two levels, after Paul (2007) and Smallenburg (2022): keys earlier than the end of the
+ * current bucket live in a small binary heap; later keys sit in unsorted time buckets of width
+ * w (intrusive doubly linked lists, O(1) insert/remove), and keys beyond the last bucket in an
+ * overflow list. When the heap runs dry the next bucket is poured into it. With w chosen so
+ * that a bucket holds a few dozen events, every operation is amortised O(1) and the heap
+ * stays in cache. The pop order depends on the keys only (ties aside), never on w or nb, so
+ * the dynamics do not depend on the calendar's tuning.
+ * ------------------------------------------------------------------------------------------- */
+typedef struct cal_node {
+    double t;
+    uint32_t id;
+} cal_node;
+
+typedef struct vg_cal {
+    uint32_t n;        /* number of ids */
+    double *key;       /* key per id */
+    uint32_t *loc;     /* heap position, or CAL_IN_LIST */
+    uint32_t *next;    /* bucket list links */
+    uint32_t *prev;
+    uint32_t *bucket;  /* bucket index of a listed id (nb = overflow) */
+    cal_node *heap;    /* binary heap of the current window */
+    uint32_t n_heap;
+    uint32_t *head;    /* nb + 1 list heads (last one = overflow) */
+    uint32_t nb;       /* number of buckets (>= 1) */
+    double w;          /* bucket width */
+    double t0;         /* time origin of bucket 0 */
+    uint64_t cur;      /* absolute index of the current bucket: keys with index <= cur are in the heap */
+} vg_cal;
+
+#define CAL_NONE UINT32_MAX
+#define CAL_IN_LIST (UINT32_MAX - 1)
+
+/* Allocates for n ids with nb buckets; all ids start absent. VG_ENOMEM. */
+vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb);
+void vg_cal_clear(vg_cal *c);
+/* Empties the calendar and restarts the buckets at time t0 with width w (> 0). */
+void vg_cal_reset(vg_cal *c, double t0, double w);
+/* Inserts id with key t, or moves it to key t if present. */
+void vg_cal_set(vg_cal *c, uint32_t id, double t);
+/* Id with the smallest key (CAL_NONE if empty); the key in *t. Does not remove it. */
+uint32_t vg_cal_top(vg_cal *c, double *t);
+/* Number of ids present. */
+uint32_t vg_cal_size(const vg_cal *c);
+
+/* ---------------------------------------------------------------------------------------------
+ * Particle record (96 bytes). Lubachevsky's lazy positions: (x, y) is the position at the
+ * particle's own time t; between events the particle moves on a straight line.
+ * Each particle holds its earliest predicted collision ("candidate": time, partner, partner's
+ * collision counter at prediction time) and its earliest own event (cell crossing or wall).
+ * Its calendar key is the earlier of the two.
+ * ------------------------------------------------------------------------------------------- */
+enum {
+    EV_NONE = 0,
+    EV_CROSS_XM, EV_CROSS_XP, EV_CROSS_YM, EV_CROSS_YP, /* cell crossings (periodic wrap included) */
+    EV_WALL_X0, EV_WALL_XL, EV_WALL_Y0, EV_WALL_YL      /* wall contacts at sigma/2 from a wall */
+};
+
+typedef struct edmd_particle {
+    double x, y, vx, vy, t; /* position at own time t, velocity */
+    double t_cand;          /* candidate collision time (INFINITY if none) */
+    double t_own;           /* crossing or wall time */
+    double t_last;          /* time of the last pair collision (TC model, collapse watch) */
+    uint32_t cand;          /* candidate partner */
+    uint32_t cand_count;    /* partner's counter when predicted */
+    uint32_t count;         /* changes whenever the velocity changes */
+    uint32_t cell;          /* cell index */
+    uint32_t next, prev;    /* intrusive cell list */
+    uint16_t rapid;         /* consecutive collisions closer than collapse_dt (collapse watch) */
+    uint8_t own_type;       /* EV_* of t_own */
+    uint8_t pad_[5];
+} edmd_particle;
+
+#endif
