@@ -1,0 +1,144 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * DSMC throughput: particle-steps and collisions per second of a full collisional step in
+ * an elastic periodic hard-disk box (cells of lambda/3, about PPC particles per cell,
+ * dt = 0.25 mean free time, so about 0.125 collisions per particle per step).
+ * Prints CSV: particles,threads,steps,particle_steps_per_s,collisions_per_s (median of
+ * --repeat timed segments of --steps steps, after --warmup steps).
+ */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sort.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "vibrogas/dsmc.h"
+
+static int use_cpu = 0;
+
+/* Wall time, or with --clock cpu the CPU time of the process divided by the thread count
+ * (robust on a loaded machine; it counts OpenMP barrier spinning as busy). */
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(use_cpu ? CLOCK_PROCESS_CPUTIME_ID : CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void usage(void)
+{
+    fprintf(stderr, "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
+                    "                  [--warmup W] [--repeat R] [--clock wall|cpu] [--header]\n");
+}
+
+int main(int argc, char **argv)
+{
+    gsl_set_error_handler_off();
+    double n_req = 1e5, ppc = 20.0;
+    long steps = 100, warmup = 10, repeat = 3, threads = 1;
+    int header = 0;
+    static struct option lo[] = {{"particles", required_argument, 0, 'n'},
+                                 {"ppc", required_argument, 0, 'p'},
+                                 {"steps", required_argument, 0, 's'},
+                                 {"threads", required_argument, 0, 't'},
+                                 {"warmup", required_argument, 0, 'w'},
+                                 {"repeat", required_argument, 0, 'r'},
+                                 {"header", no_argument, 0, 'H'},
+                                 {"clock", required_argument, 0, 'c'},
+                                 {"help", no_argument, 0, 'h'},
+                                 {0, 0, 0, 0}};
+    int c;
+    while ((c = getopt_long(argc, argv, "", lo, NULL)) != -1) {
+        switch (c) {
+        case 'n':
+            n_req = atof(optarg);
+            break;
+        case 'p':
+            ppc = atof(optarg);
+            break;
+        case 's':
+            steps = atol(optarg);
+            break;
+        case 't':
+            threads = atol(optarg);
+            break;
+        case 'w':
+            warmup = atol(optarg);
+            break;
+        case 'r':
+            repeat = atol(optarg);
+            break;
+        case 'H':
+            header = 1;
+            break;
+        case 'c':
+            if (strcmp(optarg, "cpu") && strcmp(optarg, "wall")) {
+                usage();
+                return 2;
+            }
+            use_cpu = !strcmp(optarg, "cpu");
+            break;
+        default:
+            usage();
+            return c == 'h' ? 0 : 2;
+        }
+    }
+    if (!(n_req >= 100 && ppc >= 1 && steps > 0 && threads > 0 && repeat > 0 && repeat <= 99 &&
+          warmup >= 0)) {
+        usage();
+        return 2;
+    }
+    /* Square box of n_c x n_c cells of side lambda_bar/3 holding about N particles. */
+    double ncd = floor(sqrt(n_req / ppc) + 0.5);
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = 1.0;
+    cfg.wall.kind = VG_WALL_PERIODIC;
+    cfg.lx = cfg.ly = ncd / 3.0;
+    cfg.cell_frac = (1.0 / 3.0) * (1.0 + 1e-12);
+    cfg.dt_frac = 0.25;
+    cfg.n_particles = (size_t)n_req;
+    cfg.seed = 20260101;
+    cfg.n_threads = (int)threads;
+    vg_dsmc *sim = NULL;
+    if (vg_dsmc_new(&cfg, &sim) != VG_OK) {
+        fprintf(stderr, "bench_dsmc: %s\n", vg_errmsg());
+        return 1;
+    }
+    for (long k = 0; k < warmup; ++k)
+        vg_dsmc_step(sim);
+    double ps[100], cs[100];
+    for (long r = 0; r < repeat; ++r) {
+        uint64_t c0 = vg_dsmc_collisions(sim);
+        double t0 = now();
+        for (long k = 0; k < steps; ++k)
+            vg_dsmc_step(sim);
+        double el = now() - t0;
+        if (use_cpu)
+            el /= (double)threads;
+        ps[r] = (double)cfg.n_particles * (double)steps / el;
+        cs[r] = (double)(vg_dsmc_collisions(sim) - c0) / el;
+    }
+    if (vg_dsmc_check(sim) != VG_OK) {
+        fprintf(stderr, "bench_dsmc: invariant check failed: %s\n", vg_errmsg());
+        return 1;
+    }
+    if (getenv("VG_BENCH_VERBOSE"))
+        fprintf(stderr, "acceptance %.4f, collisions per particle-step %.4f\n",
+                (double)vg_dsmc_collisions(sim) / (double)vg_dsmc_candidates(sim),
+                (double)vg_dsmc_collisions(sim) /
+                    ((double)cfg.n_particles * (double)vg_dsmc_steps(sim)));
+    gsl_sort(ps, 1, (size_t)repeat);
+    gsl_sort(cs, 1, (size_t)repeat);
+    if (header)
+        printf("particles,threads,steps,particle_steps_per_s,collisions_per_s\n");
+    printf("%zu,%ld,%ld,%.4g,%.4g\n", cfg.n_particles, threads, steps,
+           gsl_stats_median_from_sorted_data(ps, 1, (size_t)repeat),
+           gsl_stats_median_from_sorted_data(cs, 1, (size_t)repeat));
+    vg_dsmc_free(sim);
+    return 0;
+}

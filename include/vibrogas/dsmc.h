@@ -1,0 +1,160 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/**
+ * @file dsmc.h
+ * Direct simulation Monte Carlo of the inelastic Boltzmann equation for smooth
+ * hard disks with constant restitution alpha in an L_x x L_y box
+ * (physics.md 5; docs/dsmc.md).
+ *
+ * One step of length dt: collisions in every cell (Bird's no-time-counter
+ * selection with the hard-disk kernel, inelastic rule), free streaming with the
+ * wall rules, then a stable counting sort that keeps the particle arrays in
+ * cell order. Units (DSMC code units): lambda_bar = 1, m = 1, velocities in
+ * units of v_b (sawtooth wall), sqrt(T_w/m) (thermal wall) or the initial
+ * sqrt(T/m) (periodic box, initial T = 1); time in lambda_bar over that unit.
+ *
+ * Random numbers are Philox streams keyed by (seed, cell or particle, step),
+ * and every floating-point reduction is summed over fixed blocks of cells in a
+ * fixed order, so a run gives the same bytes for any number of threads.
+ */
+#ifndef VIBROGAS_DSMC_H
+#define VIBROGAS_DSMC_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vibrogas/core.h"
+#include "vibrogas/walls.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** A DSMC simulation (opaque). */
+typedef struct vg_dsmc vg_dsmc;
+
+/** Parameters of a run. Lengths in lambda_bar, velocities in the unit above. */
+typedef struct vg_dsmc_config {
+    double alpha;         /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
+    double lx, ly;        /**< Box size in lambda_bar (> 0). Default: 10 x 5. */
+    vg_wall_config wall;  /**< Wall at x = 0 (sawtooth, thermal) or VG_WALL_PERIODIC for a
+                               fully periodic box. Default: sawtooth, v_b = 1. The velocity
+                               unit is v_b or sqrt(T_w), so v_b = 1 or t_wall = 1 is the
+                               natural choice; other values are accepted. */
+    size_t n_particles;   /**< Simulated particles (>= 2). 0 = ppc x number of cells.
+                               Default: 0. */
+    double ppc;           /**< Mean particles per cell used when n_particles = 0. Default: 20. */
+    double cell_frac;     /**< Cell side as a fraction of the smallest mean free path expected in
+                               the box (reference-state lambda at x = L_x; lambda_bar for the
+                               periodic box). Cells are square up to rounding: n_cx =
+                               ceil(L_x / (cell_frac lambda_min)). Default: 1/3 (Bird). */
+    double dt_frac;       /**< Time step as a fraction of the smallest mean free time expected
+                               (reference state at x = L_x; the initial state for the periodic
+                               box). Default: 0.2. */
+    double t_init;        /**< Initial temperature (Gaussian velocities, uniform positions).
+                               0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
+                               state otherwise (its density-weighted mean temperature). Default 0. */
+    uint64_t seed;        /**< Philox key. 0 = draw one from the OS (query vg_dsmc_seed).
+                               Default: 0. */
+    int n_threads;        /**< OpenMP threads, 0 = the OpenMP default. Results do not depend on
+                               it. Default: 0. */
+} vg_dsmc_config;
+
+/** The defaults documented above. */
+VG_API vg_dsmc_config vg_dsmc_config_default(void);
+
+/** Resolved parameters of a simulation (all in DSMC code units). */
+typedef struct vg_dsmc_info {
+    size_t n_particles;  /**< Simulated particles. */
+    size_t n_cx, n_cy;   /**< Collision cells along x and y. */
+    double cell_dx, cell_dy; /**< Cell sides. */
+    double dt;           /**< Time step. */
+    double lambda_min;   /**< Smallest expected mean free path used to size the cells. */
+    double t_min;        /**< Temperature expected where lambda is smallest (x = L_x). */
+    double tau_min;      /**< Smallest expected mean free time lambda_min / sqrt(pi T_min / 2). */
+    double t_init;       /**< Initial temperature used. */
+    double fn_sigma;     /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (physics.md 5.1). */
+    double xi_star;      /**< xi_x* = sqrt(a(alpha)) L_x (0 for the periodic box). */
+    uint64_t seed;       /**< Seed actually used. */
+    int n_threads;       /**< Threads used. */
+} vg_dsmc_info;
+
+/**
+ * Validates @p cfg (copied) and builds a simulation at t = 0: uniform positions,
+ * Gaussian velocities at t_init with the mean velocity subtracted (zero total
+ * momentum), particles sorted by cell. Warns through vg_log when the cell
+ * size exceeds lambda_min/2, dt exceeds 0.5 tau_min or there are fewer than 5
+ * particles per cell (outside the accurate range, docs/dsmc.md).
+ * Returns VG_EINVAL for an invalid config, VG_ENOMEM; on failure *out = NULL.
+ */
+VG_API vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out);
+
+/** Frees @p sim; NULL is a no-op. */
+VG_API void vg_dsmc_free(vg_dsmc *sim);
+
+/**
+ * One time step dt: collisions, free streaming with walls, sort by cell.
+ * VG_ESTATE after 2^32 - 1 steps (the RNG counter layout's limit).
+ */
+VG_API vg_status vg_dsmc_step(vg_dsmc *sim);
+
+/** Steps until the time is within dt/2 of @p t (no step if it already is or t is earlier). */
+VG_API vg_status vg_dsmc_run_until(vg_dsmc *sim, double t);
+
+/** The configuration as given (borrowed, valid for the simulation's lifetime). */
+VG_API const vg_dsmc_config *vg_dsmc_config_get(const vg_dsmc *sim);
+/** Resolved parameters. */
+VG_API vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *sim);
+
+/** Current time (steps x dt). */
+VG_API double vg_dsmc_time(const vg_dsmc *sim);
+/** Steps done. */
+VG_API uint64_t vg_dsmc_steps(const vg_dsmc *sim);
+/** Number of simulated particles (constant). */
+VG_API size_t vg_dsmc_n_particles(const vg_dsmc *sim);
+/** Total kinetic energy sum (m/2)|v|^2 over all simulated particles (summed in index order). */
+VG_API double vg_dsmc_kinetic_energy(const vg_dsmc *sim);
+/** Cumulative number of accepted collisions. */
+VG_API uint64_t vg_dsmc_collisions(const vg_dsmc *sim);
+/** Cumulative number of collision candidates tested. */
+VG_API uint64_t vg_dsmc_candidates(const vg_dsmc *sim);
+/** Cumulative wall ledger (energy and normal momentum delivered by the wall at x = 0, hits). */
+VG_API vg_wall_ledger vg_dsmc_wall_ledger(const vg_dsmc *sim);
+/** Cumulative energy lost in collisions, sum of (m/4)(1 - alpha^2)(g.sigma)^2. */
+VG_API double vg_dsmc_dissipated(const vg_dsmc *sim);
+
+/**
+ * Borrowed pointers to the particle arrays (positions, velocities), in the
+ * current (cell-sorted) order, valid until the next mutating call. Any output
+ * pointer may be NULL. Feed a sampler with
+ * vg_sample_add(s, vg_dsmc_n_particles(sim), x, y, vx, vy).
+ */
+VG_API void vg_dsmc_particles(const vg_dsmc *sim, const double **x, const double **y,
+                              const double **vx, const double **vy);
+
+/** Copies min(n, cap) (x, y) pairs into @p xy; returns the number copied. */
+VG_API size_t vg_dsmc_positions(const vg_dsmc *sim, double *xy, size_t cap);
+/** Copies min(n, cap) (v_x, v_y) pairs into @p v; returns the number copied. */
+VG_API size_t vg_dsmc_velocities(const vg_dsmc *sim, double *v, size_t cap);
+
+/**
+ * Replaces all velocities (arrays of n values in the current particle order),
+ * e.g. to start from a non-Maxwellian distribution. VG_EINVAL if a value is
+ * not finite. Positions and cells are unchanged.
+ */
+VG_API vg_status vg_dsmc_set_velocities(vg_dsmc *sim, const double *vx, const double *vy);
+
+/**
+ * Checks the internal invariants: particle count, every particle inside the box
+ * and in the cell it is filed under, cells contiguous and ordered, finite
+ * velocities, g_max > 0. Returns VG_OK or VG_EPHYS / VG_ESTATE with a message.
+ */
+VG_API vg_status vg_dsmc_check(const vg_dsmc *sim);
+
+/** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
+ *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (physics.md 0). */
+VG_API double vg_dsmc_tau(double t, double n_rel);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,449 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* DSMC engine set-up: config validation, resolved parameters, initial state, queries, checks. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "../rng/rng_inline.h"
+#include "dsmc_impl.h"
+#include "vibrogas/transport.h"
+
+vg_dsmc_config vg_dsmc_config_default(void)
+{
+    vg_dsmc_config c;
+    memset(&c, 0, sizeof c);
+    c.alpha = 0.95;
+    c.lx = 10.0;
+    c.ly = 5.0;
+    c.wall = vg_wall_config_default();
+    c.n_particles = 0;
+    c.ppc = 20.0;
+    c.cell_frac = 1.0 / 3.0;
+    c.dt_frac = 0.2;
+    c.t_init = 0.0;
+    c.seed = 0;
+    c.n_threads = 0;
+    return c;
+}
+
+double vg_dsmc_tau(double t, double n_rel)
+{
+    /* nu_coll = 2 sigma n sqrt(pi T/m) with n sigma = n_rel / (2 sqrt 2) when lambda_bar = 1. */
+    return 1.0 / (n_rel * sqrt(VG_PI * t / 2.0));
+}
+
+static int finite_pos(double v)
+{
+    return v > 0.0 && isfinite(v);
+}
+
+/* Expected smallest mean free path, the temperature there and the wall-side temperature,
+ * from the NS reference state (physics.md 3.3, 5.3), with X = xi_x*: lambda(L_x)/lambda_bar =
+ * 4 X / (2 X + sinh 2X), T(L_x) = T_0R / cosh^2 X, p_R / n_bar = T_0R (2X + sinh 2X) /
+ * (4 X cosh^2 X), T_0R = (e / tanh X)^2 (sawtooth, Eq. 2.20) or T_w (thermal). */
+static vg_status resolve_reference(const vg_dsmc_config *c, vg_dsmc_info *info, double *p_over_n)
+{
+    if (c->wall.kind == VG_WALL_PERIODIC) {
+        double t0 = c->t_init > 0 ? c->t_init : 1.0;
+        info->xi_star = 0.0;
+        info->lambda_min = 1.0;
+        info->t_min = t0;
+        *p_over_n = t0;
+        return VG_OK;
+    }
+    double sqrt_a = 0.0, t0;
+    if (c->alpha < 1.0) {
+        vg_transport tr;
+        vg_status rc = vg_transport_eval(c->alpha, VG_SONINE_FULL, &tr);
+        if (rc != VG_OK)
+            return rc;
+        sqrt_a = sqrt(tr.a);
+        double xi = sqrt_a * c->lx;
+        if (c->wall.kind == VG_WALL_SAWTOOTH) {
+            double e = tr.e * c->wall.v_b; /* Eq. (2.20): e scales with v_b (m = 1) */
+            t0 = xi > 0 ? pow(e / tanh(xi), 2) : c->wall.v_b * c->wall.v_b;
+        } else {
+            t0 = c->wall.t_wall;
+        }
+    } else {
+        /* Elastic gas: no cooling, uniform state (a sawtooth wall then heats without bound). */
+        t0 = c->wall.kind == VG_WALL_SAWTOOTH ? c->wall.v_b * c->wall.v_b : c->wall.t_wall;
+    }
+    double xi = sqrt_a * c->lx;
+    double ch2 = cosh(xi) * cosh(xi);
+    double shape = xi > 1e-8 ? (2.0 * xi + sinh(2.0 * xi)) / (4.0 * xi) : 1.0;
+    info->xi_star = xi;
+    info->lambda_min = 1.0 / shape;
+    info->t_min = t0 / ch2;
+    *p_over_n = t0 * shape / ch2;
+    return VG_OK;
+}
+
+static vg_status validate(const vg_dsmc_config *c)
+{
+    if (!(c->alpha > 0.0 && c->alpha <= 1.0))
+        return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", c->alpha);
+    if (!finite_pos(c->lx) || !finite_pos(c->ly))
+        return VG_FAIL(VG_EINVAL, "box %g x %g lambda_bar, need positive finite sizes", c->lx,
+                       c->ly);
+    vg_status rc = vg_wall_config_check(&c->wall);
+    if (rc != VG_OK)
+        return rc;
+    if (c->n_particles == 1 || c->n_particles > VG_DSMC_MAX_PARTICLES)
+        return VG_FAIL(VG_EINVAL, "n_particles = %zu, need 2 <= n <= %zu (or 0 = automatic)",
+                       c->n_particles, VG_DSMC_MAX_PARTICLES);
+    if (c->n_particles == 0 && !(c->ppc >= 1.0 && c->ppc <= 1e6))
+        return VG_FAIL(VG_EINVAL, "ppc = %g particles per cell, need 1 <= ppc <= 1e6", c->ppc);
+    if (!(finite_pos(c->cell_frac) && c->cell_frac <= 100.0))
+        return VG_FAIL(VG_EINVAL, "cell_frac = %g, need 0 < cell_frac <= 100", c->cell_frac);
+    if (!(finite_pos(c->dt_frac) && c->dt_frac <= 100.0))
+        return VG_FAIL(VG_EINVAL, "dt_frac = %g, need 0 < dt_frac <= 100", c->dt_frac);
+    if (!(c->t_init >= 0.0 && isfinite(c->t_init)))
+        return VG_FAIL(VG_EINVAL, "t_init = %g, need t_init >= 0 (0 = automatic)", c->t_init);
+    if (c->n_threads < 0 || c->n_threads > 1024)
+        return VG_FAIL(VG_EINVAL, "n_threads = %d, need 0 <= n_threads <= 1024", c->n_threads);
+    return VG_OK;
+}
+
+void vg_dsmc_free(vg_dsmc *s)
+{
+    if (!s)
+        return;
+    free(s->x);
+    free(s->y);
+    free(s->vx);
+    free(s->vy);
+    free(s->x2);
+    free(s->y2);
+    free(s->vx2);
+    free(s->vy2);
+    free(s->cell);
+    free(s->rank);
+    free(s->start);
+    free(s->start2);
+    free(s->hist);
+    free(s->thr_block);
+    free(s->gmax);
+    free(s->rem);
+    free(s->blk_diss);
+    free(s->blk_wall);
+    free(s->blk_coll);
+    free(s->blk_cand);
+    free(s);
+}
+
+void vg_dsmc_sort_serial_(vg_dsmc *s)
+{
+    const size_t n = s->n, nc = s->nc;
+    uint32_t *cnt = s->start2;
+    memset(cnt, 0, (nc + 1) * sizeof *cnt);
+    for (size_t i = 0; i < n; ++i)
+        cnt[s->cell[i] + 1]++;
+    for (size_t c = 0; c < nc; ++c)
+        cnt[c + 1] += cnt[c];
+    memcpy(s->start, cnt, (nc + 1) * sizeof *cnt);
+    for (size_t i = 0; i < n; ++i) {
+        uint32_t d = cnt[s->cell[i]]++;
+        s->x2[d] = s->x[i];
+        s->y2[d] = s->y[i];
+        s->vx2[d] = s->vx[i];
+        s->vy2[d] = s->vy[i];
+    }
+    double *t;
+    t = s->x, s->x = s->x2, s->x2 = t;
+    t = s->y, s->y = s->y2, s->y2 = t;
+    t = s->vx, s->vx = s->vx2, s->vx2 = t;
+    t = s->vy, s->vy = s->vy2, s->vy2 = t;
+}
+
+vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
+{
+    *out = NULL;
+    vg_status rc = validate(cfg);
+    if (rc != VG_OK)
+        return rc;
+
+    vg_dsmc_info info;
+    memset(&info, 0, sizeof info);
+    double p_over_n = 1.0;
+    if ((rc = resolve_reference(cfg, &info, &p_over_n)) != VG_OK)
+        return rc;
+    info.t_init = cfg->t_init > 0 ? cfg->t_init : p_over_n;
+    info.tau_min = vg_dsmc_tau(info.t_min, 1.0 / info.lambda_min);
+    const double h = cfg->cell_frac * info.lambda_min;
+    const double ncx_d = ceil(cfg->lx / h), ncy_d = ceil(cfg->ly / h);
+    if (!(ncx_d * ncy_d <= 1e9))
+        return VG_FAIL(VG_EINVAL, "%g x %g cells of side %g lambda_bar is too many (max 1e9)",
+                       ncx_d, ncy_d, h);
+    info.n_cx = (size_t)ncx_d;
+    info.n_cy = (size_t)ncy_d;
+    const size_t nc = info.n_cx * info.n_cy;
+    if (cfg->n_particles) {
+        info.n_particles = cfg->n_particles;
+    } else {
+        double nd = floor(cfg->ppc * (double)nc + 0.5);
+        if (!(nd <= (double)VG_DSMC_MAX_PARTICLES))
+            return VG_FAIL(VG_EINVAL, "%g particles per cell x %zu cells is too many (max %zu)",
+                           cfg->ppc, nc, VG_DSMC_MAX_PARTICLES);
+        info.n_particles = nd < 2 ? 2 : (size_t)nd;
+    }
+    info.cell_dx = cfg->lx / (double)info.n_cx;
+    info.cell_dy = cfg->ly / (double)info.n_cy;
+    info.dt = cfg->dt_frac * info.tau_min;
+    info.fn_sigma = cfg->lx * cfg->ly / ((double)info.n_particles * 2.0 * sqrt(2.0));
+    info.seed = cfg->seed ? cfg->seed : vg_rng_entropy_seed();
+#ifdef _OPENMP
+    info.n_threads = cfg->n_threads > 0 ? cfg->n_threads : omp_get_max_threads();
+#else
+    info.n_threads = 1;
+#endif
+    if (info.n_threads < 1)
+        info.n_threads = 1;
+
+    vg_dsmc *s = calloc(1, sizeof *s);
+    if (!s)
+        return VG_FAIL(VG_ENOMEM, "allocating a DSMC simulation");
+    s->cfg = *cfg;
+    s->info = info;
+    s->wall = cfg->wall;
+    s->periodic = cfg->wall.kind == VG_WALL_PERIODIC;
+    s->n = info.n_particles;
+    s->ncx = info.n_cx;
+    s->ncy = info.n_cy;
+    s->nc = nc;
+    s->n_blocks = (nc + VG_DSMC_BLOCK - 1) / VG_DSMC_BLOCK;
+    s->n_threads = info.n_threads;
+    s->lx = cfg->lx;
+    s->ly = cfg->ly;
+    s->inv_dx = 1.0 / info.cell_dx;
+    s->inv_dy = 1.0 / info.cell_dy;
+    s->dt = info.dt;
+    s->coef = info.fn_sigma * info.dt / (info.cell_dx * info.cell_dy);
+    s->half1pa = 0.5 * (1.0 + cfg->alpha);
+    s->diss_k = 0.25 * (1.0 - cfg->alpha * cfg->alpha);
+    s->seed = info.seed;
+
+    const size_t n = s->n, nt = (size_t)s->n_threads;
+    s->x = malloc(n * sizeof(double));
+    s->y = malloc(n * sizeof(double));
+    s->vx = malloc(n * sizeof(double));
+    s->vy = malloc(n * sizeof(double));
+    s->x2 = malloc(n * sizeof(double));
+    s->y2 = malloc(n * sizeof(double));
+    s->vx2 = malloc(n * sizeof(double));
+    s->vy2 = malloc(n * sizeof(double));
+    s->cell = malloc(n * sizeof(uint32_t));
+    s->rank = malloc(n * sizeof(uint32_t));
+    s->start = calloc(nc + 1, sizeof(uint32_t));
+    s->start2 = calloc(nc + 1, sizeof(uint32_t));
+    s->hist = calloc(nt * nc, sizeof(uint32_t));
+    s->thr_block = calloc(nt + 1, sizeof(size_t));
+    s->gmax = malloc(nc * sizeof(double));
+    s->rem = calloc(nc, sizeof(double));
+    s->blk_diss = calloc(s->n_blocks, sizeof(double));
+    s->blk_wall = calloc(s->n_blocks, sizeof(vg_wall_ledger));
+    s->blk_coll = calloc(s->n_blocks, sizeof(uint64_t));
+    s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
+    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
+        !s->cell || !s->rank || !s->start || !s->start2 || !s->hist || !s->thr_block ||
+        !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
+        vg_dsmc_free(s);
+        return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);
+    }
+
+    /* Initial state: particle i draws from its own stream, so the state does not depend on
+     * the thread count; touching the arrays in parallel places pages near their users. */
+    const double sd = sqrt(info.t_init), lx = s->lx, ly = s->ly;
+    const uint64_t seed = s->seed;
+    double *X = s->x, *Y = s->y, *VX = s->vx, *VY = s->vy, *X2 = s->x2, *Y2 = s->y2;
+    double *VX2 = s->vx2, *VY2 = s->vy2;
+    uint32_t *CELL = s->cell;
+#ifdef _OPENMP
+#pragma omp parallel for schedule(static) num_threads(s->n_threads)
+#endif
+    for (size_t i = 0; i < n; ++i) {
+        vg_rng r = {seed, VG_DSMC_TAG_INIT | (uint64_t)i, 0, {0, 0, 0, 0}, 4};
+        double px = lx * vg_rng_uniform_i(&r), py = ly * vg_rng_uniform_i(&r);
+        X[i] = px < lx ? px : 0.0;
+        Y[i] = py < ly ? py : 0.0;
+        VX[i] = sd * vg_rng_normal_i(&r);
+        VY[i] = sd * vg_rng_normal_i(&r);
+        X2[i] = Y2[i] = VX2[i] = VY2[i] = 0.0;
+        CELL[i] = 0;
+    }
+    double mx = 0.0, my = 0.0;
+    for (size_t i = 0; i < n; ++i) {
+        mx += VX[i];
+        my += VY[i];
+    }
+    mx /= (double)n;
+    my /= (double)n;
+    for (size_t i = 0; i < n; ++i) {
+        VX[i] -= mx;
+        VY[i] -= my;
+        CELL[i] = vg_dsmc_cell_of_(s, X[i], Y[i]);
+    }
+    vg_dsmc_sort_serial_(s);
+    const double g0 = 5.0 * sqrt(info.t_init);
+    for (size_t c = 0; c < nc; ++c)
+        s->gmax[c] = g0;
+
+    /* Accuracy range (docs/dsmc.md): Bird's cell <= lambda/3 and dt <= tau/5 by default. */
+    double cell_rel = fmax(info.cell_dx, info.cell_dy) / info.lambda_min;
+    double ppc = (double)n / (double)nc;
+    if (cell_rel > 0.5)
+        vg_log(VG_LOG_WARN,
+               "dsmc: cells of %.3g lambda_min are outside the accurate range (<= 0.5; "
+               "default 1/3)",
+               cell_rel);
+    if (info.dt > 0.5 * info.tau_min)
+        vg_log(VG_LOG_WARN,
+               "dsmc: dt = %.3g tau_min is outside the accurate range (<= 0.5; default 0.2)",
+               info.dt / info.tau_min);
+    if (ppc < 5.0)
+        vg_log(VG_LOG_WARN,
+               "dsmc: %.3g particles per cell is outside the accurate range (>= 5; default 20)",
+               ppc);
+    if (cfg->alpha == 1.0 && cfg->wall.kind == VG_WALL_SAWTOOTH)
+        vg_log(VG_LOG_WARN, "dsmc: elastic gas with a sawtooth wall has no steady state");
+    *out = s;
+    return VG_OK;
+}
+
+const vg_dsmc_config *vg_dsmc_config_get(const vg_dsmc *s)
+{
+    return &s->cfg;
+}
+
+vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *s)
+{
+    return s->info;
+}
+
+double vg_dsmc_time(const vg_dsmc *s)
+{
+    return (double)s->step * s->dt;
+}
+
+uint64_t vg_dsmc_steps(const vg_dsmc *s)
+{
+    return s->step;
+}
+
+size_t vg_dsmc_n_particles(const vg_dsmc *s)
+{
+    return s->n;
+}
+
+double vg_dsmc_kinetic_energy(const vg_dsmc *s)
+{
+    double e = 0.0;
+    for (size_t i = 0; i < s->n; ++i)
+        e += s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+    return 0.5 * e;
+}
+
+uint64_t vg_dsmc_collisions(const vg_dsmc *s)
+{
+    return s->collisions;
+}
+
+uint64_t vg_dsmc_candidates(const vg_dsmc *s)
+{
+    return s->candidates;
+}
+
+vg_wall_ledger vg_dsmc_wall_ledger(const vg_dsmc *s)
+{
+    return s->ledger;
+}
+
+double vg_dsmc_dissipated(const vg_dsmc *s)
+{
+    return s->dissipated;
+}
+
+void vg_dsmc_particles(const vg_dsmc *s, const double **x, const double **y, const double **vx,
+                       const double **vy)
+{
+    if (x)
+        *x = s->x;
+    if (y)
+        *y = s->y;
+    if (vx)
+        *vx = s->vx;
+    if (vy)
+        *vy = s->vy;
+}
+
+size_t vg_dsmc_positions(const vg_dsmc *s, double *xy, size_t cap)
+{
+    size_t m = cap < s->n ? cap : s->n;
+    for (size_t i = 0; i < m; ++i) {
+        xy[2 * i] = s->x[i];
+        xy[2 * i + 1] = s->y[i];
+    }
+    return m;
+}
+
+size_t vg_dsmc_velocities(const vg_dsmc *s, double *v, size_t cap)
+{
+    size_t m = cap < s->n ? cap : s->n;
+    for (size_t i = 0; i < m; ++i) {
+        v[2 * i] = s->vx[i];
+        v[2 * i + 1] = s->vy[i];
+    }
+    return m;
+}
+
+vg_status vg_dsmc_set_velocities(vg_dsmc *s, const double *vx, const double *vy)
+{
+    for (size_t i = 0; i < s->n; ++i)
+        if (!isfinite(vx[i]) || !isfinite(vy[i]))
+            return VG_FAIL(VG_EINVAL, "velocity of particle %zu is not finite", i);
+    memcpy(s->vx, vx, s->n * sizeof *vx);
+    memcpy(s->vy, vy, s->n * sizeof *vy);
+    return VG_OK;
+}
+
+vg_status vg_dsmc_check(const vg_dsmc *s)
+{
+    if (s->start[0] != 0 || s->start[s->nc] != s->n)
+        return VG_FAIL(VG_ESTATE, "cells hold %u particles, expected %zu",
+                       s->start[s->nc] - s->start[0], s->n);
+    for (size_t c = 0; c < s->nc; ++c) {
+        if (s->start[c + 1] < s->start[c])
+            return VG_FAIL(VG_ESTATE, "cell %zu has a negative size", c);
+        if (!(s->gmax[c] > 0.0 && isfinite(s->gmax[c])))
+            return VG_FAIL(VG_ESTATE, "cell %zu has g_max = %g", c, s->gmax[c]);
+        if (!(s->rem[c] >= 0.0 && s->rem[c] < 1.0))
+            return VG_FAIL(VG_ESTATE, "cell %zu has candidate remainder %g", c, s->rem[c]);
+        for (size_t i = s->start[c]; i < s->start[c + 1]; ++i) {
+            double x = s->x[i], y = s->y[i];
+            if (!(x >= 0.0 && x <= s->lx && y >= 0.0 && y <= s->ly) ||
+                (s->periodic && (x >= s->lx || y >= s->ly)))
+                return VG_FAIL(VG_EPHYS, "particle %zu at (%g, %g) is outside the box", i, x, y);
+            if (vg_dsmc_cell_of_(s, x, y) != c)
+                return VG_FAIL(VG_ESTATE, "particle %zu at (%g, %g) is filed in cell %zu", i, x,
+                               y, c);
+            if (!isfinite(s->vx[i]) || !isfinite(s->vy[i]))
+                return VG_FAIL(VG_EPHYS, "particle %zu has velocity (%g, %g)", i, s->vx[i],
+                               s->vy[i]);
+        }
+    }
+    return VG_OK;
+}
+
+vg_status vg_dsmc_run_until(vg_dsmc *s, double t)
+{
+    while ((double)s->step * s->dt + 0.5 * s->dt <= t) {
+        vg_status rc = vg_dsmc_step(s);
+        if (rc != VG_OK)
+            return rc;
+    }
+    return VG_OK;
+}

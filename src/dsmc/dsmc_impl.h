@@ -1,0 +1,78 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Private state of the DSMC engine, shared by dsmc.c (set-up, queries) and step.c (kernel). */
+#ifndef VIBROGAS_DSMC_IMPL_H
+#define VIBROGAS_DSMC_IMPL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "vibrogas/dsmc.h"
+#include "vibrogas/walls.h"
+
+/* Cells per reduction block: per-block partial sums are combined in block order,
+ * so floating-point totals do not depend on how blocks are shared among threads. */
+#define VG_DSMC_BLOCK 64
+
+/* Random stream ids: tag in the top byte, work item (cell or particle index) below.
+ * The Philox counter is (step << 32) + block number within the step. */
+#define VG_DSMC_TAG_INIT ((uint64_t)1 << 56)
+#define VG_DSMC_TAG_COLL ((uint64_t)2 << 56)
+#define VG_DSMC_TAG_WALL ((uint64_t)3 << 56)
+
+/* Largest particle count (indices and cell counts are 32-bit). */
+#define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - 1)
+
+struct vg_dsmc {
+    vg_dsmc_config cfg; /* as given */
+    vg_dsmc_info info;  /* resolved */
+    int periodic;
+    vg_wall_config wall;
+    size_t n, nc, ncx, ncy, n_blocks;
+    int n_threads;
+    double lx, ly, inv_dx, inv_dy, dt;
+    double coef;    /* F_N sigma dt / A_c: candidates = coef N_c (N_c - 1) g_max + remainder */
+    double half1pa; /* (1 + alpha) / 2 */
+    double diss_k;  /* (1 - alpha^2) / 4 */
+    uint64_t seed;
+
+    /* Particles in cell order (structure of arrays) and the scatter target. */
+    double *x, *y, *vx, *vy;
+    double *x2, *y2, *vx2, *vy2;
+    uint32_t *cell;   /* cell of each particle after the move (scratch) */
+    uint32_t *rank;   /* its rank among the particles of its range going to that cell */
+    uint32_t *start;  /* nc + 1 first indices of the cells, current order */
+    uint32_t *start2; /* the same for the order being built */
+    uint32_t *hist;   /* n_threads x nc counts, turned into scatter offsets */
+    size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
+
+    /* Per-cell collision state (part of the exact state of a run). */
+    double *gmax; /* estimate of the largest relative speed */
+    double *rem;  /* fractional remainder of the candidate number, in [0, 1) */
+
+    /* Per-block partial sums of one step. */
+    double *blk_diss;
+    vg_wall_ledger *blk_wall;
+    uint64_t *blk_coll, *blk_cand;
+
+    /* Cumulative totals. */
+    uint64_t step, collisions, candidates;
+    double dissipated;
+    vg_wall_ledger ledger;
+};
+
+/* Counting sort of all particles by their cell[] entries into the x2.. arrays,
+ * serial (used once at set-up); swaps the buffers. */
+void vg_dsmc_sort_serial_(vg_dsmc *s);
+
+/* Cell index of a position inside the box. */
+static inline uint32_t vg_dsmc_cell_of_(const vg_dsmc *s, double x, double y)
+{
+    size_t ix = (size_t)(x * s->inv_dx), iy = (size_t)(y * s->inv_dy);
+    if (ix >= s->ncx)
+        ix = s->ncx - 1;
+    if (iy >= s->ncy)
+        iy = s->ncy - 1;
+    return (uint32_t)(iy * s->ncx + ix);
+}
+
+#endif

@@ -1,0 +1,390 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* The DSMC time step: NTC collisions per cell, free streaming with walls, stable counting sort. */
+#include <math.h>
+#include <string.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "../rng/rng_inline.h"
+#include "dsmc_impl.h"
+
+/* A Philox stream positioned at block 0 of @p step (plain vg_rng data, see rng.h). */
+static inline vg_rng stream_at(uint64_t seed, uint64_t stream, uint64_t step)
+{
+    vg_rng r = {seed, stream, step << 32, {0, 0, 0, 0}, 4};
+    return r;
+}
+
+/* Partial sums of one block of cells. */
+typedef struct block_acc {
+    double diss;
+    uint64_t coll, cand;
+    vg_wall_ledger wall;
+} block_acc;
+
+/*
+ * NTC collisions in the cell holding particles [s0, s0 + nc) (physics.md 5.3):
+ * candidates = F_N sigma dt / A_c * N_c (N_c - 1) g_max + remainder; a candidate pair
+ * (i, j) is accepted with probability |g| / g_max, compared as u^2 g_max^2 < g^2 (no sqrt);
+ * the impact parameter b = sin(theta) is uniform in (-1, 1), which gives the hard-disk
+ * kernel (density ~ g.sigma on the half circle), and the rule is
+ * v_i' = v_i - (1+alpha)/2 (g.s) s, v_j' = v_j + (1+alpha)/2 (g.s) s with
+ * |g| s = cos(theta) g + sin(theta) g_perp, so (g.s) s = cos(theta) (cos(theta) g + b g_perp).
+ */
+/* Philox block @p ctr of stream @p stream (the same layout as vg_rng, rng_inline.h). */
+static inline void philox_block(uint64_t seed, uint64_t stream, uint64_t ctr, uint32_t *out)
+{
+    philox4x32_ctr_t c = {{(uint32_t)ctr, (uint32_t)(ctr >> 32), (uint32_t)stream,
+                           (uint32_t)(stream >> 32)}};
+    philox4x32_key_t k = {{(uint32_t)seed, (uint32_t)(seed >> 32)}};
+    philox4x32_ctr_t o = philox4x32(c, k);
+    out[0] = o.v[0];
+    out[1] = o.v[1];
+    out[2] = o.v[2];
+    out[3] = o.v[3];
+}
+
+/* Candidates per batch of pre-generated words (two words each). */
+#define VG_DSMC_BATCH 64
+
+/* Accept-and-collide for the candidate pair (i, j); returns 1 if it collided. */
+static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i, uint32_t j,
+                           uint32_t wu, double *gm2, double h, double *diss, vg_rng *rb)
+{
+    double gx = vx[i] - vx[j], gy = vy[i] - vy[j];
+    double g2 = gx * gx + gy * gy;
+    double u = (double)wu * (1.0 / 4294967296.0);
+    if (g2 > *gm2)
+        *gm2 = g2; /* a faster pair than the estimate: raise g_max and accept (Bird) */
+    else if (u * u * *gm2 >= g2)
+        return 0;
+    double b = ((double)vg_rng_u32_i(rb) + 0.5) * (1.0 / 2147483648.0) - 1.0;
+    double ct = sqrt(1.0 - b * b);
+    double f = h * ct;
+    double dx = f * (ct * gx - b * gy), dy = f * (ct * gy + b * gx);
+    vx[i] -= dx;
+    vy[i] -= dy;
+    vx[j] += dx;
+    vy[j] += dy;
+    *diss += ct * ct * g2;
+    return 1;
+}
+
+/*
+ * NTC collisions in the cell holding particles [s0, s0 + nc) (physics.md 5.3):
+ * candidates = F_N sigma dt / A_c * N_c (N_c - 1) g_max + remainder; a candidate pair
+ * (i, j) is accepted with probability |g| / g_max, compared as u^2 g_max^2 < g^2 (no sqrt);
+ * the impact parameter b = sin(theta) is uniform in (-1, 1), which gives the hard-disk
+ * kernel (density ~ g.sigma on the half circle), and the rule is
+ * v_i' = v_i - (1+alpha)/2 (g.s) s, v_j' = v_j + (1+alpha)/2 (g.s) s with
+ * |g| s = cos(theta) g + sin(theta) g_perp, so (g.s) s = cos(theta) (cos(theta) g + b g_perp).
+ *
+ * Random words: the cell's stream at this step has blocks [0, 2^31) for the two words of
+ * each candidate (pair, acceptance), generated in batches so that Philox runs at its
+ * throughput rather than its latency, and blocks [2^31, 2^32) for the impact parameters.
+ */
+static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, block_acc *acc)
+{
+    if (nc < 2)
+        return;
+    double *restrict vx = s->vx + s0, *restrict vy = s->vy + s0;
+    double gm = s->gmax[c];
+    double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
+    double mf = floor(m);
+    s->rem[c] = m - mf;
+    uint64_t ncand = (uint64_t)mf;
+    if (ncand == 0)
+        return;
+    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = s->step << 32;
+    vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
+    double gm2 = gm * gm, diss = 0.0;
+    const double h = s->half1pa;
+    uint64_t coll = 0;
+    const uint32_t nc1 = nc - 1;
+    if (nc <= 512) {
+        uint32_t w[2 * VG_DSMC_BATCH];
+        uint64_t ctr = base;
+        for (uint64_t k0 = 0; k0 < ncand; k0 += VG_DSMC_BATCH) {
+            const uint64_t mk = ncand - k0 < VG_DSMC_BATCH ? ncand - k0 : VG_DSMC_BATCH;
+            const uint64_t nblk = (2 * mk + 3) / 4;
+            for (uint64_t q = 0; q < nblk; ++q)
+                philox_block(s->seed, stream, ctr + q, w + 4 * q);
+            ctr += nblk;
+            for (uint64_t k = 0; k < mk; ++k) {
+                /* One word picks the ordered pair: i from the high half of w N_c, j from
+                 * the fraction left over; non-uniformity below N_c^2 / 2^32 < 6.2e-5. */
+                uint64_t p = (uint64_t)w[2 * k] * nc;
+                uint32_t i = (uint32_t)(p >> 32);
+                uint32_t j = (uint32_t)(((p & 0xffffffffu) * nc1) >> 32);
+                j += (j >= i);
+                coll += (uint64_t)try_pair(vx, vy, i, j, w[2 * k + 1], &gm2, h, &diss, &rb);
+            }
+        }
+    } else {
+        /* Crowded cell: exact bounded integers (Lemire), words drawn one by one. */
+        vg_rng r = {s->seed, stream, base, {0, 0, 0, 0}, 4};
+        for (uint64_t k = 0; k < ncand; ++k) {
+            uint32_t i = vg_rng_below_i(&r, nc);
+            uint32_t j = vg_rng_below_i(&r, nc1);
+            j += (j >= i);
+            uint32_t wu = vg_rng_u32_i(&r);
+            coll += (uint64_t)try_pair(vx, vy, i, j, wu, &gm2, h, &diss, &rb);
+        }
+    }
+    if (gm2 > gm * gm)
+        s->gmax[c] = sqrt(gm2);
+    acc->diss += s->diss_k * diss;
+    acc->coll += coll;
+    acc->cand += ncand;
+}
+
+/*
+ * Streams particle i for one dt in the walled box when its straight path leaves the box
+ * (physics.md 5.4): find the first wall crossing, apply the wall rule there, continue with
+ * the time left; corners can give several events. Walls at x = L_x, y = 0, y = L_y are
+ * specular, the wall at x = 0 is the driving wall (vg_wall_drive).
+ */
+static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
+{
+    double x = s->x[i], y = s->y[i], vx = s->vx[i], vy = s->vy[i];
+    const double lx = s->lx, ly = s->ly;
+    double tl = s->dt;
+    vg_rng r;
+    int have_rng = 0;
+    for (int k = 0; k < 10000; ++k) {
+        double xn = x + vx * tl, yn = y + vy * tl;
+        if (xn >= 0.0 && xn <= lx && yn >= 0.0 && yn <= ly) {
+            x = xn;
+            y = yn;
+            break;
+        }
+        double tx = INFINITY, ty = INFINITY;
+        if (xn < 0.0)
+            tx = x / -vx;
+        else if (xn > lx)
+            tx = (lx - x) / vx;
+        if (yn < 0.0)
+            ty = y / -vy;
+        else if (yn > ly)
+            ty = (ly - y) / vy;
+        if (!(tx < INFINITY) && !(ty < INFINITY))
+            break; /* non-finite velocity: left for vg_dsmc_check to report */
+        if (tx <= ty) {
+            if (!(tx <= tl))
+                tx = tl;
+            y = fmin(fmax(y + vy * tx, 0.0), ly);
+            tl -= tx;
+            if (xn < 0.0) {
+                x = 0.0;
+                if (!have_rng && s->wall.kind == VG_WALL_THERMAL) {
+                    r = stream_at(s->seed, VG_DSMC_TAG_WALL | (uint64_t)i, s->step);
+                    have_rng = 1;
+                }
+                vg_wall_drive(&s->wall, 1.0, &vx, &vy, have_rng ? &r : NULL, &acc->wall);
+            } else {
+                x = lx;
+                vx = -vx;
+            }
+        } else {
+            if (!(ty <= tl))
+                ty = tl;
+            x = fmin(fmax(x + vx * ty, 0.0), lx);
+            tl -= ty;
+            y = yn < 0.0 ? 0.0 : ly;
+            vy = -vy;
+        }
+    }
+    s->x[i] = fmin(fmax(x, 0.0), lx);
+    s->y[i] = fmin(fmax(y, 0.0), ly);
+    s->vx[i] = vx;
+    s->vy[i] = vy;
+}
+
+/* x mod L in [0, L). */
+static inline double wrap(double x, double l)
+{
+    if (x < 0.0 || x >= l) {
+        x -= l * floor(x / l);
+        if (x >= l)
+            x -= l;
+        if (x < 0.0)
+            x = 0.0;
+    }
+    return x;
+}
+
+/* Collisions in the cells of block b, then streaming of their particles; files each particle
+ * under its new cell in cell[] and counts it in this thread's histogram @p h. */
+static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
+{
+    block_acc acc;
+    memset(&acc, 0, sizeof acc);
+    const size_t c0 = b * VG_DSMC_BLOCK;
+    const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
+    const uint32_t *start = s->start;
+    /* No restrict here: move_walls and collide_cell reach the same arrays through s. */
+    double *X = s->x, *Y = s->y;
+    const double *VX = s->vx, *VY = s->vy;
+    uint32_t *cell = s->cell, *rank = s->rank;
+    const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
+    const size_t ncx = s->ncx, ncy = s->ncy;
+#define CELL_OF(px, py)                                                                            \
+    do {                                                                                           \
+        size_t ix_ = (size_t)((px) * idx), iy_ = (size_t)((py) * idy);                             \
+        ix_ = ix_ < ncx ? ix_ : ncx - 1;                                                           \
+        iy_ = iy_ < ncy ? iy_ : ncy - 1;                                                           \
+        cn = (uint32_t)(iy_ * ncx + ix_);                                                          \
+    } while (0)
+    for (size_t c = c0; c < c1; ++c) {
+        const size_t p0 = start[c], p1 = start[c + 1];
+        collide_cell(s, c, p0, (uint32_t)(p1 - p0), &acc);
+        if (s->periodic) {
+            for (size_t i = p0; i < p1; ++i) {
+                double xn = wrap(X[i] + VX[i] * dt, lx), yn = wrap(Y[i] + VY[i] * dt, ly);
+                uint32_t cn;
+                X[i] = xn;
+                Y[i] = yn;
+                CELL_OF(xn, yn);
+                cell[i] = cn;
+                rank[i] = h[cn]++;
+            }
+        } else {
+            for (size_t i = p0; i < p1; ++i) {
+                double xn = X[i] + VX[i] * dt, yn = Y[i] + VY[i] * dt;
+                uint32_t cn;
+                if (xn >= 0.0 && xn <= lx && yn >= 0.0 && yn <= ly) {
+                    X[i] = xn;
+                    Y[i] = yn;
+                } else {
+                    move_walls(s, i, &acc);
+                    xn = X[i];
+                    yn = Y[i];
+                }
+                CELL_OF(xn, yn);
+                cell[i] = cn;
+                rank[i] = h[cn]++;
+            }
+        }
+    }
+#undef CELL_OF
+    s->blk_diss[b] = acc.diss;
+    s->blk_coll[b] = acc.coll;
+    s->blk_cand[b] = acc.cand;
+    s->blk_wall[b] = acc.wall;
+}
+
+/* Splits the blocks among nt threads in contiguous, ordered ranges of about equal particle
+ * counts (the split only affects speed, never results). */
+static void partition(vg_dsmc *s, int nt)
+{
+    const size_t nb = s->n_blocks;
+    size_t b = 0;
+    s->thr_block[0] = 0;
+    for (int t = 1; t < nt; ++t) {
+        const uint64_t target = (uint64_t)s->n * (uint64_t)t / (uint64_t)nt;
+        while (b < nb) {
+            size_t cend = (b + 1) * VG_DSMC_BLOCK < s->nc ? (b + 1) * VG_DSMC_BLOCK : s->nc;
+            if (s->start[cend] > target)
+                break;
+            ++b;
+        }
+        s->thr_block[t] = b;
+    }
+    s->thr_block[nt] = nb;
+}
+
+/* Scatter of the particles of virtual thread v (the cells of its blocks) to their places. */
+static void scatter(vg_dsmc *s, int v)
+{
+    const size_t nc = s->nc, n = s->n;
+    const size_t cb0 = s->thr_block[v] * VG_DSMC_BLOCK;
+    size_t cb1 = s->thr_block[v + 1] * VG_DSMC_BLOCK;
+    if (cb1 > nc)
+        cb1 = nc;
+    const size_t i0 = cb0 < nc ? s->start[cb0] : n, i1 = s->start[cb1];
+    const uint32_t *restrict h = s->hist + (size_t)v * nc;
+    const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
+    const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
+    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2, *restrict VY2 = s->vy2;
+    for (size_t i = i0; i < i1; ++i) {
+        uint32_t d = h[cell[i]] + rank[i]; /* no store-to-load chain through h */
+        X2[d] = X[i];
+        Y2[d] = Y[i];
+        VX2[d] = VX[i];
+        VY2[d] = VY[i];
+    }
+}
+
+/* Exclusive prefix sum over (cell, virtual thread) in that order: the offsets of a stable
+ * counting sort, identical for any split of the particles into ordered ranges. */
+static void prefix(vg_dsmc *s)
+{
+    const size_t nc = s->nc, nv = (size_t)s->n_threads;
+    uint32_t base = 0;
+    for (size_t c = 0; c < nc; ++c) {
+        s->start2[c] = base;
+        for (size_t v = 0; v < nv; ++v) {
+            uint32_t k = s->hist[v * nc + c];
+            s->hist[v * nc + c] = base;
+            base += k;
+        }
+    }
+    s->start2[nc] = base;
+}
+
+vg_status vg_dsmc_step(vg_dsmc *s)
+{
+    if (s->step >= UINT32_MAX)
+        return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+    const size_t nc = s->nc;
+    const int nv = s->n_threads; /* work is split into nv ordered ranges ("virtual threads") */
+    partition(s, nv);
+#ifdef _OPENMP
+#pragma omp parallel num_threads(nv)
+#endif
+    {
+#ifdef _OPENMP
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+        const int t = 0, nt = 1;
+#endif
+        /* Phase 1: collide and stream the blocks of each range, counting the new cells. */
+        for (int v = t; v < nv; v += nt) {
+            uint32_t *h = s->hist + (size_t)v * nc;
+            memset(h, 0, nc * sizeof *h);
+            for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
+                block_collide_move(s, b, h);
+        }
+#ifdef _OPENMP
+#pragma omp barrier
+#pragma omp single
+#endif
+        prefix(s);
+        /* Phase 3: scatter each range (the same particles as in phase 1). */
+        for (int v = t; v < nv; v += nt)
+            scatter(s, v);
+    }
+    double *tp;
+    tp = s->x, s->x = s->x2, s->x2 = tp;
+    tp = s->y, s->y = s->y2, s->y2 = tp;
+    tp = s->vx, s->vx = s->vx2, s->vx2 = tp;
+    tp = s->vy, s->vy = s->vy2, s->vy2 = tp;
+    uint32_t *sp = s->start;
+    s->start = s->start2;
+    s->start2 = sp;
+    /* Block partials combined in block order: thread-count independent. */
+    double diss = 0.0;
+    vg_wall_ledger w = {0.0, 0.0, 0};
+    for (size_t b = 0; b < s->n_blocks; ++b) {
+        diss += s->blk_diss[b];
+        s->collisions += s->blk_coll[b];
+        s->candidates += s->blk_cand[b];
+        vg_wall_ledger_add(&w, &s->blk_wall[b]);
+    }
+    s->dissipated += diss;
+    vg_wall_ledger_add(&s->ledger, &w);
+    s->step++;
+    return VG_OK;
+}

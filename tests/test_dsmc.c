@@ -1,0 +1,232 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* DSMC engine: config validation, resolved parameters, conservation laws and invariants. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vg_test.h"
+#include "vibrogas/dsmc.h"
+#include "vibrogas/refstate.h"
+#include "vibrogas/transport.h"
+
+static void test_validation(void)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    vg_dsmc *sim = NULL;
+    const double bad_alpha[] = {1.5, 0.0, -0.2, NAN};
+    for (size_t k = 0; k < 4; ++k) {
+        cfg = vg_dsmc_config_default();
+        cfg.alpha = bad_alpha[k];
+        sim = (vg_dsmc *)&cfg; /* must be reset to NULL on failure */
+        vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "alpha = %g rejected", cfg.alpha);
+        vg_test(sim == NULL, "no object on failure (alpha = %g)", cfg.alpha);
+    }
+    cfg = vg_dsmc_config_default();
+    cfg.lx = -1.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "negative L_x rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.ly = INFINITY;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "infinite L_y rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.n_particles = 1;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "one particle rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.dt_frac = 0.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "dt_frac = 0 rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.cell_frac = -0.3;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "negative cell_frac rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.wall.v_b = 0.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "sawtooth v_b = 0 rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.wall.kind = VG_WALL_THERMAL;
+    cfg.wall.t_wall = -1.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "negative T_w rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.n_particles = 0;
+    cfg.ppc = 0.5;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "ppc < 1 rejected");
+    cfg = vg_dsmc_config_default();
+    cfg.t_init = -2.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "negative t_init rejected");
+    vg_test(sim == NULL, "still no object");
+    vg_dsmc_free(NULL); /* no-op */
+}
+
+/* Resolved parameters against independent formulas: the reference state of refstate
+ * (lambda(L_x) = lambda_bar n_bar / n_R(L_x), p_R / n_bar) and physics.md 5.1. */
+static void test_resolved(void)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = 0.83;
+    cfg.lx = 7.3;
+    cfg.ly = 2.9;
+    cfg.seed = 77;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "alpha = 0.83 sawtooth box accepted");
+    if (!sim)
+        return;
+    vg_dsmc_info in = vg_dsmc_info_get(sim);
+    double xi = sqrt(vg_transport_a(0.83, VG_SONINE_FULL)) * 7.3;
+    vg_test_rel(in.xi_star, xi, 1e-14, "xi* = sqrt(a) L_x");
+    vg_test_rel(in.lambda_min, 1.0 / vg_ref_n_over_nbar(xi, xi), 1e-12,
+                "lambda_min = lambda_R(L_x) of refstate");
+    vg_phys_params p = {0.83, 1000.0, 1.0, 1.0, 7.3, 2.9, 1.0, 1.0, VG_WALL_SAWTOOTH,
+                        VG_SONINE_FULL};
+    /* Choose sigma so that lambda_bar = 1: n_bar sigma = 1 / (2 sqrt 2). */
+    p.sigma = p.lx * p.ly / (p.n_part * 2.0 * sqrt(2.0));
+    vg_refstate rs;
+    if (vg_refstate_new(&p, &rs) == VG_OK) {
+        vg_test_rel(in.t_init, rs.p / rs.n_bar, 1e-10, "automatic t_init = p_R / n_bar");
+        vg_test_rel(in.t_min, vg_refstate_T(&rs, rs.xi_star), 1e-10, "t_min = T_R(L_x)");
+    } else {
+        vg_test(0, "refstate_new failed: %s", vg_errmsg());
+    }
+    vg_test(in.cell_dx <= in.lambda_min / 3.0 * (1 + 1e-12) &&
+                in.cell_dy <= in.lambda_min / 3.0 * (1 + 1e-12),
+            "cells no larger than lambda_min / 3");
+    vg_test_rel((double)in.n_particles, 20.0 * (double)(in.n_cx * in.n_cy), 1e-3,
+                "20 particles per cell by default");
+    vg_test_rel(in.fn_sigma, 7.3 * 2.9 / ((double)in.n_particles * 2.0 * sqrt(2.0)), 1e-14,
+                "F_N sigma = L_x L_y / (N 2 sqrt 2)");
+    vg_test_rel(in.tau_min, 1.0 / ((1.0 / in.lambda_min) * sqrt(VG_PI * in.t_min / 2.0)), 1e-14,
+                "tau_min = 1/nu_coll at x = L_x");
+    vg_test_rel(in.dt, 0.2 * in.tau_min, 1e-14, "dt = 0.2 tau_min by default");
+    vg_test_abs(vg_dsmc_time(sim), 0.0, 0.0, "starts at t = 0");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants hold at t = 0");
+    vg_test_int(vg_dsmc_run_until(sim, 10.3 * in.dt), VG_OK, "run_until");
+    vg_test_int((long long)vg_dsmc_steps(sim), 10, "run_until 10.3 dt makes 10 steps");
+    vg_test_abs(vg_dsmc_time(sim), 10.0 * in.dt, 1e-15, "time = steps x dt");
+    double *vx = malloc(in.n_particles * sizeof *vx), *vy = malloc(in.n_particles * sizeof *vy);
+    for (size_t i = 0; i < in.n_particles; ++i)
+        vx[i] = vy[i] = 0.25;
+    vx[3] = NAN;
+    vg_test_int(vg_dsmc_set_velocities(sim, vx, vy), VG_EINVAL, "NaN velocity rejected");
+    vx[3] = 0.25;
+    vg_test_int(vg_dsmc_set_velocities(sim, vx, vy), VG_OK, "finite velocities accepted");
+    vg_test_rel(vg_dsmc_kinetic_energy(sim), 0.0625 * (double)in.n_particles, 1e-13,
+                "kinetic energy of the velocities set");
+    free(vx);
+    free(vy);
+    vg_dsmc_free(sim);
+}
+
+/* Elastic periodic box: energy and momentum conserved by the collision rule to round-off. */
+static void test_elastic_conservation(void)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = 1.0;
+    cfg.wall.kind = VG_WALL_PERIODIC;
+    cfg.lx = 4.1;
+    cfg.ly = 3.3;
+    cfg.seed = 12345;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "elastic periodic box");
+    if (!sim)
+        return;
+    size_t n = vg_dsmc_n_particles(sim);
+    double e0 = vg_dsmc_kinetic_energy(sim);
+    for (int k = 0; k < 200; ++k)
+        vg_dsmc_step(sim);
+    const double *vx, *vy;
+    vg_dsmc_particles(sim, NULL, NULL, &vx, &vy);
+    double px = 0, py = 0;
+    for (size_t i = 0; i < n; ++i) {
+        px += vx[i];
+        py += vy[i];
+    }
+    vg_test(vg_dsmc_collisions(sim) > 10 * n, "collisions happened (%llu)",
+            (unsigned long long)vg_dsmc_collisions(sim));
+    vg_test_rel(vg_dsmc_kinetic_energy(sim), e0, 1e-12, "alpha = 1: energy conserved");
+    vg_test_abs(vg_dsmc_dissipated(sim), 0.0, 0.0, "alpha = 1: nothing dissipated");
+    vg_test_abs(px / (double)n, 0.0, 1e-13, "x momentum conserved (initially zero)");
+    vg_test_abs(py / (double)n, 0.0, 1e-13, "y momentum conserved (initially zero)");
+    vg_test_int((long long)vg_dsmc_n_particles(sim), (long long)n, "particle number constant");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants after 200 steps");
+    vg_dsmc_free(sim);
+}
+
+/* Driven boxes: E(t) - E(0) = wall input - dissipation (exact energy bookkeeping), and for
+ * the sawtooth wall energy / momentum delivered = v_b for every hit (physics.md 3.5). */
+static void test_ledger(vg_wall_kind kind)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = 0.83;
+    cfg.wall.kind = kind;
+    cfg.wall.v_b = 1.0;
+    cfg.lx = 5.7;
+    cfg.ly = 2.3;
+    cfg.seed = 99;
+    cfg.dt_frac = 0.6; /* large steps: several wall events per step for fast particles */
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "%s box", vg_wall_kind_name(kind));
+    if (!sim)
+        return;
+    double e0 = vg_dsmc_kinetic_energy(sim);
+    for (int k = 0; k < 300; ++k)
+        vg_dsmc_step(sim);
+    vg_wall_ledger w = vg_dsmc_wall_ledger(sim);
+    double e1 = vg_dsmc_kinetic_energy(sim);
+    vg_test(w.hits > 1000, "%s: wall hit %llu times", vg_wall_kind_name(kind),
+            (unsigned long long)w.hits);
+    vg_test(vg_dsmc_dissipated(sim) > 0.0, "%s: energy dissipated", vg_wall_kind_name(kind));
+    vg_test_abs(e1 - e0, w.energy - vg_dsmc_dissipated(sim), 1e-11 * e1,
+                "%s: E(t) - E(0) = wall input - dissipation", vg_wall_kind_name(kind));
+    if (kind == VG_WALL_SAWTOOTH)
+        vg_test_rel(w.energy / w.momentum, 1.0, 1e-12, "sawtooth: energy/momentum = v_b");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "%s: invariants after 300 steps",
+                vg_wall_kind_name(kind));
+    vg_dsmc_free(sim);
+}
+
+/* The same run with 1 and 2 threads gives bit-identical particles and totals. */
+static void test_threads(vg_wall_kind kind)
+{
+    vg_dsmc *sim[2] = {NULL, NULL};
+    for (int k = 0; k < 2; ++k) {
+        vg_dsmc_config cfg = vg_dsmc_config_default();
+        cfg.alpha = 0.77;
+        cfg.wall.kind = kind;
+        cfg.lx = 6.1;
+        cfg.ly = 3.7;
+        cfg.seed = 2024;
+        cfg.n_threads = k + 1;
+        vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", k + 1);
+        if (!sim[k])
+            return;
+        for (int s = 0; s < 120; ++s)
+            vg_dsmc_step(sim[k]);
+    }
+    size_t n = vg_dsmc_n_particles(sim[0]);
+    const double *a[4], *b[4];
+    vg_dsmc_particles(sim[0], &a[0], &a[1], &a[2], &a[3]);
+    vg_dsmc_particles(sim[1], &b[0], &b[1], &b[2], &b[3]);
+    int same = 1;
+    for (int q = 0; q < 4; ++q)
+        same &= memcmp(a[q], b[q], n * sizeof(double)) == 0;
+    vg_test(same, "%s: 1 and 2 threads give identical particle arrays", vg_wall_kind_name(kind));
+    double d0 = vg_dsmc_dissipated(sim[0]), d1 = vg_dsmc_dissipated(sim[1]);
+    vg_wall_ledger w0 = vg_dsmc_wall_ledger(sim[0]), w1 = vg_dsmc_wall_ledger(sim[1]);
+    vg_test(memcmp(&d0, &d1, sizeof d0) == 0, "%s: identical dissipation", vg_wall_kind_name(kind));
+    vg_test(memcmp(&w0.energy, &w1.energy, sizeof(double)) == 0 && w0.hits == w1.hits,
+            "%s: identical wall ledger", vg_wall_kind_name(kind));
+    vg_test_int((long long)vg_dsmc_collisions(sim[0]), (long long)vg_dsmc_collisions(sim[1]),
+                "%s: identical collision count", vg_wall_kind_name(kind));
+    vg_dsmc_free(sim[0]);
+    vg_dsmc_free(sim[1]);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    test_validation();
+    test_resolved();
+    test_elastic_conservation();
+    test_ledger(VG_WALL_SAWTOOTH);
+    test_ledger(VG_WALL_THERMAL);
+    test_threads(VG_WALL_SAWTOOTH);
+    test_threads(VG_WALL_THERMAL);
+    test_threads(VG_WALL_PERIODIC);
+    return vg_test_summary("test_dsmc");
+}
