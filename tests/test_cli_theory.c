@@ -150,5 +150,22 @@ int main(void)
     expect_usage_error("refstate --alpha 0.9");
     expect_usage_error("refstate --lx-over-lambda 0");
     vg_test_int(run("refstate --help", 0), 0, "refstate --help exits 0");
+    {
+        /* The option tables also serve --config INI files; the command line wins. */
+        static char args[2 * 4200], path[4200];
+        const char *dir = vg_test_tmpdir("cli_theory_ini");
+        snprintf(path, sizeof path, "%s/r.ini", dir);
+        FILE *fp = fopen(path, "w");
+        if (fp) {
+            fputs("[transport]\nalpha = 0.3\n[refstate]\nxi = 1.015\npoints = 5\nwall = thermal\n",
+                  fp);
+            fclose(fp);
+        }
+        snprintf(args, sizeof args, "refstate --config '%s' --points 3", path);
+        vg_test_int(run(args, 0), 0, "refstate --config exits 0");
+        vg_test_int((long long)count_lines(out), 4,
+                    "--points on the command line overrides the file");
+        vg_test_rel(field(3, 1), 1.015, 1e-15, "xi* = 1.015 read from [refstate]");
+    }
     return vg_test_summary("test_cli_theory");
 }
