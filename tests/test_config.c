@@ -215,6 +215,22 @@ int main(void)
     vg_test_int(parse("--config run.ini --config run.ini"), CLI_PARSE_ERROR, "two --config");
     vg_test_int(parse("--config run.ini --help"), CLI_PARSE_HELP, "--help still wins");
 
+    /* Through the tool itself: a real command reads the same file. */
+    {
+        char cmd[8192], out[4096];
+        write_file("t.ini", "[transport]\nalpha = 1.5\n");
+        snprintf(cmd, sizeof cmd, "'%s' transport --config t.ini 2>&1", VG_CLI);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "CLI: bad config value exits 2");
+        vg_test(!strcmp(out, "vibrogas: error: t.ini:2: alpha must be in (0, 1], got 1.5\n"),
+                "CLI: one-line error naming file, line and key: %s", out);
+        write_file("t.ini", "alpha = 0.8\n");
+        snprintf(cmd, sizeof cmd, "'%s' transport --config t.ini --alpha 0.7 2>&1", VG_CLI);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "CLI: config + override exits 0");
+        vg_test(strstr(out, "\n0.69999999999999996,") != NULL, "CLI: command line wins: %s", out);
+        snprintf(cmd, sizeof cmd, "'%s' transport --config nope.ini 2>&1", VG_CLI);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "CLI: missing config file exits 2");
+    }
+
     /* The same reader on a string (the fuzzing entry point). */
     reset();
     const char text[] = "[dsmc]\nalpha=0.25\n";
