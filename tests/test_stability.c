@@ -238,6 +238,15 @@ static void two_exact_methods(void)
         vg_test(same, "wall %d: shooting and Chebyshev agree on existence", w);
         vg_test(worst < 1e-6, "wall %d: shooting vs Chebyshev max rel diff %.3g (at %g) < 1e-6", w,
                 worst, at);
+        /* Large xi*: both methods on the cut domain (u <= 3.5), k c on its plateau. */
+        for (double xs = 5.0; xs <= 20.0; xs += 7.5) {
+            vg_stability_point a = pt((vg_stability_wall)w, EXA, xs);
+            vg_stability_point b = pt((vg_stability_wall)w, CHE, xs);
+            vg_test_rel(a.k_c, b.k_c, 1e-6, "wall %d, xi* = %g: shooting = Chebyshev", w, xs);
+            double c = 4.0 * xs / (2.0 * xs + sinh(2.0 * xs)), c3 = 12.0 / (6.0 + sinh(6.0));
+            vg_test_rel(a.k_c * c, pt((vg_stability_wall)w, EXA, 3.0).k_c * c3, 1e-9,
+                        "wall %d: k c at xi* = %g equals k c at xi* = 3 (plateau)", w, xs);
+        }
     }
 }
 
@@ -305,7 +314,9 @@ static void mode_shape(void)
     const double phi_ref[6] = {0.5432, 0.6279, 0.7603, 0.9177, 0.9772, 1.0};
     const double rho_ref[6] = {0.2230, 0.3290, 0.5230, 0.8157, 0.9468, 1.0};
     double phi[6], dphi[6];
-    vg_test_int(vg_stability_mode(xs, p.k_c, 6, xi, phi, dphi), VG_OK, "mode computed");
+    double mm = 1.0;
+    vg_test_int(vg_stability_mode(VIB, xs, p.k_c, 6, xi, phi, dphi, &mm), VG_OK, "mode computed");
+    vg_test(mm < 1e-8, "log-derivative continuous at the matching point (%.2g)", mm);
     for (int i = 0; i < 6; ++i) {
         double ch = cosh(xs - xi[i]);
         vg_test_abs(phi[i], phi_ref[i], 5e-5, "phi(%g) = %g", xi[i], phi_ref[i]);
@@ -315,8 +326,8 @@ static void mode_shape(void)
     const struct {
         vg_stability_wall w;
         double xs;
-    } cs[3] = {{VIB, 1.015}, {VIB, 0.457}, {THE, 1.6}};
-    for (int c = 0; c < 3; ++c) {
+    } cs[5] = {{VIB, 1.015}, {VIB, 0.457}, {THE, 1.6}, {VIB, 3.0}, {THE, 5.0}};
+    for (int c = 0; c < 5; ++c) {
         vg_stability_point q = pt(cs[c].w, EXA, cs[c].xs);
         enum { N = 2001 };
         double *x = malloc(N * sizeof *x), *f = malloc(N * sizeof *f), *df = malloc(N * sizeof *df);
@@ -324,7 +335,13 @@ static void mode_shape(void)
         for (int i = 0; i < N; ++i)
             x[i] = i * h;
         x[N - 1] = cs[c].xs;
-        vg_test_int(vg_stability_mode(cs[c].xs, q.k_c, N, x, f, df), VG_OK, "mode on a grid");
+        double mis = 1.0, mis_off = 0.0, one = 0.0;
+        vg_test_int(vg_stability_mode(cs[c].w, cs[c].xs, q.k_c, N, x, f, df, &mis), VG_OK,
+                    "mode on a grid");
+        vg_test(mis < 1e-7, "matching residual %.2g at case %d", mis, c);
+        /* The same construction away from the eigenvalue must show a jump (the check can fail). */
+        vg_stability_mode(cs[c].w, cs[c].xs, 1.02 * q.k_c, 1, &one, &one, NULL, &mis_off);
+        vg_test(mis_off > 1e-3, "matching residual %.2g at 1.02 k_c, case %d", mis_off, c);
         for (int i = 2; i < N - 2; ++i) {
             double d2 = (-f[i + 2] + 16 * f[i + 1] - 30 * f[i] + 16 * f[i - 1] - f[i - 2]) /
                         (12 * h * h);
@@ -338,28 +355,23 @@ static void mode_shape(void)
         double dend = (25 * f[n] - 48 * f[n - 1] + 36 * f[n - 2] - 16 * f[n - 3] + 3 * f[n - 4]) /
                       (12 * h);
         vg_test_abs(dend, 0.0, 1e-9, "phi'(xi*) = 0 at case %d", c);
-        double bc = cs[c].w == THE ? f[0] : df[0] - tanh(cs[c].xs) * f[0];
+        /* Driving-wall condition from a one-sided difference of the returned phi values. */
+        double d0 = (-25 * f[0] + 48 * f[1] - 36 * f[2] + 16 * f[3] - 3 * f[4]) / (12 * h);
+        double bc = cs[c].w == THE ? f[0] : d0 - tanh(cs[c].xs) * f[0];
         vg_test_abs(bc, 0.0, 1e-8, "driving-wall condition holds at case %d (%.2g)", c, bc);
+        vg_test_abs(df[0], d0, 1e-8, "returned dphi(0) = difference of phi at case %d", c);
         /* Node structure: the physical branch is nodeless (ground state). */
         int nodes = 0;
         for (int i = 1; i < N; ++i)
-            if (f[i] <= 0.0)
+            if (f[i] < 0.0 || (f[i] == 0.0 && cs[c].xs - x[i] < 3.5))
                 nodes++;
         vg_test_int(nodes, 0, "no zero of phi in (0, xi*] at case %d", c);
-        if (cs[c].w == VIB)
-            vg_test(f[0] > 0.0, "vibrating: phi(0) > 0");
+        if (cs[c].w == VIB && cs[c].xs < 3.5)
+            vg_test(f[0] > 0.0, "vibrating: phi(0) = %.3g > 0", f[0]);
         free(x);
         free(f);
         free(df);
     }
-    /* The next eigen-branch (one node) gives a smaller k: Chebyshev's second eigenvalue is not
-     * available through the API, so check the Sturm property directly: at k slightly above k_c
-     * phi has no node and the Robin residual has the sign of k > k_c. */
-    double xi0 = 0.0, f0, d0, f1, d1;
-    vg_stability_mode(1.015, p.k_c * 1.01, 1, &xi0, &f0, &d0);
-    vg_stability_mode(1.015, p.k_c * 0.99, 1, &xi0, &f1, &d1);
-    vg_test((d0 - tanh(1.015) * f0) * (d1 - tanh(1.015) * f1) < 0.0,
-            "Robin residual changes sign across k_c");
 }
 
 static void errors(void)
@@ -374,7 +386,8 @@ static void errors(void)
                 "bad method rejected");
     vg_test(strlen(vg_errmsg()) > 0, "error message set");
     double x = 2.0, f;
-    vg_test_int(vg_stability_mode(1.0, 0.5, 1, &x, &f, NULL), VG_EINVAL, "mode point outside");
+    vg_test_int(vg_stability_mode(VIB, 1.0, 0.5, 1, &x, &f, NULL, NULL), VG_EINVAL,
+                "mode point outside");
     vg_test(isnan(vg_stability_k0(-1.0)) && isnan(vg_stability_k1(0.0)), "k0, k1 NaN outside");
     vg_test(!strcmp(vg_stability_case_name(VG_STABILITY_CASE_B), "b") &&
                 !strcmp(vg_stability_case_name(VG_STABILITY_NONE), "none"),

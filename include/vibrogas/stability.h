@@ -79,14 +79,20 @@ VG_API vg_status vg_stability_point_eval(vg_stability_wall wall, vg_stability_me
                                          double xi_star, vg_stability_point *out);
 
 /**
- * Exact eigenfunction at separation constant @p k: integrates phi'' = -f phi
- * from xi* (phi = 1, phi' = 0) towards 0 with GSL's rk8pd (rtol 1e-12) and
- * stores phi and dphi/dxi at the @p n points @p xi (any order, each in
- * [0, xi*]). @p dphi may be NULL. Pass k = k_c of an exact point to get the
- * neutral mode (normalised to phi(xi*) = 1). VG_EINVAL for bad arguments.
+ * Exact eigenfunction for @p wall at separation constant @p k, stored at the
+ * @p n points @p xi (any order, each in [0, xi*]) as phi and dphi/dxi
+ * (@p dphi may be NULL), normalised to phi(xi*) = 1. Two-sided shooting with
+ * GSL's rk8pd: phi'' = -f phi from xi* (phi = 1, phi' = 0) to the turning
+ * point, and a log-Pruefer form from the driving wall (its boundary condition)
+ * inwards, scaled to match phi there; beyond u = xi* - xi = 3.5 the mode is
+ * below exp(-29) of its maximum and is returned as 0. At an eigenvalue
+ * (k = k_c of an exact point) phi'/phi is continuous: @p mismatch (may be
+ * NULL) receives its relative jump at the matching point, ~0 at k_c and
+ * O(1) elsewhere. VG_EINVAL for bad arguments.
  */
-VG_API vg_status vg_stability_mode(double xi_star, double k, size_t n, const double *xi,
-                                   double *phi, double *dphi);
+VG_API vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, size_t n,
+                                   const double *xi, double *phi, double *dphi,
+                                   double *mismatch);
 
 /** WKB phase integrals at (xi*, k), in the paper's notation (NaN where not defined). */
 typedef struct vg_stability_wkb_integrals {

@@ -29,7 +29,9 @@ static size_t cheb_order(double xs)
 
 vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point *out)
 {
-    size_t N = cheb_order(xs), np = N + 1, ni = N - 1;
+    /* Domain u in [0, lu], lu = min(xi*, STAB_U_TRUNC) (see stability_impl.h). */
+    const double lu = xs < STAB_U_TRUNC ? xs : STAB_U_TRUNC;
+    size_t N = cheb_order(lu), np = N + 1, ni = N - 1;
     double pi = 3.14159265358979323846;
     double *x = malloc(np * sizeof *x), *D = malloc(np * np * sizeof *D),
            *D2 = malloc(np * np * sizeof *D2);
@@ -41,12 +43,12 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
         st = VG_FAIL(VG_ENOMEM, "Chebyshev collocation with N = %zu", N);
         goto done;
     }
-    /* Nodes x_j = cos(pi j / N) on [-1, 1]; xi = xi* (x + 1) / 2, so j = 0 is xi = xi*. */
+    /* Nodes x_j = cos(pi j / N) on [-1, 1]; u = lu (1 - x) / 2, so j = 0 is u = 0 (xi = xi*). */
     for (size_t j = 0; j < np; ++j)
         x[j] = cos(pi * (double)j / (double)N);
     /* Differentiation matrix (Trefethen, Spectral Methods in MATLAB, cheb.m), scaled to xi,
      * with the diagonal from the negative row sums. */
-    double scale = 2.0 / xs;
+    double scale = 2.0 / lu;
     for (size_t i = 0; i < np; ++i) {
         double ci = (i == 0 || i == N) ? 2.0 : 1.0, rs = 0.0;
         for (size_t j = 0; j < np; ++j) {
@@ -98,7 +100,7 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
     double c = 4.0 * xs / (2.0 * xs + sinh(2.0 * xs));
     for (size_t r = 0; r < ni; ++r) {
         size_t i = r + 1;
-        double u = xs - 0.5 * xs * (x[i] + 1.0), chu = cosh(u);
+        double u = lu - 0.5 * lu * (x[i] + 1.0), chu = cosh(u);
         double K = c * chu * chu, w = 1.0 / (K * K);
         for (size_t m = 0; m < ni; ++m) {
             size_t j = m + 1;

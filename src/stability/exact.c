@@ -33,8 +33,8 @@ static vg_status pruefer_end(const stab_prm *p, gsl_odeiv2_driver *d, double *w_
 {
     double u = 0.0, y[1] = {0.5 * 3.14159265358979323846};
     gsl_odeiv2_driver_reset(d);
-    gsl_odeiv2_driver_reset_hstart(d, 1e-3 * p->xs);
-    int rc = gsl_odeiv2_driver_apply(d, &u, p->xs, y);
+    gsl_odeiv2_driver_reset_hstart(d, 1e-3 * p->lu);
+    int rc = gsl_odeiv2_driver_apply(d, &u, p->lu, y);
     if (rc != GSL_SUCCESS)
         return VG_FAIL(VG_EGSL, "Pruefer shooting at xi* = %g, k = %g: %s", p->xs, p->k,
                        gsl_strerror(rc));
@@ -148,7 +148,7 @@ done:
     return st;
 }
 
-/* Linear ODE in u: y = (phi, dphi/du), phi_uu = -f phi. */
+/* Linear ODE in u: y = (phi, dphi/du), phi_uu = -f phi (forward part, oscillatory side). */
 static int mode_rhs(double u, const double y[], double dydu[], void *vp)
 {
     const stab_prm *p = vp;
@@ -157,11 +157,23 @@ static int mode_rhs(double u, const double y[], double dydu[], void *vp)
     return GSL_SUCCESS;
 }
 
-vg_status vg_stability_mode(double xi_star, double k, size_t n, const double *xi, double *phi,
-                            double *dphi)
+/* Log-Pruefer ODE in u: y = (w, ln rho), phi = rho sin w, dphi/dxi = rho cos w. Used from the
+ * driving wall inwards, where the mode grows by exp(int h): ln rho cannot overflow. */
+static int logpruefer_rhs(double u, const double y[], double dydu[], void *vp)
 {
-    if (!(xi_star > 0.0 && xi_star <= 20.0) || !(k >= 0.0 && isfinite(k)) || (n && (!xi || !phi)))
-        return VG_FAIL(VG_EINVAL, "mode needs 0 < xi* <= 20, k >= 0 and arrays, got %g, %g",
+    const stab_prm *p = vp;
+    double f = stab_f(p, u), sw = sin(y[0]), cw = cos(y[0]);
+    dydu[0] = -(cw * cw + f * sw * sw);
+    dydu[1] = -(1.0 - f) * sw * cw;
+    return GSL_SUCCESS;
+}
+
+vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, size_t n,
+                            const double *xi, double *phi, double *dphi, double *mismatch)
+{
+    if (!(xi_star > 0.0 && xi_star <= 20.0) || !(k >= 0.0 && isfinite(k)) ||
+        (n && (!xi || !phi)) || (wall != VG_STABILITY_VIBRATING && wall != VG_STABILITY_THERMAL))
+        return VG_FAIL(VG_EINVAL, "mode needs a wall, 0 < xi* <= 20, k >= 0 and arrays, got %g, %g",
                        xi_star, k);
     for (size_t i = 0; i < n; ++i)
         if (!(xi[i] >= 0.0 && xi[i] <= xi_star))
@@ -169,7 +181,7 @@ vg_status vg_stability_mode(double xi_star, double k, size_t n, const double *xi
     size_t *idx = malloc((n ? n : 1) * sizeof *idx);
     if (!idx)
         return VG_FAIL(VG_ENOMEM, "mode: %zu points", n);
-    /* Insertion sort by descending xi (no global state: thread-safe). */
+    /* Insertion sort by ascending u = xi* - xi. */
     for (size_t i = 0; i < n; ++i) {
         size_t j = i;
         while (j > 0 && xi[idx[j - 1]] < xi[i]) {
@@ -180,32 +192,99 @@ vg_status vg_stability_mode(double xi_star, double k, size_t n, const double *xi
     }
     stab_prm p;
     stab_prm_init(&p, xi_star, k);
-    gsl_odeiv2_system sys = {mode_rhs, NULL, 2, &p};
-    gsl_odeiv2_driver *d =
-        gsl_odeiv2_driver_alloc_y_new(&sys, gsl_odeiv2_step_rk8pd, 1e-3 * xi_star, 1e-14, 1e-12);
-    if (!d) {
-        free(idx);
-        return VG_FAIL(VG_ENOMEM, "allocating an ODE driver");
-    }
-    gsl_odeiv2_driver_set_nmax(d, 1000000);
-    double u = 0.0, y[2] = {1.0, 0.0};
+    /* Matching point: the turning point (clamped), where the mode is O(1) and nodeless. */
+    double um = p.kc2 > 0.0 ? pow(2.0 / p.kc2, 1.0 / 6.0) : INFINITY;
+    um = um <= 1.0 ? 0.0 : fmin(acosh(um), p.lu);
+    gsl_odeiv2_system fs = {mode_rhs, NULL, 2, &p}, bs = {logpruefer_rhs, NULL, 2, &p};
+    gsl_odeiv2_driver *df =
+        gsl_odeiv2_driver_alloc_y_new(&fs, gsl_odeiv2_step_rk8pd, 1e-3 * p.lu, 1e-14, 1e-12);
+    gsl_odeiv2_driver *db =
+        gsl_odeiv2_driver_alloc_y_new(&bs, gsl_odeiv2_step_rk8pd, -1e-3 * p.lu, 1e-13, 1e-13);
     vg_status st = VG_OK;
-    for (size_t m = 0; m < n; ++m) {
-        size_t i = idx[m];
-        double ui = xi_star - xi[i];
-        if (ui > u) {
-            int rc = gsl_odeiv2_driver_apply(d, &u, ui, y);
-            if (rc != GSL_SUCCESS) {
-                st = VG_FAIL(VG_EGSL, "mode integration at xi* = %g, k = %g: %s", xi_star, k,
-                             gsl_strerror(rc));
-                break;
-            }
-        }
-        phi[i] = y[0];
-        if (dphi)
-            dphi[i] = -y[1]; /* d/dxi = -d/du */
+    if (!df || !db) {
+        st = VG_FAIL(VG_ENOMEM, "allocating an ODE driver");
+        goto done;
     }
-    gsl_odeiv2_driver_free(d);
+    gsl_odeiv2_driver_set_nmax(df, 1000000);
+    gsl_odeiv2_driver_set_nmax(db, 1000000);
+    /* Forward part from the elastic wall: phi = 1, phi' = 0, up to u_m. */
+    double u = 0.0, y[2] = {1.0, 0.0};
+    size_t m = 0;
+    for (; m < n && xi_star - xi[idx[m]] <= um; ++m) {
+        double ui = xi_star - xi[idx[m]];
+        int rc = ui > u ? gsl_odeiv2_driver_apply(df, &u, ui, y) : GSL_SUCCESS;
+        if (rc != GSL_SUCCESS) {
+            st = VG_FAIL(VG_EGSL, "mode (forward) at xi* = %g, k = %g: %s", xi_star, k,
+                         gsl_strerror(rc));
+            goto done;
+        }
+        phi[idx[m]] = y[0];
+        if (dphi)
+            dphi[idx[m]] = -y[1]; /* d/dxi = -d/du */
+    }
+    if (um > u) {
+        int rc = gsl_odeiv2_driver_apply(df, &u, um, y);
+        if (rc != GSL_SUCCESS) {
+            st = VG_FAIL(VG_EGSL, "mode (forward) at xi* = %g, k = %g: %s", xi_star, k,
+                         gsl_strerror(rc));
+            goto done;
+        }
+    }
+    /* Backward part from the driving wall (or from the cut u = lu, where the mode is below
+     * exp(-29) of its maximum and any condition gives the same solution, see stability_impl.h),
+     * inwards to u_m: the mode grows in this direction, so the integration is stable. The tail
+     * points (u > u_m) are visited in descending u; their (w, ln rho) go to phi/dphi for now. */
+    double w0 = wall == VG_STABILITY_THERMAL ? 0.0 : atan(1.0 / p.t);
+    double ub = p.lu, yb[2] = {w0, 0.0};
+    double *lr = malloc((n - m + 1) * sizeof *lr); /* ln rho of the tail points */
+    if (!lr) {
+        st = VG_FAIL(VG_ENOMEM, "mode: %zu points", n);
+        goto done;
+    }
+    for (size_t q = n; q-- > m;) {
+        size_t i = idx[q];
+        double ui = xi_star - xi[i];
+        if (ui > p.lu) { /* beyond the cut: the mode is negligible there */
+            lr[q - m] = -INFINITY;
+            phi[i] = 0.0;
+            continue;
+        }
+        int rc = ui < ub ? gsl_odeiv2_driver_apply(db, &ub, ui, yb) : GSL_SUCCESS;
+        if (rc != GSL_SUCCESS) {
+            free(lr);
+            st = VG_FAIL(VG_EGSL, "mode (backward) at xi* = %g, k = %g: %s", xi_star, k,
+                         gsl_strerror(rc));
+            goto done;
+        }
+        lr[q - m] = yb[1];
+        phi[i] = yb[0]; /* the angle, converted below */
+    }
+    if (um < ub) {
+        int rc = gsl_odeiv2_driver_apply(db, &ub, um, yb);
+        if (rc != GSL_SUCCESS) {
+            free(lr);
+            st = VG_FAIL(VG_EGSL, "mode (backward) at xi* = %g, k = %g: %s", xi_star, k,
+                         gsl_strerror(rc));
+            goto done;
+        }
+    }
+    /* Scale the backward solution to phi(u_m) of the forward one. */
+    double sb = sin(yb[0]), cb = cos(yb[0]);
+    double lnS = log(fabs(y[0])) - yb[1] - log(fabs(sb));
+    double sgn = (y[0] < 0.0) != (sb < 0.0) ? -1.0 : 1.0;
+    if (mismatch) /* jump of the log-derivative (dphi/dxi) / phi at u_m, relative */
+        *mismatch = fabs(-y[1] / y[0] - cb / sb) / fmax(1.0, fabs(cb / sb));
+    for (size_t q = m; q < n; ++q) {
+        size_t i = idx[q];
+        double r = sgn * exp(lr[q - m] + lnS), w = phi[i];
+        phi[i] = isfinite(lr[q - m]) ? r * sin(w) : 0.0;
+        if (dphi)
+            dphi[i] = isfinite(lr[q - m]) ? r * cos(w) : 0.0;
+    }
+    free(lr);
+done:
+    gsl_odeiv2_driver_free(df);
+    gsl_odeiv2_driver_free(db);
     free(idx);
     return st;
 }

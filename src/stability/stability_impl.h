@@ -21,7 +21,17 @@ typedef struct stab_prm {
     double kc2; /* (k c)^2 */
     double t;   /* tanh xi* (Robin coefficient of Eq. 3.7) */
     double s;   /* 3 tanh xi* / cosh^2 xi*: WKB amplitude term at xi = 0 (physics.md 4.3) */
+    double lu;  /* length in u the exact solvers integrate over: min(xi*, STAB_U_TRUNC) */
 } stab_prm;
+
+/*
+ * Exact solvers cut the domain at u = STAB_U_TRUNC when xi* is larger. In
+ * u, f depends on xi* only through k c, and for xi* >= 3 the neutral mode is
+ * evanescent beyond u ~ 0.8 with int h > 29 up to u = 3.5 (k c -> 0.5656):
+ * the driving-wall condition then changes k c by a relative amount of order
+ * exp(-2 int h) < 1e-60, far below round-off (docs/stability.md).
+ */
+#define STAB_U_TRUNC 3.5
 
 static inline void stab_prm_init(stab_prm *p, double xs, double k)
 {
@@ -32,6 +42,7 @@ static inline void stab_prm_init(stab_prm *p, double xs, double k)
     p->kc2 = (k * p->c) * (k * p->c);
     p->t = tanh(xs);
     p->s = 3.0 * p->t / (ch * ch);
+    p->lu = xs < STAB_U_TRUNC ? xs : STAB_U_TRUNC;
 }
 
 /* f at u = xi* - xi. */
