@@ -1,0 +1,144 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Exact DSMC restarts: the engine's complete state as checkpoint records, and back. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dsmc_impl.h"
+#include "vibrogas/restart.h"
+
+#define T_CFGD VG_CKPT_TAG('D', 'C', 'F', 'D') /* config doubles */
+#define T_CFGU VG_CKPT_TAG('D', 'C', 'F', 'U') /* config integers */
+#define T_GEOM VG_CKPT_TAG('D', 'G', 'E', 'O') /* resolved sizes, to detect a different build */
+#define T_CNTS VG_CKPT_TAG('D', 'C', 'N', 'T') /* step, collisions, candidates, wall hits */
+#define T_SUMS VG_CKPT_TAG('D', 'S', 'U', 'M') /* dissipated, wall energy, wall momentum, dt */
+#define T_X    VG_CKPT_TAG('D', 'P', 'X', ' ')
+#define T_Y    VG_CKPT_TAG('D', 'P', 'Y', ' ')
+#define T_VX   VG_CKPT_TAG('D', 'V', 'X', ' ')
+#define T_VY   VG_CKPT_TAG('D', 'V', 'Y', ' ')
+#define T_GMAX VG_CKPT_TAG('D', 'G', 'M', 'X')
+#define T_REM  VG_CKPT_TAG('D', 'R', 'E', 'M')
+#define T_STRT VG_CKPT_TAG('D', 'S', 'T', 'A')
+
+enum { N_CFGD = 9, N_CFGU = 4, N_GEOM = 4, N_CNTS = 4, N_SUMS = 4 };
+
+vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
+{
+    const vg_dsmc_config *c = &s->cfg;
+    const double cfgd[N_CFGD] = {c->alpha,  c->lx,        c->ly,      c->wall.v_b, c->wall.t_wall,
+                                 c->ppc,    c->cell_frac, c->dt_frac, c->t_init};
+    /* The seed actually used, so that a run seeded from the OS continues its own streams. */
+    const uint64_t cfgu[N_CFGU] = {(uint64_t)c->wall.kind, (uint64_t)c->n_particles, s->seed,
+                                   (uint64_t)c->n_threads};
+    const uint64_t geom[N_GEOM] = {(uint64_t)s->n, (uint64_t)s->ncx, (uint64_t)s->ncy,
+                                   (uint64_t)s->n_blocks};
+    const uint64_t cnts[N_CNTS] = {s->step, s->collisions, s->candidates, s->ledger.hits};
+    const double sums[N_SUMS] = {s->dissipated, s->ledger.energy, s->ledger.momentum, s->dt};
+    vg_ckpt_add_doubles(w, T_CFGD, cfgd, N_CFGD);
+    vg_ckpt_add_u64s(w, T_CFGU, cfgu, N_CFGU);
+    vg_ckpt_add_u64s(w, T_GEOM, geom, N_GEOM);
+    vg_ckpt_add_u64s(w, T_CNTS, cnts, N_CNTS);
+    vg_ckpt_add_doubles(w, T_SUMS, sums, N_SUMS);
+    vg_ckpt_add_doubles(w, T_X, s->x, s->n);
+    vg_ckpt_add_doubles(w, T_Y, s->y, s->n);
+    vg_ckpt_add_doubles(w, T_VX, s->vx, s->n);
+    vg_ckpt_add_doubles(w, T_VY, s->vy, s->n);
+    vg_ckpt_add_doubles(w, T_GMAX, s->gmax, s->nc);
+    vg_ckpt_add_doubles(w, T_REM, s->rem, s->nc);
+    return vg_ckpt_add(w, T_STRT, s->start, (s->nc + 1) * sizeof *s->start);
+}
+
+vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
+{
+    *out = NULL;
+    double cfgd[N_CFGD], sums[N_SUMS];
+    uint64_t cfgu[N_CFGU], geom[N_GEOM], cnts[N_CNTS];
+    vg_status rc;
+    if ((rc = vg_ckpt_get_doubles(r, T_CFGD, cfgd, N_CFGD)) != VG_OK ||
+        (rc = vg_ckpt_get_u64s(r, T_CFGU, cfgu, N_CFGU)) != VG_OK ||
+        (rc = vg_ckpt_get_u64s(r, T_GEOM, geom, N_GEOM)) != VG_OK ||
+        (rc = vg_ckpt_get_u64s(r, T_CNTS, cnts, N_CNTS)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_SUMS, sums, N_SUMS)) != VG_OK)
+        return rc;
+    vg_dsmc_config c = vg_dsmc_config_default();
+    c.alpha = cfgd[0];
+    c.lx = cfgd[1];
+    c.ly = cfgd[2];
+    c.wall.v_b = cfgd[3];
+    c.wall.t_wall = cfgd[4];
+    c.ppc = cfgd[5];
+    c.cell_frac = cfgd[6];
+    c.dt_frac = cfgd[7];
+    c.t_init = cfgd[8];
+    if (cfgu[0] > (uint64_t)VG_WALL_PERIODIC || cfgu[1] > VG_DSMC_MAX_PARTICLES || cfgu[2] == 0 ||
+        cfgu[3] > 1024)
+        return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: invalid configuration record");
+    c.wall.kind = (vg_wall_kind)cfgu[0];
+    c.n_particles = (size_t)cfgu[1];
+    c.seed = cfgu[2];
+    c.n_threads = n_threads > 0 ? n_threads : (int)cfgu[3];
+    /* The simulation is rebuilt from its configuration (sizes, dt, cells), then its state is
+     * replaced by the saved one. A different resolved geometry means a different build. */
+    vg_dsmc *s = NULL;
+    if ((rc = vg_dsmc_new(&c, &s)) != VG_OK)
+        return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: saved configuration rejected: %s",
+                       vg_errmsg());
+    if (geom[0] != s->n || geom[1] != s->ncx || geom[2] != s->ncy || geom[3] != s->n_blocks ||
+        memcmp(&sums[3], &s->dt, sizeof s->dt) != 0) {
+        vg_dsmc_free(s);
+        return VG_FAIL(VG_EFORMAT,
+                       "DSMC checkpoint: saved run had %llu particles, %llux%llu cells; this "
+                       "build resolves the same configuration differently",
+                       (unsigned long long)geom[0], (unsigned long long)geom[1],
+                       (unsigned long long)geom[2]);
+    }
+    if ((rc = vg_ckpt_get_doubles(r, T_X, s->x, s->n)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_Y, s->y, s->n)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_VX, s->vx, s->n)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_VY, s->vy, s->n)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_GMAX, s->gmax, s->nc)) != VG_OK ||
+        (rc = vg_ckpt_get_doubles(r, T_REM, s->rem, s->nc)) != VG_OK ||
+        (rc = vg_ckpt_get(r, T_STRT, s->start, (s->nc + 1) * sizeof *s->start)) != VG_OK) {
+        vg_dsmc_free(s);
+        return rc;
+    }
+    s->step = cnts[0];
+    s->collisions = cnts[1];
+    s->candidates = cnts[2];
+    s->ledger.hits = cnts[3];
+    s->dissipated = sums[0];
+    s->ledger.energy = sums[1];
+    s->ledger.momentum = sums[2];
+    /* Saved state passed its checksum; its invariants are checked all the same. */
+    if ((rc = vg_dsmc_check(s)) != VG_OK) {
+        char msg[256];
+        snprintf(msg, sizeof msg, "%s", vg_errmsg());
+        vg_dsmc_free(s);
+        return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: inconsistent state: %s", msg);
+    }
+    *out = s;
+    return VG_OK;
+}
+
+vg_status vg_dsmc_save(const vg_dsmc *s, const char *path)
+{
+    vg_ckpt_writer *w = NULL;
+    vg_status rc = vg_ckpt_writer_open(path, VG_CKPT_KIND_DSMC, &w);
+    if (rc != VG_OK)
+        return rc;
+    vg_dsmc_save_to(s, w);
+    return vg_ckpt_writer_commit(w);
+}
+
+vg_status vg_dsmc_load(const char *path, vg_dsmc **out)
+{
+    *out = NULL;
+    vg_ckpt_reader *r = NULL;
+    vg_status rc = vg_ckpt_reader_open(path, VG_CKPT_KIND_DSMC, &r);
+    if (rc != VG_OK)
+        return rc;
+    rc = vg_dsmc_load_from(r, 0, out);
+    vg_ckpt_reader_free(r);
+    return rc;
+}
