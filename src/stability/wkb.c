@@ -339,22 +339,23 @@ vg_status stab_wkb_point(vg_stability_wall wall, double xs, vg_stability_point *
 
 /* ---- integrals for the public API (and the qaws cross-check) ---- */
 
+/* -df/du at the turning point: the limit of f / (u_t - u) as u -> u_t (f' from Eq. 3.13). */
+static double slope_at_turning_point(const wkb_ctx *w)
+{
+    double ch = cosh(w->ut);
+    return 4.0 * tanh(w->ut) * (1.0 / (ch * ch) + w->p.kc2 * ch * ch * ch * ch);
+}
 static double w_theta(double u, void *vp) /* sqrt f = sqrt(u_t - u) * w(u) */
 {
     const wkb_ctx *w = vp;
     double d = w->ut - u;
-    return d > 0.0 ? sqrt(fmax(stab_f(&w->p, u), 0.0) / d) : sqrt(fabs(
-        /* limit u -> u_t: f / (u_t - u) -> -df/du(u_t) */
-        4.0 * tanh(w->ut) * (1.0 / (cosh(w->ut) * cosh(w->ut)) +
-                             w->p.kc2 * pow(cosh(w->ut), 4.0))));
+    return sqrt(d > 0.0 ? fmax(stab_f(&w->p, u), 0.0) / d : slope_at_turning_point(w));
 }
 static double w_j0(double u, void *vp) /* sqrt(-f) = sqrt(u - u_t) * w(u) */
 {
     const wkb_ctx *w = vp;
     double d = u - w->ut;
-    return d > 0.0 ? sqrt(fmax(-stab_f(&w->p, u), 0.0) / d)
-                   : sqrt(4.0 * tanh(w->ut) *
-                          (1.0 / (cosh(w->ut) * cosh(w->ut)) + w->p.kc2 * pow(cosh(w->ut), 4.0)));
+    return sqrt(d > 0.0 ? fmax(-stab_f(&w->p, u), 0.0) / d : slope_at_turning_point(w));
 }
 static double w_plain_g(double u, void *vp)
 {
