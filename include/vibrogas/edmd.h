@@ -143,6 +143,15 @@ VG_API vg_status vg_edmd_check_overlaps(const vg_edmd *sim, double tol, double *
  */
 VG_API vg_status vg_edmd_set_velocities(vg_edmd *sim, const double *vx, const double *vy);
 
+/**
+ * Replaces the whole state at the current time (arrays of length N): positions
+ * inside the allowed range, finite velocities, then re-predicts all events.
+ * VG_EINVAL (state unchanged) for out-of-range or non-finite values; VG_EPHYS
+ * if two disks overlap (the simulation is then unusable).
+ */
+VG_API vg_status vg_edmd_set_state(vg_edmd *sim, const double *x, const double *y, const double *vx,
+                                   const double *vy);
+
 /** Bytes of heap memory held by the simulation. */
 VG_API size_t vg_edmd_memory(const vg_edmd *sim);
 

@@ -44,6 +44,7 @@ void vg_cal_reset(vg_cal *c, double t0, double w)
     for (uint32_t b = 0; b <= c->nb; ++b)
         c->head[b] = CAL_NONE;
     c->n_heap = 0;
+    c->n_in_slots = 0;
     c->t0 = t0;
     c->w = w > 0 ? w : 1.0;
     c->cur = 0;
@@ -136,6 +137,8 @@ static void list_push(vg_cal *c, uint32_t b, uint32_t id)
     c->head[b] = id;
     c->bucket[id] = b;
     c->loc[id] = CAL_IN_LIST;
+    if (b != c->nb)
+        c->n_in_slots++;
 }
 
 static void list_remove(vg_cal *c, uint32_t id)
@@ -148,6 +151,8 @@ static void list_remove(vg_cal *c, uint32_t id)
     if (nx != CAL_NONE)
         c->prev[nx] = pv;
     c->loc[id] = CAL_NONE;
+    if (b != c->nb)
+        c->n_in_slots--;
 }
 
 /* Files id (absent) by its key: heap if in the current bucket or earlier, else its bucket. */
@@ -201,11 +206,10 @@ static void refile_overflow(vg_cal *c)
 /* Advances the current bucket until the heap is non-empty (or everything is empty). */
 static void refill(vg_cal *c)
 {
-    uint32_t scanned = 0;
     int force = 0;
     while (c->n_heap == 0) {
-        if (scanned > c->nb) {
-            /* A whole cycle of empty buckets: jump to the earliest overflow key. */
+        if (c->n_in_slots == 0) {
+            /* No bucket holds anything: jump straight to the earliest overflow key. */
             uint32_t h = c->head[c->nb];
             if (h == CAL_NONE)
                 return; /* calendar empty */
@@ -215,12 +219,11 @@ static void refill(vg_cal *c)
             if (!isfinite(tmin))
                 return; /* only never-happening events left */
             uint64_t b = bucket_of(c, tmin);
-            c->cur = b > 0 ? b - 1 : 0;
-            scanned = 0;
+            if (b > c->cur + 1)
+                c->cur = b - 1;
             force = 1;
         }
         c->cur++;
-        scanned++;
         /* Each time the window has moved on by a full cycle, re-file the overflow. */
         if (c->cur % c->nb == 0 || force) {
             refile_overflow(c);
@@ -232,6 +235,7 @@ static void refill(vg_cal *c)
         while (i != CAL_NONE) {
             uint32_t nx = c->next[i];
             c->loc[i] = CAL_NONE;
+            c->n_in_slots--;
             heap_push(c, i, c->key[i]);
             i = nx;
         }

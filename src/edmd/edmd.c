@@ -699,6 +699,8 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     if (ell == 0) {
         double nbar = c.n_particles / (c.lx * c.ly);
         ell = fmax(1.0, 0.35 / (2.0 * sqrt(2.0) * nbar) + 0.5);
+        if (periodic) /* at least 3 cells each way (distinct neighbour images) */
+            ell = fmin(ell, fmin(c.lx, c.ly) / 3.0);
     }
     double ncx_d = floor(c.lx / ell), ncy_d = floor(c.ly / ell);
     if (ncx_d < 1)
@@ -874,6 +876,37 @@ vg_status vg_edmd_set_velocities(vg_edmd *s, const double *vx, const double *vy)
     }
     predict_everything(s);
     return VG_OK;
+}
+
+vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const double *vx, const double *vy)
+{
+    for (uint32_t i = 0; i < s->n; ++i) {
+        if (!isfinite(x[i]) || !isfinite(y[i]) || !isfinite(vx[i]) || !isfinite(vy[i]))
+            return VG_FAIL(VG_EINVAL, "state of disk %u is not finite", (unsigned)i);
+        if (s->periodic ? (x[i] < 0 || x[i] >= s->lx || y[i] < 0 || y[i] >= s->ly)
+                        : (x[i] < s->lo_x || x[i] > s->hi_x || y[i] < s->lo_y || y[i] > s->hi_y))
+            return VG_FAIL(VG_EINVAL, "disk %u at (%g, %g) is outside the allowed range", (unsigned)i, x[i],
+                           y[i]);
+    }
+    for (size_t c = 0; c < (size_t)s->ncx * s->ncy; ++c)
+        s->head[c] = NONE;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        edmd_particle *p = &s->p[i];
+        p->x = x[i];
+        p->y = y[i];
+        p->vx = vx[i];
+        p->vy = vy[i];
+        p->t = s->now;
+        p->t_last = -INFINITY;
+        p->rapid = 0;
+        uint32_t cx = cell_coord(p->x, s->cwx, s->ncx), cy = cell_coord(p->y, s->cwy, s->ncy);
+        cell_insert(s, i, cy * s->ncx + cx);
+    }
+    predict_everything(s);
+    vg_status rc = vg_edmd_check_overlaps(s, 1e-12, NULL);
+    if (rc)
+        s->failed = rc;
+    return rc;
 }
 
 size_t vg_edmd_memory(const vg_edmd *s)

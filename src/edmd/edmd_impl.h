@@ -35,6 +35,7 @@ typedef struct vg_cal {
     uint32_t n_heap;
     uint32_t *head;    /* nb + 1 list heads (last one = overflow) */
     uint32_t nb;       /* number of buckets (>= 1) */
+    uint32_t n_in_slots; /* ids in the nb bucket lists (overflow not counted) */
     double w;          /* bucket width */
     double t0;         /* time origin of bucket 0 */
     uint64_t cur;      /* absolute index of the current bucket: keys with index <= cur are in the heap */
