@@ -9,6 +9,7 @@
 
 #include "cli/cli.h"
 #include "vg_test.h"
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/io.h"
 
 /* The tool's globals live in main.c, which this test does not link. */
@@ -259,6 +260,106 @@ int main(void)
                 "unwritable directory is an error at start");
     vg_test_int(cli_prepare_resume("fresh/run"), VG_EXIT_OK, "resume directory accepted");
     vg_test_int(cli_prepare_resume("nowhere"), VG_EXIT_RUNTIME, "missing resume directory");
+
+    /* Resolved options round-trip through their text form, bit for bit. */
+    {
+        parse("--alpha 0.1 --particles 7 --out a/b --grid 3:5 -v --wall thermal");
+        alpha = 0.1 + 0.2; /* a value whose shortest text is not its %g form */
+        size_t nd = 0;
+        char **dump = cli_opts_dump(opts, N_OPTS, &nd);
+        vg_test(dump != NULL && nd == 6, "dump of the given options (%zu)", nd);
+        double a0 = alpha;
+        char *argv[16];
+        static char name[] = "dsmc";
+        argv[0] = name;
+        for (size_t i = 0; dump && i < nd && i < 14; ++i)
+            argv[i + 1] = dump[i];
+        reset();
+        vg_test_int(cli_parse("dsmc", opts, N_OPTS, (int)nd + 1, argv), CLI_PARSE_OK,
+                    "dump parses back");
+        vg_test(memcmp(&alpha, &a0, sizeof a0) == 0 && n_part == 7 && !strcmp(out_dir, "a/b") &&
+                    grid[0] == 3 && grid[1] == 5 && verbose == 1 && wall == 1,
+                "every value restored exactly");
+        free(dump);
+    }
+
+    /* Checkpoint + resume through the run-control helper (no engine: one record of state). */
+    {
+        static cli_run run;
+        static const char *outd;
+        static cli_opt ropts[] = {
+            {"alpha", 0, CLI_DOUBLE, &alpha, "A", "", CLI_LO_OPEN | CLI_HI_CLOSED, 0, 1, NULL, 0},
+            {"t-end", 0, CLI_DOUBLE, &checkpoint_every, "T", "", CLI_LO_OPEN, 0, 0, NULL, 0},
+            {"out", 0, CLI_STRING, &outd, "DIR", "", 0, 0, 0, NULL, 0},
+            CLI_RUN_OPTS(&run),
+        };
+        const size_t nr = sizeof ropts / sizeof ropts[0];
+        const char *const may_change[] = {"t-end", NULL};
+        static char a0[] = "dsmc", a1[] = "--alpha=0.37", a2[] = "--out=rc", a3[] = "--t-end=4";
+        static char a4[] = "--checkpoint-every=0.5";
+        char *av[] = {a0, a1, a2, a3, a4, NULL};
+        vg_ckpt_reader *rd = NULL;
+        vg_test_int(cli_parse("dsmc", ropts, nr, 5, av), CLI_PARSE_OK, "run options parse");
+        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 5, av, &outd, VG_CKPT_TAG('T', 'E', 'S',
+                    'T'), may_change, &rd), VG_EXIT_OK, "fresh run starts");
+        vg_test(rd == NULL && vg_io_exists("rc"), "fresh: no reader, directory made");
+        vg_test(!cli_run_due(&run, 0.49) && cli_run_due(&run, 0.5) && !cli_run_due(&run, 0.7) &&
+                    cli_run_due(&run, 1.2) && !cli_run_due(&run, 1.4),
+                "checkpoints due at multiples of --checkpoint-every");
+        vg_test_int(cli_run_save(&run, outd, VG_CKPT_TAG('T', 'E', 'S', 'T'), "dsmc", ropts, nr,
+                                 NULL, NULL),
+                    VG_EXIT_OK, "checkpoint written");
+        /* Resume with a longer t-end: alpha and out come from the checkpoint. */
+        memset(&run, 0, sizeof run);
+        alpha = 0.9;
+        outd = NULL;
+        for (size_t i = 0; i < nr; ++i)
+            ropts[i].seen = 0;
+        static char b1[] = "--resume=rc", b2[] = "--t-end=8", b3[] = "--alpha=0.5";
+        char *bv[] = {a0, b1, b2, NULL};
+        cli_parse("dsmc", ropts, nr, 3, bv);
+        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 3, bv, &outd,
+                                  VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
+                    VG_EXIT_OK, "resume starts");
+        vg_test(rd != NULL && alpha == 0.37 && checkpoint_every == 8.0 && outd &&
+                    !strcmp(outd, "rc"),
+                "resumed: stored options back, allowed override wins, out = the run directory");
+        vg_ckpt_reader_free(rd);
+        rd = NULL;
+        char *cv[] = {a0, b1, b3, NULL};
+        memset(&run, 0, sizeof run);
+        for (size_t i = 0; i < nr; ++i)
+            ropts[i].seen = 0;
+        cli_parse("dsmc", ropts, nr, 3, cv);
+        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 3, cv, &outd,
+                                  VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
+                    VG_EXIT_USAGE, "changing alpha on resume is a usage error");
+        /* A corrupted checkpoint: exit 1, file left as it was. */
+        FILE *fp = fopen("rc/checkpoint.vgck", "r+b");
+        if (fp) {
+            fseek(fp, 70, SEEK_SET);
+            fputc('#', fp);
+            fclose(fp);
+        }
+        fp = fopen("rc/checkpoint.vgck", "rb");
+        char before[4096], after[4096];
+        size_t nb = fp ? fread(before, 1, sizeof before, fp) : 0;
+        if (fp)
+            fclose(fp);
+        memset(&run, 0, sizeof run);
+        for (size_t i = 0; i < nr; ++i)
+            ropts[i].seen = 0;
+        cli_parse("dsmc", ropts, nr, 2, bv);
+        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 2, bv, &outd,
+                                  VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
+                    VG_EXIT_RUNTIME, "corrupted checkpoint: exit status 1");
+        fp = fopen("rc/checkpoint.vgck", "rb");
+        size_t na = fp ? fread(after, 1, sizeof after, fp) : 0;
+        if (fp)
+            fclose(fp);
+        vg_test(rd == NULL && nb > 64 && na == nb && !memcmp(before, after, nb),
+                "corrupted checkpoint left as it was");
+    }
 
     /* Signals only set the flag; a second one kills as usual (in a child process). */
     pid_t pid = fork();

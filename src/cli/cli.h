@@ -99,6 +99,8 @@ int cli_config_string(const char *command, cli_opt *opts, size_t n_opts, const c
                       size_t len, const char *name);
 /* Frees the stored config strings (invalidates CLI_STRING values set from a file). */
 void cli_config_release(void);
+/* Keeps a malloc'd block alive until cli_config_release() (e.g. strings options point into). */
+int cli_keep(void *block);
 
 /*
  * Output-directory policy for a fresh run (src/cli/outdir.c): refuses a
@@ -135,6 +137,74 @@ void cli_help(FILE *fp, const char *command, const char *synopsis, const char *a
 /* Splits a command line into argc/argv for run.json provenance. */
 extern int cli_argc;
 extern char **cli_argv;
+
+/*
+ * Checkpoint, resume and interruption for long runs (src/cli/runctl.c).
+ *
+ * A command puts CLI_RUN_OPTS(&run) in its option table, then:
+ *   rc = cli_run_start(&run, "dsmc", opts, n, argc, argv, &out_dir, VG_CKPT_KIND_DSMC,
+ *                      may_change, &reader);     (after cli_parse; returns an exit status)
+ *   fresh run (reader == NULL): build the engine from the options;
+ *   resumed (reader != NULL): the options now hold the checkpoint's values (plus the
+ *     command-line overrides named in may_change) and out_dir is the --resume DIR; load the
+ *     engine, sampler, series and loop state from reader, then vg_ckpt_reader_free(reader).
+ *   loop: after each step/interval, if cli_run_due(&run, t) or cli_interrupted():
+ *     cli_run_save(&run, out_dir, kind, "dsmc", opts, n, add_records, ctx), and on a signal
+ *     return VG_EXIT_SIGNAL (the checkpoint was written first).
+ * The checkpoint (DIR/checkpoint.vgck) holds the resolved options (record 'ARGV',
+ * "--name=value" strings) so --resume needs no other input.
+ */
+#include "vibrogas/checkpoint.h"
+
+typedef struct cli_run {
+    double checkpoint_every; /* simulated time between checkpoints; 0 = only on signals */
+    const char *resume;      /* run directory to continue; NULL for a fresh run */
+    int force;               /* overwrite a previous run's results */
+    double next_checkpoint;  /* next checkpoint time (set by cli_run_start / cli_run_due) */
+    int signals;             /* set once cli_signals_install() was called */
+} cli_run;
+
+/* Table entries for --checkpoint-every, --resume and --force. */
+#define CLI_RUN_OPTS(r)                                                                               {"checkpoint-every", 0, CLI_DOUBLE, &(r)->checkpoint_every, "T",                                 "write DIR/checkpoint.vgck every T of simulated time and on SIGINT/SIGTERM (0: signals "        "only)",                                                                                         CLI_LO_CLOSED, 0, 0, NULL, 0},                                                                      {"resume", 0, CLI_STRING, &(r)->resume, "DIR",                                                   "continue the run in DIR from DIR/checkpoint.vgck (its options are reused)", 0, 0, 0,           NULL, 0},                                                                                       {"force", 0, CLI_FLAG, &(r)->force, NULL,                                                        "overwrite the results of a previous run in the output directory", 0, 0, 0, NULL, 0}
+
+/*
+ * Resolves a fresh or resumed run after cli_parse(). Fresh: applies the
+ * output-directory policy to *out_dir (cli_prepare_outdir). Resumed: opens
+ * DIR/checkpoint.vgck (kind @p kind), re-applies its stored options, then the
+ * command line again so that options named in @p may_change (NULL-terminated
+ * list of long names, may be NULL) win; any other option given with --resume
+ * is a usage error. Sets *out_dir to DIR and *reader to the open checkpoint.
+ * Installs the signal flag handlers. Returns VG_EXIT_OK or the exit status
+ * (2 usage, 1 unreadable/corrupt checkpoint: one line naming the problem, the
+ * file left as it was).
+ */
+int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opts, int argc,
+                  char **argv, const char **out_dir, uint32_t kind, const char *const *may_change,
+                  vg_ckpt_reader **reader);
+
+/*
+ * Non-zero when simulated time @p t has reached the next checkpoint time
+ * (multiples of checkpoint_every); advances it. Always 0 when checkpoint_every = 0.
+ */
+int cli_run_due(cli_run *run, double t);
+
+/* Writes the checkpoint's records: called by cli_run_save with the open writer. */
+typedef vg_status (*cli_ckpt_fill)(vg_ckpt_writer *w, void *ctx);
+
+/*
+ * Writes DIR/checkpoint.vgck atomically: the resolved options (record 'ARGV')
+ * and whatever @p fill adds. The previous checkpoint stays intact if anything
+ * fails. Returns VG_EXIT_OK or VG_EXIT_RUNTIME after a one-line error.
+ */
+int cli_run_save(const cli_run *run, const char *dir, uint32_t kind, const char *command,
+                 const cli_opt *opts, size_t n_opts, cli_ckpt_fill fill, void *ctx);
+
+/*
+ * The given options as "--name=value" strings that cli_parse() turns back
+ * into the same values (numbers with %.17g), leaving out --resume, --force
+ * and --config. One malloc'd block (free it); *n strings.
+ */
+char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n);
 
 /* Commands: each returns an exit status. argv[0] is the command name. */
 int cmd_transport(int argc, char **argv);

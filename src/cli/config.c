@@ -29,22 +29,31 @@ void cli_config_release(void)
     n_store = cap_store = 0;
 }
 
-static char *store_copy(const char *s)
+int cli_keep(void *block)
 {
     if (n_store == cap_store) {
         size_t cap = cap_store ? 2 * cap_store : 16;
         char **p = realloc(store, cap * sizeof *p);
         if (!p)
-            return NULL;
+            return -1;
         store = p;
         cap_store = cap;
     }
+    store[n_store++] = block;
+    return 0;
+}
+
+static char *store_copy(const char *s)
+{
     size_t len = strlen(s);
     char *c = malloc(len + 1);
     if (!c)
         return NULL;
     memcpy(c, s, len + 1);
-    store[n_store++] = c;
+    if (cli_keep(c) != 0) {
+        free(c);
+        return NULL;
+    }
     return c;
 }
 
