@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Benchmark: CPU time of the full marginal curve, 200 points x 2 walls x {WKB, exact} (and Chebyshev). */
+/* Benchmark: CPU time of the full marginal curve, 200 points x 2 walls x {WKB, exact} (and
+ * Chebyshev). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

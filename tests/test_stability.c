@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Marginal stability: closed forms, the physics.md 4.7 table, landmarks, two exact methods, mode shape. */
+/* Marginal stability: closed forms, the physics.md 4.7 table, landmarks, two exact methods, mode
+ * shape. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,8 +22,7 @@ static vg_stability_point pt(vg_stability_wall w, vg_stability_method m, double 
     vg_stability_point p;
     memset(&p, 0, sizeof p);
     vg_status st = vg_stability_point_eval(w, m, xs, &p);
-    if (st != VG_OK)
-        vg_test(0, "point (%d, %d, %g) failed: %s", (int)w, (int)m, xs, vg_errmsg());
+    if (st != VG_OK) vg_test(0, "point (%d, %d, %g) failed: %s", (int)w, (int)m, xs, vg_errmsg());
     return p;
 }
 
@@ -44,8 +44,8 @@ static void check_entry(vg_stability_wall w, vg_stability_method m, double xs, c
         return;
     }
     double v = atof(want);
-    vg_test_abs(p.delta_c, v, half_ulp(want) * (1.0 + 1e-9), "%s xi* = %g: Delta_c = %s", label,
-                xs, want);
+    vg_test_abs(p.delta_c, v, half_ulp(want) * (1.0 + 1e-9), "%s xi* = %g: Delta_c = %s", label, xs,
+                want);
 }
 
 /* physics.md 4.7 [CHECK]: computed there independently (Python); "-" = no instability. */
@@ -55,20 +55,34 @@ static void table_47(void)
         double xs;
         const char *wv, *wt, *ev, *et;
     } T[] = {
-        {0.02, "81.34", "-", "157.08", "-"},   {0.05, "32.59", "-", "62.83", "-"},
-        {0.10, "16.39", "-", "31.42", "-"},    {0.20, "8.396", "-", "15.71", "-"},
-        {0.25, "6.836", "-", "12.56", "-"},    {0.281, "6.160", "-", "11.18", "-"},
-        {0.30, "5.819", "-", "10.47", "-"},    {0.35, "5.110", "-", "8.970", "-"},
-        {0.40, "4.594", "-", "7.845", "-"},    {0.45, "4.203", "-", "6.968", "-"},
-        {0.457, "4.156", "-", "6.861", "-"},   {0.50, "3.896", "-", "6.265", "-"},
-        {0.555, "3.819", "-", "5.636", "-"},   {0.60, "3.614", "-", "5.205", "-"},
-        {0.70, "3.267", "-", "4.438", "-"},    {0.80, "3.006", "-", "3.852", "-"},
-        {0.90, "2.784", "-", "3.384", "-"},    {1.00, "2.572", "-", "2.994", "-"},
-        {1.015, "2.540", "-", "2.941", "-"},   {1.10, "2.358", "-", "2.659", "-"},
-        {1.20, "2.140", "6.364", "2.363", "69.84"}, {1.25, "2.031", "5.474", "2.225", "5.416"},
-        {1.30, "1.921", "4.286", "2.093", "3.719"}, {1.40, "1.705", "2.367", "1.844", "2.464"},
-        {1.50, "1.494", "1.729", "1.611", "1.874"}, {1.60, "1.292", "1.379", "1.393", "1.501"},
-        {1.75, "1.016", "1.032", "1.098", "1.120"}, {2.00, "0.6556", "0.6559", "0.7097", "0.7104"},
+        {0.02, "81.34", "-", "157.08", "-"},
+        {0.05, "32.59", "-", "62.83", "-"},
+        {0.10, "16.39", "-", "31.42", "-"},
+        {0.20, "8.396", "-", "15.71", "-"},
+        {0.25, "6.836", "-", "12.56", "-"},
+        {0.281, "6.160", "-", "11.18", "-"},
+        {0.30, "5.819", "-", "10.47", "-"},
+        {0.35, "5.110", "-", "8.970", "-"},
+        {0.40, "4.594", "-", "7.845", "-"},
+        {0.45, "4.203", "-", "6.968", "-"},
+        {0.457, "4.156", "-", "6.861", "-"},
+        {0.50, "3.896", "-", "6.265", "-"},
+        {0.555, "3.819", "-", "5.636", "-"},
+        {0.60, "3.614", "-", "5.205", "-"},
+        {0.70, "3.267", "-", "4.438", "-"},
+        {0.80, "3.006", "-", "3.852", "-"},
+        {0.90, "2.784", "-", "3.384", "-"},
+        {1.00, "2.572", "-", "2.994", "-"},
+        {1.015, "2.540", "-", "2.941", "-"},
+        {1.10, "2.358", "-", "2.659", "-"},
+        {1.20, "2.140", "6.364", "2.363", "69.84"},
+        {1.25, "2.031", "5.474", "2.225", "5.416"},
+        {1.30, "1.921", "4.286", "2.093", "3.719"},
+        {1.40, "1.705", "2.367", "1.844", "2.464"},
+        {1.50, "1.494", "1.729", "1.611", "1.874"},
+        {1.60, "1.292", "1.379", "1.393", "1.501"},
+        {1.75, "1.016", "1.032", "1.098", "1.120"},
+        {2.00, "0.6556", "0.6559", "0.7097", "0.7104"},
         {2.50, "0.2591", "0.2591", "0.2805", "0.2805"},
         {3.00, "0.09879", "0.09879", "0.1070", "0.1070"},
     };
@@ -91,8 +105,7 @@ static void closed_forms(void)
     for (size_t i = 0; i < 4; ++i) {
         /* k0 makes f vanish at the driving wall, k1 at the elastic wall (Eqs. 3.14, 3.21). */
         double k0 = vg_stability_k0(xs[i]), k1 = vg_stability_k1(xs[i]);
-        vg_test_abs(vg_stability_f(xs[i], k0, 0.0), 0.0, 1e-13, "f(0; k0) = 0 at xi* = %g",
-                    xs[i]);
+        vg_test_abs(vg_stability_f(xs[i], k0, 0.0), 0.0, 1e-13, "f(0; k0) = 0 at xi* = %g", xs[i]);
         vg_test_abs(vg_stability_f(xs[i], k1, xs[i]), 0.0, 1e-13, "f(xi*; k1) = 0 at xi* = %g",
                     xs[i]);
         vg_test(k0 < k1, "k0 < k1 at xi* = %g (cases partition the k axis)", xs[i]);
@@ -107,17 +120,15 @@ static void closed_forms(void)
             vg_stability_wkb_integrals a, q;
             vg_test_int(vg_stability_wkb_integrals_eval(xs[i], ks[j], 0, &a), VG_OK, "qag");
             vg_test_int(vg_stability_wkb_integrals_eval(xs[i], ks[j], 1, &q), VG_OK, "qaws");
-            vg_test_int(a.kase, j == 0   ? VG_STABILITY_CASE_A
-                                : j == 1 ? VG_STABILITY_CASE_C
-                                         : VG_STABILITY_CASE_B,
+            vg_test_int(a.kase,
+                        j == 0   ? VG_STABILITY_CASE_A
+                        : j == 1 ? VG_STABILITY_CASE_C
+                                 : VG_STABILITY_CASE_B,
                         "case of k = %g at xi* = %g", ks[j], xs[i]);
-            if (j == 0)
-                vg_test_rel(a.I, q.I, 1e-9, "I: qag(subst) = qags at xi* = %g", xs[i]);
-            if (j == 2)
-                vg_test_rel(a.J, q.J, 1e-9, "J: qag(subst) = qags at xi* = %g", xs[i]);
+            if (j == 0) vg_test_rel(a.I, q.I, 1e-9, "I: qag(subst) = qags at xi* = %g", xs[i]);
+            if (j == 2) vg_test_rel(a.J, q.J, 1e-9, "J: qag(subst) = qags at xi* = %g", xs[i]);
             if (j == 1) {
-                vg_test_rel(a.theta, q.theta, 1e-9, "theta: qag(subst) = qaws at xi* = %g",
-                            xs[i]);
+                vg_test_rel(a.theta, q.theta, 1e-9, "theta: qag(subst) = qaws at xi* = %g", xs[i]);
                 vg_test_rel(a.J0, q.J0, 1e-9, "J0: qag(subst) = qaws at xi* = %g", xs[i]);
                 vg_test_abs(vg_stability_f(xs[i], ks[j], a.xi_t), 0.0, 1e-12,
                             "f(xi_t) = 0 at xi* = %g", xs[i]);
@@ -142,8 +153,8 @@ static double root_xtanhx(void)
     gsl_root_fsolver_set(s, &F, 1.0, 1.5);
     for (int i = 0; i < 100; ++i) {
         gsl_root_fsolver_iterate(s);
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                   0.0, 1e-15) == GSL_SUCCESS)
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0,
+                                   1e-15) == GSL_SUCCESS)
             break;
     }
     double r = gsl_root_fsolver_root(s);
@@ -162,7 +173,8 @@ static void landmarks(void)
     vg_test_rel(L.delta_b_at_bc, VG_PI / (vg_stability_k1(L.xi_bc) * L.xi_bc), 1e-12,
                 "case b at the junction: k = k1");
     vg_test_abs(L.delta_c_at_bc, 3.821, 5e-4, "case c at the junction = 3.821");
-    vg_test(L.delta_c_at_bc > L.delta_b_at_bc * 1.05, "WKB curve steps up by > 5%% at the junction");
+    vg_test(L.delta_c_at_bc > L.delta_b_at_bc * 1.05,
+            "WKB curve steps up by > 5%% at the junction");
     /* Paper, end of Sec. 3: thermal WKB threshold 1.181; physics.md: 1.182, k = 0.402. */
     vg_test_abs(L.xi_th_wkb, 1.181, 0.01, "thermal WKB threshold within 0.01 of 1.181");
     vg_test_abs(L.xi_th_wkb, 1.182, 5e-4, "thermal WKB threshold = 1.182 (physics.md)");
@@ -194,8 +206,7 @@ static void monotone_and_thresholds(void)
             for (int i = 0; i < 200; ++i) {
                 double xs = 0.2 + 2.8 * i / 199.0;
                 vg_stability_point p = pt((vg_stability_wall)w, (vg_stability_method)m, xs);
-                if (p.kase == VG_STABILITY_NONE)
-                    continue;
+                if (p.kase == VG_STABILITY_NONE) continue;
                 if ((int)p.kase == prev_case && !(p.delta_c < prev)) {
                     ok = 0;
                     bad_i = i;
@@ -225,10 +236,8 @@ static void two_exact_methods(void)
             double xs = 0.05 + 3.45 * i / 59.0;
             vg_stability_point a = pt((vg_stability_wall)w, EXA, xs);
             vg_stability_point b = pt((vg_stability_wall)w, CHE, xs);
-            if (a.kase != b.kase)
-                same = 0;
-            if (a.kase == VG_STABILITY_NONE || b.kase == VG_STABILITY_NONE)
-                continue;
+            if (a.kase != b.kase) same = 0;
+            if (a.kase == VG_STABILITY_NONE || b.kase == VG_STABILITY_NONE) continue;
             double r = fabs(a.delta_c / b.delta_c - 1.0);
             if (r > worst) {
                 worst = r;
@@ -264,8 +273,7 @@ static void wkb_vs_exact(void)
     int shrinking = 1;
     for (double xs = 0.6; xs <= 1.5; xs += 0.1) {
         double r = fabs(pt(VIB, WKB, xs).delta_c / pt(VIB, EXA, xs).delta_c - 1.0);
-        if (prev >= 0.0 && !(r < prev))
-            shrinking = 0;
+        if (prev >= 0.0 && !(r < prev)) shrinking = 0;
         prev = r;
     }
     vg_test(shrinking, "vibrating: |WKB/exact - 1| shrinks on [0.6, 1.5]");
@@ -274,8 +282,8 @@ static void wkb_vs_exact(void)
             double r = pt((vg_stability_wall)w, WKB, xs).delta_c /
                            pt((vg_stability_wall)w, EXA, xs).delta_c -
                        1.0;
-            vg_test(r < 0.0 && fabs(r) < 0.08, "wall %d, xi* = %g: WKB within 8%% below exact (%.4f)",
-                    w, xs, r);
+            vg_test(r < 0.0 && fabs(r) < 0.08,
+                    "wall %d, xi* = %g: WKB within 8%% below exact (%.4f)", w, xs, r);
         }
     double r3 = pt(VIB, WKB, 3.0).delta_c / pt(VIB, EXA, 3.0).delta_c - 1.0;
     double r4 = pt(VIB, WKB, 4.0).delta_c / pt(VIB, EXA, 4.0).delta_c - 1.0;
@@ -343,8 +351,8 @@ static void mode_shape(void)
         vg_stability_mode(cs[c].w, cs[c].xs, 1.02 * q.k_c, 1, &one, &one, NULL, &mis_off);
         vg_test(mis_off > 1e-3, "matching residual %.2g at 1.02 k_c, case %d", mis_off, c);
         for (int i = 2; i < N - 2; ++i) {
-            double d2 = (-f[i + 2] + 16 * f[i + 1] - 30 * f[i] + 16 * f[i - 1] - f[i - 2]) /
-                        (12 * h * h);
+            double d2 =
+                (-f[i + 2] + 16 * f[i + 1] - 30 * f[i] + 16 * f[i - 1] - f[i - 2]) / (12 * h * h);
             double rhs = -vg_stability_f(cs[c].xs, q.k_c, x[i]) * f[i];
             worst = fmax(worst, fabs(d2 - rhs));
             scale = fmax(scale, fabs(rhs));
@@ -352,8 +360,8 @@ static void mode_shape(void)
         vg_test(worst < 1e-7 * scale, "ODE residual %.2g (scale %.2g) at case %d", worst, scale, c);
         /* phi'(xi*) = 0 from a one-sided 4th-order difference of phi. */
         int n = N - 1;
-        double dend = (25 * f[n] - 48 * f[n - 1] + 36 * f[n - 2] - 16 * f[n - 3] + 3 * f[n - 4]) /
-                      (12 * h);
+        double dend =
+            (25 * f[n] - 48 * f[n - 1] + 36 * f[n - 2] - 16 * f[n - 3] + 3 * f[n - 4]) / (12 * h);
         vg_test_abs(dend, 0.0, 1e-9, "phi'(xi*) = 0 at case %d", c);
         /* Driving-wall condition from a one-sided difference of the returned phi values. */
         double d0 = (-25 * f[0] + 48 * f[1] - 36 * f[2] + 16 * f[3] - 3 * f[4]) / (12 * h);
@@ -363,8 +371,7 @@ static void mode_shape(void)
         /* Node structure: the physical branch is nodeless (ground state). */
         int nodes = 0;
         for (int i = 1; i < N; ++i)
-            if (f[i] < 0.0 || (f[i] == 0.0 && cs[c].xs - x[i] < 3.5))
-                nodes++;
+            if (f[i] < 0.0 || (f[i] == 0.0 && cs[c].xs - x[i] < 3.5)) nodes++;
         vg_test_int(nodes, 0, "no zero of phi in (0, xi*] at case %d", c);
         if (cs[c].w == VIB && cs[c].xs < 3.5)
             vg_test(f[0] > 0.0, "vibrating: phi(0) = %.3g > 0", f[0]);

@@ -35,27 +35,27 @@ typedef enum vg_stability_wall {
 
 /** How the eigenproblem is solved. */
 typedef enum vg_stability_method {
-    VG_STABILITY_WKB = 0,      /**< Paper's WKB conditions, cases a, b, c (Eqs. 3.14-3.29). */
-    VG_STABILITY_EXACT = 1,    /**< Exact: Pruefer-angle shooting (GSL odeiv2 rk8pd) + Brent in k. */
+    VG_STABILITY_WKB = 0,   /**< Paper's WKB conditions, cases a, b, c (Eqs. 3.14-3.29). */
+    VG_STABILITY_EXACT = 1, /**< Exact: Pruefer-angle shooting (GSL odeiv2 rk8pd) + Brent in k. */
     VG_STABILITY_CHEBYSHEV = 2 /**< Exact, second method: Chebyshev collocation of the weighted
                                     Sturm-Liouville problem, k^2 = -(lowest eigenvalue). */
 } vg_stability_method;
 
 /** Where a marginal point came from. */
 typedef enum vg_stability_case {
-    VG_STABILITY_NONE = 0,   /**< No neutral mode with k > 0: no instability at this xi*. */
-    VG_STABILITY_CASE_A = 1, /**< WKB case a: f > 0 on [0, xi*] (k <= k0). */
-    VG_STABILITY_CASE_B = 2, /**< WKB case b: f <= 0 on [0, xi*] (k >= k1). */
-    VG_STABILITY_CASE_C = 3, /**< WKB case c: one turning point (k0 < k < k1). */
+    VG_STABILITY_NONE = 0,      /**< No neutral mode with k > 0: no instability at this xi*. */
+    VG_STABILITY_CASE_A = 1,    /**< WKB case a: f > 0 on [0, xi*] (k <= k0). */
+    VG_STABILITY_CASE_B = 2,    /**< WKB case b: f <= 0 on [0, xi*] (k >= k1). */
+    VG_STABILITY_CASE_C = 3,    /**< WKB case c: one turning point (k0 < k < k1). */
     VG_STABILITY_CASE_EXACT = 4 /**< Exact method (either of the two). */
 } vg_stability_case;
 
 /** One point of the marginal curve. Numeric fields are NaN when kase is VG_STABILITY_NONE. */
 typedef struct vg_stability_point {
-    double xi_star;  /**< xi_x*, input. */
-    double k_c;      /**< Largest separation constant with a neutral mode (1/xi_y units). */
-    double xi_y;     /**< xi_y* = pi / k_c. */
-    double delta_c;  /**< Critical aspect ratio Delta_c = xi_y* / xi_x* = L_y / L_x. */
+    double xi_star;         /**< xi_x*, input. */
+    double k_c;             /**< Largest separation constant with a neutral mode (1/xi_y units). */
+    double xi_y;            /**< xi_y* = pi / k_c. */
+    double delta_c;         /**< Critical aspect ratio Delta_c = xi_y* / xi_x* = L_y / L_x. */
     vg_stability_case kase; /**< Origin of the point. */
 } vg_stability_point;
 
@@ -91,18 +91,17 @@ VG_API vg_status vg_stability_point_eval(vg_stability_wall wall, vg_stability_me
  * O(1) elsewhere. VG_EINVAL for bad arguments.
  */
 VG_API vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, size_t n,
-                                   const double *xi, double *phi, double *dphi,
-                                   double *mismatch);
+                                   const double *xi, double *phi, double *dphi, double *mismatch);
 
 /** WKB phase integrals at (xi*, k), in the paper's notation (NaN where not defined). */
 typedef struct vg_stability_wkb_integrals {
     vg_stability_case kase; /**< Which case k falls in. */
-    double xi_t;  /**< Turning point xi_t (paper's a), case c; f(xi_t) = 0. */
-    double I;     /**< Case a: int_0^xi* g, g = sqrt f. */
-    double J;     /**< Case b: int_0^xi* h, h = sqrt(-f). */
-    double theta; /**< Case c: int_xi_t^xi* g (Eq. 3.28). */
-    double J0;    /**< Case c: int_0^xi_t h. */
-    double g0h0;  /**< sqrt|f(0)|: g(0) in case a, h(0) in cases b and c. */
+    double xi_t;            /**< Turning point xi_t (paper's a), case c; f(xi_t) = 0. */
+    double I;               /**< Case a: int_0^xi* g, g = sqrt f. */
+    double J;               /**< Case b: int_0^xi* h, h = sqrt(-f). */
+    double theta;           /**< Case c: int_xi_t^xi* g (Eq. 3.28). */
+    double J0;              /**< Case c: int_0^xi_t h. */
+    double g0h0;            /**< sqrt|f(0)|: g(0) in case a, h(0) in cases b and c. */
 } vg_stability_wkb_integrals;
 
 /**

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas marginal: the marginal stability curve Delta_c(xi_x*) (WKB or exact) and its landmarks. */
+/* vibrogas marginal: the marginal stability curve Delta_c(xi_x*) (WKB or exact) and its landmarks.
+ */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -13,8 +14,7 @@ static const char *const method_names[] = {"wkb", "exact", "chebyshev", NULL};
 
 static void num(FILE *fp, double v)
 {
-    if (isfinite(v))
-        fprintf(fp, "%.17g", v);
+    if (isfinite(v)) fprintf(fp, "%.17g", v);
 }
 
 static void landmark(FILE *fp, const char *name, double v, double paper, const char *what)
@@ -59,8 +59,9 @@ static int write_landmarks(FILE *fp)
              "closed form of the WKB small-xi* limit of Delta_c xi*");
     landmark(fp, "exact_small_xi_delta_times_xi", L.exact_small_xi, NAN,
              "exact vibrating: Delta_c xi* at xi* = 1e-3 (limit pi)");
-    landmark(fp, "lms_small_xi_delta_times_xi2", NAN, 1.6,
-             "Livne-Meerson-Sasorov asymptote Delta_c xi*^2 as quoted by the paper (not this model)");
+    landmark(
+        fp, "lms_small_xi_delta_times_xi2", NAN, 1.6,
+        "Livne-Meerson-Sasorov asymptote Delta_c xi*^2 as quoted by the paper (not this model)");
     return VG_EXIT_OK;
 }
 
@@ -104,11 +105,10 @@ int cmd_marginal(int argc, char **argv)
          0.0, 20.0, NULL, 0},
         {"xi-range", 0, CLI_RANGE, &range, "MIN:MAX:N", "N points xi_x* in (0, 20]",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 20.0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "FILE", "output CSV (default - = stdout)", 0, 0, 0, NULL,
-         0},
+        {"out", 'o', CLI_STRING, &out, "FILE", "output CSV (default - = stdout)", 0, 0, 0, NULL, 0},
         {"landmarks", 0, CLI_FLAG, &landmarks, NULL,
-         "print the landmarks of the curves instead (CSV landmark,value,paper,description)", 0,
-         0, 0, NULL, 0},
+         "print the landmarks of the curves instead (CSV landmark,value,paper,description)", 0, 0,
+         0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     int rc = cli_parse("marginal", opts, n_opts, argc, argv);
@@ -123,8 +123,7 @@ int cmd_marginal(int argc, char **argv)
                  opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     int have_xi = opts[2].seen, have_range = opts[3].seen;
     if (landmarks && (have_xi || have_range)) {
         cli_error("--landmarks takes no --xi or --xi-range");

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Exact marginal points by Chebyshev collocation of the weighted Sturm-Liouville problem (GSL eigen). */
+/* Exact marginal points by Chebyshev collocation of the weighted Sturm-Liouville problem (GSL
+ * eigen). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -52,8 +53,7 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
     for (size_t i = 0; i < np; ++i) {
         double ci = (i == 0 || i == N) ? 2.0 : 1.0, rs = 0.0;
         for (size_t j = 0; j < np; ++j) {
-            if (i == j)
-                continue;
+            if (i == j) continue;
             double cj = (j == 0 || j == N) ? 2.0 : 1.0;
             double sg = ((i + j) % 2) ? -1.0 : 1.0;
             /* x_i - x_j = -2 sin((i+j) pi / 2N) sin((i-j) pi / 2N), accurate near the ends */
@@ -105,8 +105,7 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
         for (size_t m = 0; m < ni; ++m) {
             size_t j = m + 1;
             double L = -D2[i * np + j] - D2[i * np + 0] * P0[m] - D2[i * np + N] * PN[m];
-            if (i == j)
-                L -= 2.0 / (chu * chu);
+            if (i == j) L -= 2.0 / (chu * chu);
             gsl_matrix_set(A, r, m, w * L);
         }
     }
@@ -122,8 +121,7 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
     for (size_t m = 0; m < ni; ++m) {
         gsl_complex z = gsl_vector_complex_get(ev, m);
         double re = GSL_REAL(z), im = GSL_IMAG(z);
-        if (fabs(im) <= 1e-8 * fmax(1.0, fabs(re)) && re < e0)
-            e0 = re;
+        if (fabs(im) <= 1e-8 * fmax(1.0, fabs(re)) && re < e0) e0 = re;
     }
     if (!isfinite(e0)) {
         st = VG_FAIL(VG_ENOCONV, "no real Chebyshev eigenvalue at xi* = %g", xs);

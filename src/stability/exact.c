@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Exact marginal points by Pruefer-angle shooting (GSL odeiv2 rk8pd + Brent), and the mode shape. */
+/* Exact marginal points by Pruefer-angle shooting (GSL odeiv2 rk8pd + Brent), and the mode shape.
+ */
 #include <math.h>
 #include <stdlib.h>
 
@@ -61,10 +62,9 @@ static vg_status shoot_init(shoot *s, vg_stability_wall wall, double xs)
     s->wall = wall;
     s->st = VG_OK;
     s->sys = (gsl_odeiv2_system){pruefer_rhs, NULL, 1, &s->p};
-    s->d = gsl_odeiv2_driver_alloc_y_new(&s->sys, gsl_odeiv2_step_rk8pd, 1e-3 * xs,
-                                         PRUEFER_EPSABS, 0.0);
-    if (!s->d)
-        return VG_FAIL(VG_ENOMEM, "allocating an ODE driver");
+    s->d = gsl_odeiv2_driver_alloc_y_new(&s->sys, gsl_odeiv2_step_rk8pd, 1e-3 * xs, PRUEFER_EPSABS,
+                                         0.0);
+    if (!s->d) return VG_FAIL(VG_ENOMEM, "allocating an ODE driver");
     gsl_odeiv2_driver_set_nmax(s->d, 1000000);
     return VG_OK;
 }
@@ -74,8 +74,7 @@ static vg_status shoot_res(shoot *s, double k, double *res)
     stab_prm_init(&s->p, s->p.xs, k);
     double w = NAN;
     vg_status st = pruefer_end(&s->p, s->d, &w);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     *res = w - target(s->wall, s->p.xs);
     return VG_OK;
 }
@@ -84,8 +83,7 @@ static double shoot_gsl(double k, void *vp)
 {
     shoot *s = vp;
     double r = NAN;
-    if (s->st == VG_OK)
-        s->st = shoot_res(s, k, &r);
+    if (s->st == VG_OK) s->st = shoot_res(s, k, &r);
     return r;
 }
 
@@ -93,8 +91,7 @@ vg_status stab_pruefer_residual(vg_stability_wall wall, double xs, double k, dou
 {
     shoot s;
     vg_status st = shoot_init(&s, wall, xs);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     st = shoot_res(&s, k, res);
     gsl_odeiv2_driver_free(s.d);
     return st;
@@ -104,8 +101,7 @@ vg_status stab_exact_point(vg_stability_wall wall, double xs, vg_stability_point
 {
     shoot s;
     vg_status st = shoot_init(&s, wall, xs);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     /* No root for k >= k1 (physics.md 4.5, item 1): bracket [0, k1]. */
     double lo = 0.0, hi = vg_stability_k1(xs), rlo, rhi;
     if ((st = shoot_res(&s, lo, &rlo)) != VG_OK || (st = shoot_res(&s, hi, &rhi)) != VG_OK)
@@ -127,13 +123,11 @@ vg_status stab_exact_point(vg_stability_wall wall, double xs, vg_stability_point
     int rc = gsl_root_fsolver_set(rs, &F, lo, hi), it = 0;
     while (rc == GSL_SUCCESS && s.st == VG_OK) {
         rc = gsl_root_fsolver_iterate(rs);
-        if (rc != GSL_SUCCESS || s.st != VG_OK)
+        if (rc != GSL_SUCCESS || s.st != VG_OK) break;
+        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(rs), gsl_root_fsolver_x_upper(rs), 0.0,
+                                   1e-13) == GSL_SUCCESS)
             break;
-        if (gsl_root_test_interval(gsl_root_fsolver_x_lower(rs), gsl_root_fsolver_x_upper(rs),
-                                   0.0, 1e-13) == GSL_SUCCESS)
-            break;
-        if (++it > 200)
-            rc = GSL_EMAXITER;
+        if (++it > 200) rc = GSL_EMAXITER;
     }
     double k = gsl_root_fsolver_root(rs);
     gsl_root_fsolver_free(rs);
@@ -171,16 +165,15 @@ static int logpruefer_rhs(double u, const double y[], double dydu[], void *vp)
 vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, size_t n,
                             const double *xi, double *phi, double *dphi, double *mismatch)
 {
-    if (!(xi_star > 0.0 && xi_star <= 20.0) || !(k >= 0.0 && isfinite(k)) ||
-        (n && (!xi || !phi)) || (wall != VG_STABILITY_VIBRATING && wall != VG_STABILITY_THERMAL))
+    if (!(xi_star > 0.0 && xi_star <= 20.0) || !(k >= 0.0 && isfinite(k)) || (n && (!xi || !phi)) ||
+        (wall != VG_STABILITY_VIBRATING && wall != VG_STABILITY_THERMAL))
         return VG_FAIL(VG_EINVAL, "mode needs a wall, 0 < xi* <= 20, k >= 0 and arrays, got %g, %g",
                        xi_star, k);
     for (size_t i = 0; i < n; ++i)
         if (!(xi[i] >= 0.0 && xi[i] <= xi_star))
             return VG_FAIL(VG_EINVAL, "mode point xi = %g outside [0, %g]", xi[i], xi_star);
     size_t *idx = malloc((n ? n : 1) * sizeof *idx);
-    if (!idx)
-        return VG_FAIL(VG_ENOMEM, "mode: %zu points", n);
+    if (!idx) return VG_FAIL(VG_ENOMEM, "mode: %zu points", n);
     /* Insertion sort by ascending u = xi* - xi. */
     for (size_t i = 0; i < n; ++i) {
         size_t j = i;
@@ -219,8 +212,7 @@ vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, si
             goto done;
         }
         phi[idx[m]] = y[0];
-        if (dphi)
-            dphi[idx[m]] = -y[1]; /* d/dxi = -d/du */
+        if (dphi) dphi[idx[m]] = -y[1]; /* d/dxi = -d/du */
     }
     if (um > u) {
         int rc = gsl_odeiv2_driver_apply(df, &u, um, y);
@@ -278,8 +270,7 @@ vg_status vg_stability_mode(vg_stability_wall wall, double xi_star, double k, si
         size_t i = idx[q];
         double r = sgn * exp(lr[q - m] + lnS), w = phi[i];
         phi[i] = isfinite(lr[q - m]) ? r * sin(w) : 0.0;
-        if (dphi)
-            dphi[i] = isfinite(lr[q - m]) ? r * cos(w) : 0.0;
+        if (dphi) dphi[i] = isfinite(lr[q - m]) ? r * cos(w) : 0.0;
     }
     free(lr);
 done:

@@ -58,8 +58,8 @@ vg_status stab_wkb_point(vg_stability_wall wall, double xs, vg_stability_point *
 vg_status stab_exact_point(vg_stability_wall wall, double xs, vg_stability_point *out);
 vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point *out);
 /* Largest WKB root restricted to one case; *found = 0 if none. */
-vg_status stab_wkb_case_root(vg_stability_wall wall, vg_stability_case kase, double xs,
-                             int *found, double *k);
+vg_status stab_wkb_case_root(vg_stability_wall wall, vg_stability_case kase, double xs, int *found,
+                             double *k);
 /* WKB residual of @p kase at (xs, k); @p target is the phase for the thermal case a. */
 vg_status stab_wkb_residual(vg_stability_wall wall, vg_stability_case kase, double xs, double k,
                             double target, double *res);

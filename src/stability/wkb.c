@@ -8,10 +8,10 @@
 
 #include "stability_impl.h"
 
-#define WKB_LIMIT 128
+#define WKB_LIMIT  128
 #define WKB_EPSREL 1e-12
-#define N_SCAN_C 32 /* sign-change scan of case c, k from k1 down to k0 */
-#define N_SCAN_A 16 /* sign-change scan of case a (vibrating), k from k0 down to 0 */
+#define N_SCAN_C   32 /* sign-change scan of case c, k from k1 down to k0 */
+#define N_SCAN_A   16 /* sign-change scan of case a (vibrating), k from k0 down to 0 */
 
 typedef struct wkb_ctx {
     stab_prm p;
@@ -77,10 +77,8 @@ static void set_k(wkb_ctx *w, double k)
 /* Classification of k (physics.md 4.2, corrected Eq. 3.26). */
 static vg_stability_case classify(double xs, double k)
 {
-    if (k <= vg_stability_k0(xs))
-        return VG_STABILITY_CASE_A;
-    if (k >= vg_stability_k1(xs))
-        return VG_STABILITY_CASE_B;
+    if (k <= vg_stability_k0(xs)) return VG_STABILITY_CASE_A;
+    if (k >= vg_stability_k1(xs)) return VG_STABILITY_CASE_B;
     return VG_STABILITY_CASE_C;
 }
 
@@ -103,8 +101,7 @@ static vg_status residual(wkb_root *r, double k, double *res)
     switch (r->kase) {
     case VG_STABILITY_CASE_A: { /* Eqs. 3.18 (vibrating), 3.19-3.20 (thermal) */
         double I;
-        if ((st = integrate(w, ig_a, sqrt(p->xs), &I)) != VG_OK)
-            return st;
+        if ((st = integrate(w, ig_a, sqrt(p->xs), &I)) != VG_OK) return st;
         if (r->wall == VG_STABILITY_THERMAL) {
             *res = I - r->target;
         } else {
@@ -115,8 +112,7 @@ static vg_status residual(wkb_root *r, double k, double *res)
     }
     case VG_STABILITY_CASE_B: { /* Eq. 3.24 (vibrating only) */
         double J;
-        if ((st = integrate(w, ig_b, sqrt(p->xs), &J)) != VG_OK)
-            return st;
+        if ((st = integrate(w, ig_b, sqrt(p->xs), &J)) != VG_OK) return st;
         double h0 = sqrt(fmax(-f0, 0.0));
         *res = h0 * h0 * h0 * tanh(J) - p->s;
         return VG_OK;
@@ -124,10 +120,8 @@ static vg_status residual(wkb_root *r, double k, double *res)
     case VG_STABILITY_CASE_C: { /* Eqs. 3.27 (vibrating), 3.29 (thermal) */
         double th, j0;
         w->ut = fmin(turning_point(p), p->xs);
-        if ((st = integrate(w, ig_theta, sqrt(w->ut), &th)) != VG_OK)
-            return st;
-        if ((st = integrate(w, ig_j0, sqrt(p->xs - w->ut), &j0)) != VG_OK)
-            return st;
+        if ((st = integrate(w, ig_theta, sqrt(w->ut), &th)) != VG_OK) return st;
+        if ((st = integrate(w, ig_j0, sqrt(p->xs - w->ut), &j0)) != VG_OK) return st;
         double B = th - 0.25 * 3.14159265358979323846;
         double e = 0.5 * exp(-2.0 * j0);
         if (r->wall == VG_STABILITY_THERMAL) {
@@ -147,8 +141,7 @@ static double residual_gsl(double k, void *vp)
 {
     wkb_root *r = vp;
     double res = NAN;
-    if (r->st == VG_OK)
-        r->st = residual(r, k, &res);
+    if (r->st == VG_OK) r->st = residual(r, k, &res);
     return res;
 }
 
@@ -157,29 +150,24 @@ static vg_status brent(wkb_root *r, double lo, double hi, double *root)
 {
     gsl_function F = {residual_gsl, r};
     gsl_root_fsolver *s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-    if (!s)
-        return VG_FAIL(VG_ENOMEM, "allocating the root solver");
+    if (!s) return VG_FAIL(VG_ENOMEM, "allocating the root solver");
     int rc = gsl_root_fsolver_set(s, &F, lo, hi);
     int it = 0;
     while (rc == GSL_SUCCESS && it++ < 200) {
         rc = gsl_root_fsolver_iterate(s);
-        if (rc != GSL_SUCCESS || r->st != VG_OK)
-            break;
-        rc = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s),
-                                    0.0, 1e-14);
-        if (rc == GSL_SUCCESS)
-            break;
+        if (rc != GSL_SUCCESS || r->st != VG_OK) break;
+        rc = gsl_root_test_interval(gsl_root_fsolver_x_lower(s), gsl_root_fsolver_x_upper(s), 0.0,
+                                    1e-14);
+        if (rc == GSL_SUCCESS) break;
         rc = GSL_SUCCESS; /* GSL_CONTINUE */
-        if (it >= 200)
-            rc = GSL_EMAXITER;
+        if (it >= 200) rc = GSL_EMAXITER;
     }
     *root = gsl_root_fsolver_root(s);
     gsl_root_fsolver_free(s);
-    if (r->st != VG_OK)
-        return r->st;
+    if (r->st != VG_OK) return r->st;
     if (rc != GSL_SUCCESS)
-        return VG_FAIL(VG_ENOCONV, "WKB root in k in [%g, %g] at xi* = %g: %s", lo, hi,
-                       r->w->p.xs, gsl_strerror(rc));
+        return VG_FAIL(VG_ENOCONV, "WKB root in k in [%g, %g] at xi* = %g: %s", lo, hi, r->w->p.xs,
+                       gsl_strerror(rc));
     return VG_OK;
 }
 
@@ -192,8 +180,7 @@ static vg_status largest_root(wkb_root *r, double lo, double hi, int n, int *fou
     vg_status st;
     double kh = hi, rh;
     *found = 0;
-    if ((st = residual(r, kh, &rh)) != VG_OK)
-        return st;
+    if ((st = residual(r, kh, &rh)) != VG_OK) return st;
     if (rh == 0.0) {
         *found = 1;
         *k = kh;
@@ -201,8 +188,7 @@ static vg_status largest_root(wkb_root *r, double lo, double hi, int n, int *fou
     }
     for (int j = 1; j <= n; ++j) {
         double kl = j == n ? lo : hi - (hi - lo) * (double)j / (double)n, rl;
-        if ((st = residual(r, kl, &rl)) != VG_OK)
-            return st;
+        if ((st = residual(r, kl, &rl)) != VG_OK) return st;
         if (rl == 0.0) {
             *found = 1;
             *k = kl;
@@ -224,8 +210,7 @@ static vg_status case_b(wkb_root *r, double k1, int *found, double *k)
     vg_status st;
     double r1, hi = k1, rh;
     *found = 0;
-    if ((st = residual(r, k1, &r1)) != VG_OK)
-        return st;
+    if ((st = residual(r, k1, &r1)) != VG_OK) return st;
     if (r1 > 0.0) /* Eq. (3.30) violated: no case-b solution */
         return VG_OK;
     if (r1 == 0.0) {
@@ -235,8 +220,7 @@ static vg_status case_b(wkb_root *r, double k1, int *found, double *k)
     }
     do { /* residual -> +inf as k -> inf (h0^3 grows like k^3) */
         hi *= 2.0;
-        if ((st = residual(r, hi, &rh)) != VG_OK)
-            return st;
+        if ((st = residual(r, hi, &rh)) != VG_OK) return st;
     } while (rh <= 0.0 && hi < 1e6 * k1);
     if (rh <= 0.0)
         return VG_FAIL(VG_ENOCONV, "no upper bracket for the case-b root at xi* = %g", r->w->p.xs);
@@ -251,8 +235,7 @@ static vg_status case_a_thermal(wkb_root *r, double k0, int *found, double *k)
     double pi = 3.14159265358979323846, i0, ik0;
     *found = 0;
     r->target = 0.0;
-    if ((st = residual(r, k0, &ik0)) != VG_OK || (st = residual(r, 0.0, &i0)) != VG_OK)
-        return st;
+    if ((st = residual(r, k0, &ik0)) != VG_OK || (st = residual(r, 0.0, &i0)) != VG_OK) return st;
     double q = ceil((ik0 - 0.5 * pi) / pi);
     r->target = (q + 0.5) * pi;
     if (r->target > i0) /* I(0) = sqrt2 gd(xi*) is below the first admissible phase */
@@ -266,15 +249,14 @@ static vg_status case_a_thermal(wkb_root *r, double k0, int *found, double *k)
 }
 
 /* Largest root in one case (the search of stab_wkb_point restricted to @p kase). */
-vg_status stab_wkb_case_root(vg_stability_wall wall, vg_stability_case kase, double xs,
-                             int *found, double *k)
+vg_status stab_wkb_case_root(vg_stability_wall wall, vg_stability_case kase, double xs, int *found,
+                             double *k)
 {
     wkb_ctx w;
     stab_prm_init(&w.p, xs, 0.0);
     w.ut = 0.0;
     w.ws = gsl_integration_workspace_alloc(WKB_LIMIT);
-    if (!w.ws)
-        return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
+    if (!w.ws) return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
     wkb_root r = {&w, wall, kase, 0.0, VG_OK};
     double k0 = vg_stability_k0(xs), k1 = vg_stability_k1(xs);
     vg_status st = VG_OK;
@@ -282,8 +264,7 @@ vg_status stab_wkb_case_root(vg_stability_wall wall, vg_stability_case kase, dou
     *k = NAN;
     switch (kase) {
     case VG_STABILITY_CASE_B: /* Eq. 3.25: never for the thermal wall */
-        if (wall == VG_STABILITY_VIBRATING)
-            st = case_b(&r, k1, found, k);
+        if (wall == VG_STABILITY_VIBRATING) st = case_b(&r, k1, found, k);
         break;
     case VG_STABILITY_CASE_C:
         st = largest_root(&r, k0, k1, N_SCAN_C, found, k);
@@ -308,8 +289,7 @@ vg_status stab_wkb_residual(vg_stability_wall wall, vg_stability_case kase, doub
     stab_prm_init(&w.p, xs, k);
     w.ut = 0.0;
     w.ws = gsl_integration_workspace_alloc(WKB_LIMIT);
-    if (!w.ws)
-        return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
+    if (!w.ws) return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
     wkb_root r = {&w, wall, kase, target, VG_OK};
     vg_status st = residual(&r, k, res);
     gsl_integration_workspace_free(w.ws);
@@ -326,8 +306,7 @@ vg_status stab_wkb_point(vg_stability_wall wall, double xs, vg_stability_point *
         int found = 0;
         double k = NAN;
         vg_status st = stab_wkb_case_root(wall, order[i], xs, &found, &k);
-        if (st != VG_OK)
-            return st;
+        if (st != VG_OK) return st;
         if (found) {
             stab_point_set(out, xs, k, order[i]);
             return VG_OK;
@@ -380,14 +359,12 @@ static vg_status qaws_int(wkb_ctx *w, double (*fn)(double, void *), double a, do
         rc = gsl_integration_qags(&F, a, b, 0.0, 1e-11, WKB_LIMIT, w->ws, res, &err);
     } else {
         gsl_integration_qaws_table *t = gsl_integration_qaws_table_alloc(alpha, beta, 0, 0);
-        if (!t)
-            return VG_FAIL(VG_ENOMEM, "allocating a qaws table");
+        if (!t) return VG_FAIL(VG_ENOMEM, "allocating a qaws table");
         rc = gsl_integration_qaws(&F, a, b, t, 0.0, 1e-11, WKB_LIMIT, w->ws, res, &err);
         gsl_integration_qaws_table_free(t);
     }
     if (rc != GSL_SUCCESS && rc != GSL_EROUND)
-        return VG_FAIL(VG_EGSL, "qaws at xi* = %g, k = %g: %s", w->p.xs, w->p.k,
-                       gsl_strerror(rc));
+        return VG_FAIL(VG_EGSL, "qaws at xi* = %g, k = %g: %s", w->p.xs, w->p.k, gsl_strerror(rc));
     return VG_OK;
 }
 
@@ -401,8 +378,7 @@ vg_status vg_stability_wkb_integrals_eval(double xi_star, double k, int use_qaws
     stab_prm_init(&w.p, xi_star, k);
     w.ut = 0.0;
     w.ws = gsl_integration_workspace_alloc(WKB_LIMIT);
-    if (!w.ws)
-        return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
+    if (!w.ws) return VG_FAIL(VG_ENOMEM, "allocating a quadrature workspace");
     vg_stability_wkb_integrals r = {classify(xi_star, k), NAN, NAN, NAN, NAN, NAN, NAN};
     double f0 = stab_f(&w.p, xi_star);
     vg_status st = VG_OK;
@@ -421,17 +397,14 @@ vg_status vg_stability_wkb_integrals_eval(double xi_star, double k, int use_qaws
         r.xi_t = xi_star - w.ut;
         if (use_qaws) {
             st = qaws_int(&w, w_theta, 0.0, w.ut, 0.0, 0.5, &r.theta);
-            if (st == VG_OK)
-                st = qaws_int(&w, w_j0, w.ut, xi_star, 0.5, 0.0, &r.J0);
+            if (st == VG_OK) st = qaws_int(&w, w_j0, w.ut, xi_star, 0.5, 0.0, &r.J0);
         } else {
             st = integrate(&w, ig_theta, sqrt(w.ut), &r.theta);
-            if (st == VG_OK)
-                st = integrate(&w, ig_j0, sqrt(xi_star - w.ut), &r.J0);
+            if (st == VG_OK) st = integrate(&w, ig_j0, sqrt(xi_star - w.ut), &r.J0);
         }
         break;
     }
     gsl_integration_workspace_free(w.ws);
-    if (st == VG_OK)
-        *out = r;
+    if (st == VG_OK) *out = r;
     return st;
 }
