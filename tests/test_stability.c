@@ -217,6 +217,12 @@ static void monotone_and_thresholds(void)
             vg_test(ok, "Delta_c decreasing on each branch (wall %d, method %d; bad at %d)", w, m,
                     bad_i);
         }
+    /* Vibrating wall, exact: no threshold. Rayleigh quotient with phi = 1 gives
+     * E0 <= -(int 2 sech^2 + tanh xi*) / int K^2 < 0 for every xi* > 0 (physics.md 4.5). */
+    int all = 1;
+    for (double xs = 0.001; xs < 20.0; xs *= 1.5)
+        if (pt(VIB, EXA, xs).kase != VG_STABILITY_CASE_EXACT) all = 0;
+    vg_test(all, "exact vibrating: a neutral mode at every xi* in [0.001, 20]");
     vg_test_int(pt(THE, EXA, 1.1996).kase, VG_STABILITY_NONE, "exact thermal: none at 1.1996");
     vg_stability_point p = pt(THE, EXA, 1.19970);
     vg_test(p.kase == VG_STABILITY_CASE_EXACT && p.delta_c > 100.0,
