@@ -361,6 +361,11 @@ int main(void)
                 "corrupted checkpoint left as it was");
     }
 
+    /* Sizes that cannot fit memory are refused before any allocation. */
+    vg_test_int(cli_check_memory("--particles", 1e6, 1e6 * 100.0), VG_EXIT_OK, "1e6 particles fit");
+    vg_test_int(cli_check_memory("--particles", 1e15, 1e15 * 100.0), VG_EXIT_USAGE,
+                "1e15 particles (1e17 bytes) refused");
+
     /* Signals only set the flag; a second one kills as usual (in a child process). */
     pid_t pid = fork();
     if (pid == 0) {

@@ -188,6 +188,14 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
  */
 int cli_run_due(cli_run *run, double t);
 
+/*
+ * Domain check for sizes that must fit memory: fails with exit status 2 and
+ * "vibrogas: error: --particles 1e+10 needs 1.3e+03 GiB, more than this
+ * machine's 125 GiB of memory" when @p bytes exceeds the physical memory.
+ * @p what names the option ("--particles"), @p value its value.
+ */
+int cli_check_memory(const char *what, double value, double bytes);
+
 /* Writes the checkpoint's records: called by cli_run_save with the open writer. */
 typedef vg_status (*cli_ckpt_fill)(vg_ckpt_writer *w, void *ctx);
 

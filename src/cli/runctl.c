@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "vibrogas/io.h"
@@ -232,6 +233,21 @@ int cli_run_save(const cli_run *run, const char *dir, uint32_t kind, const char 
     if (vg_ckpt_writer_commit(w) != VG_OK) {
         cli_error("checkpoint not written: %s", vg_errmsg());
         return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
+}
+
+int cli_check_memory(const char *what, double value, double bytes)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+    if (pages <= 0 || page <= 0)
+        return VG_EXIT_OK; /* unknown: nothing to compare with */
+    double have = (double)pages * (double)page;
+    if (!(bytes <= have)) {
+        const double gib = 1024.0 * 1024.0 * 1024.0;
+        cli_error("%s %g needs %.3g GiB, more than this machine's %.3g GiB of memory", what, value,
+                  bytes / gib, have / gib);
+        return VG_EXIT_USAGE;
     }
     return VG_EXIT_OK;
 }
