@@ -1,11 +1,476 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas md: placeholder until the module lands. */
+/* vibrogas md: run the event-driven MD engine, sample fields and energy series, write a run directory. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
 #include "cli.h"
+#include "vibrogas/edmd.h"
+#include "vibrogas/io.h"
+#include "vibrogas/refstate.h"
+#include "vibrogas/sample.h"
+
+static const char *const wall_names[] = {"sawtooth", "thermal", "periodic", "vibrating", NULL};
+
+static double wall_clock(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct md_totals {
+    double ke0, ke1, t_end, avg_t0, avg_wall_power, avg_dissipation, wall_pxx_over_nbar;
+    double w_at, d_at, m_at;
+    uint64_t snapshots, frames;
+    int interrupted;
+    vg_edmd_stats st;
+} md_totals;
+
+typedef struct md_setup {
+    double lambda_bar, nbar, xi_x, xi_y, t_run, transient, sample_every, series_every, dump_every;
+    size_t mx, my;
+    int have_xi;
+} md_setup;
+
+static void write_units(vg_json *j, const char *vu)
+{
+    char t_unit[64], time_unit[64];
+    snprintf(t_unit, sizeof t_unit, "m %s^2", vu);
+    snprintf(time_unit, sizeof time_unit, "sigma / %s", vu);
+    vg_json_object(j, "units");
+    vg_json_str(j, "length", "sigma (disk diameter) = 1 in the engine; fields.csv x, y in lambda_bar");
+    vg_json_str(j, "mass", "m (disk mass) = 1");
+    vg_json_str(j, "velocity", vu);
+    vg_json_str(j, "time", time_unit);
+    vg_json_object(j, "fields.csv");
+    vg_json_str(j, "x", "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");
+    vg_json_str(j, "y", "lambda_bar (bin centre)");
+    vg_json_str(j, "n", "n / n_bar (time-averaged bin count over its mean)");
+    vg_json_str(j, "T", t_unit);
+    vg_json_str(j, "Tx", t_unit);
+    vg_json_str(j, "Ty", t_unit);
+    vg_json_str(j, "ux", vu);
+    vg_json_str(j, "uy", vu);
+    vg_json_close(j);
+    vg_json_object(j, "timeseries.csv");
+    vg_json_str(j, "t", time_unit);
+    vg_json_str(j, "kinetic_energy", "m (velocity unit)^2, total over all disks (T = kinetic_energy / N in 2D)");
+    vg_json_str(j, "wall_power", "energy per unit time injected by the wall at x = 0 since the previous row (0 in the first row)");
+    vg_json_str(j, "dissipation", "energy per unit time lost in pair collisions since the previous row (0 in the first row)");
+    vg_json_str(j, "collisions", "cumulative number of pair collisions");
+    vg_json_close(j);
+    vg_json_close(j);
+}
+
+static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *su, const md_totals *rt)
+{
+    vg_afile *af = NULL;
+    if (vg_afile_open(path, &af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    const vg_edmd_config *c = vg_edmd_config_get(sim);
+    size_t n = vg_edmd_n_particles(sim);
+    vg_json j;
+    vg_json_begin(&j, vg_afile_stream(af));
+    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_str(&j, "command", "md");
+    vg_json_u64(&j, "seed", c->seed);
+    vg_json_bool(&j, "interrupted", rt->interrupted);
+    const char *vu = c->wall.kind == VG_WALL_SAWTOOTH  ? "v_b"
+                     : c->wall.kind == VG_WALL_THERMAL ? "sqrt(T_w/m)"
+                                                       : "initial sqrt(T/m)";
+    vg_json_object(&j, "parameters");
+    vg_json_num(&j, "alpha", c->alpha);
+    vg_json_str(&j, "wall", vg_wall_kind_name(c->wall.kind));
+    if (c->wall.kind == VG_WALL_SAWTOOTH)
+        vg_json_num(&j, "v_b", c->wall.v_b);
+    vg_json_u64(&j, "particles", n);
+    vg_json_num(&j, "nu", c->nu);
+    vg_json_num(&j, "lx", c->lx);
+    vg_json_num(&j, "ly", c->ly);
+    vg_json_num(&j, "delta", c->ly / c->lx);
+    vg_json_num(&j, "n_bar", su->nbar);
+    vg_json_num(&j, "lambda_bar", su->lambda_bar);
+    vg_json_num(&j, "lx_over_lambda", c->lx / su->lambda_bar);
+    if (su->have_xi) {
+        vg_json_num(&j, "xi_x", su->xi_x);
+        vg_json_num(&j, "xi_y", su->xi_y);
+    }
+    vg_json_num(&j, "tc", c->tc);
+    vg_json_num(&j, "t_init", c->t_init);
+    vg_json_num(&j, "cell_size", c->cell_size);
+    vg_json_num(&j, "time", su->t_run);
+    vg_json_num(&j, "transient", su->transient);
+    vg_json_int(&j, "grid_x", (long long)su->mx);
+    vg_json_int(&j, "grid_y", (long long)su->my);
+    vg_json_num(&j, "sample_every", su->sample_every);
+    vg_json_num(&j, "series_every", su->series_every);
+    if (su->dump_every > 0)
+        vg_json_num(&j, "dump_every", su->dump_every);
+    vg_json_close(&j);
+    vg_json_object(&j, "results");
+    vg_json_num(&j, "t_end", rt->t_end);
+    vg_json_u64(&j, "snapshots", rt->snapshots);
+    vg_json_u64(&j, "events", rt->st.events);
+    vg_json_u64(&j, "collisions", rt->st.collisions);
+    vg_json_num(&j, "collisions_per_particle", 2.0 * (double)rt->st.collisions / (double)n);
+    vg_json_u64(&j, "tc_collisions", rt->st.tc_collisions);
+    vg_json_num(&j, "tc_fraction",
+                rt->st.collisions ? (double)rt->st.tc_collisions / (double)rt->st.collisions : 0.0);
+    vg_json_u64(&j, "crossings", rt->st.crossings);
+    vg_json_u64(&j, "specular_wall_hits", rt->st.wall_hits);
+    vg_json_u64(&j, "drive_hits", rt->st.drive.hits);
+    vg_json_num(&j, "kinetic_energy_initial", rt->ke0);
+    vg_json_num(&j, "kinetic_energy_final", rt->ke1);
+    vg_json_num(&j, "temperature_final", rt->ke1 / (double)n);
+    vg_json_num(&j, "wall_energy", rt->st.drive.energy);
+    vg_json_num(&j, "wall_momentum", rt->st.drive.momentum);
+    vg_json_num(&j, "dissipated", rt->st.dissipated);
+    vg_json_num(&j, "energy_balance_residual",
+                (rt->ke1 - rt->ke0) - (rt->st.drive.energy - rt->st.dissipated));
+    vg_json_num(&j, "sampled_from", rt->avg_t0);
+    vg_json_num(&j, "mean_wall_power", rt->avg_wall_power);
+    vg_json_num(&j, "mean_dissipation", rt->avg_dissipation);
+    if (c->wall.kind != VG_WALL_PERIODIC)
+        vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
+    if (rt->frames)
+        vg_json_u64(&j, "dump_frames", rt->frames);
+    vg_json_close(&j);
+    write_units(&j, vu);
+    vg_json_end(&j);
+    if (vg_afile_commit(af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
+}
+
+/* One extended-XYZ frame (OVITO reads Lattice, Properties, Time and pbc). */
+static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const double *y, const double *vx,
+                       const double *vy)
+{
+    const vg_edmd_config *c = vg_edmd_config_get(sim);
+    size_t n = vg_edmd_n_particles(sim);
+    int per = c->wall.kind == VG_WALL_PERIODIC;
+    fprintf(fp, "%zu\n", n);
+    fprintf(fp,
+            "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 "
+            "Time=%.17g pbc=\"%s\"\n",
+            c->lx, c->ly, vg_edmd_time(sim), per ? "T T F" : "F F F");
+    for (size_t i = 0; i < n; ++i)
+        fprintf(fp, "D %.10g %.10g 0 %.10g %.10g 0 0.5\n", x[i], y[i], vx[i], vy[i]);
+}
 
 int cmd_md(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("command 'md' is not implemented yet");
-    return VG_EXIT_RUNTIME;
+    vg_edmd_config cfg = vg_edmd_config_default();
+    double alpha = 0.925, nu = 0.01, lx = 100.0, delta = 1.0, vb = 1.0, t_run = 1e5, transient = -1;
+    double tc = 0, cell = 0, sample_every = 0, series_every = 0, dump_every = 0;
+    size_t particles = 0, grid[2] = {0, 0};
+    uint64_t seed = 0;
+    int wall = 0, quiet = 0, force = 0, debug = 0;
+    const char *out = NULL;
+    cli_opt opts[] = {
+        {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.925)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
+        {"nu", 0, CLI_DOUBLE, &nu, "NU", "area fraction N pi sigma^2/(4 L_x L_y) (default 0.01)",
+         CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.7, NULL, 0},
+        {"particles", 'N', CLI_SIZE, &particles, "N", "number of disks (instead of --nu)",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 4e9, NULL, 0},
+        {"lx", 0, CLI_DOUBLE, &lx, "LX", "wall-to-wall length L_x in sigma (default 100)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 1.0, 1e8, NULL, 0},
+        {"delta", 0, CLI_DOUBLE, &delta, "D", "aspect ratio L_y/L_x (default 1)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
+        {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
+         "wall at x = 0 (default sawtooth; thermal: T_w = 1; periodic: no walls)", CLI_ANY, 0, 0,
+         wall_names, 0},
+        {"vb", 0, CLI_DOUBLE, &vb, "V", "sawtooth wall speed in code units (default 1: the velocity unit)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
+        {"time", 't', CLI_DOUBLE, &t_run, "T", "simulated time in sigma/(velocity unit) (default 1e5)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e15, NULL, 0},
+        {"transient", 0, CLI_DOUBLE, &transient, "T0",
+         "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"grid", 0, CLI_GRID, grid, "MX:MY",
+         "sampling bins (default about lambda_bar/4: round(4 L_x/lambda_bar):round(4 L_y/lambda_bar))",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
+        {"sample-every", 0, CLI_DOUBLE, &sample_every, "DT",
+         "time between field snapshots (default lambda_bar/2: about a mean free time at T ~ 1)",
+         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"series-every", 0, CLI_DOUBLE, &series_every, "DT",
+         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"tc", 0, CLI_DOUBLE, &tc, "TC",
+         "TC model: collisions within TC of a disk's previous one are elastic (default 0: off)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"cell", 0, CLI_DOUBLE, &cell, "L", "cell side in sigma (default 0: automatic)", CLI_LO_CLOSED,
+         0.0, 0.0, NULL, 0},
+        {"dump-every", 0, CLI_DOUBLE, &dump_every, "DT",
+         "write DIR/snapshots.xyz (extended XYZ, OVITO) every DT (default 0: none)", CLI_LO_CLOSED, 0.0,
+         0.0, NULL, 0},
+        {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY, 0, 0,
+         NULL, 0},
+        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY, 0, 0,
+         NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
+        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR", CLI_ANY,
+         0, 0, NULL, 0},
+        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line", CLI_ANY, 0, 0, NULL, 0},
+    };
+    enum { O_ALPHA, O_NU, O_PART, O_LX, O_DELTA, O_WALL, O_VB, O_TIME, O_TRANS, O_GRID, O_SEVERY };
+    const size_t n_opts = sizeof opts / sizeof opts[0];
+    const char *about =
+        "Event-driven MD of smooth inelastic hard disks (physics.md 6, docs/md.md): exact\n"
+        "collisions with constant restitution alpha (or the TC model), a sawtooth (v_b = 1) or\n"
+        "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
+        "or a periodic box. The box is L_x x (Delta L_x) sigma, wall to wall, with N = round(4 nu\n"
+        "L_x L_y / pi) disks or --particles N. Code units sigma = m = 1, velocities in v_b,\n"
+        "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; n/n_bar;\n"
+        "T, Tx, Ty, ux, uy), DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,\n"
+        "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
+        "inelastic collapse (then try --tc). SIGINT/SIGTERM stop and write what was sampled (130).";
+    int rc = cli_parse("md", opts, n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, "md",
+                 "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
+                 "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
+                 "[--dump-every DT] -o DIR",
+                 about, opts, n_opts);
+        return VG_EXIT_OK;
+    }
+    if (rc != CLI_PARSE_OK)
+        return VG_EXIT_USAGE;
+    if (!out) {
+        cli_error("--out DIR is required (see 'vibrogas md --help')");
+        return VG_EXIT_USAGE;
+    }
+    if (opts[O_NU].seen && opts[O_PART].seen) {
+        cli_error("give --nu or --particles, not both");
+        return VG_EXIT_USAGE;
+    }
+    if (cell != 0 && cell < 1) {
+        cli_error("--cell must be 0 (automatic) or >= 1, got %g", cell);
+        return VG_EXIT_USAGE;
+    }
+    if (wall == 3)
+        wall = 0;
+    cfg.alpha = alpha;
+    cfg.lx = lx;
+    cfg.ly = delta * lx;
+    cfg.wall.kind = wall == 1 ? VG_WALL_THERMAL : wall == 2 ? VG_WALL_PERIODIC : VG_WALL_SAWTOOTH;
+    cfg.wall.v_b = vb;
+    cfg.n_particles = particles;
+    cfg.nu = nu;
+    cfg.tc = tc;
+    cfg.cell_size = cell;
+    cfg.debug = debug;
+    cfg.seed = seed;
+    if (cfg.wall.kind == VG_WALL_SAWTOOTH && alpha == 1.0)
+        cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
+
+    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+        return rc;
+    vg_edmd *sim = NULL;
+    vg_status st = vg_edmd_new(&cfg, &sim);
+    if (st != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+    }
+    const vg_edmd_config *rc_cfg = vg_edmd_config_get(sim);
+    size_t n = vg_edmd_n_particles(sim);
+    md_setup su;
+    memset(&su, 0, sizeof su);
+    su.nbar = (double)n / (rc_cfg->lx * rc_cfg->ly);
+    su.lambda_bar = 1.0 / (2.0 * sqrt(2.0) * su.nbar); /* Eq. (3.4), sigma = 1 */
+    if (rc_cfg->wall.kind != VG_WALL_PERIODIC && alpha < 1.0) {
+        vg_phys_params pp;
+        memset(&pp, 0, sizeof pp);
+        pp.alpha = alpha;
+        pp.n_part = (double)n;
+        pp.sigma = 1.0;
+        pp.m = 1.0;
+        pp.lx = rc_cfg->lx;
+        pp.ly = rc_cfg->ly;
+        pp.v_b = vb;
+        pp.t_wall = 1.0;
+        pp.wall = rc_cfg->wall.kind;
+        pp.sonine = VG_SONINE_FULL;
+        vg_dimless_params dl;
+        if (vg_params_to_dimless(&pp, &dl) == VG_OK) {
+            su.xi_x = dl.xi_x;
+            su.xi_y = dl.xi_y;
+            su.have_xi = 1;
+        }
+    }
+    su.t_run = t_run;
+    su.transient = transient < 0 ? 0.25 * t_run : transient;
+    if (!(su.transient < t_run)) {
+        cli_error("--transient %g must be shorter than the run (%g)", su.transient, t_run);
+        vg_edmd_free(sim);
+        return VG_EXIT_USAGE;
+    }
+    su.mx = opts[O_GRID].seen ? grid[0] : (size_t)fmax(1.0, floor(4.0 * rc_cfg->lx / su.lambda_bar + 0.5));
+    su.my = opts[O_GRID].seen ? grid[1] : (size_t)fmax(1.0, floor(4.0 * rc_cfg->ly / su.lambda_bar + 0.5));
+    su.sample_every = opts[O_SEVERY].seen ? sample_every : 0.5 * su.lambda_bar;
+    su.series_every = series_every > 0 ? series_every : t_run / 200.0;
+    su.dump_every = dump_every;
+
+    vg_sample_config sc = {su.mx, su.my, rc_cfg->lx, rc_cfg->ly, 1.0};
+    vg_sample *smp = NULL;
+    vg_series *ser = NULL;
+    double *buf = malloc(4 * n * sizeof *buf);
+    if (!buf || vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {
+        cli_error("%s", buf ? vg_errmsg() : "out of memory");
+        free(buf);
+        vg_sample_free(smp);
+        vg_edmd_free(sim);
+        return VG_EXIT_RUNTIME;
+    }
+    double *x = buf, *y = buf + n, *vx = buf + 2 * n, *vy = buf + 3 * n;
+    char path[4096];
+    vg_afile *dump = NULL;
+    int status = VG_EXIT_OK;
+    if (dump_every > 0) {
+        if (vg_io_join(path, sizeof path, out, "snapshots.xyz") != VG_OK ||
+            vg_afile_open(path, &dump) != VG_OK) {
+            cli_error("%s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+        }
+    }
+    cli_signals_install();
+    const int show = !quiet && isatty(2);
+    md_totals rt;
+    memset(&rt, 0, sizeof rt);
+    rt.ke0 = vg_edmd_kinetic_energy(sim);
+    vg_series_row row = {0.0, rt.ke0, 0.0, 0.0, 0};
+    vg_series_append(ser, &row);
+    double prev_w = 0, prev_d = 0, prev_t = 0, t0_wall = wall_clock(), last_show = -1;
+    /* Event times on fixed grids: samples at transient + k dt_s, rows at k dt_r, frames at k dt_d. */
+    uint64_t k_sample = 0, k_series = 1, k_dump = 0;
+    int started = 0;
+    if (dump && status == VG_EXIT_OK) {
+        vg_edmd_state(sim, x, y, vx, vy);
+        dump_frame(vg_afile_stream(dump), sim, x, y, vx, vy);
+        rt.frames++;
+        k_dump = 1;
+    }
+    while (status == VG_EXIT_OK) {
+        double t_s = su.transient + (double)k_sample * su.sample_every;
+        double t_r = (double)k_series * su.series_every;
+        double t_d = dump ? (double)k_dump * dump_every : INFINITY;
+        double t_next = fmin(fmin(t_s, t_r), fmin(t_d, t_run));
+        if ((st = vg_edmd_run_until(sim, t_next)) != VG_OK) {
+            cli_error("%s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+            break;
+        }
+        vg_edmd_stats es = vg_edmd_stats_get(sim);
+        if (!started && t_next >= su.transient) {
+            rt.avg_t0 = t_next;
+            rt.w_at = es.drive.energy;
+            rt.m_at = es.drive.momentum;
+            rt.d_at = es.dissipated;
+            started = 1;
+        }
+        if (t_next == t_s) {
+            vg_edmd_state(sim, x, y, vx, vy);
+            vg_sample_add(smp, n, x, y, vx, vy);
+            k_sample++;
+        }
+        if (t_next == t_d) {
+            vg_edmd_state(sim, x, y, vx, vy);
+            dump_frame(vg_afile_stream(dump), sim, x, y, vx, vy);
+            rt.frames++;
+            k_dump++;
+        }
+        int interrupted = cli_interrupted() != 0;
+        int last = t_next >= t_run || interrupted;
+        if (t_next == t_r || last) {
+            if (t_next > prev_t) {
+                row.t = t_next;
+                row.kinetic_energy = vg_edmd_kinetic_energy(sim);
+                row.wall_power = (es.drive.energy - prev_w) / (t_next - prev_t);
+                row.dissipation = (es.dissipated - prev_d) / (t_next - prev_t);
+                row.collisions = es.collisions;
+                vg_series_append(ser, &row);
+                prev_w = es.drive.energy;
+                prev_d = es.dissipated;
+                prev_t = t_next;
+            }
+            if (t_next == t_r)
+                k_series++;
+        }
+        if (show) {
+            double now = wall_clock();
+            if (now - last_show >= 1.0 || last) {
+                double el = now - t0_wall;
+                last_show = now;
+                fprintf(stderr, "\rmd: t = %-10.4g %5.1f%%  %.3g coll/s  T = %-9.4g ", t_next,
+                        100.0 * t_next / t_run, el > 0 ? (double)es.collisions / el : 0.0,
+                        vg_edmd_kinetic_energy(sim) / (double)n);
+            }
+        }
+        if (interrupted)
+            rt.interrupted = 1;
+        if (last)
+            break;
+    }
+    if (show)
+        fputc('\n', stderr);
+    rt.st = vg_edmd_stats_get(sim);
+    rt.ke1 = vg_edmd_kinetic_energy(sim);
+    rt.t_end = vg_edmd_time(sim);
+    rt.snapshots = vg_sample_snapshots(smp);
+    if (rt.t_end > rt.avg_t0 && started) {
+        rt.avg_wall_power = (rt.st.drive.energy - rt.w_at) / (rt.t_end - rt.avg_t0);
+        rt.avg_dissipation = (rt.st.dissipated - rt.d_at) / (rt.t_end - rt.avg_t0);
+        rt.wall_pxx_over_nbar = (rt.st.drive.momentum - rt.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
+    }
+    if (rt.st.tc_collisions > 0)
+        cli_warn("TC model made %.3g%% of the collisions elastic",
+                 100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
+    if (status == VG_EXIT_OK) {
+        if (rt.snapshots > 0) {
+            if (vg_io_join(path, sizeof path, out, "fields.csv") != VG_OK ||
+                vg_sample_write_csv(smp, path, 1.0 / su.lambda_bar, 1.0) != VG_OK) {
+                cli_error("%s", vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+            }
+        } else {
+            cli_warn("no field snapshot was taken (run ended in the transient): no fields.csv");
+        }
+        if (status == VG_EXIT_OK && (vg_io_join(path, sizeof path, out, "timeseries.csv") != VG_OK ||
+                                     vg_series_write_csv(ser, path) != VG_OK)) {
+            cli_error("%s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+        }
+        if (status == VG_EXIT_OK && dump) {
+            vg_afile *d = dump;
+            dump = NULL;
+            if (vg_afile_commit(d) != VG_OK) {
+                cli_error("%s", vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+            }
+        }
+        if (status == VG_EXIT_OK) {
+            if (vg_io_join(path, sizeof path, out, "run.json") != VG_OK) {
+                cli_error("%s", vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+            } else {
+                status = write_run_json(path, sim, &su, &rt);
+            }
+        }
+    }
+    if (dump)
+        vg_afile_abort(dump);
+    free(buf);
+    vg_series_free(ser);
+    vg_sample_free(smp);
+    vg_edmd_free(sim);
+    if (status == VG_EXIT_OK && rt.interrupted)
+        return VG_EXIT_SIGNAL;
+    return status;
 }
