@@ -1,11 +1,507 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas dsmc: placeholder until the module lands. */
+/* vibrogas dsmc: run the DSMC engine, sample fields and energy series, write a run directory. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
 #include "cli.h"
+#include "vibrogas/dsmc.h"
+#include "vibrogas/io.h"
+#include "vibrogas/sample.h"
+#include "vibrogas/transport.h"
+
+static const char *const wall_names[] = {"sawtooth", "thermal", "periodic", "vibrating", NULL};
+static const char *const sonine_names[] = {"full", "maxwell", NULL};
+
+static double wall_clock(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+typedef struct run_totals {
+    double ke0, ke1, wall_energy, wall_momentum, dissipated, t_end;
+    double avg_wall_power, avg_dissipation, avg_t0;
+    double wall_pxx_over_nbar; /* momentum per unit time and wall length over n_bar (N/(L_x L_y)) */
+    double max_cell_over_lambda, max_dt_over_tau, max_n;
+    uint64_t collisions, candidates, hits, steps, snapshots;
+    int interrupted;
+} run_totals;
+
+static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
+                     size_t n)
+{
+    double el = wall_clock() - t_start_wall, frac = t_end > 0 ? t / t_end : 1.0;
+    double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
+    fprintf(stderr, "\rdsmc: t = %-10.4g %5.1f%%  %.3g coll/s  T = %-9.4g ETA %5.0f s ", t,
+            100.0 * frac, el > 0 ? (double)coll / el : 0.0, ke / (double)n, eta);
+}
+
+static void write_units(vg_json *j, const char *vu)
+{
+    char t_unit[64], v_unit[64];
+    snprintf(t_unit, sizeof t_unit, "m %s^2", vu);
+    snprintf(v_unit, sizeof v_unit, "%s", vu);
+    vg_json_object(j, "units");
+    vg_json_str(j, "length", "lambda_bar (mean free path at the mean density)");
+    vg_json_str(j, "mass", "m (particle mass) = 1");
+    vg_json_str(j, "velocity", v_unit);
+    vg_json_str(j, "time", "lambda_bar / velocity unit");
+    vg_json_object(j, "fields.csv");
+    vg_json_str(j, "x", "lambda_bar (bin centre)");
+    vg_json_str(j, "y", "lambda_bar (bin centre)");
+    vg_json_str(j, "n", "n / n_bar (time-averaged bin count over its mean)");
+    vg_json_str(j, "T", t_unit);
+    vg_json_str(j, "Tx", t_unit);
+    vg_json_str(j, "Ty", t_unit);
+    vg_json_str(j, "ux", v_unit);
+    vg_json_str(j, "uy", v_unit);
+    vg_json_close(j);
+    vg_json_object(j, "timeseries.csv");
+    vg_json_str(j, "t", "lambda_bar / velocity unit");
+    vg_json_str(j, "kinetic_energy",
+                "m (velocity unit)^2, total over all simulated particles, so T = "
+                "kinetic_energy / N in 2D");
+    vg_json_str(j, "wall_power",
+                "energy per unit time injected by the wall at x = 0, averaged since the previous "
+                "row (0 in the first row), simulated particles");
+    vg_json_str(j, "dissipation",
+                "energy per unit time lost in collisions, averaged since the previous row "
+                "(0 in the first row), simulated particles");
+    vg_json_str(j, "collisions", "cumulative number of collisions (pairs)");
+    vg_json_close(j);
+    vg_json_close(j);
+}
+
+static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_config *cfg,
+                          const run_totals *rt, double t_run, double transient, size_t mx,
+                          size_t my, size_t sample_every, double series_every, double xi_in,
+                          double delta_in, int sonine)
+{
+    vg_afile *af = NULL;
+    if (vg_afile_open(path, &af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    vg_dsmc_info in = vg_dsmc_info_get(sim);
+    vg_json j;
+    vg_json_begin(&j, vg_afile_stream(af));
+    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_str(&j, "command", "dsmc");
+    vg_json_u64(&j, "seed", in.seed);
+    vg_json_int(&j, "threads", in.n_threads);
+    vg_json_bool(&j, "interrupted", rt->interrupted);
+    const char *vu = cfg->wall.kind == VG_WALL_SAWTOOTH  ? "v_b"
+                     : cfg->wall.kind == VG_WALL_THERMAL ? "sqrt(T_w/m)"
+                                                         : "initial sqrt(T/m)";
+    vg_json_object(&j, "parameters");
+    vg_json_num(&j, "alpha", cfg->alpha);
+    vg_json_str(&j, "wall", vg_wall_kind_name(cfg->wall.kind));
+    vg_json_num(&j, "lx", cfg->lx);
+    vg_json_num(&j, "ly", cfg->ly);
+    vg_json_num(&j, "delta", cfg->ly / cfg->lx);
+    vg_json_num(&j, "lx_over_lambda", cfg->lx);
+    vg_json_num(&j, "xi_x", in.xi_star);
+    if (cfg->wall.kind != VG_WALL_PERIODIC)
+        vg_json_num(&j, "xi_y", in.xi_star * cfg->ly / cfg->lx);
+    if (xi_in > 0) {
+        vg_json_num(&j, "xi_given", xi_in);
+        vg_json_num(&j, "delta_given", delta_in);
+        vg_json_str(&j, "sonine", sonine_names[sonine]);
+    }
+    vg_json_u64(&j, "particles", in.n_particles);
+    vg_json_int(&j, "cells_x", (long long)in.n_cx);
+    vg_json_int(&j, "cells_y", (long long)in.n_cy);
+    vg_json_num(&j, "particles_per_cell", (double)in.n_particles / (double)(in.n_cx * in.n_cy));
+    vg_json_num(&j, "cell_dx", in.cell_dx);
+    vg_json_num(&j, "cell_dy", in.cell_dy);
+    vg_json_num(&j, "cell_frac", cfg->cell_frac);
+    vg_json_num(&j, "lambda_min", in.lambda_min);
+    vg_json_num(&j, "dt", in.dt);
+    vg_json_num(&j, "dt_frac", cfg->dt_frac);
+    vg_json_num(&j, "tau_min", in.tau_min);
+    vg_json_num(&j, "t_min", in.t_min);
+    vg_json_num(&j, "t_init", in.t_init);
+    vg_json_num(&j, "fn_sigma", in.fn_sigma);
+    vg_json_num(&j, "time", t_run);
+    vg_json_num(&j, "transient", transient);
+    vg_json_int(&j, "grid_x", (long long)mx);
+    vg_json_int(&j, "grid_y", (long long)my);
+    vg_json_int(&j, "sample_every", (long long)sample_every);
+    vg_json_num(&j, "series_every", series_every);
+    vg_json_close(&j);
+    vg_json_object(&j, "results");
+    vg_json_num(&j, "t_end", rt->t_end);
+    vg_json_u64(&j, "steps", rt->steps);
+    vg_json_u64(&j, "snapshots", rt->snapshots);
+    vg_json_u64(&j, "collisions", rt->collisions);
+    vg_json_u64(&j, "candidates", rt->candidates);
+    vg_json_num(&j, "collisions_per_particle",
+                2.0 * (double)rt->collisions / (double)in.n_particles);
+    vg_json_num(&j, "kinetic_energy_initial", rt->ke0);
+    vg_json_num(&j, "kinetic_energy_final", rt->ke1);
+    vg_json_num(&j, "temperature_final", rt->ke1 / (double)in.n_particles);
+    vg_json_num(&j, "wall_energy", rt->wall_energy);
+    vg_json_num(&j, "wall_momentum", rt->wall_momentum);
+    vg_json_u64(&j, "wall_hits", rt->hits);
+    vg_json_num(&j, "dissipated", rt->dissipated);
+    vg_json_num(&j, "energy_balance_residual",
+                (rt->ke1 - rt->ke0) - (rt->wall_energy - rt->dissipated));
+    vg_json_num(&j, "sampled_from", rt->avg_t0);
+    vg_json_num(&j, "mean_wall_power", rt->avg_wall_power);
+    vg_json_num(&j, "mean_dissipation", rt->avg_dissipation);
+    if (cfg->wall.kind != VG_WALL_PERIODIC)
+        vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
+    vg_json_num(&j, "max_n_over_nbar", rt->max_n);
+    vg_json_num(&j, "max_cell_over_lambda", rt->max_cell_over_lambda);
+    vg_json_num(&j, "max_dt_over_tau", rt->max_dt_over_tau);
+    vg_json_close(&j);
+    write_units(&j, vu);
+    vg_json_str(&j, "note",
+                "kinetic_energy in timeseries.csv is the total over all simulated particles "
+                "(m = 1), so T = kinetic_energy / N in 2D; wall_power and dissipation are per "
+                "unit time for the simulated particles");
+    vg_json_end(&j);
+    if (vg_afile_commit(af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
+}
+
+/* Local accuracy from the sampled fields: cell side over the local mean free path
+ * lambda = lambda_bar n_bar / n and dt over the local mean free time (physics.md 5.3). */
+static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *rt)
+{
+    const vg_sample_config *sc = vg_sample_config_get(smp);
+    size_t nb = sc->mx * sc->my;
+    double buf[2 * 4096];
+    double *n = nb <= 4096 ? buf : NULL, *t = nb <= 4096 ? buf + 4096 : NULL;
+    rt->max_cell_over_lambda = rt->max_dt_over_tau = rt->max_n = NAN;
+    if (!n)
+        return;
+    vg_fields f = {n, t, NULL, NULL, NULL, NULL};
+    if (vg_sample_fields(smp, &f) != VG_OK)
+        return;
+    double mc = 0, md = 0, mn = 0, cell = fmax(in->cell_dx, in->cell_dy);
+    for (size_t b = 0; b < nb; ++b) {
+        if (!(n[b] > 0) || !isfinite(t[b]))
+            continue;
+        mn = fmax(mn, n[b]);
+        mc = fmax(mc, cell * n[b]);
+        md = fmax(md, in->dt / vg_dsmc_tau(t[b], n[b]));
+    }
+    rt->max_n = mn;
+    rt->max_cell_over_lambda = mc;
+    rt->max_dt_over_tau = md;
+}
 
 int cmd_dsmc(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("command 'dsmc' is not implemented yet");
-    return VG_EXIT_RUNTIME;
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    double alpha = 0.95, xi = 0, delta = 0, lx = 0, ly = 0, t_run = 200.0, transient = -1;
+    double cell = cfg.cell_frac, dtf = cfg.dt_frac, t_init = 0, ppc = cfg.ppc, series_every = 0;
+    size_t particles = 0, steps = 0, grid[2] = {0, 0}, sample_every = 0;
+    uint64_t seed = 0;
+    size_t threads = 0;
+    int wall = 0, sonine = 0, quiet = 0, force = 0;
+    const char *out = NULL;
+    cli_opt opts[] = {
+        {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.95)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
+        {"xi", 0, CLI_DOUBLE, &xi, "X", "xi_x* = sqrt(a(alpha)) L_x/lambda_bar (with --delta)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1000.0, NULL, 0},
+        {"delta", 0, CLI_DOUBLE, &delta, "D", "aspect ratio L_y/L_x (with --xi)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e4, NULL, 0},
+        {"lx", 0, CLI_DOUBLE, &lx, "LX", "box length L_x in lambda_bar (with --ly)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
+        {"ly", 0, CLI_DOUBLE, &ly, "LY", "box width L_y in lambda_bar (with --lx)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
+        {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
+         "wall at x = 0 (default sawtooth, v_b = 1; thermal: T_w = 1; periodic: no walls)",
+         CLI_ANY, 0, 0, wall_names, 0},
+        {"particles", 'N', CLI_SIZE, &particles, "N",
+         "simulated particles (default: --ppc per cell)", CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0,
+         4e9, NULL, 0},
+        {"ppc", 0, CLI_DOUBLE, &ppc, "P", "mean particles per cell without --particles (default 20)",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 1e6, NULL, 0},
+        {"cell", 0, CLI_DOUBLE, &cell, "F",
+         "cell side / smallest expected mean free path (default 1/3)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 100.0, NULL, 0},
+        {"dt", 0, CLI_DOUBLE, &dtf, "F", "time step / smallest expected mean free time (default 0.2)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 100.0, NULL, 0},
+        {"time", 't', CLI_DOUBLE, &t_run, "T", "simulated time (default 200)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
+        {"steps", 0, CLI_SIZE, &steps, "S", "number of steps (instead of --time)",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 4e9, NULL, 0},
+        {"transient", 0, CLI_DOUBLE, &transient, "T0",
+         "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL,
+         0},
+        {"grid", 0, CLI_GRID, grid, "MX:MY",
+         "sampling bins (default about lambda_bar/2: round(2 L_x):round(2 L_y))",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
+        {"sample-every", 0, CLI_SIZE, &sample_every, "K",
+         "steps between field snapshots (default ceil(1/dt), about one mean free time)",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 1e9, NULL, 0},
+        {"series-every", 0, CLI_DOUBLE, &series_every, "T",
+         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0,
+         NULL, 0},
+        {"t-init", 0, CLI_DOUBLE, &t_init, "T",
+         "initial temperature (default: 1 periodic, else the reference state's mean)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
+        {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
+         "a(alpha) for --xi: with a2 (full, default) or a2 = 0", CLI_ANY, 0, 0, sonine_names, 0},
+        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
+         0, 0, NULL, 0},
+        {"threads", 'j', CLI_SIZE, &threads, "T",
+         "OpenMP threads (default: OpenMP's); results do not depend on it",
+         CLI_LO_CLOSED | CLI_HI_CLOSED, 0.0, 1024.0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+         0},
+        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress bar", CLI_ANY, 0, 0, NULL, 0},
+    };
+    enum { O_ALPHA, O_XI, O_DELTA, O_LX, O_LY, O_WALL, O_PART, O_PPC, O_CELL, O_DT, O_TIME,
+           O_STEPS, O_TRANS, O_GRID, O_SEVERY, O_SERIES, O_TINIT, O_SONINE };
+    const size_t n_opts = sizeof opts / sizeof opts[0];
+    const char *about =
+        "DSMC of the inelastic Boltzmann equation for smooth hard disks (physics.md 5,\n"
+        "docs/dsmc.md) in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
+        "a sawtooth (v_b = 1) or thermal (T_w = 1) wall at x = 0 and specular walls elsewhere,\n"
+        "or a fully periodic box. Give the box as the paper's dimensionless set\n"
+        "(--xi, --delta; L_x = xi/sqrt(a(alpha))) or in mean free paths (--lx, --ly).\n"
+        "Units: lambda_bar = m = 1, velocities in v_b, sqrt(T_w/m) or the initial sqrt(T/m).\n"
+        "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
+        "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
+        "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
+    int rc = cli_parse("dsmc", opts, n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, "dsmc",
+                 "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
+                 "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
+                 "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
+                 about, opts, n_opts);
+        return VG_EXIT_OK;
+    }
+    if (rc != CLI_PARSE_OK)
+        return VG_EXIT_USAGE;
+    const int dimless = opts[O_XI].seen || opts[O_DELTA].seen;
+    const int phys = opts[O_LX].seen || opts[O_LY].seen;
+    if (dimless == phys || (dimless && !(opts[O_XI].seen && opts[O_DELTA].seen)) ||
+        (phys && !(opts[O_LX].seen && opts[O_LY].seen))) {
+        cli_error("give the box as --xi X --delta D or as --lx LX --ly LY (see 'vibrogas dsmc "
+                  "--help')");
+        return VG_EXIT_USAGE;
+    }
+    if (!out) {
+        cli_error("--out DIR is required (see 'vibrogas dsmc --help')");
+        return VG_EXIT_USAGE;
+    }
+    if (opts[O_TIME].seen && opts[O_STEPS].seen) {
+        cli_error("give --time or --steps, not both");
+        return VG_EXIT_USAGE;
+    }
+    if (wall == 3)
+        wall = 0; /* "vibrating" is the sawtooth wall */
+    if (dimless) {
+        if (alpha == 1.0) {
+            cli_error("--xi with alpha = 1: a(1) = 0, so no box has xi_x* > 0; use --lx --ly");
+            return VG_EXIT_USAGE;
+        }
+        double a = vg_transport_a(alpha, (vg_sonine)sonine);
+        if (!(a > 0)) {
+            cli_error("a(alpha = %g) = %g <= 0: --xi does not define a box; use --lx --ly", alpha,
+                      a);
+            return VG_EXIT_USAGE;
+        }
+        lx = xi / sqrt(a);
+        ly = delta * lx;
+    }
+    cfg.alpha = alpha;
+    cfg.lx = lx;
+    cfg.ly = ly;
+    cfg.wall.kind = wall == 1 ? VG_WALL_THERMAL : wall == 2 ? VG_WALL_PERIODIC : VG_WALL_SAWTOOTH;
+    cfg.n_particles = particles;
+    cfg.ppc = ppc;
+    cfg.cell_frac = cell;
+    cfg.dt_frac = dtf;
+    cfg.t_init = t_init;
+    cfg.seed = seed;
+    cfg.n_threads = (int)threads;
+
+    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+        return rc;
+    vg_dsmc *sim = NULL;
+    vg_status st = vg_dsmc_new(&cfg, &sim);
+    if (st != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+    }
+    vg_dsmc_info in = vg_dsmc_info_get(sim);
+    if (opts[O_STEPS].seen)
+        t_run = (double)steps * in.dt;
+    uint64_t n_steps = (uint64_t)floor(t_run / in.dt + 0.5);
+    if (n_steps < 1)
+        n_steps = 1;
+    t_run = (double)n_steps * in.dt;
+    if (transient < 0)
+        transient = 0.25 * t_run;
+    if (!(transient < t_run)) {
+        cli_error("--transient %g must be shorter than the run (%g)", transient, t_run);
+        vg_dsmc_free(sim);
+        return VG_EXIT_USAGE;
+    }
+    if (!opts[O_GRID].seen) {
+        grid[0] = (size_t)fmax(1.0, floor(2.0 * lx + 0.5));
+        grid[1] = (size_t)fmax(1.0, floor(2.0 * ly + 0.5));
+    }
+    if (!opts[O_SEVERY].seen)
+        sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
+    if (sample_every < 1)
+        sample_every = 1;
+    if (!opts[O_SERIES].seen)
+        series_every = t_run / 200.0;
+    uint64_t series_steps = (uint64_t)floor(series_every / in.dt + 0.5);
+    if (series_steps < 1)
+        series_steps = 1;
+    series_every = (double)series_steps * in.dt;
+
+    vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0};
+    vg_sample *smp = NULL;
+    vg_series *ser = NULL;
+    if (vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        vg_sample_free(smp);
+        vg_dsmc_free(sim);
+        return VG_EXIT_USAGE;
+    }
+    cli_signals_install();
+    const int show = !quiet && isatty(2);
+    const uint64_t first_sample = (uint64_t)ceil(transient / in.dt - 1e-9);
+    run_totals rt;
+    memset(&rt, 0, sizeof rt);
+    rt.ke0 = vg_dsmc_kinetic_energy(sim);
+    vg_series_row row = {0.0, rt.ke0, 0.0, 0.0, 0};
+    vg_series_append(ser, &row);
+    double prev_w = 0, prev_d = 0, prev_t = 0, t0_wall = wall_clock(), last_show = -1;
+    double w_at_sample = 0, d_at_sample = 0, m_at_sample = 0;
+    int started = first_sample == 0; /* averages of wall power and dissipation started */
+    size_t n = vg_dsmc_n_particles(sim);
+    int status = VG_EXIT_OK;
+    for (uint64_t k = 1; k <= n_steps; ++k) {
+        if (vg_dsmc_step(sim) != VG_OK) {
+            cli_error("%s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+            break;
+        }
+        double t = vg_dsmc_time(sim);
+        if (!started && k == first_sample) {
+            vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
+            rt.avg_t0 = t;
+            w_at_sample = l.energy;
+            m_at_sample = l.momentum;
+            d_at_sample = vg_dsmc_dissipated(sim);
+            started = 1;
+        }
+        if (k >= first_sample && (k - first_sample) % sample_every == 0) {
+            const double *x, *y, *vx, *vy;
+            vg_dsmc_particles(sim, &x, &y, &vx, &vy);
+            vg_sample_add(smp, n, x, y, vx, vy);
+        }
+        int interrupted = cli_interrupted() != 0;
+        if (k % series_steps == 0 || k == n_steps || interrupted) {
+            vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
+            double d = vg_dsmc_dissipated(sim);
+            row.t = t;
+            row.kinetic_energy = vg_dsmc_kinetic_energy(sim);
+            row.wall_power = (l.energy - prev_w) / (t - prev_t);
+            row.dissipation = (d - prev_d) / (t - prev_t);
+            row.collisions = vg_dsmc_collisions(sim);
+            vg_series_append(ser, &row);
+            prev_w = l.energy;
+            prev_d = d;
+            prev_t = t;
+        }
+        if (show) {
+            double now = wall_clock();
+            if (now - last_show >= 1.0 || k == n_steps) {
+                last_show = now;
+                progress(t, t_run, t0_wall, vg_dsmc_collisions(sim),
+                         vg_dsmc_kinetic_energy(sim), n);
+            }
+        }
+        if (interrupted) {
+            rt.interrupted = 1;
+            break;
+        }
+    }
+    if (show)
+        fputc('\n', stderr);
+    if (status == VG_EXIT_OK && vg_dsmc_check(sim) != VG_OK) {
+        cli_error("invariant check failed: %s", vg_errmsg());
+        status = VG_EXIT_RUNTIME;
+    }
+    vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
+    rt.ke1 = vg_dsmc_kinetic_energy(sim);
+    rt.wall_energy = l.energy;
+    rt.wall_momentum = l.momentum;
+    rt.hits = l.hits;
+    rt.dissipated = vg_dsmc_dissipated(sim);
+    rt.collisions = vg_dsmc_collisions(sim);
+    rt.candidates = vg_dsmc_candidates(sim);
+    rt.steps = vg_dsmc_steps(sim);
+    rt.t_end = vg_dsmc_time(sim);
+    rt.snapshots = vg_sample_snapshots(smp);
+    if (rt.t_end > rt.avg_t0) {
+        rt.avg_wall_power = (l.energy - w_at_sample) / (rt.t_end - rt.avg_t0);
+        rt.avg_dissipation = (rt.dissipated - d_at_sample) / (rt.t_end - rt.avg_t0);
+        rt.wall_pxx_over_nbar = (l.momentum - m_at_sample) / (rt.t_end - rt.avg_t0) / ly /
+                                ((double)n / (lx * ly));
+    }
+    accuracy(smp, &in, &rt);
+    if (rt.max_cell_over_lambda > 0.5)
+        cli_warn("cells reached %.3g local mean free paths (accurate range <= 0.5); rerun with a "
+                 "smaller --cell",
+                 rt.max_cell_over_lambda);
+    if (rt.max_dt_over_tau > 0.5)
+        cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with a "
+                 "smaller --dt",
+                 rt.max_dt_over_tau);
+    if (status == VG_EXIT_OK) {
+        char p[4096];
+        if (rt.snapshots > 0) {
+            if (vg_io_join(p, sizeof p, out, "fields.csv") != VG_OK ||
+                vg_sample_write_csv(smp, p, 1.0, 1.0) != VG_OK) {
+                cli_error("%s", vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+            }
+        } else {
+            cli_warn("no field snapshot was taken (run ended in the transient): no fields.csv");
+        }
+        if (status == VG_EXIT_OK && (vg_io_join(p, sizeof p, out, "timeseries.csv") != VG_OK ||
+                                     vg_series_write_csv(ser, p) != VG_OK)) {
+            cli_error("%s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+        }
+        if (status == VG_EXIT_OK) {
+            if (vg_io_join(p, sizeof p, out, "run.json") != VG_OK) {
+                cli_error("%s", vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+            } else {
+                status = write_run_json(p, sim, &cfg, &rt, t_run, transient, grid[0], grid[1],
+                                        sample_every, series_every, dimless ? xi : 0.0, delta,
+                                        sonine);
+            }
+        }
+    }
+    vg_series_free(ser);
+    vg_sample_free(smp);
+    vg_dsmc_free(sim);
+    if (status == VG_EXIT_OK && rt.interrupted)
+        return VG_EXIT_SIGNAL;
+    return status;
 }

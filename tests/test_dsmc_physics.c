@@ -1,0 +1,173 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/*
+ * DSMC against kinetic theory in homogeneous periodic boxes: relaxation of an elastic gas to
+ * the Maxwellian and its hard-disk collision rate, and the homogeneous cooling state
+ * (Haff's law with zeta*(alpha), Sonine coefficient a2) at alpha = 0.9 and 0.7.
+ */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_fit.h>
+
+#include "vg_test.h"
+#include "vibrogas/dsmc.h"
+#include "vibrogas/transport.h"
+
+/* <v^4> / <v^2>^2 of the current velocities (total momentum is zero, so v = v - u). */
+static double kurtosis_ratio(const vg_dsmc *sim)
+{
+    const double *vx, *vy;
+    vg_dsmc_particles(sim, NULL, NULL, &vx, &vy);
+    size_t n = vg_dsmc_n_particles(sim);
+    double s2 = 0, s4 = 0;
+    for (size_t i = 0; i < n; ++i) {
+        double v2 = vx[i] * vx[i] + vy[i] * vy[i];
+        s2 += v2;
+        s4 += v2 * v2;
+    }
+    s2 /= (double)n;
+    s4 /= (double)n;
+    return s4 / (s2 * s2);
+}
+
+static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n, uint64_t seed)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = alpha;
+    cfg.wall.kind = VG_WALL_PERIODIC;
+    cfg.lx = cfg.ly = l;
+    cfg.cell_frac = cell_frac;
+    cfg.n_particles = n;
+    cfg.seed = seed;
+    cfg.n_threads = 1; /* results are thread-independent; one thread wastes no spinning */
+    vg_dsmc *sim = NULL;
+    if (vg_dsmc_new(&cfg, &sim) != VG_OK)
+        vg_test(0, "periodic box: %s", vg_errmsg());
+    return sim;
+}
+
+/*
+ * Test 1. Elastic gas started on a ring |v| = sqrt(2) (T = 1, <v^4>/<v^2>^2 = 1). Expected
+ * (physics.md 0): the 2D Maxwellian has <v^4>/<v^2>^2 = 2 (|v|^2 is exponential), and the
+ * collision rate per particle is nu = 2 sigma n sqrt(pi T/m) = sqrt(pi T / 2) when
+ * lambda_bar = 1 (n sigma = 1/(2 sqrt 2)); the pair-collision count grows as N nu / 2.
+ * Statistics: the ratio estimator has sd 2/sqrt(N_samples); 40 snapshots of 24000 particles
+ * 2 mean free times apart give sd < 0.0015 even if correlated in pairs, so 1% (0.02) is
+ * over 10 sd. The count has Poisson sd 0.1%.
+ */
+static void test_maxwellian(void)
+{
+    const size_t n = 24000;
+    vg_dsmc *sim = periodic_box(1.0, 6.1, 1.0 / 3.0, n, 31337);
+    if (!sim)
+        return;
+    double *vx = malloc(n * sizeof *vx), *vy = malloc(n * sizeof *vy);
+    for (size_t i = 0; i < n; ++i) {
+        double th = 2.0 * VG_PI * ((double)i + 0.5) / (double)n;
+        vx[i] = sqrt(2.0) * cos(th);
+        vy[i] = sqrt(2.0) * sin(th);
+    }
+    vg_test_int(vg_dsmc_set_velocities(sim, vx, vy), VG_OK, "ring distribution set");
+    free(vx);
+    free(vy);
+    vg_test_rel(kurtosis_ratio(sim), 1.0, 1e-12, "ring: <v^4>/<v^2>^2 = 1 initially");
+    const vg_dsmc_info in = vg_dsmc_info_get(sim);
+    const double tau = vg_dsmc_tau(1.0, 1.0);
+    vg_dsmc_run_until(sim, 20.0 * tau); /* about 20 collisions per particle */
+    double t0 = vg_dsmc_time(sim);
+    uint64_t c0 = vg_dsmc_collisions(sim);
+    double rsum = 0;
+    const int n_snap = 40;
+    for (int k = 1; k <= n_snap; ++k) {
+        vg_dsmc_run_until(sim, t0 + 2.0 * tau * k);
+        rsum += kurtosis_ratio(sim);
+    }
+    double rate = 2.0 * (double)(vg_dsmc_collisions(sim) - c0) /
+                  ((double)n * (vg_dsmc_time(sim) - t0));
+    double t = vg_dsmc_kinetic_energy(sim) / (double)n;
+    vg_test_rel(t, 1.0, 1e-12, "elastic: T stays 1");
+    vg_test_rel(rsum / n_snap, 2.0, 0.01, "relaxed to the Maxwellian: <v^4>/<v^2>^2 = 2 (%.5f)",
+                rsum / n_snap);
+    vg_test_rel(rate, sqrt(VG_PI * t / 2.0), 0.01,
+                "collision rate per particle = sqrt(pi T/2) (%.5f vs %.5f)", rate,
+                sqrt(VG_PI * t / 2.0));
+    vg_test(in.dt > 0, "dt resolved");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants");
+    vg_dsmc_free(sim);
+}
+
+/*
+ * Test 2. Homogeneous cooling state. In the HCS dT/dt = -zeta T with zeta = zeta* nu0,
+ * nu0 = 2 sqrt(pi) n sigma sqrt(T/m) = sqrt(pi T / 2) here (physics.md 1.3, 5.3), hence
+ * T^(-1/2) is linear in t with slope zeta* sqrt(pi/2) / 2 (Haff's law). The slope is fitted
+ * by least squares after a transient of about 6 collisions per particle (a2 relaxes from
+ * the Maxwellian value 0 in a few collisions) and compared with zeta*(alpha) of transport
+ * within 1%. Statistically the cooling rate averages about 5e5 collisions per window
+ * (relative noise about 0.2%). The box (4 lambda_bar) is well below the size where the
+ * HCS shear instability sets in at these alpha (tens of lambda_bar), so it stays homogeneous.
+ *
+ * a2 = <c^4>/2 - 1 = <v^4>/(2 <v^2>^2) - 1 against the first Sonine value of physics.md 1.5.
+ * physics.md says "within the accuracy of the Sonine approximation" without a number; we
+ * take 0.005 absolute: the first Sonine a2 of hard disks differs from simulation and from
+ * higher-order Sonine estimates by a few 1e-3 in 0.7 <= alpha <= 0.9 (Santos & Montanero,
+ * Granular Matter 11, 157 (2009); Brilliantov & Poeschel, EPL 74, 424 (2006)), and 30 to
+ * 45 snapshots of 1e5 particles give a statistical sd of about 1/sqrt(N_eff) < 0.001.
+ */
+static void test_hcs(double alpha, double n_coll_end, uint64_t seed)
+{
+    const size_t n = 100000;
+    vg_dsmc *sim = periodic_box(alpha, 4.0, 0.5, n, seed);
+    if (!sim)
+        return;
+    vg_transport tr;
+    vg_transport_eval(alpha, VG_SONINE_FULL, &tr);
+    const double slope_th = tr.zeta_star * sqrt(VG_PI / 2.0) / 2.0;
+    const double s0 = sqrt(VG_PI / 2.0);
+    /* Collisions per particle so far: integral of nu = s0 sqrt(T) over time. Advance until
+     * 6 per particle (transient), then fit and sample until n_coll_end per particle. */
+    const size_t cap = 200000;
+    double *ts = malloc(cap * sizeof *ts), *ys = malloc(cap * sizeof *ys);
+    size_t m = 0;
+    double a2sum = 0;
+    int n_a2 = 0;
+    double ncoll = 0, next_snap = 6.5;
+    while (ncoll < n_coll_end && m < cap) {
+        double tprev = vg_dsmc_time(sim), tp = vg_dsmc_kinetic_energy(sim) / (double)n;
+        vg_dsmc_step(sim);
+        double t = vg_dsmc_kinetic_energy(sim) / (double)n;
+        ncoll += s0 * 0.5 * (sqrt(tp) + sqrt(t)) * (vg_dsmc_time(sim) - tprev);
+        if (ncoll >= 6.0) {
+            ts[m] = vg_dsmc_time(sim);
+            ys[m] = 1.0 / sqrt(t);
+            m++;
+        }
+        if (ncoll >= next_snap) {
+            a2sum += kurtosis_ratio(sim) / 2.0 - 1.0;
+            n_a2++;
+            next_snap += 0.5;
+        }
+    }
+    double c0, c1, cov00, cov01, cov11, sumsq;
+    gsl_fit_linear(ts, 1, ys, 1, m, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
+    double zeta_meas = 2.0 * c1 / sqrt(VG_PI / 2.0);
+    vg_test(m > 100, "alpha = %g: %zu points in the fit", alpha, m);
+    vg_test_rel(c1, slope_th, 0.01, "alpha = %g: cooling rate zeta* = %.5f (transport %.5f)",
+                alpha, zeta_meas, tr.zeta_star);
+    vg_test_abs(a2sum / n_a2, tr.a2, 0.005, "alpha = %g: a2 = %.5f (first Sonine %.5f, %d snapshots)",
+                alpha, a2sum / n_a2, tr.a2, n_a2);
+    vg_wall_ledger w = vg_dsmc_wall_ledger(sim);
+    vg_test_int((long long)w.hits, 0, "alpha = %g: no wall in the periodic box", alpha);
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "alpha = %g: invariants", alpha);
+    free(ts);
+    free(ys);
+    vg_dsmc_free(sim);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    test_maxwellian();
+    test_hcs(0.9, 30.0, 901);
+    test_hcs(0.7, 24.0, 701);
+    return vg_test_summary("test_dsmc_physics");
+}
