@@ -1,0 +1,130 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* vibrogas md through the tool: option errors, output files, energy bookkeeping of timeseries.csv, reproducibility. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vg_test.h"
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = malloc((size_t)n + 1);
+    size_t got = fread(b, 1, (size_t)n, f);
+    b[got] = 0;
+    fclose(f);
+    return b;
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    char cmd[8192], buf[65536];
+    snprintf(cmd, sizeof cmd, "%s md --help", VG_CLI);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 0, "md --help exits 0");
+    vg_test(strstr(buf, "--alpha") && strstr(buf, "--tc"), "help lists the options");
+    const char *dir = vg_test_tmpdir("edmd_cli");
+    snprintf(cmd, sizeof cmd, "%s md --alpha 1.5 -o %s/x 2>&1", VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "alpha out of range: exit 2");
+    vg_test(strstr(buf, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
+    snprintf(cmd, sizeof cmd, "%s md --nu 0.01 --particles 10 -o %s/x 2>&1", VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "--nu with --particles: exit 2");
+    snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 2>&1", VG_CLI);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "missing -o: exit 2");
+
+    /* A short thermal-wall run (N = 64, 50 x 100 sigma) twice with the same seed. */
+    char d1[4096], d2[4096], p[4200];
+    snprintf(d1, sizeof d1, "%s/run1", dir);
+    snprintf(d2, sizeof d2, "%s/run2", dir);
+    for (int k = 0; k < 2; ++k) {
+        snprintf(cmd, sizeof cmd,
+                 "%s md --alpha 0.9 --nu 0.01 --lx 50 --delta 2 --wall thermal --time 4000 "
+                 "--transient 1000 --grid 10:4 --seed 7 --dump-every 1000 -q -o %s 2>&1",
+                 VG_CLI, k ? d2 : d1);
+        vg_test_int(vg_test_run(cmd, buf, sizeof buf), 0, "md run %d exits 0 (%s)", k, buf);
+    }
+    snprintf(p, sizeof p, "%s/timeseries.csv", d1);
+    FILE *f = fopen(p, "r");
+    vg_test(f != NULL, "timeseries.csv written");
+    if (f) {
+        char line[1024];
+        vg_test(fgets(line, sizeof line, f) &&
+                    !strcmp(line, "t,kinetic_energy,wall_power,dissipation,collisions\n"),
+                "timeseries header");
+        double t, e, w, d, tp = 0, ep = 0;
+        unsigned long long c, cp = 0;
+        int rows = 0, balance = 1, mono = 1;
+        double worst = 0;
+        while (fscanf(f, "%lf,%lf,%lf,%lf,%llu", &t, &e, &w, &d, &c) == 5) {
+            if (rows == 0) {
+                vg_test(t == 0 && w == 0 && d == 0 && c == 0, "first row at t = 0 with zero rates");
+            } else {
+                /* E(t_k) - E(t_k-1) = (wall_power - dissipation) (t_k - t_k-1), exactly up to
+                 * the printed digits: both sides come from the same ledger. */
+                double lhs = e - ep, rhs = (w - d) * (t - tp);
+                double err = fabs(lhs - rhs) / (fabs(e) + 1e-300);
+                worst = fmax(worst, err);
+                balance &= err < 1e-10;
+                mono &= c >= cp && t > tp;
+            }
+            tp = t;
+            ep = e;
+            cp = c;
+            rows++;
+        }
+        fclose(f);
+        vg_test(rows == 201, "%d rows (200 intervals + t = 0)", rows);
+        vg_test(balance, "energy balance per row (worst %.2g of E)", worst);
+        vg_test(mono, "time and collisions increase");
+        vg_test_rel(tp, 4000, 1e-12, "last row at the end of the run");
+    }
+    snprintf(p, sizeof p, "%s/fields.csv", d1);
+    f = fopen(p, "r");
+    vg_test(f != NULL, "fields.csv written");
+    if (f) {
+        char line[1024];
+        vg_test(fgets(line, sizeof line, f) && !strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n"), "fields header");
+        double v[8], sn = 0, xmax = 0;
+        int rows = 0;
+        while (fscanf(f, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
+                      &v[7]) == 8) {
+            sn += v[2];
+            xmax = fmax(xmax, v[0]);
+            rows++;
+        }
+        fclose(f);
+        vg_test_int(rows, 40, "10 x 4 bins");
+        vg_test_rel(sn / rows, 1.0, 1e-12, "mean of n/n_bar over equal bins is 1");
+        /* x in lambda_bar: last bin centre at 0.95 L_x / lambda_bar, lambda_bar = 1/(2 sqrt 2 n_bar),
+         * n_bar = 64/(50*100) (N = round(4 * 0.01 * 5000 / pi) = 64). */
+        double lam = 1.0 / (2.0 * sqrt(2.0) * 64.0 / 5000.0);
+        vg_test_rel(xmax, 0.95 * 50.0 / lam, 1e-12, "x reported in lambda_bar");
+    }
+    snprintf(p, sizeof p, "%s/run.json", d1);
+    char *js = slurp(p);
+    vg_test(js && strstr(js, "\"xi_x\"") && strstr(js, "\"tc_fraction\"") && strstr(js, "\"units\""),
+            "run.json has xi_x, tc_fraction and units");
+    free(js);
+    snprintf(p, sizeof p, "%s/snapshots.xyz", d1);
+    char *xyz = slurp(p);
+    int lines = 0;
+    for (char *q = xyz; q && *q; ++q)
+        lines += *q == '\n';
+    vg_test_int(lines, 5 * (64 + 2), "snapshots.xyz: 5 frames of N + 2 lines");
+    vg_test(xyz && strstr(xyz, "Lattice=\"50 0 0 0 100 0 0 0 1\"") != NULL, "extended XYZ lattice line");
+    free(xyz);
+    char q1[4200], q2[4200];
+    snprintf(q1, sizeof q1, "%s/fields.csv", d1);
+    snprintf(q2, sizeof q2, "%s/fields.csv", d2);
+    char *a = slurp(q1), *b = slurp(q2);
+    vg_test(a && b && !strcmp(a, b), "same seed: identical fields.csv");
+    free(a);
+    free(b);
+    return vg_test_summary("test_edmd_cli");
+}
