@@ -126,6 +126,12 @@ int main(void)
     vg_test(alpha == 0.83 && n_part == 2500 && !strcmp(out_dir, "runs/a") && wall == 1,
             "argv values applied");
 
+    /* Grouped short flags: more options than argv words (overflowed a buffer once; the
+     * config fuzzer found it). */
+    vg_test_int(parse("-vvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvvv -vv -n 5"), CLI_PARSE_OK,
+                "grouped flags");
+    vg_test(verbose == 1 && n_part == 5, "grouped flags applied");
+
     /* A full config: top-level keys, own section, another command's section, comments. */
     write_file("run.ini", "; sweep setup\n"
                           "alpha = 0.7\n"

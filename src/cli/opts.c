@@ -288,7 +288,11 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
     /* "--config FILE" is built in unless the table has its own "config" option. */
     const int builtin_config = cli_find(opts, n_opts, "config") == NULL;
     struct option *lo = calloc(n_opts + 3, sizeof *lo);
-    parsed_arg *args = calloc(argc > 0 ? (size_t)argc : 1, sizeof *args);
+    /* Each option occurrence uses at least one character of argv ("-vvv" holds three). */
+    size_t cap_args = 1;
+    for (int i = 0; i < argc; ++i)
+        cap_args += strlen(argv[i]);
+    parsed_arg *args = calloc(cap_args, sizeof *args);
     char shorts[2 * 64 + 4] = "+h";
     if (!lo || !args) {
         free(lo);
