@@ -1,0 +1,107 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* vibrogas dsmc: usage errors, output files and columns, and 1 vs 2 threads byte-identical. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "vg_test.h"
+
+static int run(const char *args, char *out, size_t cap)
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "'%s' dsmc %s 2>&1", VG_CLI, args);
+    return vg_test_run(cmd, out, cap);
+}
+
+/* Reads a whole file into a malloc'ed buffer (NULL if missing); *len gets its size. */
+static char *slurp(const char *dir, const char *name, size_t *len)
+{
+    char path[2048];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    fseek(fp, 0, SEEK_END);
+    long sz = ftell(fp);
+    fseek(fp, 0, SEEK_SET);
+    char *buf = malloc((size_t)sz + 1);
+    size_t got = fread(buf, 1, (size_t)sz, fp);
+    fclose(fp);
+    buf[got] = '\0';
+    *len = got;
+    return buf;
+}
+
+static int same_file(const char *d1, const char *d2, const char *name)
+{
+    size_t l1 = 0, l2 = 0;
+    char *a = slurp(d1, name, &l1), *b = slurp(d2, name, &l2);
+    int same = a && b && l1 == l2 && memcmp(a, b, l1) == 0 && l1 > 0;
+    free(a);
+    free(b);
+    return same;
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    char out[16384], args[2048];
+    vg_test_int(run("--help", out, sizeof out), 0, "--help exits 0");
+    vg_test(strstr(out, "usage: vibrogas dsmc") != NULL, "--help prints the usage line");
+    vg_test_int(run("--alpha 0.9 -o /nonexistent-unused", out, sizeof out), 2,
+                "no box is a usage error");
+    vg_test(strncmp(out, "vibrogas: error: give the box", 29) == 0, "one-line error for no box");
+    vg_test_int(run("--alpha 1.5 --lx 4 --ly 2 -o x", out, sizeof out), 2, "alpha 1.5 exits 2");
+    vg_test(strstr(out, "--alpha must be in (0, 1], got 1.5") != NULL, "alpha domain message");
+    vg_test_int(run("--alpha 0.9 --xi 1 --lx 4 --ly 2 -o x", out, sizeof out), 2,
+                "mixed --xi and --lx is a usage error");
+    vg_test_int(run("--alpha 0.9 --lx 4 --ly 2 --time 3 --steps 4 -o x", out, sizeof out), 2,
+                "--time with --steps is a usage error");
+    vg_test_int(run("--alpha 1 --xi 1 --delta 1 -o x", out, sizeof out), 2,
+                "--xi at alpha = 1 is a usage error");
+
+    /* vg_test_tmpdir returns a static buffer: copy each path before the next call. */
+    char d1c[1024], d2[1024];
+    snprintf(d1c, sizeof d1c, "%s", vg_test_tmpdir("dsmc_cli_t1"));
+    snprintf(d2, sizeof d2, "%s", vg_test_tmpdir("dsmc_cli_t2"));
+    vg_test(strcmp(d1c, d2) != 0, "two distinct output directories");
+    const char *common = "--alpha 0.87 --lx 4.3 --ly 2.1 --wall thermal --particles 4000 "
+                         "--steps 150 --transient 2 --grid 8:4 --seed 4242 --quiet";
+    snprintf(args, sizeof args, "%s --threads 1 -o '%s' --force", common, d1c);
+    vg_test_int(run(args, out, sizeof out), 0, "run with 1 thread");
+    snprintf(args, sizeof args, "%s --threads 2 -o '%s' --force", common, d2);
+    vg_test_int(run(args, out, sizeof out), 0, "run with 2 threads");
+    vg_test(same_file(d1c, d2, "fields.csv"), "fields.csv identical for 1 and 2 threads");
+    vg_test(same_file(d1c, d2, "timeseries.csv"), "timeseries.csv identical for 1 and 2 threads");
+
+    size_t len = 0;
+    char *f = slurp(d1c, "fields.csv", &len);
+    vg_test(f && strncmp(f, "x,y,n,T,Tx,Ty,ux,uy\n", 20) == 0, "fields.csv header");
+    size_t lines = 0;
+    for (size_t i = 0; f && i < len; ++i)
+        lines += f[i] == '\n';
+    vg_test_int((long long)lines, 1 + 8 * 4, "fields.csv has one row per bin");
+    free(f);
+    char *ts = slurp(d1c, "timeseries.csv", &len);
+    vg_test(ts && strncmp(ts, "t,kinetic_energy,wall_power,dissipation,collisions\n0,", 52) == 0,
+            "timeseries.csv header and first row at t = 0");
+    free(ts);
+    char *js = slurp(d1c, "run.json", &len);
+    vg_test(js && strstr(js, "\"seed\": 4242") != NULL, "run.json records the seed");
+    vg_test(js && strstr(js, "T = kinetic_energy / N") != NULL,
+            "run.json says T = kinetic_energy / N");
+    vg_test(js && strstr(js, "\"wall\": \"thermal\"") != NULL, "run.json records the wall");
+    free(js);
+
+    snprintf(args, sizeof args, "%s -o '%s'", common, d1c);
+    vg_test_int(run(args, out, sizeof out), 2, "refuses to overwrite a previous run");
+
+    snprintf(args, sizeof args,
+             "--alpha 0.95 --xi 1.015 --delta 0.5 --ppc 5 --steps 40 --quiet -o '%s' --force", d2);
+    vg_test_int(run(args, out, sizeof out), 0, "dimensionless parameters accepted");
+    js = slurp(d2, "run.json", &len);
+    vg_test(js && strstr(js, "\"xi_x\": 1.0149999999999999") != NULL,
+            "xi_x* = 1.015 round trip through L_x = xi/sqrt(a)");
+    free(js);
+    return vg_test_summary("test_dsmc_cli");
+}
