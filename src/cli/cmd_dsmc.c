@@ -31,6 +31,14 @@ typedef struct run_totals {
     int interrupted;
 } run_totals;
 
+/* State of the main loop besides the engine, sampler and series (doubles only). */
+typedef struct dsmc_loop {
+    double ke0;                /* kinetic energy at t = 0 */
+    double started;            /* 1 once the averaging window after the transient began */
+    double avg_t0, w_at, m_at, d_at; /* window start: time, wall energy/momentum, dissipation */
+    double prev_t, prev_w, prev_d;   /* previous series row: time, wall energy, dissipation */
+} dsmc_loop;
+
 static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
                      size_t n)
 {
@@ -384,28 +392,30 @@ int cmd_dsmc(int argc, char **argv)
     const uint64_t first_sample = (uint64_t)ceil(transient / in.dt - 1e-9);
     run_totals rt;
     memset(&rt, 0, sizeof rt);
-    rt.ke0 = vg_dsmc_kinetic_energy(sim);
-    vg_series_row row = {0.0, rt.ke0, 0.0, 0.0, 0};
+    /* Loop state, all doubles so that a checkpoint can store it as one record. */
+    dsmc_loop lp;
+    memset(&lp, 0, sizeof lp);
+    lp.ke0 = vg_dsmc_kinetic_energy(sim);
+    lp.started = first_sample == 0;
+    vg_series_row row = {0.0, lp.ke0, 0.0, 0.0, 0};
     vg_series_append(ser, &row);
-    double prev_w = 0, prev_d = 0, prev_t = 0, t0_wall = wall_clock(), last_show = -1;
-    double w_at_sample = 0, d_at_sample = 0, m_at_sample = 0;
-    int started = first_sample == 0; /* averages of wall power and dissipation started */
+    double t0_wall = wall_clock(), last_show = -1;
     size_t n = vg_dsmc_n_particles(sim);
     int status = VG_EXIT_OK;
-    for (uint64_t k = 1; k <= n_steps; ++k) {
+    for (uint64_t k = vg_dsmc_steps(sim) + 1; k <= n_steps; ++k) {
         if (vg_dsmc_step(sim) != VG_OK) {
             cli_error("%s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
             break;
         }
         double t = vg_dsmc_time(sim);
-        if (!started && k == first_sample) {
+        if (!lp.started && k == first_sample) {
             vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-            rt.avg_t0 = t;
-            w_at_sample = l.energy;
-            m_at_sample = l.momentum;
-            d_at_sample = vg_dsmc_dissipated(sim);
-            started = 1;
+            lp.avg_t0 = t;
+            lp.w_at = l.energy;
+            lp.m_at = l.momentum;
+            lp.d_at = vg_dsmc_dissipated(sim);
+            lp.started = 1;
         }
         if (k >= first_sample && (k - first_sample) % sample_every == 0) {
             const double *x, *y, *vx, *vy;
@@ -418,13 +428,13 @@ int cmd_dsmc(int argc, char **argv)
             double d = vg_dsmc_dissipated(sim);
             row.t = t;
             row.kinetic_energy = vg_dsmc_kinetic_energy(sim);
-            row.wall_power = (l.energy - prev_w) / (t - prev_t);
-            row.dissipation = (d - prev_d) / (t - prev_t);
+            row.wall_power = (l.energy - lp.prev_w) / (t - lp.prev_t);
+            row.dissipation = (d - lp.prev_d) / (t - lp.prev_t);
             row.collisions = vg_dsmc_collisions(sim);
             vg_series_append(ser, &row);
-            prev_w = l.energy;
-            prev_d = d;
-            prev_t = t;
+            lp.prev_w = l.energy;
+            lp.prev_d = d;
+            lp.prev_t = t;
         }
         if (show) {
             double now = wall_clock();
@@ -446,6 +456,8 @@ int cmd_dsmc(int argc, char **argv)
         status = VG_EXIT_RUNTIME;
     }
     vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
+    rt.ke0 = lp.ke0;
+    rt.avg_t0 = lp.avg_t0;
     rt.ke1 = vg_dsmc_kinetic_energy(sim);
     rt.wall_energy = l.energy;
     rt.wall_momentum = l.momentum;
@@ -457,9 +469,9 @@ int cmd_dsmc(int argc, char **argv)
     rt.t_end = vg_dsmc_time(sim);
     rt.snapshots = vg_sample_snapshots(smp);
     if (rt.t_end > rt.avg_t0) {
-        rt.avg_wall_power = (l.energy - w_at_sample) / (rt.t_end - rt.avg_t0);
-        rt.avg_dissipation = (rt.dissipated - d_at_sample) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar = (l.momentum - m_at_sample) / (rt.t_end - rt.avg_t0) / ly /
+        rt.avg_wall_power = (l.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
+        rt.avg_dissipation = (rt.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
+        rt.wall_pxx_over_nbar = (l.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / ly /
                                 ((double)n / (lx * ly));
     }
     accuracy(smp, &in, &rt);
