@@ -126,6 +126,7 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->start);
     free(s->start2);
     free(s->hist);
+    free(s->off);
     free(s->thr_block);
     free(s->gmax);
     free(s->rem);
@@ -241,6 +242,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->start = calloc(nc + 1, sizeof(uint32_t));
     s->start2 = calloc(nc + 1, sizeof(uint32_t));
     s->hist = calloc(nt * nc, sizeof(uint32_t));
+    s->off = calloc(nt * nc, sizeof(uint32_t));
     s->thr_block = calloc(nt + 1, sizeof(size_t));
     s->gmax = malloc(nc * sizeof(double));
     s->rem = calloc(nc, sizeof(double));
@@ -249,7 +251,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_coll = calloc(s->n_blocks, sizeof(uint64_t));
     s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
     if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
-        !s->cell || !s->rank || !s->start || !s->start2 || !s->hist || !s->thr_block ||
+        !s->cell || !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
         !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);

@@ -42,7 +42,8 @@ struct vg_dsmc {
     uint32_t *rank;   /* its rank among the particles of its range going to that cell */
     uint32_t *start;  /* nc + 1 first indices of the cells, current order */
     uint32_t *start2; /* the same for the order being built */
-    uint32_t *hist;   /* n_threads x nc counts, turned into scatter offsets */
+    uint32_t *hist;   /* n_threads x nc counts of particles per new cell, per range */
+    uint32_t *off;    /* n_threads x nc scatter offsets, per range */
     size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
 
     /* Per-cell collision state (part of the exact state of a run). */

@@ -24,15 +24,6 @@ typedef struct block_acc {
     vg_wall_ledger wall;
 } block_acc;
 
-/*
- * NTC collisions in the cell holding particles [s0, s0 + nc) (physics.md 5.3):
- * candidates = F_N sigma dt / A_c * N_c (N_c - 1) g_max + remainder; a candidate pair
- * (i, j) is accepted with probability |g| / g_max, compared as u^2 g_max^2 < g^2 (no sqrt);
- * the impact parameter b = sin(theta) is uniform in (-1, 1), which gives the hard-disk
- * kernel (density ~ g.sigma on the half circle), and the rule is
- * v_i' = v_i - (1+alpha)/2 (g.s) s, v_j' = v_j + (1+alpha)/2 (g.s) s with
- * |g| s = cos(theta) g + sin(theta) g_perp, so (g.s) s = cos(theta) (cos(theta) g + b g_perp).
- */
 /* Philox block @p ctr of stream @p stream (the same layout as vg_rng, rng_inline.h). */
 static inline void philox_block(uint64_t seed, uint64_t stream, uint64_t ctr, uint32_t *out)
 {
@@ -304,7 +295,7 @@ static void scatter(vg_dsmc *s, int v)
     if (cb1 > nc)
         cb1 = nc;
     const size_t i0 = cb0 < nc ? s->start[cb0] : n, i1 = s->start[cb1];
-    const uint32_t *restrict h = s->hist + (size_t)v * nc;
+    const uint32_t *restrict h = s->off + (size_t)v * nc;
     const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
     const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
     double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2, *restrict VY2 = s->vy2;
@@ -317,21 +308,31 @@ static void scatter(vg_dsmc *s, int v)
     }
 }
 
-/* Exclusive prefix sum over (cell, virtual thread) in that order: the offsets of a stable
- * counting sort, identical for any split of the particles into ordered ranges. */
-static void prefix(vg_dsmc *s)
+/* Scatter offsets of range v: exclusive prefix sum over (cell, range) in that order, which
+ * gives the stable counting sort, identical for any split of the particles into ordered
+ * ranges. Every range computes its own offsets from the shared (read-only) histograms, so
+ * no barrier is needed between the prefix sum and the scatter; range 0 also writes the new
+ * cell starts. Cost n_cells x n_ranges per range, small against the particle work. */
+static void prefix(vg_dsmc *s, int v)
 {
     const size_t nc = s->nc, nv = (size_t)s->n_threads;
+    uint32_t *restrict off = s->off + (size_t)v * nc;
+    const uint32_t *restrict hist = s->hist;
     uint32_t base = 0;
     for (size_t c = 0; c < nc; ++c) {
-        s->start2[c] = base;
-        for (size_t v = 0; v < nv; ++v) {
-            uint32_t k = s->hist[v * nc + c];
-            s->hist[v * nc + c] = base;
-            base += k;
+        uint32_t before = 0, tot = 0;
+        for (size_t u = 0; u < nv; ++u) {
+            uint32_t k = hist[u * nc + c];
+            before += u < (size_t)v ? k : 0;
+            tot += k;
         }
+        off[c] = base + before;
+        if (v == 0)
+            s->start2[c] = base;
+        base += tot;
     }
-    s->start2[nc] = base;
+    if (v == 0)
+        s->start2[nc] = base;
 }
 
 vg_status vg_dsmc_step(vg_dsmc *s)
@@ -359,12 +360,12 @@ vg_status vg_dsmc_step(vg_dsmc *s)
         }
 #ifdef _OPENMP
 #pragma omp barrier
-#pragma omp single
 #endif
-        prefix(s);
-        /* Phase 3: scatter each range (the same particles as in phase 1). */
-        for (int v = t; v < nv; v += nt)
+        /* Phase 2: offsets and scatter of each range (the same particles as in phase 1). */
+        for (int v = t; v < nv; v += nt) {
+            prefix(s, v);
             scatter(s, v);
+        }
     }
     double *tp;
     tp = s->x, s->x = s->x2, s->x2 = tp;
