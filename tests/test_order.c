@@ -116,6 +116,7 @@ static void test_blocks(gsl_rng *r)
     const double c = 5.0, eps = 0.03;
     double cnt[MX * MY];
     double *f1 = malloc(R * sizeof *f1), sum_err = 0.0, sum_floor = 0.0, sum_nb = 0.0;
+    size_t max_ok = 0;
     vg_order_config cfg = vg_order_config_default(MX, MY);
     for (size_t k = 0; k < R; ++k) {
         vg_order *o = NULL;
@@ -128,10 +129,12 @@ static void test_blocks(gsl_rng *r)
         vg_order_result_get(o, 0, &res);
         f1[k] = res.f1;
         sum_err += res.f1_err;
-        sum_floor += res.noise_floor;
+        sum_floor += res.noise_harm;
+        max_ok += res.noise_floor == fmax(res.noise_harm, res.noise_block);
         sum_nb += res.noise_block;
         vg_order_free(o);
     }
+    vg_test_int((long long)max_ok, (long long)R, "noise_floor = max(harmonic, batch) estimate");
     double sd = gsl_stats_sd(f1, 1, R);
     double mean = gsl_stats_mean(f1, 1, R);
     vg_test_rel(sum_err / (double)R, sd, 0.20, "block standard error calibrated");
@@ -169,6 +172,48 @@ static void test_blocks(gsl_rng *r)
     bad.strip_lo = 0.9;
     bad.strip_hi = 0.8;
     vg_test(vg_order_new(&bad, &o) == VG_EINVAL && o == NULL, "inverted strip rejected");
+}
+
+/* Poisson counts with mean c (1 + a cos(pi y/Ly)). */
+static void modulated_field(gsl_rng *r, double *cnt, double c, double a)
+{
+    poisson_field(r, cnt, c, a);
+}
+
+static void test_correlated_blocks(gsl_rng *r)
+{
+    /* Slow q = 1 fluctuations: the block amplitude follows an AR(1) process
+       a_k = phi a_{k-1} + e_k (phi = 0.5, stationary sd 0.08), as the weakly damped
+       mode does near threshold (the slow part dominates the counting noise here). The batch error must match the real
+       scatter of f1 over realisations within 20 %, and the harmonics floor (counting
+       noise only) must fall well below it: the reason noise_floor takes the maximum. */
+    const size_t R = 200, B = 100;
+    const double phi = 0.5, sd_a = 0.08, c = 5.0;
+    double cnt[MX * MY];
+    double *f1 = malloc(R * sizeof *f1), sum_err = 0.0, sum_harm = 0.0;
+    vg_order_config cfg = vg_order_config_default(MX, MY);
+    for (size_t k = 0; k < R; ++k) {
+        vg_order *o = NULL;
+        vg_order_new(&cfg, &o);
+        double a = gsl_ran_gaussian(r, sd_a);
+        for (size_t b = 0; b < B; ++b) {
+            a = phi * a + gsl_ran_gaussian(r, sd_a * sqrt(1.0 - phi * phi));
+            modulated_field(r, cnt, c, a);
+            vg_order_add_block(o, (double)b, cnt, 1.0);
+        }
+        vg_order_result res;
+        vg_order_result_get(o, 0, &res);
+        f1[k] = res.f1;
+        sum_err += res.f1_err;
+        sum_harm += res.noise_harm;
+        vg_order_free(o);
+    }
+    double sd = gsl_stats_sd(f1, 1, R);
+    vg_test_rel(sum_err / (double)R, sd, 0.20, "batch error calibrated on correlated blocks");
+    vg_test(sum_harm / (double)R < 0.5 * sqrt(2.0 / VG_PI) * sd,
+            "harmonic floor misses the slow fluctuations (%g vs %g)", sum_harm / (double)R,
+            sqrt(2.0 / VG_PI) * sd);
+    free(f1);
 }
 
 static void test_steady(gsl_rng *r)
@@ -228,6 +273,7 @@ int main(void)
     test_cosine();
     test_noise_floor(r);
     test_blocks(r);
+    test_correlated_blocks(r);
     test_steady(r);
     gsl_rng_free(r);
     return vg_test_summary("test_order");

@@ -18,17 +18,22 @@
  * counting noise. With uncorrelated bin noise every DCT coefficient q >= 1 has
  * the same variance (2/N_strip for Poisson counts), so the expected |f_1| of
  * noise is estimated from the run itself as sqrt(2/pi) * rms(f_q, q >= q_lo)
- * (Gaussian mean absolute value). q_lo = 4 by default keeps the q = 2, 3
- * harmonics of a saturated nonlinear profile out of the estimate. The Poisson
+ * (Gaussian mean absolute value). The block accumulator uses the upper half
+ * of the spectrum, q >= max(q_noise_lo, M_y/2), which keeps the low
+ * harmonics of a saturated, strongly peaked profile out of the estimate. The Poisson
  * value sqrt(2/pi) sqrt(2/N) = 1.128/sqrt(N) for N strip counts (physics.md
  * 7.3) and a block estimate sqrt(2/pi) * (standard error of f_1 over blocks)
  * are reported beside it; the block estimate includes slow, long-wavelength
  * fluctuations that the harmonics miss.
  *
  * Blocks. vg_order accumulates one count array per time block. f_1 of each
- * block gives the error bar of f_1 (standard error of the block values,
- * blocks treated as independent) and the time series used by the steady-state
- * test.
+ * block gives the time series used by the steady-state test and the error bar
+ * of f_1: the standard error of the means of (at most) 10 batches of
+ * consecutive blocks, which stays honest when the q = 1 mode fluctuates
+ * slowly (critical slowing-down near Delta_c). The floor used by the criteria
+ * is the larger of the harmonics and the batch estimates: in DSMC near
+ * threshold the slow q = 1 fluctuations exceed the counting noise by an
+ * order of magnitude, and only the batch estimate sees them.
  *
  * Steady state (vg_order_mser, vg_order_steady): the MSER-5 rule (White 1997;
  * Hoad, Robinson and Davies 2010): batch the series in groups of 5 and pick
@@ -50,6 +55,9 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/** Largest number of batches of blocks used for the error of f_1. */
+#define VG_ORDER_BATCHES 10
 
 /** Expected |f_1| of Poisson noise per strip count: sqrt(2/pi)*sqrt(2) = 2/sqrt(pi). */
 #define VG_ORDER_POISSON_COEF 1.1283791670955126
@@ -86,7 +94,7 @@ typedef struct vg_order_config {
     size_t mx, my;     /**< Grid (as the vg_sample that produced the counts), my >= 2. */
     double strip_lo;   /**< Strip start as a fraction of Lx. Default 0.75. */
     double strip_hi;   /**< Strip end as a fraction of Lx. Default 1.0. */
-    size_t q_noise_lo; /**< First harmonic of the noise-floor estimate. Default 4. */
+    size_t q_noise_lo; /**< Lowest harmonic of the noise-floor estimate (max with my/2). Default 4. */
 } vg_order_config;
 
 /** Defaults for a grid of mx x my bins. */
@@ -119,10 +127,12 @@ VG_API double vg_order_block_monitor(const vg_order *o, size_t i);
 typedef struct vg_order_result {
     double f1, f2, f3;     /**< Signed f_q of the summed field. */
     double f1_abs;         /**< |f_1| of the summed field (= |<f_1>|). */
-    double f1_err;         /**< Standard error of f_1: std of block f_1 / sqrt(blocks); NaN if < 2 blocks. */
+    double f1_err;         /**< Standard error of f_1 from batch means (up to VG_ORDER_BATCHES batches
+                                of consecutive blocks); NaN if < 2 blocks. */
     double f1_block_abs;   /**< Mean over blocks of |f_1| per block (biased upwards by block noise). */
-    double noise_floor;    /**< Harmonics estimate (see file comment). */
-    double noise_block;    /**< sqrt(2/pi) * f1_err. */
+    double noise_floor;    /**< max(noise_harm, noise_block): the floor used by the criteria. */
+    double noise_harm;     /**< Harmonics estimate (see file comment), a lower bound. */
+    double noise_block;    /**< sqrt(2/pi) * f1_err: includes slow long-wavelength fluctuations. */
     double noise_poisson;  /**< 1.128/sqrt(strip counts). */
     double snr;            /**< f1_abs / noise_floor. */
     double strip_counts;   /**< Counts summed over the strip and the blocks. */

@@ -146,6 +146,8 @@ VG_API vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double
 typedef struct vg_sweep_plan {
     vg_sweep_case base;      /**< Every case copies it and sets delta and seed. */
     double delta_min, delta_max, delta_step; /**< Grid (step > 0; one point if min = max). */
+    const double *deltas;    /**< Explicit list of Delta values instead of the grid (NULL = grid). */
+    size_t n_deltas;         /**< Length of @p deltas. */
     size_t n_seeds;          /**< Independent runs per Delta (>= 1). Default 1. */
     uint64_t seed;           /**< Base seed; case seeds are derived from it, Delta and the
                                   replica index (splitmix64). Default 1. */

@@ -1,11 +1,246 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas sweep: placeholder until the module lands. */
+/* vibrogas sweep: |f1| vs Delta with DSMC or MD, cases in parallel, and Delta_c estimates. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
 #include "cli.h"
+#include "cli_sweep.h"
+#include "vibrogas/io.h"
+#include "vibrogas/sweep.h"
+#include "vibrogas/transport.h"
+
+static const char *const engine_names[] = {"dsmc", "md", NULL};
+
+double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu)
+{
+    double a = vg_transport_a(alpha, VG_SONINE_FULL);
+    if (!(a > 0.0))
+        return NAN;
+    double lx_lambda = xi / sqrt(a);
+    if (engine == VG_SWEEP_MD) /* Lx/lambda_bar = (8 sqrt 2/pi) nu Lx/sigma */
+        return lx_lambda / (8.0 * sqrt(2.0) / VG_PI * nu);
+    return lx_lambda;
+}
+
+void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
+{
+    fprintf(fp, "xi_x* = %.4f   (WKB Delta_c = %.4g, exact = %.4g)\n", s->xi_star, s->wkb, s->exact);
+    fprintf(fp, "%8s %12s %12s %12s %8s %12s %6s\n", "Delta", "|f1|", "err", "floor", "ratio",
+            "steady_t", "steady");
+    for (size_t i = 0; i < s->n_points; ++i) {
+        const vg_sweep_point *p = &s->points[i];
+        fprintf(fp, "%8.4f %12.4e %12.4e %12.4e %8.2f %12.1f %3d/%d\n", p->delta, p->f1, p->f1_err,
+                p->noise_floor, p->f1 / p->noise_floor, s->steady_time[i], s->n_steady[i],
+                s->n_ok[i]);
+    }
+    static const double f[3] = {5, 10, 20};
+    for (int i = 0; i < 3; ++i) {
+        if (s->thr[i].found)
+            fprintf(fp, "Delta_c (|f1| = %2.0fx floor) = %.4f +- %.4f  [%g, %g]\n", f[i],
+                    s->thr[i].value, s->thr[i].err, s->thr[i].lo, s->thr[i].hi);
+        else
+            fprintf(fp, "Delta_c (|f1| = %2.0fx floor): not bracketed by the Delta range\n", f[i]);
+    }
+    if (s->pitchfork.found)
+        fprintf(fp, "Delta_c (pitchfork fit, %zu points) = %.4f +- %.4f\n", s->pitchfork.n_used,
+                s->pitchfork.value, s->pitchfork.err);
+    else
+        fprintf(fp, "Delta_c (pitchfork fit): fewer than 2 points above 3x floor\n");
+}
+
+vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi)
+{
+    char path[4096];
+    vg_status st = vg_io_join(path, sizeof path, dir, "run.json");
+    if (st != VG_OK)
+        return st;
+    vg_afile *af = NULL;
+    if ((st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    vg_json j;
+    vg_json_begin(&j, vg_afile_stream(af));
+    vg_json_provenance(&j, cli_argc, cli_argv);
+    const vg_sweep_case *c = &p->base;
+    vg_json_object(&j, "parameters");
+    vg_json_str(&j, "engine", c->engine == VG_SWEEP_MD ? "md" : "dsmc");
+    vg_json_num(&j, "alpha", c->alpha);
+    vg_json_num(&j, "lx", c->lx);
+    vg_json_str(&j, "lx_unit", c->engine == VG_SWEEP_MD ? "sigma" : "lambda_bar");
+    vg_json_num(&j, "nu", c->engine == VG_SWEEP_MD ? c->nu : NAN);
+    vg_json_num(&j, "xi_star", xi);
+    vg_json_num(&j, "delta_min", p->delta_min);
+    vg_json_num(&j, "delta_max", p->delta_max);
+    vg_json_num(&j, "delta_step", p->delta_step);
+    vg_json_int(&j, "seeds", (long long)p->n_seeds);
+    vg_json_u64(&j, "seed", p->seed);
+    vg_json_int(&j, "bisect_rounds", (long long)p->bisect_rounds);
+    vg_json_int(&j, "bisect_points", (long long)p->bisect_points);
+    vg_json_int(&j, "particles", (long long)c->n_particles);
+    vg_json_num(&j, "ppc", c->ppc);
+    vg_json_num(&j, "dt_frac", c->dt_frac);
+    vg_json_num(&j, "cell_frac", c->cell_frac);
+    vg_json_int(&j, "bins_x", (long long)c->mx);
+    vg_json_num(&j, "strip_lo", c->strip_lo);
+    vg_json_num(&j, "strip_hi", c->strip_hi);
+    vg_json_num(&j, "t_max", c->t_max);
+    vg_json_num(&j, "t_block", c->t_block);
+    vg_json_num(&j, "t_sample", c->t_sample);
+    vg_json_bool(&j, "until_steady", c->until_steady);
+    vg_json_int(&j, "min_blocks", (long long)c->min_blocks);
+    vg_json_num(&j, "target_err", c->target_err);
+    vg_json_int(&j, "threads", vg_max_threads());
+    vg_json_close(&j);
+    vg_json_object(&j, "units");
+    vg_json_str(&j, "delta", "L_y/L_x");
+    vg_json_str(&j, "f1", "dimensionless (DCT-II amplitude of rho_bar, physics.md 7.2)");
+    vg_json_str(&j, "f1_err", "standard error of f1 from time blocks (and seeds)");
+    vg_json_str(&j, "noise_floor",
+                "expected |f1| of noise: max of sqrt(2/pi) rms(f_q, q >= my/2) and sqrt(2/pi) f1_err");
+    vg_json_str(&j, "steady_time", "lambda_bar/v_b");
+    vg_json_str(&j, "samples", "snapshots after the transient, summed over seeds");
+    vg_json_str(&j, "fields.csv", "x, y in lambda_bar; n in n_bar; T in m v_b^2");
+    vg_json_close(&j);
+    vg_json_end(&j);
+    return vg_afile_commit(af);
+}
 
 int cmd_sweep(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("command 'sweep' is not implemented yet");
-    return VG_EXIT_RUNTIME;
+    vg_sweep_plan p = vg_sweep_plan_default();
+    vg_sweep_case *c = &p.base;
+    int engine = VG_SWEEP_DSMC;
+    double xi = 0.0;
+    cli_range delta = {0};
+    const char *out = NULL;
+    int force = 0;
+    cli_opt opts[] = {
+        {"engine", 'e', CLI_CHOICE, &engine, "dsmc|md", "particle method (default dsmc)", CLI_ANY,
+         0, 0, engine_names, 0},
+        {"alpha", 'a', CLI_DOUBLE, &c->alpha, "A", "restitution coefficient (default 0.95)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
+        {"xi", 'x', CLI_DOUBLE, &xi, "X",
+         "xi_x* = sqrt(a) Lx/lambda_bar; sets Lx (DSMC) or Lx at the given --nu (MD)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 20.0, NULL, 0},
+        {"lx", 0, CLI_DOUBLE, &c->lx, "LX", "Lx in lambda_bar (DSMC, default 10) or sigma (MD)",
+         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"nu", 0, CLI_DOUBLE, &c->nu, "NU", "MD area fraction (default 0.01)",
+         CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.9, NULL, 0},
+        {"delta", 'd', CLI_STEPS, &delta, "MIN:MAX:STEP", "aspect ratios Ly/Lx (required)",
+         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"seeds", 0, CLI_SIZE, &p.n_seeds, "K", "independent runs per Delta (default 1)",
+         CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
+        {"seed", 0, CLI_U64, &p.seed, "S", "base seed; case seeds derive from it (default 1)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
+        {"particles", 'N', CLI_SIZE, &c->n_particles, "N",
+         "DSMC simulated particles (default: ppc x cells)", CLI_ANY, 0, 0, NULL, 0},
+        {"ppc", 0, CLI_DOUBLE, &c->ppc, "P", "DSMC particles per cell (default: engine's, 20)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"dt-frac", 0, CLI_DOUBLE, &c->dt_frac, "F",
+         "DSMC dt / smallest mean free time (default: engine's, 0.2)", CLI_LO_CLOSED, 0.0, 0.0, NULL,
+         0},
+        {"cell-frac", 0, CLI_DOUBLE, &c->cell_frac, "F",
+         "DSMC cell / smallest mean free path (default: engine's, 1/3)", CLI_LO_CLOSED, 0.0, 0.0,
+         NULL, 0},
+        {"bins", 0, CLI_SIZE, &c->mx, "MX",
+         "sampling bins along x (default 20); along y round(MX Delta)", CLI_LO_CLOSED, 4.0, 0.0,
+         NULL, 0},
+        {"strip-lo", 0, CLI_DOUBLE, &c->strip_lo, "F",
+         "rho_bar strip start, fraction of Lx (default 0.75)", CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 1.0,
+         NULL, 0},
+        {"strip-hi", 0, CLI_DOUBLE, &c->strip_hi, "F", "rho_bar strip end (default 1)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
+        {"t-max", 0, CLI_DOUBLE, &c->t_max, "T", "time cap per case, lambda_bar/v_b (default 2000)",
+         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"t-block", 0, CLI_DOUBLE, &c->t_block, "T", "block length, lambda_bar/v_b (default 25)",
+         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"t-sample", 0, CLI_DOUBLE, &c->t_sample, "T",
+         "sampling interval, lambda_bar/v_b (default 0.5)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"until-steady", 0, CLI_FLAG, &c->until_steady, NULL,
+         "stop each case when steady with enough samples (cap --t-max)", CLI_ANY, 0, 0, NULL, 0},
+        {"min-blocks", 0, CLI_SIZE, &c->min_blocks, "B",
+         "--until-steady: blocks needed after the transient (default 20)", CLI_LO_CLOSED, 2.0, 0.0,
+         NULL, 0},
+        {"target-err", 0, CLI_DOUBLE, &c->target_err, "E",
+         "--until-steady: stop when f1_err <= E (default 1e-3) or |f1| >= 5 f1_err", CLI_LO_OPEN,
+         0.0, 0.0, NULL, 0},
+        {"bisect", 0, CLI_SIZE, &p.bisect_rounds, "R",
+         "refine Delta_c: R rounds inside the 10x-floor bracket (default 0)", CLI_ANY, 0, 0, NULL,
+         0},
+        {"bisect-points", 0, CLI_SIZE, &p.bisect_points, "P",
+         "new Delta values per refinement round (default 2)", CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
+        {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR", CLI_ANY,
+         0, 0, NULL, 0},
+        {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
+         "keep DIR/cases/d<Delta>_s<k>/ (fields.csv, blocks.csv, rhobar.csv)", CLI_ANY, 0, 0, NULL,
+         0},
+    };
+    const size_t n_opts = sizeof opts / sizeof opts[0];
+    const char *about =
+        "Runs one DSMC or MD case per aspect ratio Delta = Ly/Lx (and per seed), all cases in\n"
+        "parallel (OpenMP, one engine per case), measures |f1| of rho_bar(y) after the detected\n"
+        "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by the\n"
+        "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
+        "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
+        "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
+    int rc = cli_parse("sweep", opts, n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, "sweep",
+                 "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
+                 "[--seeds K] -o DIR",
+                 about, opts, n_opts);
+        return VG_EXIT_OK;
+    }
+    if (rc != CLI_PARSE_OK)
+        return VG_EXIT_USAGE;
+    if (!cli_find(opts, n_opts, "delta")->seen || !out) {
+        cli_error("--delta and -o DIR are required (see 'vibrogas sweep --help')");
+        return VG_EXIT_USAGE;
+    }
+    int xi_seen = cli_find(opts, n_opts, "xi")->seen, lx_seen = cli_find(opts, n_opts, "lx")->seen;
+    if (xi_seen && lx_seen) {
+        cli_error("give --xi or --lx, not both");
+        return VG_EXIT_USAGE;
+    }
+    c->engine = (vg_sweep_engine)engine;
+    if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen)
+        c->lx = 100.0;
+    if (xi_seen) {
+        c->lx = cli_sweep_lx_for_xi(engine, c->alpha, xi, c->nu);
+        if (!isfinite(c->lx)) {
+            cli_error("no reference state at alpha = %g (a(alpha) <= 0)", c->alpha);
+            return VG_EXIT_USAGE;
+        }
+    }
+    if (!(c->strip_lo < c->strip_hi)) {
+        cli_error("--strip-lo must be below --strip-hi, got %g and %g", c->strip_lo, c->strip_hi);
+        return VG_EXIT_USAGE;
+    }
+    p.delta_min = delta.min;
+    p.delta_max = delta.max;
+    p.delta_step = delta.n > 1 ? delta.step : 1.0;
+    p.dir = out;
+    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+        return rc;
+    double xs = vg_sweep_case_xi(c);
+    if (cli_sweep_write_runjson(out, &p, xs) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    vg_sweep_summary *s = NULL;
+    if (vg_sweep_plan_run(&p, &s) != VG_OK) {
+        cli_error("sweep: %s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    cli_sweep_print(stdout, s);
+    size_t bad = 0;
+    for (size_t i = 0; i < s->n_cases; ++i)
+        bad += s->results[i].status != VG_OK;
+    vg_sweep_summary_free(s);
+    if (bad) {
+        cli_error("%zu of the cases failed (status in %s/cases.csv)", bad, out);
+        return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
 }

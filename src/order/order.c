@@ -250,27 +250,39 @@ vg_status vg_order_result_get(const vg_order *o, size_t first, vg_order_result *
     r->f2 = c->my > 2 ? vg_order_fq(o->work, c->my, 2) : NAN;
     r->f3 = c->my > 3 ? vg_order_fq(o->work, c->my, 3) : NAN;
     r->f1_abs = fabs(r->f1);
-    r->noise_floor = vg_order_noise_harmonics(o->work, c->my, c->q_noise_lo);
+    r->noise_harm = vg_order_noise_harmonics(o->work, c->my,
+                                             c->q_noise_lo > c->my / 2 ? c->q_noise_lo : c->my / 2);
     r->noise_poisson = vg_order_noise_poisson(strip);
     r->strip_counts = strip;
     size_t nb = o->n_blocks - first;
     r->n_blocks = nb;
-    double mean = 0.0, mabs = 0.0;
-    for (size_t k = first; k < o->n_blocks; ++k) {
-        mean += o->f1[k];
+    double mabs = 0.0;
+    for (size_t k = first; k < o->n_blocks; ++k)
         mabs += fabs(o->f1[k]);
-    }
-    mean /= (double)nb;
     r->f1_block_abs = mabs / (double)nb;
-    if (nb >= 2) {
+    /* Batch means: at most VG_ORDER_BATCHES batches of consecutive blocks, so that slow
+       correlations between neighbouring blocks do not shrink the error bar. */
+    size_t nbat = nb < VG_ORDER_BATCHES ? nb : VG_ORDER_BATCHES;
+    if (nbat >= 2) {
+        double bm[VG_ORDER_BATCHES], mean = 0.0;
+        for (size_t k = 0; k < nbat; ++k) {
+            size_t a = first + k * nb / nbat, b = first + (k + 1) * nb / nbat;
+            double s = 0.0;
+            for (size_t i = a; i < b; ++i)
+                s += o->f1[i];
+            bm[k] = s / (double)(b - a);
+            mean += bm[k];
+        }
+        mean /= (double)nbat;
         double ss = 0.0;
-        for (size_t k = first; k < o->n_blocks; ++k)
-            ss += (o->f1[k] - mean) * (o->f1[k] - mean);
-        r->f1_err = sqrt(ss / (double)(nb - 1) / (double)nb);
+        for (size_t k = 0; k < nbat; ++k)
+            ss += (bm[k] - mean) * (bm[k] - mean);
+        r->f1_err = sqrt(ss / (double)(nbat - 1) / (double)nbat);
     } else {
         r->f1_err = NAN;
     }
     r->noise_block = sqrt(2.0 / VG_PI) * r->f1_err;
+    r->noise_floor = isfinite(r->noise_block) ? fmax(r->noise_harm, r->noise_block) : r->noise_harm;
     r->snr = r->noise_floor > 0.0 ? r->f1_abs / r->noise_floor : NAN;
     return VG_OK;
 }

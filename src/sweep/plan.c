@@ -1,0 +1,375 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* A sweep plan: Delta grid with seeds, bisection-style refinement, seed averaging and outputs. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sweep_impl.h"
+#include "vibrogas/io.h"
+#include "vibrogas/stability.h"
+
+vg_sweep_plan vg_sweep_plan_default(void)
+{
+    vg_sweep_plan p = {.base = vg_sweep_case_default(),
+                       .delta_min = 2.0,
+                       .delta_max = 3.0,
+                       .delta_step = 0.1,
+                       .deltas = NULL,
+                       .n_deltas = 0,
+                       .n_seeds = 1,
+                       .seed = 1,
+                       .bisect_rounds = 0,
+                       .bisect_points = 2,
+                       .dir = NULL,
+                       .case_dirs = 0};
+    return p;
+}
+
+static uint64_t splitmix64(uint64_t x)
+{
+    x += 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
+/* Seed of (base, Delta rounded to 1e-9, replica): independent of run order and threads. */
+static uint64_t case_seed(uint64_t base, double delta, size_t k)
+{
+    uint64_t d = (uint64_t)llround(delta * 1e9);
+    uint64_t s = splitmix64(splitmix64(base) ^ splitmix64(d) ^ splitmix64(0xC0FFEEull + k));
+    return s ? s : 1;
+}
+
+typedef struct plan_state {
+    vg_sweep_case *cases;
+    vg_sweep_result *res;
+    size_t n, cap;
+} plan_state;
+
+static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas,
+                           size_t nd)
+{
+    size_t add = nd * p->n_seeds;
+    if (ps->n + add > ps->cap) {
+        size_t cap = ps->cap ? ps->cap : 16;
+        while (cap < ps->n + add)
+            cap *= 2;
+        vg_sweep_case *c = realloc(ps->cases, cap * sizeof *c);
+        if (!c)
+            return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+        ps->cases = c;
+        vg_sweep_result *r = realloc(ps->res, cap * sizeof *r);
+        if (!r)
+            return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+        ps->res = r;
+        ps->cap = cap;
+    }
+    char **dirs = calloc(add, sizeof *dirs);
+    if (!dirs)
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    vg_status st = VG_OK;
+    for (size_t i = 0; i < nd; ++i)
+        for (size_t k = 0; k < p->n_seeds; ++k) {
+            size_t j = ps->n + i * p->n_seeds + k;
+            ps->cases[j] = p->base;
+            ps->cases[j].delta = deltas[i];
+            ps->cases[j].seed = case_seed(p->seed, deltas[i], k);
+            if (p->dir && p->case_dirs && st == VG_OK) {
+                char name[64], sub[4096];
+                snprintf(name, sizeof name, "cases/d%.6f_s%zu", deltas[i], k);
+                dirs[i * p->n_seeds + k] = malloc(4096);
+                if (!dirs[i * p->n_seeds + k]) {
+                    st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+                    break;
+                }
+                if ((st = vg_io_join(sub, sizeof sub, p->dir, name)) == VG_OK &&
+                    (st = vg_io_mkdir_p(sub)) == VG_OK)
+                    memcpy(dirs[i * p->n_seeds + k], sub, strlen(sub) + 1);
+            }
+        }
+    if (st == VG_OK)
+        st = vg_sweep_run(ps->cases + ps->n, add, (const char *const *)dirs, ps->res + ps->n);
+    for (size_t i = 0; i < add; ++i)
+        free(dirs[i]);
+    free(dirs);
+    if (st == VG_OK)
+        ps->n += add;
+    return st;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Seed-averages ps into s->points (sorted by Delta). */
+static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
+{
+    double *d = malloc((ps->n ? ps->n : 1) * sizeof *d);
+    if (!d)
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    for (size_t i = 0; i < ps->n; ++i)
+        d[i] = ps->cases[i].delta;
+    qsort(d, ps->n, sizeof *d, cmp_double);
+    size_t m = 0;
+    for (size_t i = 0; i < ps->n; ++i)
+        if (m == 0 || d[i] != d[m - 1])
+            d[m++] = d[i];
+    free(s->points);
+    free(s->steady_time);
+    free(s->samples);
+    free(s->n_ok);
+    free(s->n_steady);
+    s->points = calloc(m ? m : 1, sizeof *s->points);
+    s->steady_time = calloc(m ? m : 1, sizeof *s->steady_time);
+    s->samples = calloc(m ? m : 1, sizeof *s->samples);
+    s->n_ok = calloc(m ? m : 1, sizeof *s->n_ok);
+    s->n_steady = calloc(m ? m : 1, sizeof *s->n_steady);
+    if (!s->points || !s->steady_time || !s->samples || !s->n_ok || !s->n_steady) {
+        free(d);
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    }
+    size_t out = 0;
+    for (size_t j = 0; j < m; ++j) {
+        double sf = 0.0, sf2 = 0.0, se2 = 0.0, sfl = 0.0, st = 0.0;
+        int k = 0, ks = 0;
+        uint64_t ns = 0;
+        for (size_t i = 0; i < ps->n; ++i) {
+            const vg_sweep_result *r = &ps->res[i];
+            if (ps->cases[i].delta != d[j] || r->status != VG_OK)
+                continue;
+            double f = r->order.f1_abs;
+            sf += f;
+            sf2 += f * f;
+            se2 += isfinite(r->order.f1_err) ? r->order.f1_err * r->order.f1_err : 0.0;
+            sfl += r->order.noise_floor;
+            st = fmax(st, r->steady_time);
+            ns += r->samples;
+            ++k;
+            ks += r->steady;
+        }
+        if (k == 0)
+            continue;
+        vg_sweep_point *p = &s->points[out];
+        p->delta = d[j];
+        p->f1 = sf / k;
+        double err = sqrt(se2) / k;
+        if (k >= 2) {
+            double var = (sf2 - k * p->f1 * p->f1) / (k - 1);
+            double sc = var > 0.0 ? sqrt(var / k) : 0.0;
+            err = fmax(err, sc);
+        }
+        p->f1_err = err;
+        p->noise_floor = sfl / k;
+        s->steady_time[out] = st;
+        s->samples[out] = ns;
+        s->n_ok[out] = k;
+        s->n_steady[out] = ks;
+        ++out;
+    }
+    s->n_points = out;
+    free(d);
+    return VG_OK;
+}
+
+static const double factors[3] = {5.0, 10.0, 20.0};
+
+static vg_status estimate(vg_sweep_summary *s)
+{
+    vg_status st;
+    for (int i = 0; i < 3; ++i)
+        if ((st = vg_sweep_dc_threshold(s->points, s->n_points, factors[i], &s->thr[i])) != VG_OK)
+            return st;
+    return vg_sweep_dc_pitchfork(s->points, s->n_points, 3.0, 5, &s->pitchfork);
+}
+
+static void json_dc(vg_json *j, const char *key, const vg_sweep_dc *d, double factor)
+{
+    vg_json_object(j, key);
+    if (factor > 0.0)
+        vg_json_num(j, "factor", factor);
+    vg_json_bool(j, "found", d->found);
+    vg_json_num(j, "delta_c", d->value);
+    vg_json_num(j, "err", d->err);
+    vg_json_int(j, "n_points", (long long)d->n_used);
+    vg_json_num(j, "lo", d->lo);
+    vg_json_num(j, "hi", d->hi);
+    if (factor <= 0.0) {
+        vg_json_num(j, "slope", d->slope);
+        vg_json_num(j, "chi2_dof", d->chi2_dof);
+    }
+    vg_json_close(j);
+}
+
+static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
+{
+    char path[4096];
+    vg_afile *af = NULL;
+    vg_status st;
+    if ((st = vg_io_join(path, sizeof path, p->dir, "sweep.csv")) != VG_OK ||
+        (st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    FILE *fp = vg_afile_stream(af);
+    fprintf(fp, "delta,f1,f1_err,noise_floor,steady_time,samples,n_seeds,n_ok,n_steady\n");
+    for (size_t i = 0; i < s->n_points; ++i)
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%zu,%d,%d\n", s->points[i].delta,
+                s->points[i].f1, s->points[i].f1_err, s->points[i].noise_floor, s->steady_time[i],
+                (unsigned long long)s->samples[i], p->n_seeds, s->n_ok[i], s->n_steady[i]);
+    if ((st = vg_afile_commit(af)) != VG_OK)
+        return st;
+    if ((st = vg_io_join(path, sizeof path, p->dir, "cases.csv")) != VG_OK ||
+        (st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    fp = vg_afile_stream(af);
+    fprintf(fp, "delta,seed,status,n_particles,f1,f1_err,f2,f3,noise_floor,noise_block,"
+                "noise_poisson,f1_block_abs,steady,steady_time,t_end,samples,ke_mean,cpu_seconds\n");
+    for (size_t i = 0; i < s->n_cases; ++i) {
+        const vg_sweep_result *r = &s->results[i];
+        const vg_order_result *o = &r->order;
+        fprintf(fp,
+                "%.17g,%llu,%d,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,"
+                "%llu,%.17g,%.17g\n",
+                s->cases[i].delta, (unsigned long long)s->cases[i].seed, (int)r->status,
+                r->n_particles, o->f1, o->f1_err, o->f2, o->f3, o->noise_floor, o->noise_block,
+                o->noise_poisson, o->f1_block_abs, r->steady, r->steady_time, r->t_end,
+                (unsigned long long)r->samples, r->ke_mean, r->cpu_seconds);
+    }
+    if ((st = vg_afile_commit(af)) != VG_OK)
+        return st;
+    if ((st = vg_io_join(path, sizeof path, p->dir, "delta_c.json")) != VG_OK ||
+        (st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    vg_json j;
+    vg_json_begin(&j, vg_afile_stream(af));
+    vg_json_str(&j, "engine", p->base.engine == VG_SWEEP_MD ? "md" : "dsmc");
+    vg_json_num(&j, "alpha", p->base.alpha);
+    vg_json_num(&j, "lx", p->base.lx);
+    vg_json_str(&j, "lx_unit", p->base.engine == VG_SWEEP_MD ? "sigma" : "lambda_bar");
+    if (p->base.engine == VG_SWEEP_MD)
+        vg_json_num(&j, "nu", p->base.nu);
+    vg_json_num(&j, "xi_star", s->xi_star);
+    vg_json_num(&j, "delta_c_wkb", s->wkb);
+    vg_json_num(&j, "delta_c_exact", s->exact);
+    vg_json_array(&j, "threshold");
+    for (int i = 0; i < 3; ++i)
+        json_dc(&j, NULL, &s->thr[i], factors[i]);
+    vg_json_close(&j);
+    json_dc(&j, "pitchfork", &s->pitchfork, 0.0);
+    vg_json_str(&j, "threshold_method",
+                "last Delta with |f1| < factor*floor and the next one; ln(|f1|/floor) linear in "
+                "between; err = crossings of |f1|+-f1_err (half range) (+) bracket/sqrt(12)");
+    vg_json_str(&j, "pitchfork_method",
+                "weighted LSQ |f1|^2 - (pi/2) floor^2 = A (Delta - Delta_c) on the first <= 5 "
+                "points above 3*floor; err from the covariance, scaled by chi2/dof if > 1");
+    vg_json_end(&j);
+    return vg_afile_commit(af);
+}
+
+vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
+{
+    if (!p || !out)
+        return VG_FAIL(VG_EINVAL, "sweep plan: NULL argument");
+    *out = NULL;
+    if (p->n_seeds < 1)
+        return VG_FAIL(VG_EINVAL, "sweep plan: n_seeds = 0");
+    size_t nd = 1;
+    if (p->deltas) {
+        if (p->n_deltas < 1)
+            return VG_FAIL(VG_EINVAL, "sweep plan: empty Delta list");
+        for (size_t i = 0; i < p->n_deltas; ++i)
+            if (!(p->deltas[i] > 0.0))
+                return VG_FAIL(VG_EINVAL, "sweep plan: Delta = %g, need > 0", p->deltas[i]);
+        nd = p->n_deltas;
+    } else if (!(p->delta_min > 0.0 && p->delta_max >= p->delta_min)) {
+        return VG_FAIL(VG_EINVAL, "sweep plan: need 0 < delta_min <= delta_max, got %g, %g",
+                       p->delta_min, p->delta_max);
+    } else if (p->delta_max > p->delta_min) {
+        if (!(p->delta_step > 0.0))
+            return VG_FAIL(VG_EINVAL, "sweep plan: delta_step = %g, need > 0", p->delta_step);
+        nd = (size_t)floor((p->delta_max - p->delta_min) / p->delta_step + 1e-9) + 1;
+    }
+    if (nd > 100000)
+        return VG_FAIL(VG_EINVAL, "sweep plan: %zu Delta values is too many", nd);
+    if (p->bisect_rounds && p->bisect_points < 1)
+        return VG_FAIL(VG_EINVAL, "sweep plan: bisect_points = 0");
+    vg_status st;
+    if (p->dir && (st = vg_io_mkdir_p(p->dir)) != VG_OK)
+        return st;
+    vg_sweep_summary *s = calloc(1, sizeof *s);
+    double *grid = malloc(nd * sizeof *grid);
+    plan_state ps = {0};
+    if (!s || !grid) {
+        free(s);
+        free(grid);
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    }
+    for (size_t i = 0; i < nd; ++i)
+        grid[i] = p->deltas ? p->deltas[i] : p->delta_min + (double)i * p->delta_step;
+    if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max)
+        grid[nd - 1] = p->delta_max;
+    st = run_batch(p, &ps, grid, nd);
+    free(grid);
+    if (st == VG_OK)
+        st = aggregate(&ps, s);
+    for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
+        vg_sweep_dc b;
+        if ((st = vg_sweep_dc_threshold(s->points, s->n_points, 10.0, &b)) != VG_OK || !b.found)
+            break;
+        size_t np = p->bisect_points;
+        double *nd_ = malloc(np * sizeof *nd_);
+        if (!nd_) {
+            st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+            break;
+        }
+        for (size_t i = 0; i < np; ++i)
+            nd_[i] = b.lo + (b.hi - b.lo) * (double)(i + 1) / (double)(np + 1);
+        vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
+        st = run_batch(p, &ps, nd_, np);
+        free(nd_);
+        if (st == VG_OK)
+            st = aggregate(&ps, s);
+    }
+    s->n_cases = ps.n;
+    s->cases = ps.cases;
+    s->results = ps.res;
+    if (st != VG_OK) {
+        vg_sweep_summary_free(s);
+        return st;
+    }
+    s->xi_star = vg_sweep_case_xi(&p->base);
+    s->wkb = s->exact = NAN;
+    vg_stability_point sp;
+    if (isfinite(s->xi_star) && s->xi_star > 0.0) {
+        if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, s->xi_star, &sp) ==
+            VG_OK)
+            s->wkb = sp.delta_c;
+        if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, s->xi_star, &sp) ==
+            VG_OK)
+            s->exact = sp.delta_c;
+    }
+    if ((st = estimate(s)) == VG_OK && p->dir)
+        st = write_plan(p, s);
+    if (st != VG_OK) {
+        vg_sweep_summary_free(s);
+        return st;
+    }
+    *out = s;
+    return VG_OK;
+}
+
+void vg_sweep_summary_free(vg_sweep_summary *s)
+{
+    if (!s)
+        return;
+    free(s->points);
+    free(s->steady_time);
+    free(s->samples);
+    free(s->n_ok);
+    free(s->n_steady);
+    free(s->cases);
+    free(s->results);
+    free(s);
+}

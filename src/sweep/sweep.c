@@ -1,0 +1,311 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* Runs sweep cases in blocks, detects the steady state and measures the order parameter. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "sweep_impl.h"
+#include "vibrogas/io.h"
+#include "vibrogas/transport.h"
+
+vg_sweep_case vg_sweep_case_default(void)
+{
+    vg_sweep_case c = {.engine = VG_SWEEP_DSMC,
+                       .alpha = 0.95,
+                       .lx = 10.0,
+                       .delta = 2.0,
+                       .nu = 0.01,
+                       .n_particles = 0,
+                       .ppc = 0.0,
+                       .dt_frac = 0.0,
+                       .cell_frac = 0.0,
+                       .strip_lo = 0.75,
+                       .strip_hi = 1.0,
+                       .mx = 20,
+                       .t_max = 2000.0,
+                       .t_block = 25.0,
+                       .t_sample = 0.5,
+                       .until_steady = 0,
+                       .min_blocks = 20,
+                       .target_err = 1e-3,
+                       .seed = 1};
+    return c;
+}
+
+double vg_sweep_case_xi(const vg_sweep_case *c)
+{
+    if (!c)
+        return NAN;
+    double a = vg_transport_a(c->alpha, VG_SONINE_FULL);
+    if (!(a > 0.0))
+        return NAN;
+    double lx_over_lambda = c->lx;
+    if (c->engine == VG_SWEEP_MD) /* Lx/lambda_bar = 2 sqrt(2) nbar sigma Lx, nbar sigma^2 = 4 nu/pi */
+        lx_over_lambda = 2.0 * sqrt(2.0) * 4.0 * c->nu / VG_PI * c->lx;
+    return sqrt(a) * lx_over_lambda;
+}
+
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
+        return NAN;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static size_t grid_my(const vg_sweep_case *c)
+{
+    double my = floor((double)c->mx * c->delta + 0.5);
+    return my < 2.0 ? 2 : (size_t)my;
+}
+
+static vg_status check_case(const vg_sweep_case *c)
+{
+    if (!(c->t_block > 0.0 && c->t_sample > 0.0 && c->t_sample <= c->t_block))
+        return VG_FAIL(VG_EINVAL, "sweep case: need 0 < t_sample <= t_block, got %g and %g",
+                       c->t_sample, c->t_block);
+    if (!(c->t_max >= c->t_block))
+        return VG_FAIL(VG_EINVAL, "sweep case: t_max = %g shorter than one block (%g)", c->t_max,
+                       c->t_block);
+    if (c->mx < 4)
+        return VG_FAIL(VG_EINVAL, "sweep case: mx = %zu, need >= 4 (the strip needs a column)", c->mx);
+    if (!(c->delta > 0.0))
+        return VG_FAIL(VG_EINVAL, "sweep case: delta = %g, need > 0", c->delta);
+    return VG_OK;
+}
+
+/* Transient end (in blocks) from the kinetic-energy and |f1| block series. */
+static size_t transient_blocks(const vg_order *o, int *steady)
+{
+    size_t nb = vg_order_n_blocks(o);
+    double *ke = malloc((nb ? nb : 1) * sizeof *ke), *f = malloc((nb ? nb : 1) * sizeof *f);
+    size_t d = nb / 2;
+    *steady = 0;
+    if (ke && f) {
+        for (size_t i = 0; i < nb; ++i) {
+            ke[i] = vg_order_block_monitor(o, i);
+            f[i] = fabs(vg_order_block_f1(o, i));
+        }
+        vg_order_steady_result a, b;
+        if (nb >= 20 && vg_order_steady(ke, nb, &a) == VG_OK && vg_order_steady(f, nb, &b) == VG_OK) {
+            d = a.trunc > b.trunc ? a.trunc : b.trunc;
+            *steady = a.steady && b.steady;
+        }
+    }
+    free(ke);
+    free(f);
+    return d;
+}
+
+static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg_order *ord,
+                               size_t first, vg_sample *acc, double lambda, size_t mx, size_t my,
+                               double ly)
+{
+    char path[4096];
+    vg_status st;
+    /* fields.csv: lengths in lambda_bar. */
+    if ((st = vg_io_join(path, sizeof path, dir, "fields.csv")) != VG_OK)
+        return st;
+    if ((st = vg_sample_write_csv(acc, path, 1.0 / lambda, 1.0)) != VG_OK)
+        return st;
+    /* blocks.csv */
+    if ((st = vg_io_join(path, sizeof path, dir, "blocks.csv")) != VG_OK)
+        return st;
+    vg_afile *af = NULL;
+    if ((st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    FILE *fp = vg_afile_stream(af);
+    fprintf(fp, "t,kinetic_energy,f1,transient\n");
+    for (size_t i = 0; i < vg_order_n_blocks(ord); ++i)
+        fprintf(fp, "%.17g,%.17g,%.17g,%d\n", vg_order_block_t(ord, i),
+                vg_order_block_monitor(ord, i), vg_order_block_f1(ord, i), i < first);
+    if ((st = vg_afile_commit(af)) != VG_OK)
+        return st;
+    /* rhobar.csv: y (lambda_bar), rho_bar and rho_x of every strip column. */
+    double *cnt = malloc(mx * my * sizeof *cnt), *rho = malloc(mx * my * sizeof *rho),
+           *rb = malloc(my * sizeof *rb);
+    if (!cnt || !rho || !rb) {
+        free(cnt);
+        free(rho);
+        free(rb);
+        return VG_FAIL(VG_ENOMEM, "sweep: allocation");
+    }
+    vg_order_counts(ord, first, cnt);
+    vg_order_rho_x(cnt, mx, my, rho);
+    st = vg_order_rho_bar(cnt, mx, my, c->strip_lo, c->strip_hi, rb, NULL);
+    if (st == VG_OK && (st = vg_io_join(path, sizeof path, dir, "rhobar.csv")) == VG_OK &&
+        (st = vg_afile_open(path, &af)) == VG_OK) {
+        fp = vg_afile_stream(af);
+        fprintf(fp, "y,rho_bar");
+        for (size_t ix = 0; ix < mx; ++ix) {
+            double xc = ((double)ix + 0.5) / (double)mx;
+            if (xc >= c->strip_lo && xc <= c->strip_hi)
+                fprintf(fp, ",x=%.4g", xc * c->lx / lambda);
+        }
+        fprintf(fp, "\n");
+        for (size_t iy = 0; iy < my; ++iy) {
+            fprintf(fp, "%.17g,%.17g", ((double)iy + 0.5) * ly / (double)my / lambda, rb[iy]);
+            for (size_t ix = 0; ix < mx; ++ix)
+                if (((double)ix + 0.5) / (double)mx >= c->strip_lo &&
+                    ((double)ix + 0.5) / (double)mx <= c->strip_hi)
+                    fprintf(fp, ",%.17g", rho[iy * mx + ix]);
+            fprintf(fp, "\n");
+        }
+        st = vg_afile_commit(af);
+    }
+    free(cnt);
+    free(rho);
+    free(rb);
+    return st;
+}
+
+vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_result *res)
+{
+    if (!c || !res)
+        return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
+    memset(res, 0, sizeof *res);
+    res->delta = c->delta;
+    res->steady_time = res->t_end = res->ke_mean = NAN;
+    double cpu0 = thread_cpu();
+    vg_status st = check_case(c);
+    if (st != VG_OK)
+        return res->status = st;
+    sweep_engine *e = NULL;
+    if ((st = sweep_engine_new(c, &e)) != VG_OK)
+        return res->status = st;
+    double lx, ly, lambda;
+    size_t np;
+    sweep_engine_geometry(e, &lx, &ly, &lambda, &np);
+    res->lambda_bar = lambda;
+    res->n_particles = np;
+    size_t mx = c->mx, my = grid_my(c);
+    vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0};
+    vg_sample *blk = NULL, *acc = NULL;
+    vg_order_config oc = vg_order_config_default(mx, my);
+    oc.strip_lo = c->strip_lo;
+    oc.strip_hi = c->strip_hi;
+    vg_order *ord = NULL;
+    double *cnt = malloc(mx * my * sizeof *cnt);
+    double **raw = NULL;
+    size_t cap_raw = 0, n_raw = 0, raw_len = 0;
+    uint64_t per_block = 0;
+    if (!cnt) {
+        st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
+        goto done;
+    }
+    if ((st = vg_sample_new(&sc, &blk)) != VG_OK || (st = vg_sample_new(&sc, &acc)) != VG_OK ||
+        (st = vg_order_new(&oc, &ord)) != VG_OK)
+        goto done;
+    size_t ns = (size_t)floor(c->t_block / c->t_sample + 0.5);
+    if (ns < 1)
+        ns = 1;
+    double t = 0.0;
+    size_t first = 0;
+    int steady = 0;
+    while (t + 0.5 * c->t_block <= c->t_max) {
+        vg_sample_reset(blk);
+        double ke = 0.0;
+        for (size_t k = 1; k <= ns; ++k) {
+            double ts = t + (double)k * c->t_block / (double)ns;
+            if ((st = sweep_engine_run_until(e, ts)) != VG_OK)
+                goto done;
+            sweep_engine_sample(e, blk);
+            ke += sweep_engine_ke(e);
+        }
+        t += c->t_block;
+        per_block = vg_sample_snapshots(blk);
+        vg_sample_counts(blk, cnt);
+        if ((st = vg_order_add_block(ord, t, cnt, ke / (double)ns)) != VG_OK)
+            goto done;
+        /* Keep the raw sums of every block so the post-transient fields can be rebuilt. */
+        size_t len;
+        const double *r = vg_sample_raw(blk, &len);
+        size_t nb = vg_order_n_blocks(ord);
+        if (nb > cap_raw) {
+            size_t nc = cap_raw ? 2 * cap_raw : 64;
+            double **nr = realloc(raw, nc * sizeof *nr);
+            if (!nr) {
+                st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
+                goto done;
+            }
+            raw = nr;
+            cap_raw = nc;
+        }
+        raw[n_raw] = malloc(len * sizeof **raw);
+        if (!raw[n_raw]) {
+            st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
+            goto done;
+        }
+        memcpy(raw[n_raw++], r, len * sizeof *r);
+        raw_len = len;
+        if (c->until_steady && nb >= 20 && nb % 4 == 0) {
+            size_t d = transient_blocks(ord, &steady);
+            vg_order_result orr;
+            if (steady && nb - d >= c->min_blocks && vg_order_result_get(ord, d, &orr) == VG_OK &&
+                (orr.f1_err <= c->target_err || orr.f1_abs >= 5.0 * orr.f1_err))
+                break;
+        }
+    }
+    size_t nb = vg_order_n_blocks(ord);
+    first = transient_blocks(ord, &steady);
+    if (first >= nb)
+        first = nb - 1;
+    if ((st = vg_order_result_get(ord, first, &res->order)) != VG_OK)
+        goto done;
+    res->steady = steady;
+    res->steady_time = first ? vg_order_block_t(ord, first - 1) : 0.0;
+    res->t_end = t;
+    res->samples = per_block * (uint64_t)(nb - first);
+    double kes = 0.0;
+    for (size_t i = first; i < nb; ++i)
+        kes += vg_order_block_monitor(ord, i);
+    res->ke_mean = kes / (double)(nb - first);
+    if (dir) {
+        double *sum = calloc(raw_len, sizeof *sum);
+        if (!sum) {
+            st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
+            goto done;
+        }
+        for (size_t i = first; i < nb; ++i)
+            for (size_t k = 0; k < raw_len; ++k)
+                sum[k] += raw[i][k];
+        st = vg_sample_restore(acc, sum, raw_len, res->samples);
+        free(sum);
+        if (st == VG_OK)
+            st = write_outputs(dir, c, ord, first, acc, lambda, mx, my, ly);
+    }
+done:
+    if (raw) {
+        for (size_t i = 0; i < n_raw; ++i)
+            free(raw[i]);
+        free(raw);
+    }
+    free(cnt);
+    vg_order_free(ord);
+    vg_sample_free(blk);
+    vg_sample_free(acc);
+    sweep_engine_free(e);
+    res->cpu_seconds = thread_cpu() - cpu0;
+    return res->status = st;
+}
+
+vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
+                       vg_sweep_result *res)
+{
+    if ((!cases || !res) && n)
+        return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
+    long long ni = (long long)n;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (long long i = 0; i < ni; ++i) {
+        vg_status st = vg_sweep_run_case(&cases[i], dirs ? dirs[i] : NULL, &res[i]);
+        if (st != VG_OK)
+            vg_log(VG_LOG_WARN, "sweep case Delta = %g failed: %s", cases[i].delta, vg_errmsg());
+    }
+    return VG_OK;
+}

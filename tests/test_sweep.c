@@ -1,0 +1,100 @@
+/* SPDX-License-Identifier: GPL-3.0-or-later */
+/* End-to-end sweep: a small DSMC case crosses the transversal instability; output is seed-deterministic. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "vg_test.h"
+#include "vibrogas/stability.h"
+#include "vibrogas/sweep.h"
+
+static char *slurp(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    char *buf = calloc(1, 1 << 20);
+    if (buf)
+        fread(buf, 1, (1 << 20) - 1, fp);
+    fclose(fp);
+    return buf;
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    /* The CI case: alpha = 0.8, Lx = 5 lambda_bar (xi_x* = 1.090; Delta_c = 2.38 WKB, 2.69 exact
+       NS), few particles (5 per cell), 250 lambda_bar/v_b per case (about 3 s of CPU in all).
+       Delta = 1.2 is far below both thresholds, Delta = 3.2 above both, and there the q = 1
+       mode grows to a strong corner cluster within about 150 time units. The test asserts what
+       the theory predicts independently of the simulation: |f1| is at the noise floor below,
+       far above it beyond, and the 5x-floor crossing is bracketed by the two. */
+    vg_sweep_plan p = vg_sweep_plan_default();
+    p.base.alpha = 0.8;
+    p.base.lx = 5.0;
+    p.base.ppc = 5.0;
+    p.base.t_max = 250.0;
+    p.base.t_block = 10.0;
+    p.delta_min = 1.2;
+    p.delta_max = 3.2;
+    p.delta_step = 2.0;
+    p.seed = 2024;
+    char dir[4096], dir2[4096];
+    snprintf(dir, sizeof dir, "%s", vg_test_tmpdir("sweep")); /* the helper's buffer is static */
+    p.dir = dir;
+    vg_sweep_summary *s = NULL;
+    vg_test_int(vg_sweep_plan_run(&p, &s), VG_OK, "sweep plan runs");
+    if (!s)
+        return vg_test_summary("test_sweep");
+    vg_test_int((long long)s->n_points, 2, "two Delta points");
+    vg_test_abs(s->xi_star, 1.0904, 1e-3, "xi_x* = sqrt(a(0.8)) * 5 = 1.0904 (physics.md 1.5 table)");
+    const vg_sweep_point *lo = &s->points[0], *hi = &s->points[1];
+    vg_test(lo->f1 < 5.0 * lo->noise_floor, "Delta = 1.2: |f1| = %g below 5x floor %g", lo->f1,
+            lo->noise_floor);
+    vg_test(hi->f1 > 5.0 * hi->noise_floor && hi->f1 > 0.1,
+            "Delta = 3.2: |f1| = %g well above floor %g", hi->f1, hi->noise_floor);
+    vg_test(s->thr[0].found && s->thr[0].lo == 1.2 && s->thr[0].hi == 3.2,
+            "5x-floor threshold bracketed by [1.2, 3.2]");
+    vg_stability_point w, e;
+    vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, s->xi_star, &w);
+    vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, s->xi_star, &e);
+    vg_test(w.delta_c > 1.2 && e.delta_c < 3.2, "theory thresholds (%g, %g) inside the bracket",
+            w.delta_c, e.delta_c);
+    vg_test(s->results[0].n_particles > 1000, "DSMC particles from ppc (%zu)", s->results[0].n_particles);
+    vg_test(s->samples[0] > 0 && s->steady_time[0] < 250.0, "transient cut and samples kept");
+    /* Outputs exist with the documented header. */
+    char path[8192];
+    snprintf(path, sizeof path, "%s/sweep.csv", dir);
+    char *csv = slurp(path);
+    vg_test(csv && !strncmp(csv, "delta,f1,f1_err,noise_floor,steady_time,samples", 47),
+            "sweep.csv header");
+    snprintf(path, sizeof path, "%s/delta_c.json", dir);
+    char *js = slurp(path);
+    vg_test(js && strstr(js, "\"pitchfork\"") && strstr(js, "\"threshold\""), "delta_c.json written");
+    free(js);
+    vg_sweep_summary_free(s);
+    /* Same seed, one thread: identical sweep.csv bytes (streams derive from seed and Delta,
+       never from the thread). */
+    char cmd[8192], out[4096];
+    snprintf(dir2, sizeof dir2, "%s", vg_test_tmpdir("sweep1t"));
+    snprintf(cmd, sizeof cmd,
+             "OMP_NUM_THREADS=1 '%s' sweep --alpha 0.8 --lx 5 --ppc 5 --t-max 250 --t-block 10 "
+             "--delta 1.2:3.2:2 --seed 2024 --force -o '%s' >/dev/null 2>&1",
+             VG_CLI, dir2);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "vibrogas sweep with one thread");
+    snprintf(path, sizeof path, "%s/sweep.csv", dir2);
+    char *csv1 = slurp(path);
+    vg_test(csv && csv1 && !strcmp(csv, csv1), "sweep.csv identical for 1 thread and the library run");
+    free(csv);
+    free(csv1);
+    /* Usage errors. */
+    snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --xi 1 --lx 10 -o '%s' 2>&1", VG_CLI, dir2);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "--xi with --lx is a usage error");
+    snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --alpha 1.5 -o '%s' 2>&1", VG_CLI, dir2);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "alpha out of range exits 2");
+    vg_test(strstr(out, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
+    return vg_test_summary("test_sweep");
+}
