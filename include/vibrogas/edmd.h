@@ -50,7 +50,7 @@ typedef struct vg_edmd_config {
     double t_init;        /**< Initial temperature (Gaussian velocities, m v^2 units). Default 1. */
     double tc;            /**< TC model contact time: a collision within tc of either partner's
                                previous collision is elastic. 0 = off (default). */
-    double cell_size;     /**< Minimum cell side (>= 1); 0 = automatic (0.35 lambda_bar + 0.5). */
+    double cell_size;     /**< Minimum cell side (>= 1); 0 = automatic (1/sqrt(n_bar): one disk per cell). */
     double collapse_dt;   /**< Inelastic-collapse watch: a particle whose successive collisions are
                                closer than this in time ... Default 1e-9. */
     unsigned collapse_count; /**< ... collapse_count times in a row stops the run with VG_EPHYS. Default 1000. */

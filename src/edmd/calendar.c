@@ -10,14 +10,10 @@ vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb)
     *c = (vg_cal){0};
     c->n = n;
     c->nb = nb ? nb : 1;
-    c->key = malloc((size_t)n * sizeof *c->key);
-    c->loc = malloc((size_t)n * sizeof *c->loc);
-    c->next = malloc((size_t)n * sizeof *c->next);
-    c->prev = malloc((size_t)n * sizeof *c->prev);
-    c->bucket = malloc((size_t)n * sizeof *c->bucket);
+    c->e = malloc((size_t)n * sizeof *c->e);
     c->heap = malloc(((size_t)n + 1) * sizeof *c->heap);
     c->head = malloc(((size_t)c->nb + 1) * sizeof *c->head);
-    if (!c->key || !c->loc || !c->next || !c->prev || !c->bucket || !c->heap || !c->head) {
+    if (!c->e || !c->heap || !c->head) {
         vg_cal_clear(c);
         return VG_FAIL(VG_ENOMEM, "event calendar for %u particles", (unsigned)n);
     }
@@ -27,11 +23,7 @@ vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb)
 
 void vg_cal_clear(vg_cal *c)
 {
-    free(c->key);
-    free(c->loc);
-    free(c->next);
-    free(c->prev);
-    free(c->bucket);
+    free(c->e);
     free(c->heap);
     free(c->head);
     *c = (vg_cal){0};
@@ -40,7 +32,7 @@ void vg_cal_clear(vg_cal *c)
 void vg_cal_reset(vg_cal *c, double t0, double w)
 {
     for (uint32_t i = 0; i < c->n; ++i)
-        c->loc[i] = CAL_NONE;
+        c->e[i].loc = CAL_NONE;
     for (uint32_t b = 0; b <= c->nb; ++b)
         c->head[b] = CAL_NONE;
     c->n_heap = 0;
@@ -54,7 +46,7 @@ uint32_t vg_cal_size(const vg_cal *c)
 {
     uint32_t k = 0;
     for (uint32_t i = 0; i < c->n; ++i)
-        k += c->loc[i] != CAL_NONE;
+        k += c->e[i].loc != CAL_NONE;
     return k;
 }
 
@@ -65,11 +57,11 @@ static void sift_up(vg_cal *c, uint32_t k)
     cal_node x = c->heap[k];
     while (k > 1 && c->heap[k >> 1].t > x.t) {
         c->heap[k] = c->heap[k >> 1];
-        c->loc[c->heap[k].id] = k;
+        c->e[c->heap[k].id].loc = k;
         k >>= 1;
     }
     c->heap[k] = x;
-    c->loc[x.id] = k;
+    c->e[x.id].loc = k;
 }
 
 static void sift_down(vg_cal *c, uint32_t k)
@@ -85,11 +77,11 @@ static void sift_down(vg_cal *c, uint32_t k)
         if (!(c->heap[l].t < x.t))
             break;
         c->heap[k] = c->heap[l];
-        c->loc[c->heap[k].id] = k;
+        c->e[c->heap[k].id].loc = k;
         k = l;
     }
     c->heap[k] = x;
-    c->loc[x.id] = k;
+    c->e[x.id].loc = k;
 }
 
 static void heap_push(vg_cal *c, uint32_t id, double t)
@@ -106,7 +98,7 @@ static void heap_remove(vg_cal *c, uint32_t k)
     if (k != last) {
         double told = c->heap[k].t;
         c->heap[k] = c->heap[last];
-        c->loc[c->heap[k].id] = k;
+        c->e[c->heap[k].id].loc = k;
         if (c->heap[k].t < told)
             sift_up(c, k);
         else
@@ -130,27 +122,27 @@ static uint64_t bucket_of(const vg_cal *c, double t)
 static void list_push(vg_cal *c, uint32_t b, uint32_t id)
 {
     uint32_t h = c->head[b];
-    c->next[id] = h;
-    c->prev[id] = CAL_NONE;
+    c->e[id].next = h;
+    c->e[id].prev = CAL_NONE;
     if (h != CAL_NONE)
-        c->prev[h] = id;
+        c->e[h].prev = id;
     c->head[b] = id;
-    c->bucket[id] = b;
-    c->loc[id] = CAL_IN_LIST;
+    c->e[id].bucket = b;
+    c->e[id].loc = CAL_IN_LIST;
     if (b != c->nb)
         c->n_in_slots++;
 }
 
 static void list_remove(vg_cal *c, uint32_t id)
 {
-    uint32_t b = c->bucket[id], nx = c->next[id], pv = c->prev[id];
+    uint32_t b = c->e[id].bucket, nx = c->e[id].next, pv = c->e[id].prev;
     if (pv != CAL_NONE)
-        c->next[pv] = nx;
+        c->e[pv].next = nx;
     else
         c->head[b] = nx;
     if (nx != CAL_NONE)
-        c->prev[nx] = pv;
-    c->loc[id] = CAL_NONE;
+        c->e[nx].prev = pv;
+    c->e[id].loc = CAL_NONE;
     if (b != c->nb)
         c->n_in_slots--;
 }
@@ -158,7 +150,7 @@ static void list_remove(vg_cal *c, uint32_t id)
 /* Files id (absent) by its key: heap if in the current bucket or earlier, else its bucket. */
 static void place(vg_cal *c, uint32_t id)
 {
-    double t = c->key[id];
+    double t = c->e[id].key;
     uint64_t b = bucket_of(c, t);
     if (b <= c->cur)
         heap_push(c, id, t);
@@ -170,8 +162,8 @@ static void place(vg_cal *c, uint32_t id)
 
 void vg_cal_set(vg_cal *c, uint32_t id, double t)
 {
-    uint32_t l = c->loc[id];
-    c->key[id] = t;
+    uint32_t l = c->e[id].loc;
+    c->e[id].key = t;
     if (l != CAL_NONE && l != CAL_IN_LIST) {
         if (bucket_of(c, t) <= c->cur) { /* stays in the heap: move it */
             double told = c->heap[l].t;
@@ -183,7 +175,7 @@ void vg_cal_set(vg_cal *c, uint32_t id, double t)
             return;
         }
         heap_remove(c, l);
-        c->loc[id] = CAL_NONE;
+        c->e[id].loc = CAL_NONE;
     } else if (l == CAL_IN_LIST) {
         list_remove(c, id);
     }
@@ -196,8 +188,8 @@ static void refile_overflow(vg_cal *c)
     uint32_t i = c->head[c->nb];
     c->head[c->nb] = CAL_NONE;
     while (i != CAL_NONE) {
-        uint32_t nx = c->next[i];
-        c->loc[i] = CAL_NONE;
+        uint32_t nx = c->e[i].next;
+        c->e[i].loc = CAL_NONE;
         place(c, i);
         i = nx;
     }
@@ -214,8 +206,8 @@ static void refill(vg_cal *c)
             if (h == CAL_NONE)
                 return; /* calendar empty */
             double tmin = INFINITY;
-            for (uint32_t i = h; i != CAL_NONE; i = c->next[i])
-                tmin = fmin(tmin, c->key[i]);
+            for (uint32_t i = h; i != CAL_NONE; i = c->e[i].next)
+                tmin = fmin(tmin, c->e[i].key);
             if (!isfinite(tmin))
                 return; /* only never-happening events left */
             uint64_t b = bucket_of(c, tmin);
@@ -233,10 +225,10 @@ static void refill(vg_cal *c)
         uint32_t i = c->head[b];
         c->head[b] = CAL_NONE;
         while (i != CAL_NONE) {
-            uint32_t nx = c->next[i];
-            c->loc[i] = CAL_NONE;
+            uint32_t nx = c->e[i].next;
+            c->e[i].loc = CAL_NONE;
             c->n_in_slots--;
-            heap_push(c, i, c->key[i]);
+            heap_push(c, i, c->e[i].key);
             i = nx;
         }
     }

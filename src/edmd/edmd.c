@@ -692,13 +692,14 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     if (c.n_particles * VG_PI / 4.0 > 0.7 * area_free)
         return VG_FAIL(VG_EINVAL, "%zu disks in %g x %g: area fraction above 0.7", c.n_particles, c.lx, c.ly);
     c.nu = c.n_particles * VG_PI / (4.0 * c.lx * c.ly);
-    /* Cell side: at least sigma (pairs only in adjacent cells); otherwise 0.35 lambda_bar +
-     * 0.5 sigma, which balances pair checks against crossings (measured with bench_edmd:
-     * about 10 sigma at nu = 0.01, 1.5 sigma at nu = 0.1). */
+    /* Cell side: at least sigma (pairs only in adjacent cells), else one disk per cell on
+     * average, 1/sqrt(n_bar): this balances pair checks against crossing events (measured
+     * with bench_edmd at N = 1e5: flat optimum around 7 to 14 sigma at nu = 0.01 and 2.5
+     * sigma at nu = 0.1; the rule gives 8.9 and 2.8). */
     double ell = c.cell_size;
     if (ell == 0) {
         double nbar = c.n_particles / (c.lx * c.ly);
-        ell = fmax(1.0, 0.35 / (2.0 * sqrt(2.0) * nbar) + 0.5);
+        ell = fmax(1.0, 1.0 / sqrt(nbar));
         if (periodic) /* at least 3 cells each way (distinct neighbour images) */
             ell = fmin(ell, fmin(c.lx, c.ly) / 3.0);
     }
@@ -912,7 +913,7 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
 size_t vg_edmd_memory(const vg_edmd *s)
 {
     size_t b = sizeof *s + (size_t)s->n * sizeof *s->p + (size_t)s->ncx * s->ncy * sizeof *s->head;
-    b += (size_t)s->cal.n * (sizeof(double) + 4 * sizeof(uint32_t) + sizeof(cal_node));
+    b += (size_t)s->cal.n * (sizeof(cal_entry) + sizeof(cal_node));
     b += ((size_t)s->cal.nb + 1) * sizeof(uint32_t);
     return b;
 }

@@ -24,13 +24,18 @@ typedef struct cal_node {
     uint32_t id;
 } cal_node;
 
+/* Per-id record, one cache access per id: key, where it is, list links. */
+typedef struct cal_entry {
+    double key;        /* key */
+    uint32_t loc;      /* heap position, CAL_IN_LIST or CAL_NONE */
+    uint32_t next;     /* bucket list links */
+    uint32_t prev;
+    uint32_t bucket;   /* bucket index of a listed id (nb = overflow) */
+} cal_entry;
+
 typedef struct vg_cal {
     uint32_t n;        /* number of ids */
-    double *key;       /* key per id */
-    uint32_t *loc;     /* heap position, or CAL_IN_LIST */
-    uint32_t *next;    /* bucket list links */
-    uint32_t *prev;
-    uint32_t *bucket;  /* bucket index of a listed id (nb = overflow) */
+    cal_entry *e;      /* per id */
     cal_node *heap;    /* binary heap of the current window */
     uint32_t n_heap;
     uint32_t *head;    /* nb + 1 list heads (last one = overflow) */
