@@ -12,6 +12,8 @@ FIG="$here/docs/figures"
 mkdir -p "$OUT" "$FIG"
 run() { echo "+ vibrogas $*" >&2; nice "$V" "$@"; }
 
+# PLOT_ONLY=1 redraws the figures from existing runs in OUT.
+if [[ "${PLOT_ONLY:-0}" != 1 ]]; then
 # 1. Narrow box of the paper's parameters (alpha = 0.95, xi* = 1.015, Delta = 0.5).
 run dsmc --alpha 0.95 --xi 1.015 --delta 0.5 --ppc 100 --time 600 --transient 100 \
   --grid 40:1 --seed 11 -q -o "$OUT/ref_a" --force
@@ -25,6 +27,7 @@ for a in 0.9 0.7; do
     --time $([ "$a" = 0.9 ] && echo 80 || echo 150) --series-every 0.25 --grid 1:1 \
     --seed 7 -q -o "$OUT/hcs_$a" --force
 done
+fi
 
 # Profiles: DSMC / NS closed form, with T normalised at x_ref = L_x/2.
 for r in ref_a ref_b; do
@@ -38,7 +41,7 @@ done
 tr_half=$(awk -F, '$1 == 0.5 {print $3}' "$OUT/refstate.csv")
 
 gnuplot <<GP
-set terminal pngcairo size 900,600 font ",11"
+set terminal pngcairo size 900,600 font ",11" noenhanced
 set datafile separator ","
 set key autotitle columnheader
 set output "$FIG/dsmc_refstate_profiles.png"
@@ -54,11 +57,11 @@ plot "$OUT/refstate.csv" u 1:(\$3/$tr_half) w l lw 2 t "NS closed form", \
 unset multiplot
 set output "$FIG/dsmc_energy_balance.png"
 unset multiplot
-set xlabel "t (lambda_bar / v_b)"; set ylabel "power / N"; set key right bottom
-plot "$OUT/ref_a/timeseries.csv" u 1:(\$3/94600) w l t "wall power / N", \
-     "$OUT/ref_a/timeseries.csv" u 1:(\$4/94600) w l t "dissipation / N"
+set xlabel "t (lambda_bar / v_b)"; set ylabel "power / N"; set key right bottom; set yrange [0.25:0.35]
+plot "$OUT/ref_a/timeseries.csv" every ::1 u 1:(\$3/94600) w l t "wall power / N", \
+     "$OUT/ref_a/timeseries.csv" every ::1 u 1:(\$4/94600) w l t "dissipation / N"
 set output "$FIG/dsmc_haff.png"
-set xlabel "t (lambda_bar / sqrt(T_0/m))"; set ylabel "(T_0/T(t))^{1/2}"; set key left top
+set xlabel "t (lambda_bar / sqrt(T(0)/m))"; set ylabel "sqrt(T(0)/T(t))"; set key left top
 plot "$OUT/hcs_0.9/timeseries.csv" u 1:(sqrt(200000/\$2)) every 8 w p pt 7 ps 0.5 t "DSMC alpha = 0.9", \
      1 + 0.5*0.094522*sqrt(pi/2)*x w l t "Haff, zeta* = 0.094522", \
      "$OUT/hcs_0.7/timeseries.csv" u 1:(sqrt(200000/\$2)) every 8 w p pt 6 ps 0.5 t "DSMC alpha = 0.7", \
