@@ -61,6 +61,7 @@ set xlabel "t (lambda_bar / v_b)"; set ylabel "power / N"; set key right bottom;
 plot "$OUT/ref_a/timeseries.csv" every ::1 u 1:(\$3/94600) w l t "wall power / N", \
      "$OUT/ref_a/timeseries.csv" every ::1 u 1:(\$4/94600) w l t "dissipation / N"
 set output "$FIG/dsmc_haff.png"
+set autoscale y
 set xlabel "t (lambda_bar / sqrt(T(0)/m))"; set ylabel "sqrt(T(0)/T(t))"; set key left top
 plot "$OUT/hcs_0.9/timeseries.csv" u 1:(sqrt(200000/\$2)) every 8 w p pt 7 ps 0.5 t "DSMC alpha = 0.9", \
      1 + 0.5*0.094522*sqrt(pi/2)*x w l t "Haff, zeta* = 0.094522", \
