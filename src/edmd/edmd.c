@@ -12,7 +12,8 @@
 struct vg_edmd {
     vg_edmd_config cfg;
     uint32_t n;
-    edmd_particle *p;
+    edmd_particle *p;      /* hot records (64-byte aligned) */
+    edmd_cold *c;          /* event records */
     uint32_t *head;        /* first particle of each cell */
     uint32_t ncx, ncy;     /* cells along x and y */
     double cwx, cwy;       /* cell sides */
@@ -98,8 +99,10 @@ static inline void advance(vg_edmd *s, edmd_particle *p)
 }
 
 /* Earliest wall contact or cell crossing of p (already at the current time). */
-static void predict_own(vg_edmd *s, edmd_particle *p)
+static void predict_own(vg_edmd *s, uint32_t i)
 {
+    edmd_particle *p = &s->p[i];
+    edmd_cold *pc = &s->c[i];
     uint32_t cx = p->cell % s->ncx, cy = p->cell / s->ncx;
     double tx = INFINITY, ty = INFINITY;
     uint8_t ex = EV_NONE, ey = EV_NONE;
@@ -146,10 +149,10 @@ static void predict_own(vg_edmd *s, edmd_particle *p)
     if (ey == EV_NONE)
         ty = INFINITY;
     if (tx <= ty) {
-        p->t_own = s->now + tx;
+        pc->t_own = s->now + tx;
         p->own_type = ex;
     } else {
-        p->t_own = s->now + ty;
+        pc->t_own = s->now + ty;
         p->own_type = ey;
     }
 }
@@ -182,10 +185,11 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
 static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
 {
     edmd_particle *p = &s->p[i];
+    edmd_cold *pc = &s->c[i];
     int cx = (int)(p->cell % s->ncx), cy = (int)(p->cell / s->ncx);
     int ncx = (int)s->ncx, ncy = (int)s->ncy;
-    double best = p->t_cand;
-    uint32_t bj = p->cand;
+    double best = pc->t_cand;
+    uint32_t bj = pc->cand;
     for (int dy = dy0; dy <= dy1; ++dy) {
         int jy = cy + dy;
         double sy = 0;
@@ -226,28 +230,28 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
             }
         }
     }
-    if (bj != p->cand || best != p->t_cand) {
-        p->t_cand = best;
-        p->cand = bj;
+    if (bj != pc->cand || best != pc->t_cand) {
+        pc->t_cand = best;
+        pc->cand = bj;
         if (bj != NONE)
-            p->cand_count = s->p[bj].count;
+            pc->cand_count = s->p[bj].count;
     }
 }
 
 static inline void schedule(vg_edmd *s, uint32_t i)
 {
-    edmd_particle *p = &s->p[i];
-    vg_cal_set(&s->cal, i, p->t_cand < p->t_own ? p->t_cand : p->t_own);
+    const edmd_cold *pc = &s->c[i];
+    vg_cal_set(&s->cal, i, pc->t_cand < pc->t_own ? pc->t_cand : pc->t_own);
 }
 
 /* Full re-prediction of i (at the current time): all neighbour cells and its own event. */
 static void predict_all(vg_edmd *s, uint32_t i)
 {
-    edmd_particle *p = &s->p[i];
-    p->t_cand = INFINITY;
-    p->cand = NONE;
+    edmd_cold *pc = &s->c[i];
+    pc->t_cand = INFINITY;
+    pc->cand = NONE;
     scan_block(s, i, -1, 1, -1, 1);
-    predict_own(s, p);
+    predict_own(s, i);
     schedule(s, i);
 }
 
@@ -277,7 +281,8 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
     double gn = (p->vx - q->vx) * nx + (p->vy - q->vy) * ny;
     if (gn < 0) {
         double alpha = s->cfg.alpha;
-        if (s->cfg.tc > 0 && (s->now - p->t_last < s->cfg.tc || s->now - q->t_last < s->cfg.tc)) {
+        edmd_cold *pc = &s->c[i], *qc = &s->c[j];
+        if (s->cfg.tc > 0 && (s->now - pc->t_last < s->cfg.tc || s->now - qc->t_last < s->cfg.tc)) {
             alpha = 1.0;
             s->st.tc_collisions++;
         }
@@ -293,8 +298,9 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
         q->count++;
         /* Collapse watch (physics.md 6.4): collisions piling up in vanishing time. */
         edmd_particle *pp[2] = {p, q};
+        edmd_cold *cc[2] = {pc, qc};
         for (int k = 0; k < 2; ++k) {
-            if (s->now - pp[k]->t_last < s->cfg.collapse_dt) {
+            if (s->now - cc[k]->t_last < s->cfg.collapse_dt) {
                 if (++pp[k]->rapid >= s->cfg.collapse_count && s->cfg.collapse_count > 0)
                     return VG_FAIL(VG_EPHYS,
                                    "inelastic collapse at t = %.10g: %u collisions of one disk within "
@@ -303,7 +309,7 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
             } else {
                 pp[k]->rapid = 0;
             }
-            pp[k]->t_last = s->now;
+            cc[k]->t_last = s->now;
         }
     }
     predict_all(s, i);
@@ -345,7 +351,7 @@ static void cross(vg_edmd *s, uint32_t i)
         break;
     }
     cell_insert(s, i, cy * s->ncx + cx);
-    predict_own(s, p);
+    predict_own(s, i);
     /* Only the newly adjacent row or column of cells can hold new partners; the kept
      * candidate stays correct (a stale one is redone when it comes up). */
     switch (type) {
@@ -402,8 +408,8 @@ static void rebuild_calendar(vg_edmd *s)
     double sum = 0;
     size_t k = 0;
     for (uint32_t i = 0; i < s->n; ++i) {
-        edmd_particle *p = &s->p[i];
-        double key = p->t_cand < p->t_own ? p->t_cand : p->t_own;
+        const edmd_cold *pc = &s->c[i];
+        double key = pc->t_cand < pc->t_own ? pc->t_cand : pc->t_own;
         if (isfinite(key)) {
             sum += key - s->now;
             ++k;
@@ -446,22 +452,25 @@ static vg_status reorder(vg_edmd *s)
         if (old_of[i] == i || old_of[i] == NONE)
             continue;
         edmd_particle tmp = s->p[i];
+        edmd_cold tmpc = s->c[i];
         uint32_t j = i;
         for (;;) {
             uint32_t from = old_of[j];
             old_of[j] = NONE;
             if (from == i) {
                 s->p[j] = tmp;
+                s->c[j] = tmpc;
                 break;
             }
             s->p[j] = s->p[from];
+            s->c[j] = s->c[from];
             j = from;
         }
     }
     for (uint32_t i = 0; i < n; ++i) {
         edmd_particle *p = &s->p[i];
-        if (p->cand != NONE)
-            p->cand = new_of[p->cand];
+        if (s->c[i].cand != NONE)
+            s->c[i].cand = new_of[s->c[i].cand];
         if (p->next != NONE)
             p->next = new_of[p->next];
         if (p->prev != NONE)
@@ -483,9 +492,9 @@ static vg_status sync_all(vg_edmd *s)
         edmd_particle *p = &s->p[i];
         advance(s, p);
         p->t = 0;
-        p->t_cand -= t0;
-        p->t_own -= t0;
-        p->t_last -= t0;
+        s->c[i].t_cand -= t0;
+        s->c[i].t_own -= t0;
+        s->c[i].t_last -= t0;
     }
     s->t_base += t0;
     s->now = 0;
@@ -516,14 +525,15 @@ vg_status vg_edmd_step(vg_edmd *s)
         s->now = t;
     s->st.events++;
     edmd_particle *p = &s->p[i];
+    edmd_cold *pc = &s->c[i];
     vg_status rc = VG_OK;
-    if (p->t_cand <= p->t_own) {
-        uint32_t j = p->cand;
-        if (s->p[j].count != p->cand_count) {
+    if (pc->t_cand <= pc->t_own) {
+        uint32_t j = pc->cand;
+        if (s->p[j].count != pc->cand_count) {
             /* The partner changed course since the prediction: redo i's collisions. */
             advance(s, p);
-            p->t_cand = INFINITY;
-            p->cand = NONE;
+            pc->t_cand = INFINITY;
+            pc->cand = NONE;
             scan_block(s, i, -1, 1, -1, 1);
             schedule(s, i);
             s->st.stale++;
@@ -662,16 +672,15 @@ static void draw_velocities(vg_edmd *s, vg_rng *rng)
 static void predict_everything(vg_edmd *s)
 {
     for (uint32_t i = 0; i < s->n; ++i) {
-        edmd_particle *p = &s->p[i];
-        p->t_cand = INFINITY;
-        p->cand = NONE;
-        p->count++;
+        s->c[i].t_cand = INFINITY;
+        s->c[i].cand = NONE;
+        s->p[i].count++;
     }
     for (uint32_t i = 0; i < s->n; ++i) {
         edmd_particle *p = &s->p[i];
         advance(s, p);
         scan_block(s, i, -1, 1, -1, 1);
-        predict_own(s, p);
+        predict_own(s, i);
     }
     rebuild_calendar(s);
 }
@@ -733,10 +742,15 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->hi_x = c.lx - 0.5;
     s->lo_y = 0.5;
     s->hi_y = c.ly - 0.5;
-    s->p = calloc(s->n, sizeof *s->p);
+    s->p = aligned_alloc(64, (size_t)s->n * sizeof *s->p);
+    s->c = malloc((size_t)s->n * sizeof *s->c);
+    if (s->p)
+        memset(s->p, 0, (size_t)s->n * sizeof *s->p);
+    if (s->c)
+        memset(s->c, 0, (size_t)s->n * sizeof *s->c);
     s->head = malloc((size_t)s->ncx * s->ncy * sizeof *s->head);
     uint32_t nb = s->n / 8 > 64 ? s->n / 8 : 64;
-    if (!s->p || !s->head || vg_cal_init(&s->cal, s->n, nb) != VG_OK) {
+    if (!s->p || !s->c || !s->head || vg_cal_init(&s->cal, s->n, nb) != VG_OK) {
         vg_edmd_free(s);
         return VG_FAIL(VG_ENOMEM, "MD state for %u disks", (unsigned)c.n_particles);
     }
@@ -754,7 +768,7 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     for (uint32_t i = 0; i < s->n; ++i) {
         edmd_particle *p = &s->p[i];
         p->t = 0;
-        p->t_last = -INFINITY;
+        s->c[i].t_last = -INFINITY;
         uint32_t cx = cell_coord(p->x, s->cwx, s->ncx), cy = cell_coord(p->y, s->cwy, s->ncy);
         cell_insert(s, i, cy * s->ncx + cx);
     }
@@ -777,6 +791,7 @@ void vg_edmd_free(vg_edmd *s)
     if (!s)
         return;
     free(s->p);
+    free(s->c);
     free(s->head);
     vg_cal_clear(&s->cal);
     free(s);
@@ -898,7 +913,7 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
         p->vx = vx[i];
         p->vy = vy[i];
         p->t = s->now;
-        p->t_last = -INFINITY;
+        s->c[i].t_last = -INFINITY;
         p->rapid = 0;
         uint32_t cx = cell_coord(p->x, s->cwx, s->ncx), cy = cell_coord(p->y, s->cwy, s->ncy);
         cell_insert(s, i, cy * s->ncx + cx);
@@ -912,7 +927,7 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
 
 size_t vg_edmd_memory(const vg_edmd *s)
 {
-    size_t b = sizeof *s + (size_t)s->n * sizeof *s->p + (size_t)s->ncx * s->ncy * sizeof *s->head;
+    size_t b = sizeof *s + (size_t)s->n * (sizeof *s->p + sizeof *s->c) + (size_t)s->ncx * s->ncy * sizeof *s->head;
     b += (size_t)s->cal.n * (sizeof(cal_entry) + sizeof(cal_node));
     b += ((size_t)s->cal.nb + 1) * sizeof(uint32_t);
     return b;

@@ -62,11 +62,11 @@ uint32_t vg_cal_top(vg_cal *c, double *t);
 uint32_t vg_cal_size(const vg_cal *c);
 
 /* ---------------------------------------------------------------------------------------------
- * Particle record (96 bytes). Lubachevsky's lazy positions: (x, y) is the position at the
- * particle's own time t; between events the particle moves on a straight line.
- * Each particle holds its earliest predicted collision ("candidate": time, partner, partner's
- * collision counter at prediction time) and its earliest own event (cell crossing or wall).
- * Its calendar key is the earlier of the two.
+ * Particle records. Lubachevsky's lazy positions: (x, y) is the position at the particle's own
+ * time t; between events the particle moves on a straight line. The hot record (one 64-byte
+ * cache line) holds what a neighbour's pair scan reads; the event record holds the particle's
+ * earliest predicted collision ("candidate": time, partner, partner's counter at prediction
+ * time) and its earliest own event (cell crossing or wall). Its calendar key is the earlier.
  * ------------------------------------------------------------------------------------------- */
 enum {
     EV_NONE = 0,
@@ -76,17 +76,21 @@ enum {
 
 typedef struct edmd_particle {
     double x, y, vx, vy, t; /* position at own time t, velocity */
+    uint32_t next, prev;    /* intrusive cell list */
+    uint32_t count;         /* changes whenever the velocity changes */
+    uint32_t cell;          /* cell index */
+    uint16_t rapid;         /* consecutive collisions closer than collapse_dt (collapse watch) */
+    uint8_t own_type;       /* EV_* of the own event */
+    uint8_t pad_[5];
+} edmd_particle;
+_Static_assert(sizeof(edmd_particle) == 64, "hot particle record is one cache line");
+
+typedef struct edmd_cold {
     double t_cand;          /* candidate collision time (INFINITY if none) */
     double t_own;           /* crossing or wall time */
     double t_last;          /* time of the last pair collision (TC model, collapse watch) */
     uint32_t cand;          /* candidate partner */
     uint32_t cand_count;    /* partner's counter when predicted */
-    uint32_t count;         /* changes whenever the velocity changes */
-    uint32_t cell;          /* cell index */
-    uint32_t next, prev;    /* intrusive cell list */
-    uint16_t rapid;         /* consecutive collisions closer than collapse_dt (collapse watch) */
-    uint8_t own_type;       /* EV_* of t_own */
-    uint8_t pad_[5];
-} edmd_particle;
+} edmd_cold;
 
 #endif
