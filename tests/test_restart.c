@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
+#include <stdint.h>
 
 #include "dsmc/dsmc_impl.h"
 #include "vg_test.h"
@@ -108,6 +109,156 @@ static void dsmc_library_restart(const char *dir, vg_wall_kind kind, const char 
     vg_dsmc_free(c);
 }
 
+/* Splits a space-separated command line (no quoting) into a NULL-terminated argv of the CLI. */
+static int split_args(char *line, char **argv, int cap)
+{
+    int argc = 0;
+    argv[argc++] = (char *)(uintptr_t)VG_CLI;
+    for (char *tok = strtok(line, " "); tok && argc < cap - 1; tok = strtok(NULL, " "))
+        argv[argc++] = tok;
+    argv[argc] = NULL;
+    return argc;
+}
+
+/* Starts the tool with @p args (stdout and stderr to @p log), returns its pid. */
+static pid_t spawn(const char *args, const char *log)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        static char line[4096];
+        char *argv[64];
+        snprintf(line, sizeof line, "%s", args);
+        split_args(line, argv, 64);
+        FILE *fp = fopen(log, "w");
+        if (fp) {
+            dup2(fileno(fp), 1);
+            dup2(fileno(fp), 2);
+        }
+        execv(VG_CLI, argv);
+        _exit(127);
+    }
+    return pid;
+}
+
+/* Runs the tool to completion; returns its exit status (128 + signal if killed). */
+static int run_cli(const char *args, const char *log)
+{
+    int st = 0;
+    pid_t pid = spawn(args, log);
+    if (pid < 0 || waitpid(pid, &st, 0) != pid)
+        return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static void sleep_ms(long ms)
+{
+    struct timespec ts = {ms / 1000, (ms % 1000) * 1000000L};
+    nanosleep(&ts, NULL);
+}
+
+/*
+ * The tool-level test of the issue: run A to the end; run B with the same
+ * options, killed by @p sig as soon as its first checkpoint exists, then
+ * resumed; fields.csv and timeseries.csv of A and B must be byte-identical.
+ */
+static void cli_kill_resume(const char *dir, const char *engine, const char *options, int sig,
+                            const char *what)
+{
+    char a[1024], b[1024], log[1024], args[4096], pa[2048], pb[2048], ck[2048], done[2048];
+    snprintf(a, sizeof a, "%s/%s-%d-a", dir, engine, sig);
+    snprintf(b, sizeof b, "%s/%s-%d-b", dir, engine, sig);
+    snprintf(log, sizeof log, "%s/%s-%d.log", dir, engine, sig);
+    snprintf(args, sizeof args, "%s %s -q -o %s", engine, options, a);
+    vg_test_int(run_cli(args, log), 0, "%s: uninterrupted run exits 0", what);
+
+    snprintf(args, sizeof args, "%s %s -q -o %s", engine, options, b);
+    snprintf(ck, sizeof ck, "%s/checkpoint.vgck", b);
+    snprintf(done, sizeof done, "%s/run.json", b);
+    pid_t pid = spawn(args, log);
+    int waited_ms = 0;
+    while (!vg_io_exists(ck) && waited_ms < 60000) {
+        int st;
+        if (waitpid(pid, &st, WNOHANG) == pid) {
+            pid = -1; /* ended before writing a checkpoint */
+            break;
+        }
+        sleep_ms(2);
+        waited_ms += 2;
+    }
+    vg_test(pid > 0 && vg_io_exists(ck), "%s: a checkpoint appeared (after %d ms)", what,
+            waited_ms);
+    int st = 0;
+    if (pid > 0) {
+        kill(pid, sig);
+        waitpid(pid, &st, 0);
+    }
+    if (sig == SIGKILL)
+        vg_test(WIFSIGNALED(st) && WTERMSIG(st) == SIGKILL && !vg_io_exists(done),
+                "%s: run killed by SIGKILL before it finished", what);
+    else
+        vg_test(WIFEXITED(st) && WEXITSTATUS(st) == 130 && vg_io_exists(ck),
+                "%s: SIGTERM: checkpoint written, exit status 130 (status %d)", what, st);
+
+    snprintf(args, sizeof args, "%s --resume %s -q", engine, b);
+    vg_test_int(run_cli(args, log), 0, "%s: resumed run exits 0", what);
+    snprintf(pa, sizeof pa, "%s/fields.csv", a);
+    snprintf(pb, sizeof pb, "%s/fields.csv", b);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "%s: fields.csv byte-identical", what);
+    snprintf(pa, sizeof pa, "%s/timeseries.csv", a);
+    snprintf(pb, sizeof pb, "%s/timeseries.csv", b);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "%s: timeseries.csv byte-identical", what);
+}
+
+/* Resume refusals through the tool: corrupted checkpoint (exit 1, one line, file untouched),
+ * changed physics option (exit 2), missing directory (exit 1). */
+static void cli_resume_refusals(const char *dir, const char *engine, int sig)
+{
+    char b[1024], ck[2048], log[1024], args[4096];
+    snprintf(b, sizeof b, "%s/%s-%d-b", dir, engine, sig);
+    snprintf(ck, sizeof ck, "%s/checkpoint.vgck", b);
+    snprintf(log, sizeof log, "%s/%s-refuse.log", dir, engine);
+    size_t n = 0;
+    unsigned char *img = slurp(ck, &n);
+    if (!img || n < 200) {
+        vg_test(0, "%s: checkpoint to corrupt", engine);
+        free(img);
+        return;
+    }
+    img[n / 2] ^= 0x20;
+    FILE *fp = fopen(ck, "wb");
+    fwrite(img, 1, n, fp);
+    fclose(fp);
+    snprintf(args, sizeof args, "%s --resume %s -q", engine, b);
+    vg_test_int(run_cli(args, log), 1, "%s: corrupted checkpoint: exit status 1", engine);
+    size_t nl = 0;
+    unsigned char *msg = slurp(log, &nl);
+    int lines = 0;
+    for (size_t i = 0; i < nl; ++i)
+        lines += msg[i] == '\n';
+    vg_test(msg && lines == 1 && strstr((char *)msg, "vibrogas: error: cannot resume") &&
+                strstr((char *)msg, "checksum mismatch"),
+            "%s: one-line error naming the problem: %.*s", engine, (int)nl, msg ? (char *)msg : "");
+    free(msg);
+    size_t n2 = 0;
+    unsigned char *after = slurp(ck, &n2);
+    vg_test(after && n2 == n && !memcmp(after, img, n), "%s: corrupted checkpoint left as it was",
+            engine);
+    free(after);
+    /* Truncated. */
+    fp = fopen(ck, "wb");
+    fwrite(img, 1, n - 7, fp);
+    fclose(fp);
+    vg_test_int(run_cli(args, log), 1, "%s: truncated checkpoint: exit status 1", engine);
+    msg = slurp(log, &nl);
+    vg_test(msg && strstr((char *)msg, "truncated"), "%s: message names truncation", engine);
+    free(msg);
+    free(img);
+    snprintf(args, sizeof args, "%s --resume %s --alpha 0.5 -q", engine, b);
+    vg_test_int(run_cli(args, log), 2, "%s: changing --alpha on resume is a usage error", engine);
+    snprintf(args, sizeof args, "%s --resume %s/nowhere -q", engine, dir);
+    vg_test_int(run_cli(args, log), 1, "%s: missing run directory: exit status 1", engine);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -115,7 +266,7 @@ int main(void)
     vg_test(tmp != NULL, "temporary directory");
     if (!tmp)
         return vg_test_summary("test_restart");
-    char dir[4096];
+    char dir[512];
     snprintf(dir, sizeof dir, "%s", tmp);
 
     /* Library level: DSMC with the sawtooth wall, the thermal wall (random draws at the wall)
@@ -165,6 +316,12 @@ int main(void)
             vg_test(strstr(vg_errmsg(), "outside the box") != NULL, "message: %s", vg_errmsg());
         }
     }
-    (void)same_file;
+    /* Through the tool: SIGKILL (the issue's test) and SIGTERM (clean stop, exit 130). Options
+     * give ~500 DSMC steps; the first checkpoint comes after ~40. */
+    const char *dsmc_opts = "--alpha 0.83 --lx 6 --ly 3 --ppc 10 --seed 2385 --time 80 "
+                            "--transient 20 --series-every 2 --checkpoint-every 5 -j 2";
+    cli_kill_resume(dir, "dsmc", dsmc_opts, SIGKILL, "dsmc SIGKILL");
+    cli_kill_resume(dir, "dsmc", dsmc_opts, SIGTERM, "dsmc SIGTERM");
+    cli_resume_refusals(dir, "dsmc", SIGKILL);
     return vg_test_summary("test_restart");
 }

@@ -9,6 +9,7 @@
 #include "cli.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/io.h"
+#include "vibrogas/restart.h"
 #include "vibrogas/sample.h"
 #include "vibrogas/transport.h"
 
@@ -38,6 +39,52 @@ typedef struct dsmc_loop {
     double avg_t0, w_at, m_at, d_at; /* window start: time, wall energy/momentum, dissipation */
     double prev_t, prev_w, prev_d;   /* previous series row: time, wall energy, dissipation */
 } dsmc_loop;
+
+/* Checkpoint records of the command, beside the engine's (restart.h). */
+#define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
+#define TAG_SERS VG_CKPT_TAG('S', 'E', 'R', 'S')
+#define TAG_LOOP VG_CKPT_TAG('L', 'O', 'O', 'P')
+enum { N_LOOP = sizeof(dsmc_loop) / sizeof(double) };
+_Static_assert(sizeof(dsmc_loop) == N_LOOP * sizeof(double), "dsmc_loop holds only doubles");
+
+typedef struct dsmc_ckpt {
+    const vg_dsmc *sim;
+    const vg_sample *smp;
+    const vg_series *ser;
+    const dsmc_loop *lp;
+} dsmc_ckpt;
+
+/* Everything a resumed run needs: engine, sampler sums, series rows, loop state. */
+static vg_status dsmc_fill(vg_ckpt_writer *w, void *ctx)
+{
+    const dsmc_ckpt *c = ctx;
+    double v[N_LOOP];
+    memcpy(v, c->lp, sizeof v);
+    vg_dsmc_save_to(c->sim, w);
+    vg_ckpt_add_sample(w, TAG_SAMP, c->smp);
+    vg_ckpt_add_series(w, TAG_SERS, c->ser);
+    return vg_ckpt_add_doubles(w, TAG_LOOP, v, N_LOOP);
+}
+
+/* Appends the timeseries.csv row for time t (averages since the previous row). */
+static void series_row(const vg_dsmc *sim, vg_series *ser, dsmc_loop *lp, double t)
+{
+    vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
+    double d = vg_dsmc_dissipated(sim);
+    vg_series_row row;
+    row.t = t;
+    row.kinetic_energy = vg_dsmc_kinetic_energy(sim);
+    row.wall_power = (l.energy - lp->prev_w) / (t - lp->prev_t);
+    row.dissipation = (d - lp->prev_d) / (t - lp->prev_t);
+    row.collisions = vg_dsmc_collisions(sim);
+    vg_series_append(ser, &row);
+    lp->prev_w = l.energy;
+    lp->prev_d = d;
+    lp->prev_t = t;
+}
+
+/* Steps between the cheap runtime invariant checks (vg_dsmc_check, O(N)). */
+#define CHECK_EVERY 256
 
 static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
                      size_t n)
@@ -217,6 +264,8 @@ int cmd_dsmc(int argc, char **argv)
     size_t threads = 0;
     int wall = 0, sonine = 0, quiet = 0, force = 0;
     const char *out = NULL;
+    cli_run run;
+    memset(&run, 0, sizeof run);
     cli_opt opts[] = {
         {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.95)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
@@ -272,6 +321,13 @@ int cmd_dsmc(int argc, char **argv)
         {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
         {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress bar", CLI_ANY, 0, 0, NULL, 0},
+        {"checkpoint-every", 0, CLI_DOUBLE, &run.checkpoint_every, "T",
+         "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"resume", 0, CLI_STRING, &run.resume, "DIR",
+         "continue the run in DIR from DIR/checkpoint.vgck with its options (--threads, "
+         "--quiet and --checkpoint-every may change)",
+         CLI_ANY, 0, 0, NULL, 0},
     };
     enum { O_ALPHA, O_XI, O_DELTA, O_LX, O_LY, O_WALL, O_PART, O_PPC, O_CELL, O_DT, O_TIME,
            O_STEPS, O_TRANS, O_GRID, O_SEVERY, O_SERIES, O_TINIT, O_SONINE };
@@ -297,6 +353,16 @@ int cmd_dsmc(int argc, char **argv)
     }
     if (rc != CLI_PARSE_OK)
         return VG_EXIT_USAGE;
+    /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
+    vg_ckpt_reader *ck = NULL;
+    run.force = force;
+    if (run.resume) {
+        static const char *const may_change[] = {"threads", "quiet", NULL};
+        rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
+                           may_change, &ck);
+        if (rc != VG_EXIT_OK)
+            return rc;
+    }
     const int dimless = opts[O_XI].seen || opts[O_DELTA].seen;
     const int phys = opts[O_LX].seen || opts[O_LY].seen;
     if (dimless == phys || (dimless && !(opts[O_XI].seen && opts[O_DELTA].seen)) ||
@@ -309,6 +375,11 @@ int cmd_dsmc(int argc, char **argv)
         cli_error("--out DIR is required (see 'vibrogas dsmc --help')");
         return VG_EXIT_USAGE;
     }
+    /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices). */
+    if (opts[O_PART].seen &&
+        (rc = cli_check_memory("--particles", (double)particles, 72.0 * (double)particles)) !=
+            VG_EXIT_OK)
+        return rc;
     if (opts[O_TIME].seen && opts[O_STEPS].seen) {
         cli_error("give --time or --steps, not both");
         return VG_EXIT_USAGE;
@@ -341,12 +412,17 @@ int cmd_dsmc(int argc, char **argv)
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+    if (!ck && (rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out,
+                                   VG_CKPT_KIND_DSMC, NULL, &ck)) != VG_EXIT_OK)
         return rc;
     vg_dsmc *sim = NULL;
-    vg_status st = vg_dsmc_new(&cfg, &sim);
+    vg_status st = ck ? vg_dsmc_load_from(ck, (int)threads, &sim) : vg_dsmc_new(&cfg, &sim);
     if (st != VG_OK) {
-        cli_error("%s", vg_errmsg());
+        if (ck)
+            cli_error("cannot resume: %s", vg_errmsg());
+        else
+            cli_error("%s", vg_errmsg());
+        vg_ckpt_reader_free(ck);
         return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     vg_dsmc_info in = vg_dsmc_info_get(sim);
@@ -397,8 +473,29 @@ int cmd_dsmc(int argc, char **argv)
     memset(&lp, 0, sizeof lp);
     lp.ke0 = vg_dsmc_kinetic_energy(sim);
     lp.started = first_sample == 0;
-    vg_series_row row = {0.0, lp.ke0, 0.0, 0.0, 0};
-    vg_series_append(ser, &row);
+    if (ck) {
+        /* Resumed: sampler, series and loop state as they were at the checkpoint. */
+        double v[N_LOOP];
+        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK ||
+            vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
+            vg_ckpt_get_doubles(ck, TAG_LOOP, v, N_LOOP) != VG_OK) {
+            cli_error("cannot resume: %s", vg_errmsg());
+            vg_ckpt_reader_free(ck);
+            vg_series_free(ser);
+            vg_sample_free(smp);
+            vg_dsmc_free(sim);
+            return VG_EXIT_RUNTIME;
+        }
+        memcpy(&lp, v, sizeof lp);
+        vg_ckpt_reader_free(ck);
+        ck = NULL;
+        run.next_checkpoint = INFINITY; /* next multiple of --checkpoint-every after now */
+        (void)cli_run_due(&run, vg_dsmc_time(sim));
+    } else {
+        vg_series_row row0 = {0.0, lp.ke0, 0.0, 0.0, 0};
+        vg_series_append(ser, &row0);
+    }
+    dsmc_ckpt ckc = {sim, smp, ser, &lp};
     double t0_wall = wall_clock(), last_show = -1;
     size_t n = vg_dsmc_n_particles(sim);
     int status = VG_EXIT_OK;
@@ -423,19 +520,28 @@ int cmd_dsmc(int argc, char **argv)
             vg_sample_add(smp, n, x, y, vx, vy);
         }
         int interrupted = cli_interrupted() != 0;
-        if (k % series_steps == 0 || k == n_steps || interrupted) {
-            vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-            double d = vg_dsmc_dissipated(sim);
-            row.t = t;
-            row.kinetic_energy = vg_dsmc_kinetic_energy(sim);
-            row.wall_power = (l.energy - lp.prev_w) / (t - lp.prev_t);
-            row.dissipation = (d - lp.prev_d) / (t - lp.prev_t);
-            row.collisions = vg_dsmc_collisions(sim);
-            vg_series_append(ser, &row);
-            lp.prev_w = l.energy;
-            lp.prev_d = d;
-            lp.prev_t = t;
+        const int regular = k % series_steps == 0 || k == n_steps;
+        if (regular)
+            series_row(sim, ser, &lp, t);
+        /* Checkpoint: the state after step k, exactly as an uninterrupted run has it, after a
+         * passing invariant check (a failing one stops the run and keeps the last good file). */
+        const int due = cli_run_due(&run, t);
+        if (due || interrupted || k % CHECK_EVERY == 0) {
+            if (vg_dsmc_check(sim) != VG_OK) {
+                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t,
+                          vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+                break;
+            }
         }
+        if ((due || interrupted) &&
+            cli_run_save(&run, out, VG_CKPT_KIND_DSMC, "dsmc", opts, n_opts, dsmc_fill, &ckc) !=
+                VG_EXIT_OK) {
+            status = VG_EXIT_RUNTIME;
+            break;
+        }
+        if (interrupted && !regular)
+            series_row(sim, ser, &lp, t);
         if (show) {
             double now = wall_clock();
             if (now - last_show >= 1.0 || k == n_steps) {
