@@ -198,7 +198,15 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     info.fn_sigma = cfg->lx * cfg->ly / ((double)info.n_particles * 2.0 * sqrt(2.0));
     info.seed = cfg->seed ? cfg->seed : vg_rng_entropy_seed();
 #ifdef _OPENMP
-    info.n_threads = cfg->n_threads > 0 ? cfg->n_threads : omp_get_max_threads();
+    /* Automatic: OpenMP's default, but no more than one thread per 20000 particles (smaller
+     * ranges spend more time in barriers than they gain). */
+    if (cfg->n_threads > 0) {
+        info.n_threads = cfg->n_threads;
+    } else {
+        size_t cap = 1 + info.n_particles / 20000;
+        int m = omp_get_max_threads();
+        info.n_threads = (size_t)m < cap ? m : (int)cap;
+    }
 #else
     info.n_threads = 1;
 #endif
