@@ -91,8 +91,13 @@ static void progress(double t, double t_end, double t_start_wall, uint64_t coll,
 {
     double el = wall_clock() - t_start_wall, frac = t_end > 0 ? t / t_end : 1.0;
     double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
-    fprintf(stderr, "\rdsmc: t = %-10.4g %5.1f%%  %.3g coll/s  T = %-9.4g ETA %5.0f s ", t,
-            100.0 * frac, el > 0 ? (double)coll / el : 0.0, ke / (double)n, eta);
+    char bar[21];
+    int filled = (int)(20.0 * (frac < 1.0 ? frac : 1.0));
+    for (int i = 0; i < 20; ++i)
+        bar[i] = i < filled ? '#' : '.';
+    bar[20] = '\0';
+    fprintf(stderr, "\rdsmc [%s] %5.1f%%  t = %-9.4g %.3g coll/s  T = %-9.4g ETA %5.0f s ", bar,
+            100.0 * frac, t, el > 0 ? (double)coll / el : 0.0, ke / (double)n, eta);
 }
 
 static void write_units(vg_json *j, const char *vu)
