@@ -68,7 +68,7 @@ void vg_dsmc_sort_serial_(vg_dsmc *s);
 /* Cell index of a position inside the box. */
 static inline uint32_t vg_dsmc_cell_of_(const vg_dsmc *s, double x, double y)
 {
-    size_t ix = (size_t)(x * s->inv_dx), iy = (size_t)(y * s->inv_dy);
+    size_t ix = (size_t)(int64_t)(x * s->inv_dx), iy = (size_t)(int64_t)(y * s->inv_dy);
     if (ix >= s->ncx)
         ix = s->ncx - 1;
     if (iy >= s->ncy)

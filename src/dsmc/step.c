@@ -83,9 +83,9 @@ static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, bl
     double *restrict vx = s->vx + s0, *restrict vy = s->vy + s0;
     double gm = s->gmax[c];
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
-    double mf = floor(m);
-    s->rem[c] = m - mf;
-    uint64_t ncand = (uint64_t)mf;
+    /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
+    uint64_t ncand = (uint64_t)(int64_t)m;
+    s->rem[c] = m - (double)ncand;
     if (ncand == 0)
         return;
     const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = s->step << 32;
@@ -223,7 +223,8 @@ static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
     const size_t ncx = s->ncx, ncy = s->ncy;
 #define CELL_OF(px, py)                                                                            \
     do {                                                                                           \
-        size_t ix_ = (size_t)((px) * idx), iy_ = (size_t)((py) * idy);                             \
+        /* signed conversion: one instruction (unsigned needs a branchy sequence on x86-64) */ \
+        size_t ix_ = (size_t)(int64_t)((px) * idx), iy_ = (size_t)(int64_t)((py) * idy);           \
         ix_ = ix_ < ncx ? ix_ : ncx - 1;                                                           \
         iy_ = iy_ < ncy ? iy_ : ncy - 1;                                                           \
         cn = (uint32_t)(iy_ * ncx + ix_);                                                          \
