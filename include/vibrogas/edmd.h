@@ -29,6 +29,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/core.h"
 #include "vibrogas/walls.h"
 
@@ -151,6 +152,28 @@ VG_API vg_status vg_edmd_set_velocities(vg_edmd *sim, const double *vx, const do
  */
 VG_API vg_status vg_edmd_set_state(vg_edmd *sim, const double *x, const double *y, const double *vx,
                                    const double *vy);
+
+/**
+ * Invariant check: finite states, every centre inside the box, consistent cell
+ * lists and partner indices. VG_EPHYS names the first violation.
+ */
+VG_API vg_status vg_edmd_check(const vg_edmd *sim);
+
+/**
+ * Exact restarts (checkpoint.h container, kind VG_CKPT_KIND_EDMD, tags 'M...').
+ * vg_edmd_save_to adds the complete state (configuration, clocks, counters,
+ * particle and event records, cell lists, calendar, thermal-wall stream) to a
+ * writer the caller owns; vg_edmd_load_from rebuilds a simulation that
+ * continues bit for bit as the saved one would have (tested). VG_EFORMAT for
+ * missing, inconsistent or foreign-build records (*out = NULL); VG_ESTATE when
+ * saving a simulation stopped by an error.
+ */
+VG_API vg_status vg_edmd_save_to(const vg_edmd *sim, vg_ckpt_writer *w);
+VG_API vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out);
+/** A checkpoint file holding only @p sim, written atomically. */
+VG_API vg_status vg_edmd_save(const vg_edmd *sim, const char *path);
+/** Reads a file written by vg_edmd_save (or any EDMD checkpoint holding the engine records). */
+VG_API vg_status vg_edmd_load(const char *path, vg_edmd **out);
 
 /** Bytes of heap memory held by the simulation. */
 VG_API size_t vg_edmd_memory(const vg_edmd *sim);

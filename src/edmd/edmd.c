@@ -9,26 +9,6 @@
 
 #define NONE UINT32_MAX
 
-struct vg_edmd {
-    vg_edmd_config cfg;
-    uint32_t n;
-    edmd_particle *p;      /* hot records (64-byte aligned) */
-    edmd_cold *c;          /* event records */
-    uint32_t *head;        /* first particle of each cell */
-    uint32_t ncx, ncy;     /* cells along x and y */
-    double cwx, cwy;       /* cell sides */
-    double lx, ly;
-    double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
-    int periodic;
-    int reorder;           /* renumber in cell order at each sync */
-    vg_cal cal;
-    double now;            /* local clock; absolute time = t_base + now */
-    double t_base;
-    uint64_t next_sync;
-    vg_rng rng_wall;       /* thermal wall draws (stream 1) */
-    vg_edmd_stats st;
-    vg_status failed;      /* sticky error after collapse or overlap */
-};
 
 vg_edmd_config vg_edmd_config_default(void)
 {
@@ -923,6 +903,32 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
     if (rc)
         s->failed = rc;
     return rc;
+}
+
+vg_status vg_edmd_check(const vg_edmd *s)
+{
+    size_t nc = (size_t)s->ncx * s->ncy, seen = 0;
+    for (uint32_t i = 0; i < s->n; ++i) {
+        const edmd_particle *p = &s->p[i];
+        if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->vx) || !isfinite(p->vy) || !isfinite(p->t))
+            return VG_FAIL(VG_EPHYS, "disk %u has a non-finite state", (unsigned)i);
+        double dt = s->now - p->t, x = p->x + p->vx * dt, y = p->y + p->vy * dt;
+        double tol = 1e-6;
+        int out = s->periodic ? (x < -tol || x > s->lx + tol || y < -tol || y > s->ly + tol)
+                              : (x < s->lo_x - tol || x > s->hi_x + tol || y < s->lo_y - tol || y > s->hi_y + tol);
+        if (out)
+            return VG_FAIL(VG_EPHYS, "disk %u at (%g, %g) is outside the box", (unsigned)i, x, y);
+        if (p->cell >= nc || (s->c[i].cand != NONE && s->c[i].cand >= s->n))
+            return VG_FAIL(VG_EPHYS, "disk %u has an invalid cell or partner index", (unsigned)i);
+    }
+    for (size_t c = 0; c < nc; ++c)
+        for (uint32_t i = s->head[c]; i != NONE; i = s->p[i].next) {
+            if (i >= s->n || s->p[i].cell != c || ++seen > s->n)
+                return VG_FAIL(VG_EPHYS, "cell list %zu is inconsistent", c);
+        }
+    if (seen != s->n)
+        return VG_FAIL(VG_EPHYS, "cell lists hold %zu of %u disks", seen, (unsigned)s->n);
+    return VG_OK;
 }
 
 size_t vg_edmd_memory(const vg_edmd *s)

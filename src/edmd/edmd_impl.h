@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "../rng/rng_inline.h"
 #include "vibrogas/edmd.h"
 
 /* ---------------------------------------------------------------------------------------------
@@ -92,5 +93,27 @@ typedef struct edmd_cold {
     uint32_t cand;          /* candidate partner */
     uint32_t cand_count;    /* partner's counter when predicted */
 } edmd_cold;
+
+/* The simulation (src/edmd/edmd.c; edmd_ckpt.c saves and restores it). */
+struct vg_edmd {
+    vg_edmd_config cfg;
+    uint32_t n;
+    edmd_particle *p;      /* hot records (64-byte aligned) */
+    edmd_cold *c;          /* event records */
+    uint32_t *head;        /* first particle of each cell */
+    uint32_t ncx, ncy;     /* cells along x and y */
+    double cwx, cwy;       /* cell sides */
+    double lx, ly;
+    double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
+    int periodic;
+    int reorder;           /* renumber in cell order at each sync */
+    vg_cal cal;
+    double now;            /* local clock; absolute time = t_base + now */
+    double t_base;
+    uint64_t next_sync;
+    vg_rng rng_wall;       /* thermal wall draws (stream 1) */
+    vg_edmd_stats st;
+    vg_status failed;      /* sticky error after collapse or overlap */
+};
 
 #endif
