@@ -13,13 +13,36 @@
 #include <string.h>
 #include <time.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sort.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include "vibrogas/dsmc.h"
 
-static int use_cpu = 0;
+static int use_cpu = 0, use_thread = 0;
+
+/* CPU time of every OpenMP thread of a team of @p nt (the pool the engine's parallel
+ * regions reuse); t[k] for thread k. */
+static void thread_times(int nt, double *t)
+{
+#ifdef _OPENMP
+#pragma omp parallel num_threads(nt)
+    {
+        struct timespec ts;
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+        t[omp_get_thread_num()] = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    }
+#else
+    struct timespec ts;
+    (void)nt;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    t[0] = (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#endif
+}
 
 /* Wall time, or with --clock cpu the CPU time of the process divided by the thread count
  * (robust on a loaded machine; it counts OpenMP barrier spinning as busy). */
@@ -33,7 +56,10 @@ static double now(void)
 static void usage(void)
 {
     fprintf(stderr, "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
-                    "                  [--warmup W] [--repeat R] [--clock wall|cpu] [--header]\n");
+                    "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--header]\n"
+                    "--clock thread: the largest CPU time of any thread (run with\n"
+                    "OMP_WAIT_POLICY=passive so that waiting threads sleep): the work on the\n"
+                    "critical path, excluding time lost to descheduling on a loaded machine.\n");
 }
 
 int main(int argc, char **argv)
@@ -77,18 +103,20 @@ int main(int argc, char **argv)
             header = 1;
             break;
         case 'c':
-            if (strcmp(optarg, "cpu") && strcmp(optarg, "wall")) {
+            if (strcmp(optarg, "cpu") && strcmp(optarg, "wall") && strcmp(optarg, "thread")) {
                 usage();
                 return 2;
             }
             use_cpu = !strcmp(optarg, "cpu");
+            use_thread = !strcmp(optarg, "thread");
             break;
         default:
             usage();
             return c == 'h' ? 0 : 2;
         }
     }
-    if (!(n_req >= 100 && ppc >= 1 && steps > 0 && threads > 0 && repeat > 0 && repeat <= 99 &&
+    if (!(n_req >= 100 && ppc >= 1 && steps > 0 && threads > 0 && threads <= 256 && repeat > 0 &&
+          repeat <= 99 &&
           warmup >= 0)) {
         usage();
         return 2;
@@ -114,12 +142,21 @@ int main(int argc, char **argv)
     double ps[100], cs[100];
     for (long r = 0; r < repeat; ++r) {
         uint64_t c0 = vg_dsmc_collisions(sim);
+        double tt0[256], tt1[256];
+        if (use_thread)
+            thread_times((int)threads, tt0);
         double t0 = now();
         for (long k = 0; k < steps; ++k)
             vg_dsmc_step(sim);
         double el = now() - t0;
         if (use_cpu)
             el /= (double)threads;
+        if (use_thread) {
+            thread_times((int)threads, tt1);
+            el = 0.0;
+            for (long q = 0; q < threads; ++q)
+                el = fmax(el, tt1[q] - tt0[q]);
+        }
         ps[r] = (double)cfg.n_particles * (double)steps / el;
         cs[r] = (double)(vg_dsmc_collisions(sim) - c0) / el;
     }
