@@ -3,7 +3,8 @@
 # 20 per cell, elastic periodic box, cells of lambda/3, dt = 0.25 mean free time, 1 and 2
 # threads. Each row is the median of 3 timed segments. CLOCK=cpu (the default here) divides
 # the process CPU time by the thread count, which is robust on a shared machine; CLOCK=wall
-# gives wall-clock rates (use it on an idle machine).
+# gives wall-clock rates (use it on an idle machine); CLOCK=thread with
+# OMP_WAIT_POLICY=passive gives the largest per-thread CPU time (critical path).
 set -euo pipefail
 BUILD=${1:-build}
 CLOCK=${CLOCK:-cpu}
