@@ -111,19 +111,56 @@ int main(void)
     vg_test(js && strstr(js, "\"xi_x\"") && strstr(js, "\"tc_fraction\"") && strstr(js, "\"units\""),
             "run.json has xi_x, tc_fraction and units");
     free(js);
-    snprintf(p, sizeof p, "%s/snapshots.xyz", d1);
-    char *xyz = slurp(p);
-    int lines = 0;
-    for (char *q = xyz; q && *q; ++q)
-        lines += *q == '\n';
-    vg_test_int(lines, 5 * (64 + 2), "snapshots.xyz: 5 frames of N + 2 lines");
-    vg_test(xyz && strstr(xyz, "Lattice=\"50 0 0 0 100 0 0 0 1\"") != NULL, "extended XYZ lattice line");
-    free(xyz);
+    /* frames 0..4 at t = 0, 1000, ..., 4000 as numbered files, N + 2 lines each */
+    int frames_ok = 1;
+    for (int k = 0; k < 5; ++k) {
+        snprintf(p, sizeof p, "%s/snapshot_%06d.xyz", d1, k);
+        char *xyz = slurp(p);
+        int lines = 0;
+        for (char *q = xyz; q && *q; ++q)
+            lines += *q == '\n';
+        frames_ok &= xyz && lines == 64 + 2 && strstr(xyz, "Lattice=\"50 0 0 0 100 0 0 0 1\"") != NULL;
+        free(xyz);
+    }
+    vg_test(frames_ok, "5 extended-XYZ frames of N + 2 lines with the lattice line");
     char q1[4200], q2[4200];
     snprintf(q1, sizeof q1, "%s/fields.csv", d1);
     snprintf(q2, sizeof q2, "%s/fields.csv", d2);
     char *a = slurp(q1), *b = slurp(q2);
     vg_test(a && b && !strcmp(a, b), "same seed: identical fields.csv");
+    free(a);
+    free(b);
+    /* Resumed: a run with --checkpoint-every 1500 leaves its last checkpoint at t = 3000;
+     * --resume continues from there to t = 4000 and rewrites the outputs, which must be the
+     * same bytes as those of the uninterrupted run (run1). */
+    char d3[4096];
+    snprintf(d3, sizeof d3, "%s/run3", dir);
+    snprintf(cmd, sizeof cmd,
+             "%s md --alpha 0.9 --nu 0.01 --lx 50 --delta 2 --wall thermal --time 4000 "
+             "--transient 1000 --grid 10:4 --seed 7 --checkpoint-every 1500 -q -o %s 2>&1",
+             VG_CLI, d3);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 0, "run with checkpoints exits 0 (%s)", buf);
+    snprintf(p, sizeof p, "%s/checkpoint.vgck", d3);
+    FILE *ckf = fopen(p, "rb");
+    vg_test(ckf != NULL, "checkpoint.vgck written");
+    if (ckf)
+        fclose(ckf);
+    snprintf(cmd, sizeof cmd, "%s md --resume %s -q 2>&1", VG_CLI, d3);
+    int rrc = vg_test_run(cmd, buf, sizeof buf);
+    vg_test_int(rrc, 0, "--resume from the last checkpoint exits 0 (%s)", buf);
+    snprintf(q1, sizeof q1, "%s/fields.csv", d3);
+    snprintf(q2, sizeof q2, "%s/timeseries.csv", d3);
+    char p1[4200];
+    snprintf(p1, sizeof p1, "%s/timeseries.csv", d1);
+    a = slurp(q2);
+    b = slurp(p1);
+    vg_test(a && b && !strcmp(a, b), "resumed run: timeseries.csv identical to the uninterrupted run");
+    free(a);
+    free(b);
+    snprintf(p1, sizeof p1, "%s/fields.csv", d1);
+    a = slurp(q1);
+    b = slurp(p1);
+    vg_test(a && b && !strcmp(a, b), "resumed run: fields.csv identical to the uninterrupted run");
     free(a);
     free(b);
     return vg_test_summary("test_edmd_cli");

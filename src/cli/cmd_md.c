@@ -11,6 +11,7 @@
 #include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
 #include "vibrogas/refstate.h"
+#include "vibrogas/restart.h"
 #include "vibrogas/sample.h"
 
 static const char *const wall_names[] = {"sawtooth", "thermal", "periodic", "vibrating", NULL};
@@ -22,9 +23,41 @@ static double wall_clock(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Loop state, all doubles so that a checkpoint stores it as one record. */
+typedef struct md_loop {
+    double ke0, avg_t0, w_at, d_at, m_at, started;
+    double k_sample, k_series, k_dump, frames;
+    double prev_w, prev_d, prev_t;
+} md_loop;
+enum { N_LOOP = sizeof(md_loop) / sizeof(double) };
+_Static_assert(sizeof(md_loop) == N_LOOP * sizeof(double), "md_loop holds only doubles");
+#define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
+#define TAG_SERS VG_CKPT_TAG('S', 'E', 'R', 'S')
+#define TAG_LOOP VG_CKPT_TAG('L', 'O', 'O', 'P')
+
+typedef struct md_ckpt {
+    const vg_edmd *sim;
+    const vg_sample *smp;
+    const vg_series *ser;
+    const md_loop *lp;
+} md_ckpt;
+
+/* Everything a resumed run needs: engine, sampler sums, series rows, loop state. */
+static vg_status md_fill(vg_ckpt_writer *w, void *ctx)
+{
+    const md_ckpt *c = ctx;
+    double v[N_LOOP];
+    memcpy(v, c->lp, sizeof v);
+    vg_status rc = vg_edmd_save_to(c->sim, w);
+    if (rc)
+        return rc;
+    vg_ckpt_add_sample(w, TAG_SAMP, c->smp);
+    vg_ckpt_add_series(w, TAG_SERS, c->ser);
+    return vg_ckpt_add_doubles(w, TAG_LOOP, v, N_LOOP);
+}
+
 typedef struct md_totals {
     double ke0, ke1, t_end, avg_t0, avg_wall_power, avg_dissipation, wall_pxx_over_nbar;
-    double w_at, d_at, m_at;
     uint64_t snapshots, frames;
     int interrupted;
     vg_edmd_stats st;
@@ -64,6 +97,41 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_str(j, "collisions", "cumulative number of pair collisions");
     vg_json_close(j);
     vg_json_close(j);
+}
+
+/* One extended-XYZ frame (OVITO reads Lattice, Properties, Time and pbc). */
+static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const double *y, const double *vx,
+                       const double *vy)
+{
+    const vg_edmd_config *c = vg_edmd_config_get(sim);
+    size_t n = vg_edmd_n_particles(sim);
+    int per = c->wall.kind == VG_WALL_PERIODIC;
+    fprintf(fp, "%zu\n", n);
+    fprintf(fp,
+            "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 "
+            "Time=%.17g pbc=\"%s\"\n",
+            c->lx, c->ly, vg_edmd_time(sim), per ? "T T F" : "F F F");
+    for (size_t i = 0; i < n; ++i)
+        fprintf(fp, "D %.10g %.10g 0 %.10g %.10g 0 0.5\n", x[i], y[i], vx[i], vy[i]);
+}
+
+/* DIR/snapshot_NNNNNN.xyz (frame k), atomically; OVITO reads the numbered sequence. */
+static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x, double *y, double *vx, double *vy)
+{
+    char name[64], path[4096];
+    snprintf(name, sizeof name, "snapshot_%06llu.xyz", (unsigned long long)k);
+    vg_afile *af = NULL;
+    if (vg_io_join(path, sizeof path, dir, name) != VG_OK || vg_afile_open(path, &af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    vg_edmd_state(sim, x, y, vx, vy);
+    dump_frame(vg_afile_stream(af), sim, x, y, vx, vy);
+    if (vg_afile_commit(af) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
 }
 
 static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *su, const md_totals *rt)
@@ -139,7 +207,7 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
     if (c->wall.kind != VG_WALL_PERIODIC)
         vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
     if (rt->frames)
-        vg_json_u64(&j, "dump_frames", rt->frames);
+        vg_json_u64(&j, "dump_frames", rt->frames); /* snapshot_NNNNNN.xyz */
     vg_json_close(&j);
     write_units(&j, vu);
     vg_json_end(&j);
@@ -148,22 +216,6 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
         return VG_EXIT_RUNTIME;
     }
     return VG_EXIT_OK;
-}
-
-/* One extended-XYZ frame (OVITO reads Lattice, Properties, Time and pbc). */
-static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const double *y, const double *vx,
-                       const double *vy)
-{
-    const vg_edmd_config *c = vg_edmd_config_get(sim);
-    size_t n = vg_edmd_n_particles(sim);
-    int per = c->wall.kind == VG_WALL_PERIODIC;
-    fprintf(fp, "%zu\n", n);
-    fprintf(fp,
-            "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 "
-            "Time=%.17g pbc=\"%s\"\n",
-            c->lx, c->ly, vg_edmd_time(sim), per ? "T T F" : "F F F");
-    for (size_t i = 0; i < n; ++i)
-        fprintf(fp, "D %.10g %.10g 0 %.10g %.10g 0 0.5\n", x[i], y[i], vx[i], vy[i]);
 }
 
 int cmd_md(int argc, char **argv)
@@ -175,6 +227,8 @@ int cmd_md(int argc, char **argv)
     uint64_t seed = 0;
     int wall = 0, quiet = 0, force = 0, debug = 0;
     const char *out = NULL;
+    cli_run run;
+    memset(&run, 0, sizeof run);
     cli_opt opts[] = {
         {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.925)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
@@ -209,7 +263,7 @@ int cmd_md(int argc, char **argv)
         {"cell", 0, CLI_DOUBLE, &cell, "L", "cell side in sigma (default 0: automatic)", CLI_LO_CLOSED,
          0.0, 0.0, NULL, 0},
         {"dump-every", 0, CLI_DOUBLE, &dump_every, "DT",
-         "write DIR/snapshots.xyz (extended XYZ, OVITO) every DT (default 0: none)", CLI_LO_CLOSED, 0.0,
+         "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)", CLI_LO_CLOSED, 0.0,
          0.0, NULL, 0},
         {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY, 0, 0,
          NULL, 0},
@@ -218,6 +272,13 @@ int cmd_md(int argc, char **argv)
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
         {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR", CLI_ANY,
          0, 0, NULL, 0},
+        {"checkpoint-every", 0, CLI_DOUBLE, &run.checkpoint_every, "T",
+         "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"resume", 0, CLI_STRING, &run.resume, "DIR",
+         "continue the run in DIR from DIR/checkpoint.vgck with its options (--quiet and "
+         "--checkpoint-every may change); the result is bit-identical to an uninterrupted run",
+         CLI_ANY, 0, 0, NULL, 0},
         {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line", CLI_ANY, 0, 0, NULL, 0},
     };
     enum { O_ALPHA, O_NU, O_PART, O_LX, O_DELTA, O_WALL, O_VB, O_TIME, O_TRANS, O_GRID, O_SEVERY };
@@ -231,18 +292,27 @@ int cmd_md(int argc, char **argv)
         "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; n/n_bar;\n"
         "T, Tx, Ty, ux, uy), DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,\n"
         "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
-        "inelastic collapse (then try --tc). SIGINT/SIGTERM stop and write what was sampled (130).";
+        "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what was\n"
+        "sampled, then exit 130; --resume DIR continues bit-identically.";
     int rc = cli_parse("md", opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "md",
                  "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
                  "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
-                 "[--dump-every DT] -o DIR",
+                 "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
                  about, opts, n_opts);
         return VG_EXIT_OK;
     }
     if (rc != CLI_PARSE_OK)
         return VG_EXIT_USAGE;
+    vg_ckpt_reader *ck = NULL;
+    run.force = force;
+    if (run.resume) {
+        static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
+        rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, may_change, &ck);
+        if (rc != VG_EXIT_OK)
+            return rc;
+    }
     if (!out) {
         cli_error("--out DIR is required (see 'vibrogas md --help')");
         return VG_EXIT_USAGE;
@@ -271,12 +341,14 @@ int cmd_md(int argc, char **argv)
     if (cfg.wall.kind == VG_WALL_SAWTOOTH && alpha == 1.0)
         cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
 
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+    if (!ck && (rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, NULL,
+                                   &ck)) != VG_EXIT_OK)
         return rc;
     vg_edmd *sim = NULL;
-    vg_status st = vg_edmd_new(&cfg, &sim);
+    vg_status st = ck ? vg_edmd_load_from(ck, &sim) : vg_edmd_new(&cfg, &sim);
     if (st != VG_OK) {
-        cli_error("%s", vg_errmsg());
+        cli_error("%s%s", ck ? "cannot resume: " : "", vg_errmsg());
+        vg_ckpt_reader_free(ck);
         return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     const vg_edmd_config *rc_cfg = vg_edmd_config_get(sim);
@@ -309,6 +381,7 @@ int cmd_md(int argc, char **argv)
     su.transient = transient < 0 ? 0.25 * t_run : transient;
     if (!(su.transient < t_run)) {
         cli_error("--transient %g must be shorter than the run (%g)", su.transient, t_run);
+        vg_ckpt_reader_free(ck);
         vg_edmd_free(sim);
         return VG_EXIT_USAGE;
     }
@@ -324,6 +397,7 @@ int cmd_md(int argc, char **argv)
     double *buf = malloc(4 * n * sizeof *buf);
     if (!buf || vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {
         cli_error("%s", buf ? vg_errmsg() : "out of memory");
+        vg_ckpt_reader_free(ck);
         free(buf);
         vg_sample_free(smp);
         vg_edmd_free(sim);
@@ -331,77 +405,100 @@ int cmd_md(int argc, char **argv)
     }
     double *x = buf, *y = buf + n, *vx = buf + 2 * n, *vy = buf + 3 * n;
     char path[4096];
-    vg_afile *dump = NULL;
     int status = VG_EXIT_OK;
-    if (dump_every > 0) {
-        if (vg_io_join(path, sizeof path, out, "snapshots.xyz") != VG_OK ||
-            vg_afile_open(path, &dump) != VG_OK) {
-            cli_error("%s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-        }
-    }
-    cli_signals_install();
     const int show = !quiet && isatty(2);
     md_totals rt;
     memset(&rt, 0, sizeof rt);
-    rt.ke0 = vg_edmd_kinetic_energy(sim);
-    vg_series_row row = {0.0, rt.ke0, 0.0, 0.0, 0};
-    vg_series_append(ser, &row);
-    double prev_w = 0, prev_d = 0, prev_t = 0, t0_wall = wall_clock(), last_show = -1;
+    md_loop lp;
+    memset(&lp, 0, sizeof lp);
     /* Event times on fixed grids: samples at transient + k dt_s, rows at k dt_r, frames at k dt_d. */
-    uint64_t k_sample = 0, k_series = 1, k_dump = 0;
-    int started = 0;
-    if (dump && status == VG_EXIT_OK) {
-        vg_edmd_state(sim, x, y, vx, vy);
-        dump_frame(vg_afile_stream(dump), sim, x, y, vx, vy);
-        rt.frames++;
-        k_dump = 1;
+    if (ck) {
+        double v[N_LOOP];
+        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK || vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
+            vg_ckpt_get_doubles(ck, TAG_LOOP, v, N_LOOP) != VG_OK) {
+            cli_error("cannot resume: %s", vg_errmsg());
+            status = VG_EXIT_RUNTIME;
+        }
+        memcpy(&lp, v, sizeof lp);
+        vg_ckpt_reader_free(ck);
+        ck = NULL;
+        run.next_checkpoint = INFINITY; /* next multiple of --checkpoint-every after now */
+        (void)cli_run_due(&run, vg_edmd_time(sim));
+    } else {
+        lp.ke0 = vg_edmd_kinetic_energy(sim);
+        lp.k_series = 1;
+        vg_series_row row0 = {0.0, lp.ke0, 0.0, 0.0, 0};
+        vg_series_append(ser, &row0);
+        if (dump_every > 0) {
+            status = dump_file(out, 0, sim, x, y, vx, vy);
+            lp.frames = 1;
+            lp.k_dump = 1;
+        }
     }
+    md_ckpt ckc = {sim, smp, ser, &lp};
+    double t0_wall = wall_clock(), last_show = -1;
     while (status == VG_EXIT_OK) {
-        double t_s = su.transient + (double)k_sample * su.sample_every;
-        double t_r = (double)k_series * su.series_every;
-        double t_d = dump ? (double)k_dump * dump_every : INFINITY;
+        double t_s = su.transient + lp.k_sample * su.sample_every;
+        double t_r = lp.k_series * su.series_every;
+        double t_d = dump_every > 0 ? lp.k_dump * dump_every : INFINITY;
         double t_next = fmin(fmin(t_s, t_r), fmin(t_d, t_run));
+        if (t_next < vg_edmd_time(sim)) /* resumed exactly at the end */
+            t_next = vg_edmd_time(sim);
         if ((st = vg_edmd_run_until(sim, t_next)) != VG_OK) {
             cli_error("%s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
             break;
         }
         vg_edmd_stats es = vg_edmd_stats_get(sim);
-        if (!started && t_next >= su.transient) {
-            rt.avg_t0 = t_next;
-            rt.w_at = es.drive.energy;
-            rt.m_at = es.drive.momentum;
-            rt.d_at = es.dissipated;
-            started = 1;
+        if (!lp.started && t_next >= su.transient) {
+            lp.avg_t0 = t_next;
+            lp.w_at = es.drive.energy;
+            lp.m_at = es.drive.momentum;
+            lp.d_at = es.dissipated;
+            lp.started = 1;
         }
         if (t_next == t_s) {
             vg_edmd_state(sim, x, y, vx, vy);
             vg_sample_add(smp, n, x, y, vx, vy);
-            k_sample++;
+            lp.k_sample++;
         }
         if (t_next == t_d) {
-            vg_edmd_state(sim, x, y, vx, vy);
-            dump_frame(vg_afile_stream(dump), sim, x, y, vx, vy);
-            rt.frames++;
-            k_dump++;
+            if ((status = dump_file(out, (uint64_t)lp.k_dump, sim, x, y, vx, vy)) != VG_EXIT_OK)
+                break;
+            lp.frames++;
+            lp.k_dump++;
         }
         int interrupted = cli_interrupted() != 0;
         int last = t_next >= t_run || interrupted;
         if (t_next == t_r || last) {
-            if (t_next > prev_t) {
+            if (t_next > lp.prev_t) {
+                vg_series_row row;
                 row.t = t_next;
                 row.kinetic_energy = vg_edmd_kinetic_energy(sim);
-                row.wall_power = (es.drive.energy - prev_w) / (t_next - prev_t);
-                row.dissipation = (es.dissipated - prev_d) / (t_next - prev_t);
+                row.wall_power = (es.drive.energy - lp.prev_w) / (t_next - lp.prev_t);
+                row.dissipation = (es.dissipated - lp.prev_d) / (t_next - lp.prev_t);
                 row.collisions = es.collisions;
                 vg_series_append(ser, &row);
-                prev_w = es.drive.energy;
-                prev_d = es.dissipated;
-                prev_t = t_next;
+                lp.prev_w = es.drive.energy;
+                lp.prev_d = es.dissipated;
+                lp.prev_t = t_next;
             }
             if (t_next == t_r)
-                k_series++;
+                lp.k_series++;
+        }
+        /* Checkpoint at this boundary: the state is exactly that of an uninterrupted run
+         * (run_until never alters the dynamics), after a passing invariant check. */
+        const int due = cli_run_due(&run, t_next);
+        if (due || interrupted) {
+            if (vg_edmd_check(sim) != VG_OK) {
+                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t_next, vg_errmsg());
+                status = VG_EXIT_RUNTIME;
+                break;
+            }
+            if (cli_run_save(&run, out, VG_CKPT_KIND_EDMD, "md", opts, n_opts, md_fill, &ckc) != VG_EXIT_OK) {
+                status = VG_EXIT_RUNTIME;
+                break;
+            }
         }
         if (show) {
             double now = wall_clock();
@@ -421,13 +518,16 @@ int cmd_md(int argc, char **argv)
     if (show)
         fputc('\n', stderr);
     rt.st = vg_edmd_stats_get(sim);
+    rt.ke0 = lp.ke0;
+    rt.avg_t0 = lp.avg_t0;
+    rt.frames = (uint64_t)lp.frames;
     rt.ke1 = vg_edmd_kinetic_energy(sim);
     rt.t_end = vg_edmd_time(sim);
     rt.snapshots = vg_sample_snapshots(smp);
-    if (rt.t_end > rt.avg_t0 && started) {
-        rt.avg_wall_power = (rt.st.drive.energy - rt.w_at) / (rt.t_end - rt.avg_t0);
-        rt.avg_dissipation = (rt.st.dissipated - rt.d_at) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar = (rt.st.drive.momentum - rt.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
+    if (rt.t_end > rt.avg_t0 && lp.started) {
+        rt.avg_wall_power = (rt.st.drive.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
+        rt.avg_dissipation = (rt.st.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
+        rt.wall_pxx_over_nbar = (rt.st.drive.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
     }
     if (rt.st.tc_collisions > 0)
         cli_warn("TC model made %.3g%% of the collisions elastic",
@@ -447,14 +547,6 @@ int cmd_md(int argc, char **argv)
             cli_error("%s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
         }
-        if (status == VG_EXIT_OK && dump) {
-            vg_afile *d = dump;
-            dump = NULL;
-            if (vg_afile_commit(d) != VG_OK) {
-                cli_error("%s", vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-            }
-        }
         if (status == VG_EXIT_OK) {
             if (vg_io_join(path, sizeof path, out, "run.json") != VG_OK) {
                 cli_error("%s", vg_errmsg());
@@ -464,8 +556,6 @@ int cmd_md(int argc, char **argv)
             }
         }
     }
-    if (dump)
-        vg_afile_abort(dump);
     free(buf);
     vg_series_free(ser);
     vg_sample_free(smp);
