@@ -55,11 +55,12 @@ static double now(void)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
-                    "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--header]\n"
-                    "--clock thread: the largest CPU time of any thread (run with\n"
-                    "OMP_WAIT_POLICY=passive so that waiting threads sleep): the work on the\n"
-                    "critical path, excluding time lost to descheduling on a loaded machine.\n");
+    fprintf(stderr,
+            "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
+            "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--header]\n"
+            "--clock thread: the largest CPU time of any thread (run with\n"
+            "OMP_WAIT_POLICY=passive so that waiting threads sleep): the work on the\n"
+            "critical path, excluding time lost to descheduling on a loaded machine.\n");
 }
 
 int main(int argc, char **argv)
@@ -116,8 +117,7 @@ int main(int argc, char **argv)
         }
     }
     if (!(n_req >= 100 && ppc >= 1 && steps > 0 && threads > 0 && threads <= 256 && repeat > 0 &&
-          repeat <= 99 &&
-          warmup >= 0)) {
+          repeat <= 99 && warmup >= 0)) {
         usage();
         return 2;
     }
@@ -143,14 +143,12 @@ int main(int argc, char **argv)
     for (long r = 0; r < repeat; ++r) {
         uint64_t c0 = vg_dsmc_collisions(sim);
         double tt0[256], tt1[256];
-        if (use_thread)
-            thread_times((int)threads, tt0);
+        if (use_thread) thread_times((int)threads, tt0);
         double t0 = now();
         for (long k = 0; k < steps; ++k)
             vg_dsmc_step(sim);
         double el = now() - t0;
-        if (use_cpu)
-            el /= (double)threads;
+        if (use_cpu) el /= (double)threads;
         if (use_thread) {
             thread_times((int)threads, tt1);
             el = 0.0;
@@ -171,8 +169,7 @@ int main(int argc, char **argv)
                     ((double)cfg.n_particles * (double)vg_dsmc_steps(sim)));
     gsl_sort(ps, 1, (size_t)repeat);
     gsl_sort(cs, 1, (size_t)repeat);
-    if (header)
-        printf("particles,threads,steps,particle_steps_per_s,collisions_per_s\n");
+    if (header) printf("particles,threads,steps,particle_steps_per_s,collisions_per_s\n");
     printf("%zu,%ld,%ld,%.4g,%.4g\n", cfg.n_particles, threads, steps,
            gsl_stats_median_from_sorted_data(ps, 1, (size_t)repeat),
            gsl_stats_median_from_sorted_data(cs, 1, (size_t)repeat));

@@ -65,15 +65,14 @@ static void test_resolved(void)
     cfg.seed = 77;
     vg_dsmc *sim = NULL;
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "alpha = 0.83 sawtooth box accepted");
-    if (!sim)
-        return;
+    if (!sim) return;
     vg_dsmc_info in = vg_dsmc_info_get(sim);
     double xi = sqrt(vg_transport_a(0.83, VG_SONINE_FULL)) * 7.3;
     vg_test_rel(in.xi_star, xi, 1e-14, "xi* = sqrt(a) L_x");
     vg_test_rel(in.lambda_min, 1.0 / vg_ref_n_over_nbar(xi, xi), 1e-12,
                 "lambda_min = lambda_R(L_x) of refstate");
-    vg_phys_params p = {0.83, 1000.0, 1.0, 1.0, 7.3, 2.9, 1.0, 1.0, VG_WALL_SAWTOOTH,
-                        VG_SONINE_FULL};
+    vg_phys_params p = {0.83, 1000.0,           1.0,           1.0, 7.3, 2.9, 1.0,
+                        1.0,  VG_WALL_SAWTOOTH, VG_SONINE_FULL};
     /* Choose sigma so that lambda_bar = 1: n_bar sigma = 1 / (2 sqrt 2). */
     p.sigma = p.lx * p.ly / (p.n_part * 2.0 * sqrt(2.0));
     vg_refstate rs;
@@ -123,8 +122,7 @@ static void test_elastic_conservation(void)
     cfg.seed = 12345;
     vg_dsmc *sim = NULL;
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "elastic periodic box");
-    if (!sim)
-        return;
+    if (!sim) return;
     size_t n = vg_dsmc_n_particles(sim);
     double e0 = vg_dsmc_kinetic_energy(sim);
     for (int k = 0; k < 200; ++k)
@@ -161,8 +159,7 @@ static void test_ledger(vg_wall_kind kind)
     cfg.dt_frac = 0.6; /* large steps: several wall events per step for fast particles */
     vg_dsmc *sim = NULL;
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "%s box", vg_wall_kind_name(kind));
-    if (!sim)
-        return;
+    if (!sim) return;
     double e0 = vg_dsmc_kinetic_energy(sim);
     for (int k = 0; k < 300; ++k)
         vg_dsmc_step(sim);
@@ -193,8 +190,7 @@ static void test_threads(vg_wall_kind kind)
         cfg.seed = 2024;
         cfg.n_threads = k + 1;
         vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", k + 1);
-        if (!sim[k])
-            return;
+        if (!sim[k]) return;
         for (int s = 0; s < 120; ++s)
             vg_dsmc_step(sim[k]);
     }

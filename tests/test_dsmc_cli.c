@@ -19,8 +19,7 @@ static char *slurp(const char *dir, const char *name, size_t *len)
     char path[2048];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     fseek(fp, 0, SEEK_END);
     long sz = ftell(fp);
     fseek(fp, 0, SEEK_SET);

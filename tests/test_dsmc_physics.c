@@ -41,8 +41,7 @@ static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n,
     cfg.seed = seed;
     cfg.n_threads = 1; /* results are thread-independent; one thread wastes no spinning */
     vg_dsmc *sim = NULL;
-    if (vg_dsmc_new(&cfg, &sim) != VG_OK)
-        vg_test(0, "periodic box: %s", vg_errmsg());
+    if (vg_dsmc_new(&cfg, &sim) != VG_OK) vg_test(0, "periodic box: %s", vg_errmsg());
     return sim;
 }
 
@@ -59,8 +58,7 @@ static void test_maxwellian(void)
 {
     const size_t n = 24000;
     vg_dsmc *sim = periodic_box(1.0, 6.1, 1.0 / 3.0, n, 31337);
-    if (!sim)
-        return;
+    if (!sim) return;
     double *vx = malloc(n * sizeof *vx), *vy = malloc(n * sizeof *vy);
     for (size_t i = 0; i < n; ++i) {
         double th = 2.0 * VG_PI * ((double)i + 0.5) / (double)n;
@@ -82,8 +80,8 @@ static void test_maxwellian(void)
         vg_dsmc_run_until(sim, t0 + 2.0 * tau * k);
         rsum += kurtosis_ratio(sim);
     }
-    double rate = 2.0 * (double)(vg_dsmc_collisions(sim) - c0) /
-                  ((double)n * (vg_dsmc_time(sim) - t0));
+    double rate =
+        2.0 * (double)(vg_dsmc_collisions(sim) - c0) / ((double)n * (vg_dsmc_time(sim) - t0));
     double t = vg_dsmc_kinetic_energy(sim) / (double)n;
     vg_test_rel(t, 1.0, 1e-12, "elastic: T stays 1");
     vg_test_rel(rsum / n_snap, 2.0, 0.01, "relaxed to the Maxwellian: <v^4>/<v^2>^2 = 2 (%.5f)",
@@ -117,8 +115,7 @@ static void test_hcs(double alpha, double n_coll_end, uint64_t seed)
 {
     const size_t n = 100000;
     vg_dsmc *sim = periodic_box(alpha, 4.0, 0.5, n, seed);
-    if (!sim)
-        return;
+    if (!sim) return;
     vg_transport tr;
     vg_transport_eval(alpha, VG_SONINE_FULL, &tr);
     const double slope_th = tr.zeta_star * sqrt(VG_PI / 2.0) / 2.0;
@@ -151,10 +148,11 @@ static void test_hcs(double alpha, double n_coll_end, uint64_t seed)
     gsl_fit_linear(ts, 1, ys, 1, m, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
     double zeta_meas = 2.0 * c1 / sqrt(VG_PI / 2.0);
     vg_test(m > 100, "alpha = %g: %zu points in the fit", alpha, m);
-    vg_test_rel(c1, slope_th, 0.01, "alpha = %g: cooling rate zeta* = %.5f (transport %.5f)",
-                alpha, zeta_meas, tr.zeta_star);
-    vg_test_abs(a2sum / n_a2, tr.a2, 0.005, "alpha = %g: a2 = %.5f (first Sonine %.5f, %d snapshots)",
-                alpha, a2sum / n_a2, tr.a2, n_a2);
+    vg_test_rel(c1, slope_th, 0.01, "alpha = %g: cooling rate zeta* = %.5f (transport %.5f)", alpha,
+                zeta_meas, tr.zeta_star);
+    vg_test_abs(a2sum / n_a2, tr.a2, 0.005,
+                "alpha = %g: a2 = %.5f (first Sonine %.5f, %d snapshots)", alpha, a2sum / n_a2,
+                tr.a2, n_a2);
     vg_wall_ledger w = vg_dsmc_wall_ledger(sim);
     vg_test_int((long long)w.hits, 0, "alpha = %g: no wall in the periodic box", alpha);
     vg_test_int(vg_dsmc_check(sim), VG_OK, "alpha = %g: invariants", alpha);

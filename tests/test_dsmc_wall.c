@@ -28,16 +28,14 @@ int main(void)
     cfg.n_threads = 1;
     vg_dsmc *sim = NULL;
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "narrow sawtooth box");
-    if (!sim)
-        return vg_test_summary("test_dsmc_wall");
+    if (!sim) return vg_test_summary("test_dsmc_wall");
     const vg_dsmc_info in = vg_dsmc_info_get(sim);
     vg_test_rel(in.xi_star, xi_star, 1e-14, "xi_x* = 1.015");
     const size_t n = vg_dsmc_n_particles(sim), mx = 20;
     vg_sample_config sc = {mx, 1, cfg.lx, cfg.ly, 1.0};
     vg_sample *smp = NULL;
     vg_test_int(vg_sample_new(&sc, &smp), VG_OK, "sampler of %zu columns", mx);
-    if (!smp)
-        return vg_test_summary("test_dsmc_wall");
+    if (!smp) return vg_test_summary("test_dsmc_wall");
 
     /* Transient: the temperature profile relaxes in a heat-diffusion time, about
      * (L_x/lambda)^2 = 100 collision times (physics.md 5.4), i.e. about 30 time units here. */
@@ -75,7 +73,8 @@ int main(void)
      * wall's momentum flux (physics.md 3.5), so n T_x in every column equals it. Sampled
      * kinetic P_xx carries the DSMC nonlocal-collision error O(cell/lambda) (measured 0.7% at
      * cells of lambda/3, 0.35% at lambda/6, docs/validation-dsmc.md): tolerance 2%. */
-    double *nn = malloc(mx * sizeof *nn), *tt = malloc(mx * sizeof *tt), *tx = malloc(mx * sizeof *tx);
+    double *nn = malloc(mx * sizeof *nn), *tt = malloc(mx * sizeof *tt),
+           *tx = malloc(mx * sizeof *tx);
     vg_fields f = {nn, tt, tx, NULL, NULL, NULL};
     vg_test_int(vg_sample_fields(smp, &f), VG_OK, "fields");
     const double nbar = (double)n / (cfg.lx * cfg.ly);
@@ -83,8 +82,10 @@ int main(void)
     double worst_p = 0;
     for (size_t b = 0; b < mx; ++b)
         worst_p = fmax(worst_p, fabs(nn[b] * tx[b] / pxx_wall - 1.0));
-    vg_test(worst_p < 0.02, "P_xx = n T_x equals the wall momentum flux in every column "
-                            "(worst %.4f)", worst_p);
+    vg_test(worst_p < 0.02,
+            "P_xx = n T_x equals the wall momentum flux in every column "
+            "(worst %.4f)",
+            worst_p);
 
     /* Test 3. Bulk profiles against the NS reference state (refstate closed form). The bulk
      * is x in [L_x/2, L_x]: more than 3 wall-side mean free paths (lambda(0) = 1.7 lambda_bar
@@ -105,12 +106,11 @@ int main(void)
         double xc = ((double)b + 0.5) * cfg.lx / (double)mx;
         double xi = vg_ref_xi_of_x(xi_star, xc / cfg.lx);
         worst_n = fmax(worst_n, fabs(nn[b] / vg_ref_n_over_nbar(xi_star, xi) - 1.0));
-        worst_t = fmax(worst_t, fabs((tt[b] / tt[b_ref]) /
-                                         (vg_ref_T_over_T0(xi_star, xi) / tr_ref) - 1.0));
+        worst_t = fmax(worst_t,
+                       fabs((tt[b] / tt[b_ref]) / (vg_ref_T_over_T0(xi_star, xi) / tr_ref) - 1.0));
     }
     vg_test(worst_n < 0.06, "bulk n/n_bar matches refstate within 6%% (worst %.4f)", worst_n);
-    vg_test(worst_t < 0.05, "bulk T(x)/T(x_ref) matches refstate within 5%% (worst %.4f)",
-            worst_t);
+    vg_test(worst_t < 0.05, "bulk T(x)/T(x_ref) matches refstate within 5%% (worst %.4f)", worst_t);
     /* The Knudsen layer itself: density at the wall well below NS (physics, not error). */
     vg_test(nn[0] < vg_ref_n_over_nbar(xi_star, vg_ref_xi_of_x(xi_star, 0.5 / (double)mx)),
             "Knudsen layer: n at the driving wall below the NS value");

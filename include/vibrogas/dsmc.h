@@ -34,30 +34,30 @@ typedef struct vg_dsmc vg_dsmc;
 
 /** Parameters of a run. Lengths in lambda_bar, velocities in the unit above. */
 typedef struct vg_dsmc_config {
-    double alpha;         /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
-    double lx, ly;        /**< Box size in lambda_bar (> 0). Default: 10 x 5. */
-    vg_wall_config wall;  /**< Wall at x = 0 (sawtooth, thermal) or VG_WALL_PERIODIC for a
-                               fully periodic box. Default: sawtooth, v_b = 1. The velocity
-                               unit is v_b or sqrt(T_w), so v_b = 1 or t_wall = 1 is the
-                               natural choice; other values are accepted. */
-    size_t n_particles;   /**< Simulated particles (>= 2). 0 = ppc x number of cells.
-                               Default: 0. */
-    double ppc;           /**< Mean particles per cell used when n_particles = 0. Default: 20. */
-    double cell_frac;     /**< Cell side as a fraction of the smallest mean free path expected in
-                               the box (reference-state lambda at x = L_x; lambda_bar for the
-                               periodic box). Cells are square up to rounding: n_cx =
-                               ceil(L_x / (cell_frac lambda_min)). Default: 1/3 (Bird). */
-    double dt_frac;       /**< Time step as a fraction of the smallest mean free time expected
-                               (reference state at x = L_x; the initial state for the periodic
-                               box). Default: 0.2. */
-    double t_init;        /**< Initial temperature (Gaussian velocities, uniform positions).
-                               0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
-                               state otherwise (its density-weighted mean temperature). Default 0. */
-    uint64_t seed;        /**< Philox key. 0 = draw one from the OS (query vg_dsmc_seed).
-                               Default: 0. */
-    int n_threads;        /**< OpenMP threads, 0 = automatic: the OpenMP default, at most one
-                               thread per 20000 particles. Results do not depend on it.
-                               Default: 0. */
+    double alpha;        /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
+    double lx, ly;       /**< Box size in lambda_bar (> 0). Default: 10 x 5. */
+    vg_wall_config wall; /**< Wall at x = 0 (sawtooth, thermal) or VG_WALL_PERIODIC for a
+                              fully periodic box. Default: sawtooth, v_b = 1. The velocity
+                              unit is v_b or sqrt(T_w), so v_b = 1 or t_wall = 1 is the
+                              natural choice; other values are accepted. */
+    size_t n_particles;  /**< Simulated particles (>= 2). 0 = ppc x number of cells.
+                              Default: 0. */
+    double ppc;          /**< Mean particles per cell used when n_particles = 0. Default: 20. */
+    double cell_frac;    /**< Cell side as a fraction of the smallest mean free path expected in
+                              the box (reference-state lambda at x = L_x; lambda_bar for the
+                              periodic box). Cells are square up to rounding: n_cx =
+                              ceil(L_x / (cell_frac lambda_min)). Default: 1/3 (Bird). */
+    double dt_frac;      /**< Time step as a fraction of the smallest mean free time expected
+                              (reference state at x = L_x; the initial state for the periodic
+                              box). Default: 0.2. */
+    double t_init;       /**< Initial temperature (Gaussian velocities, uniform positions).
+                              0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
+                              state otherwise (its density-weighted mean temperature). Default 0. */
+    uint64_t seed;       /**< Philox key. 0 = draw one from the OS (query vg_dsmc_seed).
+                              Default: 0. */
+    int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default, at most one
+                              thread per 20000 particles. Results do not depend on it.
+                              Default: 0. */
 } vg_dsmc_config;
 
 /** The defaults documented above. */
@@ -65,18 +65,18 @@ VG_API vg_dsmc_config vg_dsmc_config_default(void);
 
 /** Resolved parameters of a simulation (all in DSMC code units). */
 typedef struct vg_dsmc_info {
-    size_t n_particles;  /**< Simulated particles. */
-    size_t n_cx, n_cy;   /**< Collision cells along x and y. */
+    size_t n_particles;      /**< Simulated particles. */
+    size_t n_cx, n_cy;       /**< Collision cells along x and y. */
     double cell_dx, cell_dy; /**< Cell sides. */
-    double dt;           /**< Time step. */
-    double lambda_min;   /**< Smallest expected mean free path used to size the cells. */
-    double t_min;        /**< Temperature expected where lambda is smallest (x = L_x). */
-    double tau_min;      /**< Smallest expected mean free time lambda_min / sqrt(pi T_min / 2). */
-    double t_init;       /**< Initial temperature used. */
-    double fn_sigma;     /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (physics.md 5.1). */
-    double xi_star;      /**< xi_x* = sqrt(a(alpha)) L_x (0 for the periodic box). */
-    uint64_t seed;       /**< Seed actually used. */
-    int n_threads;       /**< Threads used. */
+    double dt;               /**< Time step. */
+    double lambda_min;       /**< Smallest expected mean free path used to size the cells. */
+    double t_min;            /**< Temperature expected where lambda is smallest (x = L_x). */
+    double tau_min;  /**< Smallest expected mean free time lambda_min / sqrt(pi T_min / 2). */
+    double t_init;   /**< Initial temperature used. */
+    double fn_sigma; /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (physics.md 5.1). */
+    double xi_star;  /**< xi_x* = sqrt(a(alpha)) L_x (0 for the periodic box). */
+    uint64_t seed;   /**< Seed actually used. */
+    int n_threads;   /**< Threads used. */
 } vg_dsmc_info;
 
 /**

@@ -34,8 +34,8 @@ typedef struct run_totals {
 
 /* State of the main loop besides the engine, sampler and series (doubles only). */
 typedef struct dsmc_loop {
-    double ke0;                /* kinetic energy at t = 0 */
-    double started;            /* 1 once the averaging window after the transient began */
+    double ke0;                      /* kinetic energy at t = 0 */
+    double started;                  /* 1 once the averaging window after the transient began */
     double avg_t0, w_at, m_at, d_at; /* window start: time, wall energy/momentum, dissipation */
     double prev_t, prev_w, prev_d;   /* previous series row: time, wall energy, dissipation */
 } dsmc_loop;
@@ -165,8 +165,7 @@ static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_co
     vg_json_num(&j, "delta", cfg->ly / cfg->lx);
     vg_json_num(&j, "lx_over_lambda", cfg->lx);
     vg_json_num(&j, "xi_x", in.xi_star);
-    if (cfg->wall.kind != VG_WALL_PERIODIC)
-        vg_json_num(&j, "xi_y", in.xi_star * cfg->ly / cfg->lx);
+    if (cfg->wall.kind != VG_WALL_PERIODIC) vg_json_num(&j, "xi_y", in.xi_star * cfg->ly / cfg->lx);
     if (xi_in > 0) {
         vg_json_num(&j, "xi_given", xi_in);
         vg_json_num(&j, "delta_given", delta_in);
@@ -241,15 +240,12 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
     double buf[2 * 4096];
     double *n = nb <= 4096 ? buf : NULL, *t = nb <= 4096 ? buf + 4096 : NULL;
     rt->max_cell_over_lambda = rt->max_dt_over_tau = rt->max_n = NAN;
-    if (!n)
-        return;
+    if (!n) return;
     vg_fields f = {n, t, NULL, NULL, NULL, NULL};
-    if (vg_sample_fields(smp, &f) != VG_OK)
-        return;
+    if (vg_sample_fields(smp, &f) != VG_OK) return;
     double mc = 0, md = 0, mn = 0, cell = fmax(in->cell_dx, in->cell_dy);
     for (size_t b = 0; b < nb; ++b) {
-        if (!(n[b] > 0) || !isfinite(t[b]))
-            continue;
+        if (!(n[b] > 0) || !isfinite(t[b])) continue;
         mn = fmax(mn, n[b]);
         mc = fmax(mc, cell * n[b]);
         md = fmax(md, in->dt / vg_dsmc_tau(t[b], n[b]));
@@ -283,25 +279,26 @@ int cmd_dsmc(int argc, char **argv)
         {"ly", 0, CLI_DOUBLE, &ly, "LY", "box width L_y in lambda_bar (with --lx)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
         {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
-         "wall at x = 0 (default sawtooth, v_b = 1; thermal: T_w = 1; periodic: no walls)",
-         CLI_ANY, 0, 0, wall_names, 0},
+         "wall at x = 0 (default sawtooth, v_b = 1; thermal: T_w = 1; periodic: no walls)", CLI_ANY,
+         0, 0, wall_names, 0},
         {"particles", 'N', CLI_SIZE, &particles, "N",
-         "simulated particles (default: --ppc per cell)", CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0,
-         4e9, NULL, 0},
-        {"ppc", 0, CLI_DOUBLE, &ppc, "P", "mean particles per cell without --particles (default 20)",
-         CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 1e6, NULL, 0},
+         "simulated particles (default: --ppc per cell)", CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0, 4e9,
+         NULL, 0},
+        {"ppc", 0, CLI_DOUBLE, &ppc, "P",
+         "mean particles per cell without --particles (default 20)", CLI_LO_CLOSED | CLI_HI_CLOSED,
+         1.0, 1e6, NULL, 0},
         {"cell", 0, CLI_DOUBLE, &cell, "F",
-         "cell side / smallest expected mean free path (default 1/3)",
-         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 100.0, NULL, 0},
-        {"dt", 0, CLI_DOUBLE, &dtf, "F", "time step / smallest expected mean free time (default 0.2)",
-         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 100.0, NULL, 0},
+         "cell side / smallest expected mean free path (default 1/3)", CLI_LO_OPEN | CLI_HI_CLOSED,
+         0.0, 100.0, NULL, 0},
+        {"dt", 0, CLI_DOUBLE, &dtf, "F",
+         "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,
+         0.0, 100.0, NULL, 0},
         {"time", 't', CLI_DOUBLE, &t_run, "T", "simulated time (default 200)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
         {"steps", 0, CLI_SIZE, &steps, "S", "number of steps (instead of --time)",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 4e9, NULL, 0},
         {"transient", 0, CLI_DOUBLE, &transient, "T0",
-         "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL,
-         0},
+         "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
         {"grid", 0, CLI_GRID, grid, "MX:MY",
          "sampling bins (default about lambda_bar/2: round(2 L_x):round(2 L_y))",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
@@ -309,8 +306,8 @@ int cmd_dsmc(int argc, char **argv)
          "steps between field snapshots (default ceil(1/dt), about one mean free time)",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 1e9, NULL, 0},
         {"series-every", 0, CLI_DOUBLE, &series_every, "T",
-         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0,
-         NULL, 0},
+         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL,
+         0},
         {"t-init", 0, CLI_DOUBLE, &t_init, "T",
          "initial temperature (default: 1 periodic, else the reference state's mean)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
@@ -335,8 +332,26 @@ int cmd_dsmc(int argc, char **argv)
          "--quiet and --checkpoint-every may change)",
          CLI_ANY, 0, 0, NULL, 0},
     };
-    enum { O_ALPHA, O_XI, O_DELTA, O_LX, O_LY, O_WALL, O_PART, O_PPC, O_CELL, O_DT, O_TIME,
-           O_STEPS, O_TRANS, O_GRID, O_SEVERY, O_SERIES, O_TINIT, O_SONINE };
+    enum {
+        O_ALPHA,
+        O_XI,
+        O_DELTA,
+        O_LX,
+        O_LY,
+        O_WALL,
+        O_PART,
+        O_PPC,
+        O_CELL,
+        O_DT,
+        O_TIME,
+        O_STEPS,
+        O_TRANS,
+        O_GRID,
+        O_SEVERY,
+        O_SERIES,
+        O_TINIT,
+        O_SONINE
+    };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
         "DSMC of the inelastic Boltzmann equation for smooth hard disks (physics.md 5,\n"
@@ -357,8 +372,7 @@ int cmd_dsmc(int argc, char **argv)
                  about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
     vg_ckpt_reader *ck = NULL;
     run.force = force;
@@ -366,8 +380,7 @@ int cmd_dsmc(int argc, char **argv)
         static const char *const may_change[] = {"threads", "quiet", NULL};
         rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
                            may_change, &ck);
-        if (rc != VG_EXIT_OK)
-            return rc;
+        if (rc != VG_EXIT_OK) return rc;
     }
     const int dimless = opts[O_XI].seen || opts[O_DELTA].seen;
     const int phys = opts[O_LX].seen || opts[O_LY].seen;
@@ -382,16 +395,14 @@ int cmd_dsmc(int argc, char **argv)
         return VG_EXIT_USAGE;
     }
     /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices). */
-    if (opts[O_PART].seen &&
-        (rc = cli_check_memory("--particles", (double)particles, 72.0 * (double)particles)) !=
-            VG_EXIT_OK)
+    if (opts[O_PART].seen && (rc = cli_check_memory("--particles", (double)particles,
+                                                    72.0 * (double)particles)) != VG_EXIT_OK)
         return rc;
     if (opts[O_TIME].seen && opts[O_STEPS].seen) {
         cli_error("give --time or --steps, not both");
         return VG_EXIT_USAGE;
     }
-    if (wall == 3)
-        wall = 0; /* "vibrating" is the sawtooth wall */
+    if (wall == 3) wall = 0; /* "vibrating" is the sawtooth wall */
     if (dimless) {
         if (alpha == 1.0) {
             cli_error("--xi with alpha = 1: a(1) = 0, so no box has xi_x* > 0; use --lx --ly");
@@ -418,8 +429,8 @@ int cmd_dsmc(int argc, char **argv)
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 
-    if (!ck && (rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out,
-                                   VG_CKPT_KIND_DSMC, NULL, &ck)) != VG_EXIT_OK)
+    if (!ck && (rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
+                                   NULL, &ck)) != VG_EXIT_OK)
         return rc;
     vg_dsmc *sim = NULL;
     vg_status st = ck ? vg_dsmc_load_from(ck, (int)threads, &sim) : vg_dsmc_new(&cfg, &sim);
@@ -432,14 +443,11 @@ int cmd_dsmc(int argc, char **argv)
         return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     vg_dsmc_info in = vg_dsmc_info_get(sim);
-    if (opts[O_STEPS].seen)
-        t_run = (double)steps * in.dt;
+    if (opts[O_STEPS].seen) t_run = (double)steps * in.dt;
     uint64_t n_steps = (uint64_t)floor(t_run / in.dt + 0.5);
-    if (n_steps < 1)
-        n_steps = 1;
+    if (n_steps < 1) n_steps = 1;
     t_run = (double)n_steps * in.dt;
-    if (transient < 0)
-        transient = 0.25 * t_run;
+    if (transient < 0) transient = 0.25 * t_run;
     if (!(transient < t_run)) {
         cli_error("--transient %g must be shorter than the run (%g)", transient, t_run);
         vg_dsmc_free(sim);
@@ -449,15 +457,11 @@ int cmd_dsmc(int argc, char **argv)
         grid[0] = (size_t)fmax(1.0, floor(2.0 * lx + 0.5));
         grid[1] = (size_t)fmax(1.0, floor(2.0 * ly + 0.5));
     }
-    if (!opts[O_SEVERY].seen)
-        sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
-    if (sample_every < 1)
-        sample_every = 1;
-    if (!opts[O_SERIES].seen)
-        series_every = t_run / 200.0;
+    if (!opts[O_SEVERY].seen) sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
+    if (sample_every < 1) sample_every = 1;
+    if (!opts[O_SERIES].seen) series_every = t_run / 200.0;
     uint64_t series_steps = (uint64_t)floor(series_every / in.dt + 0.5);
-    if (series_steps < 1)
-        series_steps = 1;
+    if (series_steps < 1) series_steps = 1;
     series_every = (double)series_steps * in.dt;
 
     vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0};
@@ -527,8 +531,7 @@ int cmd_dsmc(int argc, char **argv)
         }
         int interrupted = cli_interrupted() != 0;
         const int regular = k % series_steps == 0 || k == n_steps;
-        if (regular)
-            series_row(sim, ser, &lp, t);
+        if (regular) series_row(sim, ser, &lp, t);
         /* Checkpoint: the state after step k, exactly as an uninterrupted run has it, after a
          * passing invariant check (a failing one stops the run and keeps the last good file). */
         const int due = cli_run_due(&run, t);
@@ -540,20 +543,18 @@ int cmd_dsmc(int argc, char **argv)
                 break;
             }
         }
-        if ((due || interrupted) &&
-            cli_run_save(&run, out, VG_CKPT_KIND_DSMC, "dsmc", opts, n_opts, dsmc_fill, &ckc) !=
-                VG_EXIT_OK) {
+        if ((due || interrupted) && cli_run_save(&run, out, VG_CKPT_KIND_DSMC, "dsmc", opts, n_opts,
+                                                 dsmc_fill, &ckc) != VG_EXIT_OK) {
             status = VG_EXIT_RUNTIME;
             break;
         }
-        if (interrupted && !regular)
-            series_row(sim, ser, &lp, t);
+        if (interrupted && !regular) series_row(sim, ser, &lp, t);
         if (show) {
             double now = wall_clock();
             if (now - last_show >= 1.0 || k == n_steps) {
                 last_show = now;
-                progress(t, t_run, t0_wall, vg_dsmc_collisions(sim),
-                         vg_dsmc_kinetic_energy(sim), n);
+                progress(t, t_run, t0_wall, vg_dsmc_collisions(sim), vg_dsmc_kinetic_energy(sim),
+                         n);
             }
         }
         if (interrupted) {
@@ -561,8 +562,7 @@ int cmd_dsmc(int argc, char **argv)
             break;
         }
     }
-    if (show)
-        fputc('\n', stderr);
+    if (show) fputc('\n', stderr);
     if (status == VG_EXIT_OK && vg_dsmc_check(sim) != VG_OK) {
         cli_error("invariant check failed: %s", vg_errmsg());
         status = VG_EXIT_RUNTIME;
@@ -583,8 +583,8 @@ int cmd_dsmc(int argc, char **argv)
     if (rt.t_end > rt.avg_t0) {
         rt.avg_wall_power = (l.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
         rt.avg_dissipation = (rt.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar = (l.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / ly /
-                                ((double)n / (lx * ly));
+        rt.wall_pxx_over_nbar =
+            (l.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / ly / ((double)n / (lx * ly));
     }
     accuracy(smp, &in, &rt);
     if (rt.max_cell_over_lambda > 0.5)
@@ -616,16 +616,15 @@ int cmd_dsmc(int argc, char **argv)
                 cli_error("%s", vg_errmsg());
                 status = VG_EXIT_RUNTIME;
             } else {
-                status = write_run_json(p, sim, &cfg, &rt, t_run, transient, grid[0], grid[1],
-                                        sample_every, series_every, dimless ? xi : 0.0, delta,
-                                        sonine);
+                status =
+                    write_run_json(p, sim, &cfg, &rt, t_run, transient, grid[0], grid[1],
+                                   sample_every, series_every, dimless ? xi : 0.0, delta, sonine);
             }
         }
     }
     vg_series_free(ser);
     vg_sample_free(smp);
     vg_dsmc_free(sim);
-    if (status == VG_EXIT_OK && rt.interrupted)
-        return VG_EXIT_SIGNAL;
+    if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
     return status;
 }

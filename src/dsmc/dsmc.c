@@ -59,8 +59,7 @@ static vg_status resolve_reference(const vg_dsmc_config *c, vg_dsmc_info *info, 
     if (c->alpha < 1.0) {
         vg_transport tr;
         vg_status rc = vg_transport_eval(c->alpha, VG_SONINE_FULL, &tr);
-        if (rc != VG_OK)
-            return rc;
+        if (rc != VG_OK) return rc;
         sqrt_a = sqrt(tr.a);
         double xi = sqrt_a * c->lx;
         if (c->wall.kind == VG_WALL_SAWTOOTH) {
@@ -91,8 +90,7 @@ static vg_status validate(const vg_dsmc_config *c)
         return VG_FAIL(VG_EINVAL, "box %g x %g lambda_bar, need positive finite sizes", c->lx,
                        c->ly);
     vg_status rc = vg_wall_config_check(&c->wall);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     if (c->n_particles == 1 || c->n_particles > VG_DSMC_MAX_PARTICLES)
         return VG_FAIL(VG_EINVAL, "n_particles = %zu, need 2 <= n <= %zu (or 0 = automatic)",
                        c->n_particles, VG_DSMC_MAX_PARTICLES);
@@ -111,8 +109,7 @@ static vg_status validate(const vg_dsmc_config *c)
 
 void vg_dsmc_free(vg_dsmc *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->x);
     free(s->y);
     free(s->vx);
@@ -165,14 +162,12 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
 {
     *out = NULL;
     vg_status rc = validate(cfg);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
 
     vg_dsmc_info info;
     memset(&info, 0, sizeof info);
     double p_over_n = 1.0;
-    if ((rc = resolve_reference(cfg, &info, &p_over_n)) != VG_OK)
-        return rc;
+    if ((rc = resolve_reference(cfg, &info, &p_over_n)) != VG_OK) return rc;
     info.t_init = cfg->t_init > 0 ? cfg->t_init : p_over_n;
     info.tau_min = vg_dsmc_tau(info.t_min, 1.0 / info.lambda_min);
     const double h = cfg->cell_frac * info.lambda_min;
@@ -210,12 +205,10 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
 #else
     info.n_threads = 1;
 #endif
-    if (info.n_threads < 1)
-        info.n_threads = 1;
+    if (info.n_threads < 1) info.n_threads = 1;
 
     vg_dsmc *s = calloc(1, sizeof *s);
-    if (!s)
-        return VG_FAIL(VG_ENOMEM, "allocating a DSMC simulation");
+    if (!s) return VG_FAIL(VG_ENOMEM, "allocating a DSMC simulation");
     s->cfg = *cfg;
     s->info = info;
     s->wall = cfg->wall;
@@ -258,9 +251,9 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_wall = calloc(s->n_blocks, sizeof(vg_wall_ledger));
     s->blk_coll = calloc(s->n_blocks, sizeof(uint64_t));
     s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
-    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
-        !s->cell || !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
-        !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
+    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 || !s->cell ||
+        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block || !s->gmax ||
+        !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);
     }
@@ -380,14 +373,10 @@ double vg_dsmc_dissipated(const vg_dsmc *s)
 void vg_dsmc_particles(const vg_dsmc *s, const double **x, const double **y, const double **vx,
                        const double **vy)
 {
-    if (x)
-        *x = s->x;
-    if (y)
-        *y = s->y;
-    if (vx)
-        *vx = s->vx;
-    if (vy)
-        *vy = s->vy;
+    if (x) *x = s->x;
+    if (y) *y = s->y;
+    if (vx) *vx = s->vx;
+    if (vy) *vy = s->vy;
 }
 
 size_t vg_dsmc_positions(const vg_dsmc *s, double *xy, size_t cap)
@@ -438,8 +427,8 @@ vg_status vg_dsmc_check(const vg_dsmc *s)
                 (s->periodic && (x >= s->lx || y >= s->ly)))
                 return VG_FAIL(VG_EPHYS, "particle %zu at (%g, %g) is outside the box", i, x, y);
             if (vg_dsmc_cell_of_(s, x, y) != c)
-                return VG_FAIL(VG_ESTATE, "particle %zu at (%g, %g) is filed in cell %zu", i, x,
-                               y, c);
+                return VG_FAIL(VG_ESTATE, "particle %zu at (%g, %g) is filed in cell %zu", i, x, y,
+                               c);
             if (!isfinite(s->vx[i]) || !isfinite(s->vy[i]))
                 return VG_FAIL(VG_EPHYS, "particle %zu has velocity (%g, %g)", i, s->vx[i],
                                s->vy[i]);
@@ -452,8 +441,7 @@ vg_status vg_dsmc_run_until(vg_dsmc *s, double t)
 {
     while ((double)s->step * s->dt + 0.5 * s->dt <= t) {
         vg_status rc = vg_dsmc_step(s);
-        if (rc != VG_OK)
-            return rc;
+        if (rc != VG_OK) return rc;
     }
     return VG_OK;
 }

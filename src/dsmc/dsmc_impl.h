@@ -38,12 +38,12 @@ struct vg_dsmc {
     /* Particles in cell order (structure of arrays) and the scatter target. */
     double *x, *y, *vx, *vy;
     double *x2, *y2, *vx2, *vy2;
-    uint32_t *cell;   /* cell of each particle after the move (scratch) */
-    uint32_t *rank;   /* its rank among the particles of its range going to that cell */
-    uint32_t *start;  /* nc + 1 first indices of the cells, current order */
-    uint32_t *start2; /* the same for the order being built */
-    uint32_t *hist;   /* n_threads x nc counts of particles per new cell, per range */
-    uint32_t *off;    /* n_threads x nc scatter offsets, per range */
+    uint32_t *cell;    /* cell of each particle after the move (scratch) */
+    uint32_t *rank;    /* its rank among the particles of its range going to that cell */
+    uint32_t *start;   /* nc + 1 first indices of the cells, current order */
+    uint32_t *start2;  /* the same for the order being built */
+    uint32_t *hist;    /* n_threads x nc counts of particles per new cell, per range */
+    uint32_t *off;     /* n_threads x nc scatter offsets, per range */
     size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
 
     /* Per-cell collision state (part of the exact state of a run). */
@@ -69,10 +69,8 @@ void vg_dsmc_sort_serial_(vg_dsmc *s);
 static inline uint32_t vg_dsmc_cell_of_(const vg_dsmc *s, double x, double y)
 {
     size_t ix = (size_t)(int64_t)(x * s->inv_dx), iy = (size_t)(int64_t)(y * s->inv_dy);
-    if (ix >= s->ncx)
-        ix = s->ncx - 1;
-    if (iy >= s->ncy)
-        iy = s->ncy - 1;
+    if (ix >= s->ncx) ix = s->ncx - 1;
+    if (iy >= s->ncy) iy = s->ncy - 1;
     return (uint32_t)(iy * s->ncx + ix);
 }
 

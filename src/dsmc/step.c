@@ -27,8 +27,8 @@ typedef struct block_acc {
 /* Philox block @p ctr of stream @p stream (the same layout as vg_rng, rng_inline.h). */
 static inline void philox_block(uint64_t seed, uint64_t stream, uint64_t ctr, uint32_t *out)
 {
-    philox4x32_ctr_t c = {{(uint32_t)ctr, (uint32_t)(ctr >> 32), (uint32_t)stream,
-                           (uint32_t)(stream >> 32)}};
+    philox4x32_ctr_t c = {
+        {(uint32_t)ctr, (uint32_t)(ctr >> 32), (uint32_t)stream, (uint32_t)(stream >> 32)}};
     philox4x32_key_t k = {{(uint32_t)seed, (uint32_t)(seed >> 32)}};
     philox4x32_ctr_t o = philox4x32(c, k);
     out[0] = o.v[0];
@@ -78,16 +78,14 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
  */
 static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, block_acc *acc)
 {
-    if (nc < 2)
-        return;
+    if (nc < 2) return;
     double *restrict vx = s->vx + s0, *restrict vy = s->vy + s0;
     double gm = s->gmax[c];
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
     s->rem[c] = m - (double)ncand;
-    if (ncand == 0)
-        return;
+    if (ncand == 0) return;
     const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = s->step << 32;
     vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
     double gm2 = gm * gm, diss = 0.0;
@@ -124,8 +122,7 @@ static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, bl
             coll += (uint64_t)try_pair(vx, vy, i, j, wu, &gm2, h, &diss, &rb);
         }
     }
-    if (gm2 > gm * gm)
-        s->gmax[c] = sqrt(gm2);
+    if (gm2 > gm * gm) s->gmax[c] = sqrt(gm2);
     acc->diss += s->diss_k * diss;
     acc->coll += coll;
     acc->cand += ncand;
@@ -163,8 +160,7 @@ static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
         if (!(tx < INFINITY) && !(ty < INFINITY))
             break; /* non-finite velocity: left for vg_dsmc_check to report */
         if (tx <= ty) {
-            if (!(tx <= tl))
-                tx = tl;
+            if (!(tx <= tl)) tx = tl;
             y = fmin(fmax(y + vy * tx, 0.0), ly);
             tl -= tx;
             if (xn < 0.0) {
@@ -179,8 +175,7 @@ static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
                 vx = -vx;
             }
         } else {
-            if (!(ty <= tl))
-                ty = tl;
+            if (!(ty <= tl)) ty = tl;
             x = fmin(fmax(x + vx * ty, 0.0), lx);
             tl -= ty;
             y = yn < 0.0 ? 0.0 : ly;
@@ -198,10 +193,8 @@ static inline double wrap(double x, double l)
 {
     if (x < 0.0 || x >= l) {
         x -= l * floor(x / l);
-        if (x >= l)
-            x -= l;
-        if (x < 0.0)
-            x = 0.0;
+        if (x >= l) x -= l;
+        if (x < 0.0) x = 0.0;
     }
     return x;
 }
@@ -223,8 +216,8 @@ static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
     const size_t ncx = s->ncx, ncy = s->ncy;
 #define CELL_OF(px, py)                                                                            \
     do {                                                                                           \
-        /* signed conversion: one instruction (unsigned needs a branchy sequence on x86-64) */ \
-        size_t ix_ = (size_t)(int64_t)((px) * idx), iy_ = (size_t)(int64_t)((py) * idy);           \
+        /* signed conversion: one instruction (unsigned needs a branchy sequence on x86-64) */     \
+        size_t ix_ = (size_t)(int64_t)((px)*idx), iy_ = (size_t)(int64_t)((py)*idy);               \
         ix_ = ix_ < ncx ? ix_ : ncx - 1;                                                           \
         iy_ = iy_ < ncy ? iy_ : ncy - 1;                                                           \
         cn = (uint32_t)(iy_ * ncx + ix_);                                                          \
@@ -278,8 +271,7 @@ static void partition(vg_dsmc *s, int nt)
         const uint64_t target = (uint64_t)s->n * (uint64_t)t / (uint64_t)nt;
         while (b < nb) {
             size_t cend = (b + 1) * VG_DSMC_BLOCK < s->nc ? (b + 1) * VG_DSMC_BLOCK : s->nc;
-            if (s->start[cend] > target)
-                break;
+            if (s->start[cend] > target) break;
             ++b;
         }
         s->thr_block[t] = b;
@@ -293,13 +285,13 @@ static void scatter(vg_dsmc *s, int v)
     const size_t nc = s->nc, n = s->n;
     const size_t cb0 = s->thr_block[v] * VG_DSMC_BLOCK;
     size_t cb1 = s->thr_block[v + 1] * VG_DSMC_BLOCK;
-    if (cb1 > nc)
-        cb1 = nc;
+    if (cb1 > nc) cb1 = nc;
     const size_t i0 = cb0 < nc ? s->start[cb0] : n, i1 = s->start[cb1];
     const uint32_t *restrict h = s->off + (size_t)v * nc;
     const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
     const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
-    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2, *restrict VY2 = s->vy2;
+    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2,
+                     *restrict VY2 = s->vy2;
     for (size_t i = i0; i < i1; ++i) {
         uint32_t d = h[cell[i]] + rank[i]; /* no store-to-load chain through h */
         X2[d] = X[i];
@@ -328,18 +320,15 @@ static void prefix(vg_dsmc *s, int v)
             tot += k;
         }
         off[c] = base + before;
-        if (v == 0)
-            s->start2[c] = base;
+        if (v == 0) s->start2[c] = base;
         base += tot;
     }
-    if (v == 0)
-        s->start2[nc] = base;
+    if (v == 0) s->start2[nc] = base;
 }
 
 vg_status vg_dsmc_step(vg_dsmc *s)
 {
-    if (s->step >= UINT32_MAX)
-        return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+    if (s->step >= UINT32_MAX) return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
     const size_t nc = s->nc;
     const int nv = s->n_threads; /* work is split into nv ordered ranges ("virtual threads") */
     partition(s, nv);
