@@ -6,6 +6,7 @@
 set -euo pipefail
 build=${1:?usage: scripts/memcheck.sh BUILD_DIR [REGEX]}
 regex=${2:-.}
+supp="$(cd "$(dirname "$0")" && pwd)/valgrind.supp"
 VG_EXTRA_PACKAGES="valgrind" "$(dirname "$0")/install-deps.sh"
 cd "$build/tests"
 mapfile -t tests < <(ctest -N -LE slow -R "$regex" | sed -n 's/^ *Test *#[0-9]*: *//p')
@@ -22,6 +23,7 @@ for t in "${tests[@]}"; do
   # Children are traced too, so a test that runs the CLI checks the CLI.
   if valgrind --quiet --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite \
       --show-leak-kinds=definite --trace-children=yes --track-origins=yes \
+      --suppressions="$supp" \
       --log-file="$log.%p" "./$t" >"$log.out" 2>&1 &&
     ! find . -maxdepth 1 -name "$log.[0-9]*" -size +0 | grep -q .; then
     echo "memcheck: $t ok ($(( $(date +%s) - start ))s)" >&2
