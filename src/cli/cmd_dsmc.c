@@ -2,6 +2,7 @@
 /* vibrogas dsmc: run the DSMC engine, sample fields and energy series, write a run directory. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
@@ -237,12 +238,15 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
 {
     const vg_sample_config *sc = vg_sample_config_get(smp);
     size_t nb = sc->mx * sc->my;
-    double buf[2 * 4096];
-    double *n = nb <= 4096 ? buf : NULL, *t = nb <= 4096 ? buf + 4096 : NULL;
     rt->max_cell_over_lambda = rt->max_dt_over_tau = rt->max_n = NAN;
+    double *n = malloc(2 * nb * sizeof *n);
     if (!n) return;
+    double *t = n + nb;
     vg_fields f = {n, t, NULL, NULL, NULL, NULL};
-    if (vg_sample_fields(smp, &f) != VG_OK) return;
+    if (vg_sample_fields(smp, &f) != VG_OK) {
+        free(n);
+        return;
+    }
     double mc = 0, md = 0, mn = 0, cell = fmax(in->cell_dx, in->cell_dy);
     for (size_t b = 0; b < nb; ++b) {
         if (!(n[b] > 0) || !isfinite(t[b])) continue;
@@ -250,6 +254,7 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
         mc = fmax(mc, cell * n[b]);
         md = fmax(md, in->dt / vg_dsmc_tau(t[b], n[b]));
     }
+    free(n);
     rt->max_n = mn;
     rt->max_cell_over_lambda = mc;
     rt->max_dt_over_tau = md;
