@@ -173,8 +173,12 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     const double h = cfg->cell_frac * info.lambda_min;
     const double ncx_d = ceil(cfg->lx / h), ncy_d = ceil(cfg->ly / h);
     if (!(ncx_d * ncy_d <= 1e9))
-        return VG_FAIL(VG_EINVAL, "%g x %g cells of side %g lambda_bar is too many (max 1e9)",
-                       ncx_d, ncy_d, h);
+        return VG_FAIL(VG_EINVAL,
+                       "%g x %g cells of side %g lambda_bar is too many (max 1e9): cells are "
+                       "cell_frac = %g of the smallest expected mean free path %g lambda_bar "
+                       "(reference state at x = L_x, xi_x* = %g); use a larger cell_frac or a "
+                       "smaller box",
+                       ncx_d, ncy_d, h, cfg->cell_frac, info.lambda_min, info.xi_star);
     info.n_cx = (size_t)ncx_d;
     info.n_cy = (size_t)ncy_d;
     const size_t nc = info.n_cx * info.n_cy;
