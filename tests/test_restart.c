@@ -323,5 +323,11 @@ int main(void)
     cli_kill_resume(dir, "dsmc", dsmc_opts, SIGKILL, "dsmc SIGKILL");
     cli_kill_resume(dir, "dsmc", dsmc_opts, SIGTERM, "dsmc SIGTERM");
     cli_resume_refusals(dir, "dsmc", SIGKILL);
+    /* MD: ~1300 disks, ~5e5 collisions; checkpoints every 50 time units of 1000. */
+    const char *md_opts = "--alpha 0.9 --nu 0.05 --lx 100 --delta 2 --seed 2385 --time 1000 "
+                          "--transient 200 --series-every 10 --checkpoint-every 50";
+    cli_kill_resume(dir, "md", md_opts, SIGKILL, "md SIGKILL");
+    cli_kill_resume(dir, "md", md_opts, SIGTERM, "md SIGTERM");
+    cli_resume_refusals(dir, "md", SIGKILL);
     return vg_test_summary("test_restart");
 }
