@@ -22,8 +22,7 @@ build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
 run: build
-	./$(BUILD)/vibrogas transport --alpha 0.5:1:11
-	./$(BUILD)/vibrogas refstate --alpha 0.95 --xi 1.015 --points 11
+	./$(BUILD)/vibrogas paper --quick --force -o $(OUT)/paper
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
