@@ -53,7 +53,7 @@ typedef struct vg_dsmc_config {
     double t_init;       /**< Initial temperature (Gaussian velocities, uniform positions).
                               0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
                               state otherwise (its density-weighted mean temperature). Default 0. */
-    uint64_t seed;       /**< Philox key. 0 = draw one from the OS (query vg_dsmc_seed).
+    uint64_t seed;       /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
                               Default: 0. */
     int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default, at most one
                               thread per 20000 particles. Results do not depend on it.
