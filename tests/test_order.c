@@ -15,7 +15,10 @@
 #define MY 40
 
 /* n(x, y) = 1 + eps g(x) cos(pi y/Ly) + eps3 cos(3 pi y/Ly) at bin centres. */
-static double gx(size_t ix) { return 0.2 + 0.8 * ((double)ix + 0.5) / MX; }
+static double gx(size_t ix)
+{
+    return 0.2 + 0.8 * ((double)ix + 0.5) / MX;
+}
 
 static void cosine_field(double *n, double eps, double eps3)
 {
@@ -96,7 +99,8 @@ static void test_noise_floor(gsl_rng *r)
         sum_pois += vg_order_noise_poisson(5.0 * MY * c);
     }
     double truth = sum_abs / (double)R;
-    vg_test_rel(sum_est / (double)R, truth, 0.20, "harmonic noise floor calibrated on Poisson noise");
+    vg_test_rel(sum_est / (double)R, truth, 0.20,
+                "harmonic noise floor calibrated on Poisson noise");
     vg_test_rel(sum_pois / (double)R, truth, 0.20, "Poisson closed form 1.128/sqrt(N) matches");
     /* With a 5 % q = 1 modulation the floor estimate must not see the signal. */
     double est_mod = 0.0;
@@ -141,7 +145,8 @@ static void test_blocks(gsl_rng *r)
     /* The imposed modulation is recovered: the strip average of eps cos is eps. */
     vg_test_abs(mean, eps, 3.0 * sd / sqrt((double)R), "mean f1 recovers the 3%% modulation");
     /* Both floor estimates equal the expected |f1| of noise, sqrt(2/pi) sd, within 20 %. */
-    vg_test_rel(sum_floor / (double)R, sqrt(2.0 / VG_PI) * sd, 0.20, "harmonic floor of summed blocks");
+    vg_test_rel(sum_floor / (double)R, sqrt(2.0 / VG_PI) * sd, 0.20,
+                "harmonic floor of summed blocks");
     vg_test_rel(sum_nb / (double)R, sqrt(2.0 / VG_PI) * sd, 0.20, "block floor of summed blocks");
     free(f1);
     /* Truncated sums use only the later blocks. */
@@ -184,9 +189,9 @@ static void test_correlated_blocks(gsl_rng *r)
 {
     /* Slow q = 1 fluctuations: the block amplitude follows an AR(1) process
        a_k = phi a_{k-1} + e_k (phi = 0.5, stationary sd 0.08), as the weakly damped
-       mode does near threshold (the slow part dominates the counting noise here). The batch error must match the real
-       scatter of f1 over realisations within 20 %, and the harmonics floor (counting
-       noise only) must fall well below it: the reason noise_floor takes the maximum. */
+       mode does near threshold (the slow part dominates the counting noise here). The batch error
+       must match the real scatter of f1 over realisations within 20 %, and the harmonics floor
+       (counting noise only) must fall well below it: the reason noise_floor takes the maximum. */
     const size_t R = 200, B = 100;
     const double phi = 0.5, sd_a = 0.08, c = 5.0;
     double cnt[MX * MY];

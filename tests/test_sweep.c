@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* End-to-end sweep: a small DSMC case crosses the transversal instability; output is seed-deterministic. */
+/* End-to-end sweep: a small DSMC case crosses the transversal instability; output is
+ * seed-deterministic. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,11 +15,9 @@
 static char *slurp(const char *path)
 {
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     char *buf = calloc(1, 1 << 20);
-    if (buf)
-        fread(buf, 1, (1 << 20) - 1, fp);
+    if (buf) fread(buf, 1, (1 << 20) - 1, fp);
     fclose(fp);
     return buf;
 }
@@ -47,10 +46,10 @@ int main(void)
     p.dir = dir;
     vg_sweep_summary *s = NULL;
     vg_test_int(vg_sweep_plan_run(&p, &s), VG_OK, "sweep plan runs");
-    if (!s)
-        return vg_test_summary("test_sweep");
+    if (!s) return vg_test_summary("test_sweep");
     vg_test_int((long long)s->n_points, 2, "two Delta points");
-    vg_test_abs(s->xi_star, 1.0904, 1e-3, "xi_x* = sqrt(a(0.8)) * 5 = 1.0904 (physics.md 1.5 table)");
+    vg_test_abs(s->xi_star, 1.0904, 1e-3,
+                "xi_x* = sqrt(a(0.8)) * 5 = 1.0904 (physics.md 1.5 table)");
     const vg_sweep_point *lo = &s->points[0], *hi = &s->points[1];
     vg_test(lo->f1 < 5.0 * lo->noise_floor, "Delta = 1.2: |f1| = %g below 5x floor %g", lo->f1,
             lo->noise_floor);
@@ -63,7 +62,8 @@ int main(void)
     vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, s->xi_star, &e);
     vg_test(w.delta_c > 1.2 && e.delta_c < 3.2, "theory thresholds (%g, %g) inside the bracket",
             w.delta_c, e.delta_c);
-    vg_test(s->results[0].n_particles > 1000, "DSMC particles from ppc (%zu)", s->results[0].n_particles);
+    vg_test(s->results[0].n_particles > 1000, "DSMC particles from ppc (%zu)",
+            s->results[0].n_particles);
     vg_test(s->samples[0] > 0 && s->steady_time[0] < 250.0, "transient cut and samples kept");
     /* Outputs exist with the documented header. */
     char path[8192];
@@ -73,7 +73,8 @@ int main(void)
             "sweep.csv header");
     snprintf(path, sizeof path, "%s/delta_c.json", dir);
     char *js = slurp(path);
-    vg_test(js && strstr(js, "\"pitchfork\"") && strstr(js, "\"threshold\""), "delta_c.json written");
+    vg_test(js && strstr(js, "\"pitchfork\"") && strstr(js, "\"threshold\""),
+            "delta_c.json written");
     free(js);
     vg_sweep_summary_free(s);
     /* Same seed, one thread: identical sweep.csv bytes (streams derive from seed and Delta,
@@ -87,11 +88,13 @@ int main(void)
     vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "vibrogas sweep with one thread");
     snprintf(path, sizeof path, "%s/sweep.csv", dir2);
     char *csv1 = slurp(path);
-    vg_test(csv && csv1 && !strcmp(csv, csv1), "sweep.csv identical for 1 thread and the library run");
+    vg_test(csv && csv1 && !strcmp(csv, csv1),
+            "sweep.csv identical for 1 thread and the library run");
     free(csv);
     free(csv1);
     /* Usage errors. */
-    snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --xi 1 --lx 10 -o '%s' 2>&1", VG_CLI, dir2);
+    snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --xi 1 --lx 10 -o '%s' 2>&1", VG_CLI,
+             dir2);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "--xi with --lx is a usage error");
     snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --alpha 1.5 -o '%s' 2>&1", VG_CLI, dir2);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "alpha out of range exits 2");

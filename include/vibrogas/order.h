@@ -91,10 +91,11 @@ VG_API double vg_order_noise_poisson(double n_counts);
 
 /** Configuration of a block accumulator. */
 typedef struct vg_order_config {
-    size_t mx, my;     /**< Grid (as the vg_sample that produced the counts), my >= 2. */
-    double strip_lo;   /**< Strip start as a fraction of Lx. Default 0.75. */
-    double strip_hi;   /**< Strip end as a fraction of Lx. Default 1.0. */
-    size_t q_noise_lo; /**< Lowest harmonic of the noise-floor estimate (max with my/2). Default 4. */
+    size_t mx, my;   /**< Grid (as the vg_sample that produced the counts), my >= 2. */
+    double strip_lo; /**< Strip start as a fraction of Lx. Default 0.75. */
+    double strip_hi; /**< Strip end as a fraction of Lx. Default 1.0. */
+    size_t
+        q_noise_lo; /**< Lowest harmonic of the noise-floor estimate (max with my/2). Default 4. */
 } vg_order_config;
 
 /** Defaults for a grid of mx x my bins. */
@@ -125,18 +126,19 @@ VG_API double vg_order_block_monitor(const vg_order *o, size_t i);
 
 /** Order parameter of the blocks first..n_blocks-1 summed together. */
 typedef struct vg_order_result {
-    double f1, f2, f3;     /**< Signed f_q of the summed field. */
-    double f1_abs;         /**< |f_1| of the summed field (= |<f_1>|). */
-    double f1_err;         /**< Standard error of f_1 from batch means (up to VG_ORDER_BATCHES batches
-                                of consecutive blocks); NaN if < 2 blocks. */
-    double f1_block_abs;   /**< Mean over blocks of |f_1| per block (biased upwards by block noise). */
-    double noise_floor;    /**< max(noise_harm, noise_block): the floor used by the criteria. */
-    double noise_harm;     /**< Harmonics estimate (see file comment), a lower bound. */
-    double noise_block;    /**< sqrt(2/pi) * f1_err: includes slow long-wavelength fluctuations. */
-    double noise_poisson;  /**< 1.128/sqrt(strip counts). */
-    double snr;            /**< f1_abs / noise_floor. */
-    double strip_counts;   /**< Counts summed over the strip and the blocks. */
-    size_t n_blocks;       /**< Blocks used. */
+    double f1, f2, f3; /**< Signed f_q of the summed field. */
+    double f1_abs;     /**< |f_1| of the summed field (= |<f_1>|). */
+    double f1_err;     /**< Standard error of f_1 from batch means (up to VG_ORDER_BATCHES batches
+                            of consecutive blocks); NaN if < 2 blocks. */
+    double
+        f1_block_abs;   /**< Mean over blocks of |f_1| per block (biased upwards by block noise). */
+    double noise_floor; /**< max(noise_harm, noise_block): the floor used by the criteria. */
+    double noise_harm;  /**< Harmonics estimate (see file comment), a lower bound. */
+    double noise_block; /**< sqrt(2/pi) * f1_err: includes slow long-wavelength fluctuations. */
+    double noise_poisson; /**< 1.128/sqrt(strip counts). */
+    double snr;           /**< f1_abs / noise_floor. */
+    double strip_counts;  /**< Counts summed over the strip and the blocks. */
+    size_t n_blocks;      /**< Blocks used. */
 } vg_order_result;
 
 /** Fills @p r from blocks first.. (VG_ESTATE if none). */
@@ -155,11 +157,11 @@ VG_API vg_status vg_order_mser(const double *x, size_t n, size_t batch, size_t *
 
 /** Verdict of the steady-state test on one series. */
 typedef struct vg_order_steady_result {
-    size_t trunc;      /**< Values to drop as transient (MSER-5). */
-    int steady;        /**< 1 if the transient is over (see file comment). */
-    double mean;       /**< Mean of the retained values. */
-    double sem;        /**< Standard error of that mean (batch means of 5 values). */
-    double drift_z;    /**< |mean(1st half) - mean(2nd half)| / combined std error. */
+    size_t trunc;   /**< Values to drop as transient (MSER-5). */
+    int steady;     /**< 1 if the transient is over (see file comment). */
+    double mean;    /**< Mean of the retained values. */
+    double sem;     /**< Standard error of that mean (batch means of 5 values). */
+    double drift_z; /**< |mean(1st half) - mean(2nd half)| / combined std error. */
 } vg_order_steady_result;
 
 /**

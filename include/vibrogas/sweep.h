@@ -51,19 +51,19 @@ typedef struct vg_sweep_case {
     double delta;           /**< Aspect ratio Ly/Lx > 0. Default 2. */
     double nu;              /**< MD area fraction (N = 4 nu Lx Ly/(pi sigma^2)). Default 0.01. */
     size_t n_particles;     /**< DSMC simulated particles (0 = from ppc). MD ignores it. */
-    double ppc;             /**< DSMC mean particles per cell when n_particles = 0 (0 = engine default). */
-    double dt_frac;         /**< DSMC time step / smallest mean free time (0 = engine default). */
-    double cell_frac;       /**< DSMC cell side / smallest mean free path (0 = engine default). */
-    double strip_lo;        /**< Order-parameter strip [strip_lo, strip_hi] Lx. Default 0.75. */
-    double strip_hi;        /**< Default 1. */
-    size_t mx;              /**< Sampling bins along x; along y my = max(2, round(mx Delta)). Default 20. */
-    double t_max;           /**< Time cap, lambda_bar/v_b. Default 2000. */
-    double t_block;         /**< Block length, lambda_bar/v_b. Default 25. */
-    double t_sample;        /**< Sampling interval, lambda_bar/v_b. Default 0.5. */
-    int until_steady;       /**< Stop on the steady/enough-samples test (see file comment). Default 0. */
-    size_t min_blocks;      /**< Blocks required after the transient. Default 20. */
-    double target_err;      /**< Absolute target for f1_err (until_steady). Default 1e-3. */
-    uint64_t seed;          /**< Seed of the case (derive one per case). Default 1. */
+    double ppc;     /**< DSMC mean particles per cell when n_particles = 0 (0 = engine default). */
+    double dt_frac; /**< DSMC time step / smallest mean free time (0 = engine default). */
+    double cell_frac; /**< DSMC cell side / smallest mean free path (0 = engine default). */
+    double strip_lo;  /**< Order-parameter strip [strip_lo, strip_hi] Lx. Default 0.75. */
+    double strip_hi;  /**< Default 1. */
+    size_t mx;      /**< Sampling bins along x; along y my = max(2, round(mx Delta)). Default 20. */
+    double t_max;   /**< Time cap, lambda_bar/v_b. Default 2000. */
+    double t_block; /**< Block length, lambda_bar/v_b. Default 25. */
+    double t_sample;   /**< Sampling interval, lambda_bar/v_b. Default 0.5. */
+    int until_steady;  /**< Stop on the steady/enough-samples test (see file comment). Default 0. */
+    size_t min_blocks; /**< Blocks required after the transient. Default 20. */
+    double target_err; /**< Absolute target for f1_err (until_steady). Default 1e-3. */
+    uint64_t seed;     /**< Seed of the case (derive one per case). Default 1. */
 } vg_sweep_case;
 
 /** Defaults as documented in ::vg_sweep_case. */
@@ -71,17 +71,17 @@ VG_API vg_sweep_case vg_sweep_case_default(void);
 
 /** Outcome of one case. */
 typedef struct vg_sweep_result {
-    vg_status status;       /**< VG_OK or the engine's failure (the sweep goes on). */
-    double delta;           /**< Copied from the case. */
-    double lambda_bar;      /**< lambda_bar in engine length units (1 for DSMC). */
-    size_t n_particles;     /**< Particles simulated. */
-    vg_order_result order;  /**< Order parameter after the transient. */
-    double steady_time;     /**< End of the detected transient, lambda_bar/v_b. */
-    int steady;             /**< 1 if both monitored series passed the steady test. */
-    double t_end;           /**< Time reached, lambda_bar/v_b. */
-    uint64_t samples;       /**< Snapshots after the transient. */
-    double ke_mean;         /**< Mean kinetic energy per particle after the transient (m v_b^2). */
-    double cpu_seconds;     /**< Thread CPU time of the case. */
+    vg_status status;      /**< VG_OK or the engine's failure (the sweep goes on). */
+    double delta;          /**< Copied from the case. */
+    double lambda_bar;     /**< lambda_bar in engine length units (1 for DSMC). */
+    size_t n_particles;    /**< Particles simulated. */
+    vg_order_result order; /**< Order parameter after the transient. */
+    double steady_time;    /**< End of the detected transient, lambda_bar/v_b. */
+    int steady;            /**< 1 if both monitored series passed the steady test. */
+    double t_end;          /**< Time reached, lambda_bar/v_b. */
+    uint64_t samples;      /**< Snapshots after the transient. */
+    double ke_mean;        /**< Mean kinetic energy per particle after the transient (m v_b^2). */
+    double cpu_seconds;    /**< Thread CPU time of the case. */
 } vg_sweep_result;
 
 /**
@@ -115,13 +115,13 @@ typedef struct vg_sweep_point {
 
 /** A Delta_c estimate. */
 typedef struct vg_sweep_dc {
-    int found;      /**< 1 if an estimate exists. */
-    double value;   /**< Delta_c. */
-    double err;     /**< One-sigma uncertainty. */
-    size_t n_used;  /**< Points used (2 for the bracket, fit points for the fit). */
-    double slope;   /**< Pitchfork: A in |f1|^2 = A (Delta - Delta_c). */
-    double chi2_dof;/**< Pitchfork: chi^2 per degree of freedom (NaN for 2 points). */
-    double lo, hi;  /**< Threshold: the bracketing Delta values; fit: range of points used. */
+    int found;       /**< 1 if an estimate exists. */
+    double value;    /**< Delta_c. */
+    double err;      /**< One-sigma uncertainty. */
+    size_t n_used;   /**< Points used (2 for the bracket, fit points for the fit). */
+    double slope;    /**< Pitchfork: A in |f1|^2 = A (Delta - Delta_c). */
+    double chi2_dof; /**< Pitchfork: chi^2 per degree of freedom (NaN for 2 points). */
+    double lo, hi;   /**< Threshold: the bracketing Delta values; fit: range of points used. */
 } vg_sweep_dc;
 
 /**
@@ -144,18 +144,18 @@ VG_API vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double
 
 /** A whole sweep: a Delta grid, seeds per point, optional refinement of Delta_c. */
 typedef struct vg_sweep_plan {
-    vg_sweep_case base;      /**< Every case copies it and sets delta and seed. */
+    vg_sweep_case base;                      /**< Every case copies it and sets delta and seed. */
     double delta_min, delta_max, delta_step; /**< Grid (step > 0; one point if min = max). */
-    const double *deltas;    /**< Explicit list of Delta values instead of the grid (NULL = grid). */
-    size_t n_deltas;         /**< Length of @p deltas. */
-    size_t n_seeds;          /**< Independent runs per Delta (>= 1). Default 1. */
-    uint64_t seed;           /**< Base seed; case seeds are derived from it, Delta and the
-                                  replica index (splitmix64). Default 1. */
-    size_t bisect_rounds;    /**< Refinement rounds after the grid (0 = none). Default 0. */
-    size_t bisect_points;    /**< New Delta values per round, equally spaced inside the current
-                                  10x-floor bracket. Default 2. */
-    const char *dir;         /**< Output directory (created); NULL = write nothing. */
-    int case_dirs;           /**< 1 = keep DIR/cases/d<Delta>_s<k>/ with each case's outputs. */
+    const double *deltas; /**< Explicit list of Delta values instead of the grid (NULL = grid). */
+    size_t n_deltas;      /**< Length of @p deltas. */
+    size_t n_seeds;       /**< Independent runs per Delta (>= 1). Default 1. */
+    uint64_t seed;        /**< Base seed; case seeds are derived from it, Delta and the
+                               replica index (splitmix64). Default 1. */
+    size_t bisect_rounds; /**< Refinement rounds after the grid (0 = none). Default 0. */
+    size_t bisect_points; /**< New Delta values per round, equally spaced inside the current
+                               10x-floor bracket. Default 2. */
+    const char *dir;      /**< Output directory (created); NULL = write nothing. */
+    int case_dirs;        /**< 1 = keep DIR/cases/d<Delta>_s<k>/ with each case's outputs. */
 } vg_sweep_plan;
 
 /** Defaults of a plan (base = vg_sweep_case_default()). */

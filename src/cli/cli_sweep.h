@@ -7,7 +7,8 @@
 
 #include "vibrogas/sweep.h"
 
-/* Lx giving xi_x* = xi: lambda_bar units (DSMC) or sigma at area fraction nu (MD). NaN if a <= 0. */
+/* Lx giving xi_x* = xi: lambda_bar units (DSMC) or sigma at area fraction nu (MD). NaN if a <= 0.
+ */
 double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu);
 /* Human-readable table of a sweep and its Delta_c estimates. */
 void cli_sweep_print(FILE *fp, const vg_sweep_summary *s);

@@ -19,16 +19,17 @@
 
 /* One Delta series of the paper. */
 typedef struct series {
-    const char *name;   /* sub-directory */
-    const char *label;  /* table row */
+    const char *name;  /* sub-directory */
+    const char *label; /* table row */
     vg_sweep_engine engine;
     double alpha, lx, nu;
-    double xi_target;   /* > 0: Lx from xi (DSMC) */
+    double xi_target; /* > 0: Lx from xi (DSMC) */
     double deltas[MAXD];
-    size_t n_deltas;    /* 0: grid from the theory, 0.8 WKB .. 1.15 exact */
+    size_t n_deltas; /* 0: grid from the theory, 0.8 WKB .. 1.15 exact */
     size_t grid_points;
     size_t bisect;
-    int role;           /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other */
+    int role; /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other
+               */
 } series;
 
 typedef struct profile {
@@ -43,31 +44,121 @@ typedef struct profile {
 
 /* --quick: main DSMC series, one extra Fig. 1 point, MD at the paper's nu = 0.01 only. */
 static const series quick_series[] = {
-    {"dsmc_a0.95_lx10", "DSMC alpha=0.95 Lx=10", VG_SWEEP_DSMC, 0.95, 10.0, 0, 0,
-     {2.0, 2.3, 2.5, 2.65, 2.8, 3.0, 3.3}, 7, 0, 0, 1},
-    {"md_nu0.01", "MD alpha=0.925 nu=0.01 Lx=100", VG_SWEEP_MD, 0.925, 100.0, 0.01, 0,
-     {4.0, 5.5, 6.4, 7.0, 8.0}, 5, 0, 0, 2},
-    {"md_nu0.00617", "MD alpha=0.925 nu=0.00617 Lx=100", VG_SWEEP_MD, 0.925, 100.0, 0.00617, 0,
-     {5.0, 6.4, 8.0, 10.0, 12.0}, 5, 0, 0, 3},
+    {"dsmc_a0.95_lx10",
+     "DSMC alpha=0.95 Lx=10",
+     VG_SWEEP_DSMC,
+     0.95,
+     10.0,
+     0,
+     0,
+     {2.0, 2.3, 2.5, 2.65, 2.8, 3.0, 3.3},
+     7,
+     0,
+     0,
+     1},
+    {"md_nu0.01",
+     "MD alpha=0.925 nu=0.01 Lx=100",
+     VG_SWEEP_MD,
+     0.925,
+     100.0,
+     0.01,
+     0,
+     {4.0, 5.5, 6.4, 7.0, 8.0},
+     5,
+     0,
+     0,
+     2},
+    {"md_nu0.00617",
+     "MD alpha=0.925 nu=0.00617 Lx=100",
+     VG_SWEEP_MD,
+     0.925,
+     100.0,
+     0.00617,
+     0,
+     {5.0, 6.4, 8.0, 10.0, 12.0},
+     5,
+     0,
+     0,
+     3},
 };
 
 /* --full: paper quality; Fig. 1 at 7 xi values incl. two (alpha, Lx) pairs at xi = 1.022. */
 static const series full_series[] = {
-    {"dsmc_a0.95_lx10", "DSMC alpha=0.95 Lx=10", VG_SWEEP_DSMC, 0.95, 10.0, 0, 0,
-     {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.65, 2.7, 2.8, 2.9, 3.0, 3.2}, 12, 0, 2, 1},
-    {"dsmc_a0.90_xi1.022", "DSMC alpha=0.90 (same xi)", VG_SWEEP_DSMC, 0.90, 0, 0, 1.0221, {0}, 0,
-     8, 2, 0},
-    {"dsmc_a0.97_xi1.022", "DSMC alpha=0.97 (same xi)", VG_SWEEP_DSMC, 0.97, 0, 0, 1.0221, {0}, 0,
-     8, 2, 0},
+    {"dsmc_a0.95_lx10",
+     "DSMC alpha=0.95 Lx=10",
+     VG_SWEEP_DSMC,
+     0.95,
+     10.0,
+     0,
+     0,
+     {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.65, 2.7, 2.8, 2.9, 3.0, 3.2},
+     12,
+     0,
+     2,
+     1},
+    {"dsmc_a0.90_xi1.022",
+     "DSMC alpha=0.90 (same xi)",
+     VG_SWEEP_DSMC,
+     0.90,
+     0,
+     0,
+     1.0221,
+     {0},
+     0,
+     8,
+     2,
+     0},
+    {"dsmc_a0.97_xi1.022",
+     "DSMC alpha=0.97 (same xi)",
+     VG_SWEEP_DSMC,
+     0.97,
+     0,
+     0,
+     1.0221,
+     {0},
+     0,
+     8,
+     2,
+     0},
     {"dsmc_a0.95_xi0.5", "DSMC alpha=0.95 xi=0.5", VG_SWEEP_DSMC, 0.95, 0, 0, 0.5, {0}, 0, 8, 2, 0},
-    {"dsmc_a0.95_xi0.75", "DSMC alpha=0.95 xi=0.75", VG_SWEEP_DSMC, 0.95, 0, 0, 0.75, {0}, 0, 8, 2,
+    {"dsmc_a0.95_xi0.75",
+     "DSMC alpha=0.95 xi=0.75",
+     VG_SWEEP_DSMC,
+     0.95,
+     0,
+     0,
+     0.75,
+     {0},
+     0,
+     8,
+     2,
      0},
     {"dsmc_a0.95_xi1.3", "DSMC alpha=0.95 xi=1.3", VG_SWEEP_DSMC, 0.95, 0, 0, 1.3, {0}, 0, 8, 2, 0},
     {"dsmc_a0.95_xi1.6", "DSMC alpha=0.95 xi=1.6", VG_SWEEP_DSMC, 0.95, 0, 0, 1.6, {0}, 0, 8, 2, 0},
-    {"md_nu0.01", "MD alpha=0.925 nu=0.01 Lx=100", VG_SWEEP_MD, 0.925, 100.0, 0.01, 0,
-     {4.0, 5.0, 5.5, 6.0, 6.4, 7.0, 7.5, 8.0, 9.0}, 9, 0, 0, 2},
-    {"md_nu0.00617", "MD alpha=0.925 nu=0.00617 Lx=100", VG_SWEEP_MD, 0.925, 100.0, 0.00617, 0,
-     {4.0, 5.0, 6.0, 6.4, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0}, 10, 0, 0, 3},
+    {"md_nu0.01",
+     "MD alpha=0.925 nu=0.01 Lx=100",
+     VG_SWEEP_MD,
+     0.925,
+     100.0,
+     0.01,
+     0,
+     {4.0, 5.0, 5.5, 6.0, 6.4, 7.0, 7.5, 8.0, 9.0},
+     9,
+     0,
+     0,
+     2},
+    {"md_nu0.00617",
+     "MD alpha=0.925 nu=0.00617 Lx=100",
+     VG_SWEEP_MD,
+     0.925,
+     100.0,
+     0.00617,
+     0,
+     {4.0, 5.0, 6.0, 6.4, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0},
+     10,
+     0,
+     0,
+     3},
 };
 
 static const profile profiles[] = {
@@ -97,8 +188,7 @@ static int path_in(char *buf, size_t cap, const char *dir, const char *name)
 static int write_theory(const char *data)
 {
     char path[4096];
-    if (path_in(path, sizeof path, data, "fig01_theory.csv"))
-        return -1;
+    if (path_in(path, sizeof path, data, "fig01_theory.csv")) return -1;
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -114,11 +204,11 @@ static int write_theory(const char *data)
         for (int m = 0; m < 2; ++m)
             for (int w = 0; w < 2; ++w) {
                 vg_stability_point sp;
-                vg_status st = vg_stability_point_eval(w ? VG_STABILITY_THERMAL : VG_STABILITY_VIBRATING,
-                                                       m ? VG_STABILITY_EXACT : VG_STABILITY_WKB, xi, &sp);
+                vg_status st =
+                    vg_stability_point_eval(w ? VG_STABILITY_THERMAL : VG_STABILITY_VIBRATING,
+                                            m ? VG_STABILITY_EXACT : VG_STABILITY_WKB, xi, &sp);
                 v[k++] = (st == VG_OK && sp.kase != VG_STABILITY_NONE) ? sp.delta_c : NAN;
-                if (k == 1)
-                    kase_b = st == VG_OK && sp.kase == VG_STABILITY_CASE_B;
+                if (k == 1) kase_b = st == VG_OK && sp.kase == VG_STABILITY_CASE_B;
             }
         fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", xi, v[0], v[1],
                 v[2], v[3], VG_PI / sqrt(2.0 + sqrt(3.0)) / xi, VG_PI / xi, 1.6 / (xi * xi),
@@ -135,8 +225,7 @@ static int write_theory(const char *data)
 static int read_fields(const char *file, size_t mx, size_t my, double *n, double *lx, double *ly)
 {
     FILE *fp = fopen(file, "r");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     char line[1024];
     if (!fgets(line, sizeof line, fp)) {
         fclose(fp);
@@ -146,8 +235,7 @@ static int read_fields(const char *file, size_t mx, size_t my, double *n, double
     double x = 0, y = 0, xmax = 0, ymax = 0;
     while (b < mx * my && fgets(line, sizeof line, fp)) {
         double v;
-        if (sscanf(line, "%lf,%lf,%lf", &x, &y, &v) != 3)
-            break;
+        if (sscanf(line, "%lf,%lf,%lf", &x, &y, &v) != 3) break;
         n[b++] = v;
         xmax = fmax(xmax, x);
         ymax = fmax(ymax, y);
@@ -161,8 +249,7 @@ static int read_fields(const char *file, size_t mx, size_t my, double *n, double
 static int copy_file(const char *from, const char *to)
 {
     FILE *in = fopen(from, "r");
-    if (!in)
-        return -1;
+    if (!in) return -1;
     vg_afile *af = NULL;
     if (vg_afile_open(to, &af) != VG_OK) {
         fclose(in);
@@ -187,7 +274,8 @@ static void case_dir(char *buf, size_t cap, const char *sdir, double delta)
    last bin (centre 0.975 Lx), with the NS reference n_R/n_bar at the same x. */
 static int write_profiles(const char *cdir, double delta, double xi, const char *out)
 {
-    size_t mx = 20, /* DSMC series use 20 bins along x */ my = (size_t)fmax(2.0, floor(20.0 * delta + 0.5));
+    size_t mx = 20,
+           /* DSMC series use 20 bins along x */ my = (size_t)fmax(2.0, floor(20.0 * delta + 0.5));
     double *n = malloc(mx * my * sizeof *n), lx, ly;
     char f[4096];
     snprintf(f, sizeof f, "%s/fields.csv", cdir);
@@ -223,8 +311,7 @@ static int write_profiles(const char *cdir, double delta, double xi, const char 
 static int write_rhobar_long(const char *sdir, const vg_sweep_summary *s, const char *out)
 {
     vg_afile *af = NULL;
-    if (vg_afile_open(out, &af) != VG_OK)
-        return -1;
+    if (vg_afile_open(out, &af) != VG_OK) return -1;
     FILE *fp = vg_afile_stream(af);
     fprintf(fp, "delta,y,y_over_ly,rho_bar\n");
     for (size_t i = 0; i < s->n_points; ++i) {
@@ -232,8 +319,7 @@ static int write_rhobar_long(const char *sdir, const vg_sweep_summary *s, const 
         case_dir(cd, sizeof cd, sdir, s->points[i].delta);
         snprintf(f, sizeof f, "%s/rhobar.csv", cd);
         FILE *in = fopen(f, "r");
-        if (!in)
-            continue;
+        if (!in) continue;
         double rows[2][512];
         size_t m = 0;
         if (fgets(line, sizeof line, in))
@@ -305,10 +391,11 @@ int cmd_paper(int argc, char **argv)
     uint64_t seed = 1;
     double tfac = 1.0;
     cli_opt opts[] = {
-        {"quick", 0, CLI_FLAG, &quick, NULL, "small runs, about 10 min on 2 cores (default)", CLI_ANY,
-         0, 0, NULL, 0},
+        {"quick", 0, CLI_FLAG, &quick, NULL, "small runs, about 10 min on 2 cores (default)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"full", 0, CLI_FLAG, &full, NULL, "paper-quality runs (hours)", CLI_ANY, 0, 0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+         0},
         {"figures", 0, CLI_STRING, &figdir, "DIR",
          "directory of the gnuplot scripts (default 'figures')", CLI_ANY, 0, 0, NULL, 0},
         {"seed", 0, CLI_U64, &seed, "S", "base seed (default 1)", CLI_ANY, 0, 0, NULL, 0},
@@ -330,8 +417,7 @@ int cmd_paper(int argc, char **argv)
         cli_help(stdout, "paper", "[--quick | --full] -o DIR", about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     if (!out) {
         cli_error("-o DIR is required (see 'vibrogas paper --help')");
         return VG_EXIT_USAGE;
@@ -341,8 +427,7 @@ int cmd_paper(int argc, char **argv)
         return VG_EXIT_USAGE;
     }
     const profile *pr = &profiles[full ? 1 : 0];
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
-        return rc;
+    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) return rc;
     char data[4096], path[4096];
     if (path_in(data, sizeof data, out, "data") || vg_io_mkdir_p(data) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -350,13 +435,13 @@ int cmd_paper(int argc, char **argv)
     }
     double t0 = now();
     fprintf(stderr, "vibrogas paper --%s: theory curves\n", pr->name);
-    if (write_theory(data))
-        return VG_EXIT_RUNTIME;
+    if (write_theory(data)) return VG_EXIT_RUNTIME;
     row rows[16];
     size_t n_rows = 0;
     int failed = 0;
     vg_afile *pts = NULL;
-    if (path_in(path, sizeof path, data, "fig01_points.csv") || vg_afile_open(path, &pts) != VG_OK) {
+    if (path_in(path, sizeof path, data, "fig01_points.csv") ||
+        vg_afile_open(path, &pts) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
@@ -368,10 +453,12 @@ int cmd_paper(int argc, char **argv)
         c->engine = se->engine;
         c->alpha = se->alpha;
         c->nu = se->nu;
-        c->lx = se->xi_target > 0.0 ? cli_sweep_lx_for_xi(se->engine, se->alpha, se->xi_target, se->nu)
-                                    : se->lx;
+        c->lx = se->xi_target > 0.0
+                    ? cli_sweep_lx_for_xi(se->engine, se->alpha, se->xi_target, se->nu)
+                    : se->lx;
         int md = se->engine == VG_SWEEP_MD;
-        c->t_max = fmax(tfac * (md ? pr->md_t_max : pr->dsmc_t_max), md ? pr->md_t_block : pr->dsmc_t_block);
+        c->t_max = fmax(tfac * (md ? pr->md_t_max : pr->dsmc_t_max),
+                        md ? pr->md_t_block : pr->dsmc_t_block);
         c->t_block = md ? pr->md_t_block : pr->dsmc_t_block;
         c->t_sample = md ? pr->md_t_sample : pr->dsmc_t_sample;
         c->target_err = md ? pr->md_target : pr->dsmc_target;
@@ -379,8 +466,7 @@ int cmd_paper(int argc, char **argv)
         c->mx = md ? 10 : 20; /* MD: bins of 10 sigma (about 800 disks per case) */
         c->until_steady = 1;
         c->min_blocks = pr->min_blocks;
-        if (tfac < 1.0)
-            c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
+        if (tfac < 1.0) c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
         p.n_seeds = pr->seeds;
         p.seed = seed + si;
         p.bisect_rounds = se->bisect;
@@ -393,8 +479,10 @@ int cmd_paper(int argc, char **argv)
         } else {
             /* Planning only: span the theory from 0.8 WKB to 1.15 exact. */
             vg_stability_point w, e;
-            if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, xi, &w) != VG_OK ||
-                vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, xi, &e) != VG_OK) {
+            if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, xi, &w) !=
+                    VG_OK ||
+                vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, xi, &e) !=
+                    VG_OK) {
                 cli_error("theory at xi = %g: %s", xi, vg_errmsg());
                 return VG_EXIT_RUNTIME;
             }
@@ -405,8 +493,7 @@ int cmd_paper(int argc, char **argv)
             p.n_deltas = se->grid_points;
         }
         char sdir[4096];
-        if (path_in(sdir, sizeof sdir, out, se->name))
-            return VG_EXIT_RUNTIME;
+        if (path_in(sdir, sizeof sdir, out, se->name)) return VG_EXIT_RUNTIME;
         p.dir = sdir;
         if (vg_io_mkdir_p(sdir) != VG_OK || cli_sweep_write_runjson(sdir, &p, xi) != VG_OK) {
             cli_error("%s", vg_errmsg());
@@ -459,21 +546,23 @@ int cmd_paper(int argc, char **argv)
             /* Mode shape (extra figure): exact neutral mode phi/cosh^2 vs the measured
                amplitude f1(x) of rho_x per column at Delta = 2.65. */
             vg_stability_point e;
-            if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, s->xi_star, &e) ==
-                VG_OK) {
+            if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, s->xi_star,
+                                        &e) == VG_OK) {
                 double xs[41], xiv[41], phi[41];
                 for (int k = 0; k <= 40; ++k) {
                     xs[k] = k / 40.0;
                     xiv[k] = vg_ref_xi_of_x(s->xi_star, xs[k]);
                 }
-                if (vg_stability_mode(VG_STABILITY_VIBRATING, s->xi_star, e.k_c, 41, xiv, phi, NULL, NULL) == VG_OK) {
+                if (vg_stability_mode(VG_STABILITY_VIBRATING, s->xi_star, e.k_c, 41, xiv, phi, NULL,
+                                      NULL) == VG_OK) {
                     vg_afile *af = NULL;
                     snprintf(dst, sizeof dst, "%s/fig12_mode_theory.csv", data);
                     if (vg_afile_open(dst, &af) == VG_OK) {
                         fprintf(vg_afile_stream(af), "x_over_lx,rho_amp\n");
                         for (int k = 0; k <= 40; ++k) {
                             double ch = cosh(s->xi_star - xiv[k]);
-                            fprintf(vg_afile_stream(af), "%.17g,%.17g\n", xs[k], phi[k] / (ch * ch));
+                            fprintf(vg_afile_stream(af), "%.17g,%.17g\n", xs[k],
+                                    phi[k] / (ch * ch));
                         }
                         vg_afile_commit(af);
                     }
@@ -539,7 +628,8 @@ int cmd_paper(int argc, char **argv)
            "sim 10x floor", "sim 5x", "sim 20x", "pitchfork fit");
     for (size_t i = 0; i < n_rows; ++i) {
         const row *r = &rows[i];
-        fprintf(tp, "\"%s\",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+        fprintf(tp,
+                "\"%s\",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                 r->label, r->xi, r->wkb, r->exact, r->thr10.value, r->thr10.err, r->thr5.value,
                 r->thr5.err, r->thr20.value, r->thr20.err, r->fit.value, r->fit.err, r->wall);
         char b[4][32];
@@ -553,7 +643,8 @@ int cmd_paper(int argc, char **argv)
         printf("%-34s %7.4f %7.3f %7.3f %17s %17s %17s %17s\n", r->label, r->xi, r->wkb, r->exact,
                b[0], b[1], b[2], b[3]);
     }
-    printf("paper references: xi_x* = 1.015: DSMC 2.5 +- 0.1, WKB 2.54, exact 2.94 (physics.md 4.7)\n");
+    printf("paper references: xi_x* = 1.015: DSMC 2.5 +- 0.1, WKB 2.54, exact 2.94 (physics.md "
+           "4.7)\n");
     double wall = now() - t0;
     printf("wall-clock %.0f s (--%s, %d threads)%s\n", wall, pr->name, vg_max_threads(),
            have_gp ? "" : "; gnuplot missing: no PNGs");
@@ -562,8 +653,7 @@ int cmd_paper(int argc, char **argv)
         return VG_EXIT_RUNTIME;
     }
     /* run.json */
-    if (path_in(path, sizeof path, out, "run.json"))
-        return VG_EXIT_RUNTIME;
+    if (path_in(path, sizeof path, out, "run.json")) return VG_EXIT_RUNTIME;
     vg_afile *rj = NULL;
     if (vg_afile_open(path, &rj) == VG_OK) {
         vg_json j;
@@ -594,7 +684,6 @@ int cmd_paper(int argc, char **argv)
         cli_error("some series failed (messages above)");
         return VG_EXIT_RUNTIME;
     }
-    if (bad_fig)
-        cli_warn("%d figure(s) not rendered", bad_fig);
+    if (bad_fig) cli_warn("%d figure(s) not rendered", bad_fig);
     return VG_EXIT_OK;
 }

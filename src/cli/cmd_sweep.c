@@ -15,8 +15,7 @@ static const char *const engine_names[] = {"dsmc", "md", NULL};
 double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu)
 {
     double a = vg_transport_a(alpha, VG_SONINE_FULL);
-    if (!(a > 0.0))
-        return NAN;
+    if (!(a > 0.0)) return NAN;
     double lx_lambda = xi / sqrt(a);
     if (engine == VG_SWEEP_MD) /* Lx/lambda_bar = (8 sqrt 2/pi) nu Lx/sigma */
         return lx_lambda / (8.0 * sqrt(2.0) / VG_PI * nu);
@@ -25,7 +24,8 @@ double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu)
 
 void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
 {
-    fprintf(fp, "xi_x* = %.4f   (WKB Delta_c = %.4g, exact = %.4g)\n", s->xi_star, s->wkb, s->exact);
+    fprintf(fp, "xi_x* = %.4f   (WKB Delta_c = %.4g, exact = %.4g)\n", s->xi_star, s->wkb,
+            s->exact);
     fprintf(fp, "%8s %12s %12s %12s %8s %12s %6s\n", "Delta", "|f1|", "err", "floor", "ratio",
             "steady_t", "steady");
     for (size_t i = 0; i < s->n_points; ++i) {
@@ -53,11 +53,9 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
 {
     char path[4096];
     vg_status st = vg_io_join(path, sizeof path, dir, "run.json");
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     vg_afile *af = NULL;
-    if ((st = vg_afile_open(path, &af)) != VG_OK)
-        return st;
+    if ((st = vg_afile_open(path, &af)) != VG_OK) return st;
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(af));
     vg_json_provenance(&j, cli_argc, cli_argv);
@@ -95,8 +93,9 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     vg_json_str(&j, "delta", "L_y/L_x");
     vg_json_str(&j, "f1", "dimensionless (DCT-II amplitude of rho_bar, physics.md 7.2)");
     vg_json_str(&j, "f1_err", "standard error of f1 from time blocks (and seeds)");
-    vg_json_str(&j, "noise_floor",
-                "expected |f1| of noise: max of sqrt(2/pi) rms(f_q, q >= my/2) and sqrt(2/pi) f1_err");
+    vg_json_str(
+        &j, "noise_floor",
+        "expected |f1| of noise: max of sqrt(2/pi) rms(f_q, q >= my/2) and sqrt(2/pi) f1_err");
     vg_json_str(&j, "steady_time", "lambda_bar/v_b");
     vg_json_str(&j, "samples", "snapshots after the transient, summed over seeds");
     vg_json_str(&j, "fields.csv", "x, y in lambda_bar; n in n_bar; T in m v_b^2");
@@ -132,14 +131,15 @@ int cmd_sweep(int argc, char **argv)
          CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
         {"seed", 0, CLI_U64, &p.seed, "S", "base seed; case seeds derive from it (default 1)",
          CLI_ANY, 0, 0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+         0},
         {"particles", 'N', CLI_SIZE, &c->n_particles, "N",
          "DSMC simulated particles (default: ppc x cells)", CLI_ANY, 0, 0, NULL, 0},
         {"ppc", 0, CLI_DOUBLE, &c->ppc, "P", "DSMC particles per cell (default: engine's, 20)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
         {"dt-frac", 0, CLI_DOUBLE, &c->dt_frac, "F",
-         "DSMC dt / smallest mean free time (default: engine's, 0.2)", CLI_LO_CLOSED, 0.0, 0.0, NULL,
-         0},
+         "DSMC dt / smallest mean free time (default: engine's, 0.2)", CLI_LO_CLOSED, 0.0, 0.0,
+         NULL, 0},
         {"cell-frac", 0, CLI_DOUBLE, &c->cell_frac, "F",
          "DSMC cell / smallest mean free path (default: engine's, 1/3)", CLI_LO_CLOSED, 0.0, 0.0,
          NULL, 0},
@@ -147,8 +147,8 @@ int cmd_sweep(int argc, char **argv)
          "sampling bins along x (default 20); along y round(MX Delta)", CLI_LO_CLOSED, 4.0, 0.0,
          NULL, 0},
         {"strip-lo", 0, CLI_DOUBLE, &c->strip_lo, "F",
-         "rho_bar strip start, fraction of Lx (default 0.75)", CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 1.0,
-         NULL, 0},
+         "rho_bar strip start, fraction of Lx (default 0.75)", CLI_LO_CLOSED | CLI_HI_OPEN, 0.0,
+         1.0, NULL, 0},
         {"strip-hi", 0, CLI_DOUBLE, &c->strip_hi, "F", "rho_bar strip end (default 1)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
         {"t-max", 0, CLI_DOUBLE, &c->t_max, "T", "time cap per case, lambda_bar/v_b (default 2000)",
@@ -170,8 +170,8 @@ int cmd_sweep(int argc, char **argv)
          0},
         {"bisect-points", 0, CLI_SIZE, &p.bisect_points, "P",
          "new Delta values per refinement round (default 2)", CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
-        {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR", CLI_ANY,
-         0, 0, NULL, 0},
+        {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
+         CLI_ANY, 0, 0, NULL, 0},
         {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
          "keep DIR/cases/d<Delta>_s<k>/ (fields.csv, blocks.csv, rhobar.csv)", CLI_ANY, 0, 0, NULL,
          0},
@@ -180,7 +180,8 @@ int cmd_sweep(int argc, char **argv)
     const char *about =
         "Runs one DSMC or MD case per aspect ratio Delta = Ly/Lx (and per seed), all cases in\n"
         "parallel (OpenMP, one engine per case), measures |f1| of rho_bar(y) after the detected\n"
-        "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by the\n"
+        "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by "
+        "the\n"
         "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
         "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
         "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
@@ -192,8 +193,7 @@ int cmd_sweep(int argc, char **argv)
                  about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     if (!cli_find(opts, n_opts, "delta")->seen || !out) {
         cli_error("--delta and -o DIR are required (see 'vibrogas sweep --help')");
         return VG_EXIT_USAGE;
@@ -204,8 +204,7 @@ int cmd_sweep(int argc, char **argv)
         return VG_EXIT_USAGE;
     }
     c->engine = (vg_sweep_engine)engine;
-    if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen)
-        c->lx = 100.0;
+    if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen) c->lx = 100.0;
     if (xi_seen) {
         c->lx = cli_sweep_lx_for_xi(engine, c->alpha, xi, c->nu);
         if (!isfinite(c->lx)) {
@@ -221,8 +220,7 @@ int cmd_sweep(int argc, char **argv)
     p.delta_max = delta.max;
     p.delta_step = delta.n > 1 ? delta.step : 1.0;
     p.dir = out;
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK)
-        return rc;
+    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) return rc;
     double xs = vg_sweep_case_xi(c);
     if (cli_sweep_write_runjson(out, &p, xs) != VG_OK) {
         cli_error("%s", vg_errmsg());

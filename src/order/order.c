@@ -33,20 +33,17 @@ vg_status vg_order_rho_bar(const double *n, size_t mx, size_t my, double lo, dou
     size_t used = 0;
     for (size_t ix = 0; ix < mx; ++ix) {
         double c = ((double)ix + 0.5) / (double)mx;
-        if (c < lo || c > hi)
-            continue;
+        if (c < lo || c > hi) continue;
         double sum = 0.0;
         for (size_t iy = 0; iy < my; ++iy)
             sum += n[iy * mx + ix];
-        if (!(sum > 0.0))
-            continue;
+        if (!(sum > 0.0)) continue;
         double mean = sum / (double)my;
         for (size_t iy = 0; iy < my; ++iy)
             rho_bar[iy] += n[iy * mx + ix] / mean - 1.0;
         ++used;
     }
-    if (n_cols)
-        *n_cols = used;
+    if (n_cols) *n_cols = used;
     if (used == 0)
         return VG_FAIL(VG_EINVAL, "rho_bar: no non-empty column centred in [%g, %g] of %zu", lo, hi,
                        mx);
@@ -57,8 +54,7 @@ vg_status vg_order_rho_bar(const double *n, size_t mx, size_t my, double lo, dou
 
 double vg_order_fq(const double *rho_bar, size_t my, size_t q)
 {
-    if (!rho_bar || my == 0 || q >= my)
-        return NAN;
+    if (!rho_bar || my == 0 || q >= my) return NAN;
     double s = 0.0;
     for (size_t j = 0; j < my; ++j)
         s += rho_bar[j] * cos(VG_PI * (double)q * ((double)j + 0.5) / (double)my);
@@ -67,8 +63,7 @@ double vg_order_fq(const double *rho_bar, size_t my, size_t q)
 
 double vg_order_noise_harmonics(const double *rho_bar, size_t my, size_t q_lo)
 {
-    if (!rho_bar || q_lo < 1 || q_lo + 3 > my)
-        return NAN;
+    if (!rho_bar || q_lo < 1 || q_lo + 3 > my) return NAN;
     double s2 = 0.0;
     for (size_t q = q_lo; q < my; ++q) {
         double f = vg_order_fq(rho_bar, my, q);
@@ -79,17 +74,16 @@ double vg_order_noise_harmonics(const double *rho_bar, size_t my, size_t q_lo)
 
 double vg_order_noise_poisson(double n_counts)
 {
-    if (!(n_counts > 0.0))
-        return NAN;
+    if (!(n_counts > 0.0)) return NAN;
     return VG_ORDER_POISSON_COEF / sqrt(n_counts);
 }
 
 struct vg_order {
     vg_order_config cfg;
     size_t n_blocks, cap_blocks;
-    double *counts;  /* n_blocks * mx * my */
+    double *counts; /* n_blocks * mx * my */
     double *t, *f1, *monitor;
-    double *work;    /* my values */
+    double *work; /* my values */
 };
 
 vg_order_config vg_order_config_default(size_t mx, size_t my)
@@ -100,8 +94,7 @@ vg_order_config vg_order_config_default(size_t mx, size_t my)
 
 vg_status vg_order_new(const vg_order_config *cfg, vg_order **out)
 {
-    if (!out)
-        return VG_FAIL(VG_EINVAL, "order: NULL output");
+    if (!out) return VG_FAIL(VG_EINVAL, "order: NULL output");
     *out = NULL;
     if (!cfg || cfg->mx == 0 || cfg->my < 2)
         return VG_FAIL(VG_EINVAL, "order: grid must have mx >= 1 and my >= 2");
@@ -116,11 +109,11 @@ vg_status vg_order_new(const vg_order_config *cfg, vg_order **out)
         ok += (c >= cfg->strip_lo && c <= cfg->strip_hi);
     }
     if (!ok)
-        return VG_FAIL(VG_EINVAL, "order: no bin column centred in the strip [%g, %g] with mx = %zu",
+        return VG_FAIL(VG_EINVAL,
+                       "order: no bin column centred in the strip [%g, %g] with mx = %zu",
                        cfg->strip_lo, cfg->strip_hi, cfg->mx);
     vg_order *o = calloc(1, sizeof *o);
-    if (!o)
-        return VG_FAIL(VG_ENOMEM, "order: allocation");
+    if (!o) return VG_FAIL(VG_ENOMEM, "order: allocation");
     o->cfg = *cfg;
     o->work = malloc(cfg->my * sizeof *o->work);
     if (!o->work) {
@@ -133,8 +126,7 @@ vg_status vg_order_new(const vg_order_config *cfg, vg_order **out)
 
 void vg_order_free(vg_order *o)
 {
-    if (!o)
-        return;
+    if (!o) return;
     free(o->counts);
     free(o->t);
     free(o->f1);
@@ -148,20 +140,16 @@ static vg_status grow(vg_order *o)
     size_t cap = o->cap_blocks ? 2 * o->cap_blocks : 16;
     size_t g = o->cfg.mx * o->cfg.my;
     double *c = realloc(o->counts, cap * g * sizeof *c);
-    if (!c)
-        return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
+    if (!c) return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
     o->counts = c;
     double *t = realloc(o->t, cap * sizeof *t);
-    if (!t)
-        return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
+    if (!t) return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
     o->t = t;
     double *f = realloc(o->f1, cap * sizeof *f);
-    if (!f)
-        return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
+    if (!f) return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
     o->f1 = f;
     double *m = realloc(o->monitor, cap * sizeof *m);
-    if (!m)
-        return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
+    if (!m) return VG_FAIL(VG_ENOMEM, "order: %zu blocks", cap);
     o->monitor = m;
     o->cap_blocks = cap;
     return VG_OK;
@@ -169,14 +157,11 @@ static vg_status grow(vg_order *o)
 
 vg_status vg_order_add_block(vg_order *o, double t, const double *counts, double monitor)
 {
-    if (!o || !counts)
-        return VG_FAIL(VG_EINVAL, "order: NULL argument");
+    if (!o || !counts) return VG_FAIL(VG_EINVAL, "order: NULL argument");
     vg_status st = vg_order_rho_bar(counts, o->cfg.mx, o->cfg.my, o->cfg.strip_lo, o->cfg.strip_hi,
                                     o->work, NULL);
-    if (st != VG_OK)
-        return st;
-    if (o->n_blocks == o->cap_blocks && (st = grow(o)) != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
+    if (o->n_blocks == o->cap_blocks && (st = grow(o)) != VG_OK) return st;
     size_t g = o->cfg.mx * o->cfg.my;
     memcpy(o->counts + o->n_blocks * g, counts, g * sizeof *counts);
     o->t[o->n_blocks] = t;
@@ -186,7 +171,10 @@ vg_status vg_order_add_block(vg_order *o, double t, const double *counts, double
     return VG_OK;
 }
 
-size_t vg_order_n_blocks(const vg_order *o) { return o ? o->n_blocks : 0; }
+size_t vg_order_n_blocks(const vg_order *o)
+{
+    return o ? o->n_blocks : 0;
+}
 
 double vg_order_block_t(const vg_order *o, size_t i)
 {
@@ -205,10 +193,10 @@ double vg_order_block_monitor(const vg_order *o, size_t i)
 
 vg_status vg_order_counts(const vg_order *o, size_t first, double *counts)
 {
-    if (!o || !counts)
-        return VG_FAIL(VG_EINVAL, "order: NULL argument");
+    if (!o || !counts) return VG_FAIL(VG_EINVAL, "order: NULL argument");
     if (first >= o->n_blocks)
-        return VG_FAIL(VG_ESTATE, "order: no block from index %zu (%zu blocks)", first, o->n_blocks);
+        return VG_FAIL(VG_ESTATE, "order: no block from index %zu (%zu blocks)", first,
+                       o->n_blocks);
     size_t g = o->cfg.mx * o->cfg.my;
     for (size_t b = 0; b < g; ++b)
         counts[b] = 0.0;
@@ -220,12 +208,10 @@ vg_status vg_order_counts(const vg_order *o, size_t first, double *counts)
 
 vg_status vg_order_result_get(const vg_order *o, size_t first, vg_order_result *r)
 {
-    if (!r)
-        return VG_FAIL(VG_EINVAL, "order: NULL result");
+    if (!r) return VG_FAIL(VG_EINVAL, "order: NULL result");
     size_t g = o ? o->cfg.mx * o->cfg.my : 0;
     double *sum = o ? malloc(g * sizeof *sum) : NULL;
-    if (o && !sum)
-        return VG_FAIL(VG_ENOMEM, "order: allocation");
+    if (o && !sum) return VG_FAIL(VG_ENOMEM, "order: allocation");
     vg_status st = vg_order_counts(o, first, sum);
     if (st != VG_OK) {
         free(sum);
@@ -240,8 +226,7 @@ vg_status vg_order_result_get(const vg_order *o, size_t first, vg_order_result *
     double strip = 0.0;
     for (size_t ix = 0; ix < c->mx; ++ix) {
         double xc = ((double)ix + 0.5) / (double)c->mx;
-        if (xc < c->strip_lo || xc > c->strip_hi)
-            continue;
+        if (xc < c->strip_lo || xc > c->strip_hi) continue;
         for (size_t iy = 0; iy < c->my; ++iy)
             strip += sum[iy * c->mx + ix];
     }

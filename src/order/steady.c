@@ -9,15 +9,13 @@
 
 vg_status vg_order_mser(const double *x, size_t n, size_t batch, size_t *trunc)
 {
-    if (!x || !trunc || batch == 0)
-        return VG_FAIL(VG_EINVAL, "mser: NULL argument or zero batch");
+    if (!x || !trunc || batch == 0) return VG_FAIL(VG_EINVAL, "mser: NULL argument or zero batch");
     size_t nb = n / batch;
     if (nb < 6)
         return VG_FAIL(VG_EINVAL, "mser: %zu values make %zu batches of %zu, need >= 6", n, nb,
                        batch);
     double *bm = malloc(nb * sizeof *bm);
-    if (!bm)
-        return VG_FAIL(VG_ENOMEM, "mser: allocation");
+    if (!bm) return VG_FAIL(VG_ENOMEM, "mser: allocation");
     for (size_t k = 0; k < nb; ++k) {
         double s = 0.0;
         for (size_t i = 0; i < batch; ++i)
@@ -86,19 +84,16 @@ static void mean_sem(const double *x, size_t n, double *mean, double *sem)
 
 vg_status vg_order_steady(const double *x, size_t n, vg_order_steady_result *r)
 {
-    if (!x || !r)
-        return VG_FAIL(VG_EINVAL, "steady: NULL argument");
+    if (!x || !r) return VG_FAIL(VG_EINVAL, "steady: NULL argument");
     r->steady = 0;
     r->trunc = n;
     r->mean = NAN;
     r->sem = NAN;
     r->drift_z = NAN;
-    if (n < 20)
-        return VG_OK;
+    if (n < 20) return VG_OK;
     size_t d = 0;
     vg_status st = vg_order_mser(x, n, BATCH, &d);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     r->trunc = d;
     size_t m = n - d;
     mean_sem(x + d, m, &r->mean, &r->sem);

@@ -18,8 +18,7 @@ static int cmp_delta(const void *a, const void *b)
 static vg_sweep_point *sorted_copy(const vg_sweep_point *p, size_t n)
 {
     vg_sweep_point *s = malloc((n ? n : 1) * sizeof *s);
-    if (!s)
-        return NULL;
+    if (!s) return NULL;
     memcpy(s, p, n * sizeof *s);
     qsort(s, n, sizeof *s, cmp_delta);
     return s;
@@ -36,8 +35,7 @@ static void dc_clear(vg_sweep_dc *o)
 static double crossing(double d0, double r0, double d1, double r1, double factor)
 {
     double l0 = log(fmax(r0, 1e-300)), l1 = log(fmax(r1, 1e-300)), lf = log(factor);
-    if (!(l1 > l0))
-        return 0.5 * (d0 + d1);
+    if (!(l1 > l0)) return 0.5 * (d0 + d1);
     double t = (lf - l0) / (l1 - l0);
     t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
     return d0 + t * (d1 - d0);
@@ -45,20 +43,15 @@ static double crossing(double d0, double r0, double d1, double r1, double factor
 
 vg_status vg_sweep_dc_threshold(const vg_sweep_point *p, size_t n, double factor, vg_sweep_dc *out)
 {
-    if (!out || (!p && n))
-        return VG_FAIL(VG_EINVAL, "dc_threshold: NULL argument");
+    if (!out || (!p && n)) return VG_FAIL(VG_EINVAL, "dc_threshold: NULL argument");
     dc_clear(out);
-    if (!(factor > 0.0))
-        return VG_FAIL(VG_EINVAL, "dc_threshold: factor = %g, need > 0", factor);
-    if (n < 2)
-        return VG_OK;
+    if (!(factor > 0.0)) return VG_FAIL(VG_EINVAL, "dc_threshold: factor = %g, need > 0", factor);
+    if (n < 2) return VG_OK;
     vg_sweep_point *s = sorted_copy(p, n);
-    if (!s)
-        return VG_FAIL(VG_ENOMEM, "dc_threshold: allocation");
+    if (!s) return VG_FAIL(VG_ENOMEM, "dc_threshold: allocation");
     size_t j = n;
     for (size_t i = 0; i < n; ++i)
-        if (s[i].f1 < factor * s[i].noise_floor)
-            j = i;
+        if (s[i].f1 < factor * s[i].noise_floor) j = i;
     if (j == n || j + 1 == n) {
         free(s);
         return VG_OK;
@@ -84,13 +77,11 @@ vg_status vg_sweep_dc_threshold(const vg_sweep_point *p, size_t n, double factor
 vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ratio,
                                 size_t max_points, vg_sweep_dc *out)
 {
-    if (!out || (!p && n))
-        return VG_FAIL(VG_EINVAL, "dc_pitchfork: NULL argument");
+    if (!out || (!p && n)) return VG_FAIL(VG_EINVAL, "dc_pitchfork: NULL argument");
     dc_clear(out);
     if (!(min_ratio > 0.0) || max_points < 2)
         return VG_FAIL(VG_EINVAL, "dc_pitchfork: need min_ratio > 0 and max_points >= 2");
-    if (n < 2)
-        return VG_OK;
+    if (n < 2) return VG_OK;
     vg_sweep_point *s = sorted_copy(p, n);
     double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y), *w = malloc(n * sizeof *w);
     if (!s || !x || !y || !w) {
@@ -102,8 +93,7 @@ vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ra
     }
     size_t start = 0;
     for (size_t i = 0; i < n; ++i)
-        if (s[i].f1 < min_ratio * s[i].noise_floor)
-            start = i + 1;
+        if (s[i].f1 < min_ratio * s[i].noise_floor) start = i + 1;
     size_t m = 0;
     for (size_t i = start; i < n && m < max_points; ++i, ++m) {
         double fl2 = 0.5 * VG_PI * s[i].noise_floor * s[i].noise_floor;
@@ -123,8 +113,7 @@ vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ra
         } else if (c1 > 0.0) {
             double scale = 1.0;
             out->chi2_dof = m > 2 ? chisq / (double)(m - 2) : NAN;
-            if (m > 2 && out->chi2_dof > 1.0)
-                scale = out->chi2_dof;
+            if (m > 2 && out->chi2_dof > 1.0) scale = out->chi2_dof;
             double g0 = -1.0 / c1, g1 = c0 / (c1 * c1);
             double var = scale * (g0 * g0 * c00 + 2.0 * g0 * g1 * c01 + g1 * g1 * c11);
             out->found = 1;

@@ -6,13 +6,14 @@
 #include "sweep_impl.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
+#include "vibrogas/restart.h"
 
 struct sweep_engine {
     vg_sweep_engine kind;
     vg_edmd *md;
     vg_dsmc *dsmc;
-    double tscale;     /* engine time per lambda_bar/v_b */
-    double lambda;     /* lambda_bar in engine length units */
+    double tscale; /* engine time per lambda_bar/v_b */
+    double lambda; /* lambda_bar in engine length units */
     double lx, ly;
     size_t n;
     double *x, *y, *vx, *vy;
@@ -37,8 +38,7 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out)
     if (!(c->lx > 0.0 && c->delta > 0.0))
         return VG_FAIL(VG_EINVAL, "sweep case: need lx > 0 and delta > 0");
     sweep_engine *e = calloc(1, sizeof *e);
-    if (!e)
-        return VG_FAIL(VG_ENOMEM, "sweep: engine allocation");
+    if (!e) return VG_FAIL(VG_ENOMEM, "sweep: engine allocation");
     e->kind = c->engine;
     e->lx = c->lx;
     e->ly = c->delta * c->lx;
@@ -65,14 +65,10 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out)
         dc.alpha = c->alpha;
         dc.lx = e->lx;
         dc.ly = e->ly;
-        if (c->n_particles)
-            dc.n_particles = c->n_particles;
-        if (c->ppc > 0.0)
-            dc.ppc = c->ppc;
-        if (c->dt_frac > 0.0)
-            dc.dt_frac = c->dt_frac;
-        if (c->cell_frac > 0.0)
-            dc.cell_frac = c->cell_frac;
+        if (c->n_particles) dc.n_particles = c->n_particles;
+        if (c->ppc > 0.0) dc.ppc = c->ppc;
+        if (c->dt_frac > 0.0) dc.dt_frac = c->dt_frac;
+        if (c->cell_frac > 0.0) dc.cell_frac = c->cell_frac;
         dc.seed = c->seed;
         st = vg_dsmc_new(&dc, &e->dsmc);
         if (st != VG_OK) {
@@ -93,8 +89,7 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out)
 
 void sweep_engine_free(sweep_engine *e)
 {
-    if (!e)
-        return;
+    if (!e) return;
     vg_edmd_free(e->md);
     vg_dsmc_free(e->dsmc);
     free(e->x);
@@ -106,8 +101,7 @@ void sweep_engine_free(sweep_engine *e)
 
 vg_status sweep_engine_run_until(sweep_engine *e, double t)
 {
-    if (e->kind == VG_SWEEP_MD)
-        return vg_edmd_run_until(e->md, t * e->tscale);
+    if (e->kind == VG_SWEEP_MD) return vg_edmd_run_until(e->md, t * e->tscale);
     return vg_dsmc_run_until(e->dsmc, t * e->tscale);
 }
 
@@ -125,8 +119,8 @@ void sweep_engine_sample(sweep_engine *e, vg_sample *s)
 
 double sweep_engine_ke(const sweep_engine *e)
 {
-    double k = e->kind == VG_SWEEP_MD ? vg_edmd_kinetic_energy(e->md)
-                                      : vg_dsmc_kinetic_energy(e->dsmc);
+    double k =
+        e->kind == VG_SWEEP_MD ? vg_edmd_kinetic_energy(e->md) : vg_dsmc_kinetic_energy(e->dsmc);
     return k / (double)e->n;
 }
 
@@ -136,4 +130,38 @@ void sweep_engine_geometry(const sweep_engine *e, double *lx, double *ly, double
     *ly = e->ly;
     *lambda = e->lambda;
     *n = e->n;
+}
+
+/* --- checkpoints (src/sweep/resume.c) ------------------------------------------------------ */
+
+vg_status sweep_engine_save_to(const sweep_engine *e, vg_ckpt_writer *w)
+{
+    return e->kind == VG_SWEEP_MD ? vg_edmd_save_to(e->md, w) : vg_dsmc_save_to(e->dsmc, w);
+}
+
+vg_status sweep_engine_load_from(sweep_engine *e, vg_ckpt_reader *r)
+{
+    vg_status st;
+    if (e->kind == VG_SWEEP_MD) {
+        vg_edmd *md = NULL;
+        if ((st = vg_edmd_load_from(r, &md)) != VG_OK)
+            return st;
+        if (vg_edmd_n_particles(md) != e->n) {
+            vg_edmd_free(md);
+            return VG_FAIL(VG_EFORMAT, "sweep checkpoint: particle count differs from the case");
+        }
+        vg_edmd_free(e->md);
+        e->md = md;
+    } else {
+        vg_dsmc *ds = NULL;
+        if ((st = vg_dsmc_load_from(r, 0, &ds)) != VG_OK)
+            return st;
+        if (vg_dsmc_n_particles(ds) != e->n) {
+            vg_dsmc_free(ds);
+            return VG_FAIL(VG_EFORMAT, "sweep checkpoint: particle count differs from the case");
+        }
+        vg_dsmc_free(e->dsmc);
+        e->dsmc = ds;
+    }
+    return VG_OK;
 }

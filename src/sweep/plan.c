@@ -48,8 +48,7 @@ typedef struct plan_state {
     size_t n, cap;
 } plan_state;
 
-static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas,
-                           size_t nd)
+static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd)
 {
     size_t add = nd * p->n_seeds;
     if (ps->n + add > ps->cap) {
@@ -57,18 +56,15 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
         while (cap < ps->n + add)
             cap *= 2;
         vg_sweep_case *c = realloc(ps->cases, cap * sizeof *c);
-        if (!c)
-            return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+        if (!c) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
         ps->cases = c;
         vg_sweep_result *r = realloc(ps->res, cap * sizeof *r);
-        if (!r)
-            return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+        if (!r) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
         ps->res = r;
         ps->cap = cap;
     }
     char **dirs = calloc(add, sizeof *dirs);
-    if (!dirs)
-        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    if (!dirs) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     vg_status st = VG_OK;
     for (size_t i = 0; i < nd; ++i)
         for (size_t k = 0; k < p->n_seeds; ++k) {
@@ -94,8 +90,7 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
     for (size_t i = 0; i < add; ++i)
         free(dirs[i]);
     free(dirs);
-    if (st == VG_OK)
-        ps->n += add;
+    if (st == VG_OK) ps->n += add;
     return st;
 }
 
@@ -109,15 +104,13 @@ static int cmp_double(const void *a, const void *b)
 static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
 {
     double *d = malloc((ps->n ? ps->n : 1) * sizeof *d);
-    if (!d)
-        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    if (!d) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     for (size_t i = 0; i < ps->n; ++i)
         d[i] = ps->cases[i].delta;
     qsort(d, ps->n, sizeof *d, cmp_double);
     size_t m = 0;
     for (size_t i = 0; i < ps->n; ++i)
-        if (m == 0 || d[i] != d[m - 1])
-            d[m++] = d[i];
+        if (m == 0 || d[i] != d[m - 1]) d[m++] = d[i];
     free(s->points);
     free(s->steady_time);
     free(s->samples);
@@ -139,8 +132,7 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
         uint64_t ns = 0;
         for (size_t i = 0; i < ps->n; ++i) {
             const vg_sweep_result *r = &ps->res[i];
-            if (ps->cases[i].delta != d[j] || r->status != VG_OK)
-                continue;
+            if (ps->cases[i].delta != d[j] || r->status != VG_OK) continue;
             double f = r->order.f1_abs;
             sf += f;
             sf2 += f * f;
@@ -151,8 +143,7 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
             ++k;
             ks += r->steady;
         }
-        if (k == 0)
-            continue;
+        if (k == 0) continue;
         vg_sweep_point *p = &s->points[out];
         p->delta = d[j];
         p->f1 = sf / k;
@@ -189,8 +180,7 @@ static vg_status estimate(vg_sweep_summary *s)
 static void json_dc(vg_json *j, const char *key, const vg_sweep_dc *d, double factor)
 {
     vg_json_object(j, key);
-    if (factor > 0.0)
-        vg_json_num(j, "factor", factor);
+    if (factor > 0.0) vg_json_num(j, "factor", factor);
     vg_json_bool(j, "found", d->found);
     vg_json_num(j, "delta_c", d->value);
     vg_json_num(j, "err", d->err);
@@ -218,14 +208,14 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
         fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%zu,%d,%d\n", s->points[i].delta,
                 s->points[i].f1, s->points[i].f1_err, s->points[i].noise_floor, s->steady_time[i],
                 (unsigned long long)s->samples[i], p->n_seeds, s->n_ok[i], s->n_steady[i]);
-    if ((st = vg_afile_commit(af)) != VG_OK)
-        return st;
+    if ((st = vg_afile_commit(af)) != VG_OK) return st;
     if ((st = vg_io_join(path, sizeof path, p->dir, "cases.csv")) != VG_OK ||
         (st = vg_afile_open(path, &af)) != VG_OK)
         return st;
     fp = vg_afile_stream(af);
-    fprintf(fp, "delta,seed,status,n_particles,f1,f1_err,f2,f3,noise_floor,noise_block,"
-                "noise_poisson,f1_block_abs,steady,steady_time,t_end,samples,ke_mean,cpu_seconds\n");
+    fprintf(fp,
+            "delta,seed,status,n_particles,f1,f1_err,f2,f3,noise_floor,noise_block,"
+            "noise_poisson,f1_block_abs,steady,steady_time,t_end,samples,ke_mean,cpu_seconds\n");
     for (size_t i = 0; i < s->n_cases; ++i) {
         const vg_sweep_result *r = &s->results[i];
         const vg_order_result *o = &r->order;
@@ -237,8 +227,7 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
                 o->noise_poisson, o->f1_block_abs, r->steady, r->steady_time, r->t_end,
                 (unsigned long long)r->samples, r->ke_mean, r->cpu_seconds);
     }
-    if ((st = vg_afile_commit(af)) != VG_OK)
-        return st;
+    if ((st = vg_afile_commit(af)) != VG_OK) return st;
     if ((st = vg_io_join(path, sizeof path, p->dir, "delta_c.json")) != VG_OK ||
         (st = vg_afile_open(path, &af)) != VG_OK)
         return st;
@@ -248,8 +237,7 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
     vg_json_num(&j, "alpha", p->base.alpha);
     vg_json_num(&j, "lx", p->base.lx);
     vg_json_str(&j, "lx_unit", p->base.engine == VG_SWEEP_MD ? "sigma" : "lambda_bar");
-    if (p->base.engine == VG_SWEEP_MD)
-        vg_json_num(&j, "nu", p->base.nu);
+    if (p->base.engine == VG_SWEEP_MD) vg_json_num(&j, "nu", p->base.nu);
     vg_json_num(&j, "xi_star", s->xi_star);
     vg_json_num(&j, "delta_c_wkb", s->wkb);
     vg_json_num(&j, "delta_c_exact", s->exact);
@@ -270,15 +258,12 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
 
 vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
 {
-    if (!p || !out)
-        return VG_FAIL(VG_EINVAL, "sweep plan: NULL argument");
+    if (!p || !out) return VG_FAIL(VG_EINVAL, "sweep plan: NULL argument");
     *out = NULL;
-    if (p->n_seeds < 1)
-        return VG_FAIL(VG_EINVAL, "sweep plan: n_seeds = 0");
+    if (p->n_seeds < 1) return VG_FAIL(VG_EINVAL, "sweep plan: n_seeds = 0");
     size_t nd = 1;
     if (p->deltas) {
-        if (p->n_deltas < 1)
-            return VG_FAIL(VG_EINVAL, "sweep plan: empty Delta list");
+        if (p->n_deltas < 1) return VG_FAIL(VG_EINVAL, "sweep plan: empty Delta list");
         for (size_t i = 0; i < p->n_deltas; ++i)
             if (!(p->deltas[i] > 0.0))
                 return VG_FAIL(VG_EINVAL, "sweep plan: Delta = %g, need > 0", p->deltas[i]);
@@ -291,13 +276,11 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
             return VG_FAIL(VG_EINVAL, "sweep plan: delta_step = %g, need > 0", p->delta_step);
         nd = (size_t)floor((p->delta_max - p->delta_min) / p->delta_step + 1e-9) + 1;
     }
-    if (nd > 100000)
-        return VG_FAIL(VG_EINVAL, "sweep plan: %zu Delta values is too many", nd);
+    if (nd > 100000) return VG_FAIL(VG_EINVAL, "sweep plan: %zu Delta values is too many", nd);
     if (p->bisect_rounds && p->bisect_points < 1)
         return VG_FAIL(VG_EINVAL, "sweep plan: bisect_points = 0");
     vg_status st;
-    if (p->dir && (st = vg_io_mkdir_p(p->dir)) != VG_OK)
-        return st;
+    if (p->dir && (st = vg_io_mkdir_p(p->dir)) != VG_OK) return st;
     vg_sweep_summary *s = calloc(1, sizeof *s);
     double *grid = malloc(nd * sizeof *grid);
     plan_state ps = {0};
@@ -308,12 +291,10 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     }
     for (size_t i = 0; i < nd; ++i)
         grid[i] = p->deltas ? p->deltas[i] : p->delta_min + (double)i * p->delta_step;
-    if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max)
-        grid[nd - 1] = p->delta_max;
+    if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max) grid[nd - 1] = p->delta_max;
     st = run_batch(p, &ps, grid, nd);
     free(grid);
-    if (st == VG_OK)
-        st = aggregate(&ps, s);
+    if (st == VG_OK) st = aggregate(&ps, s);
     for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
         vg_sweep_dc b;
         if ((st = vg_sweep_dc_threshold(s->points, s->n_points, 10.0, &b)) != VG_OK || !b.found)
@@ -329,8 +310,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
         vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
         st = run_batch(p, &ps, nd_, np);
         free(nd_);
-        if (st == VG_OK)
-            st = aggregate(&ps, s);
+        if (st == VG_OK) st = aggregate(&ps, s);
     }
     s->n_cases = ps.n;
     s->cases = ps.cases;
@@ -350,8 +330,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
             VG_OK)
             s->exact = sp.delta_c;
     }
-    if ((st = estimate(s)) == VG_OK && p->dir)
-        st = write_plan(p, s);
+    if ((st = estimate(s)) == VG_OK && p->dir) st = write_plan(p, s);
     if (st != VG_OK) {
         vg_sweep_summary_free(s);
         return st;
@@ -362,8 +341,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
 
 void vg_sweep_summary_free(vg_sweep_summary *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->points);
     free(s->steady_time);
     free(s->samples);

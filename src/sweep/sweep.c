@@ -40,13 +40,12 @@ vg_sweep_case vg_sweep_case_default(void)
 
 double vg_sweep_case_xi(const vg_sweep_case *c)
 {
-    if (!c)
-        return NAN;
+    if (!c) return NAN;
     double a = vg_transport_a(c->alpha, VG_SONINE_FULL);
-    if (!(a > 0.0))
-        return NAN;
+    if (!(a > 0.0)) return NAN;
     double lx_over_lambda = c->lx;
-    if (c->engine == VG_SWEEP_MD) /* Lx/lambda_bar = 2 sqrt(2) nbar sigma Lx, nbar sigma^2 = 4 nu/pi */
+    if (c->engine ==
+        VG_SWEEP_MD) /* Lx/lambda_bar = 2 sqrt(2) nbar sigma Lx, nbar sigma^2 = 4 nu/pi */
         lx_over_lambda = 2.0 * sqrt(2.0) * 4.0 * c->nu / VG_PI * c->lx;
     return sqrt(a) * lx_over_lambda;
 }
@@ -54,8 +53,7 @@ double vg_sweep_case_xi(const vg_sweep_case *c)
 static double thread_cpu(void)
 {
     struct timespec ts;
-    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
-        return NAN;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return NAN;
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
@@ -74,9 +72,9 @@ static vg_status check_case(const vg_sweep_case *c)
         return VG_FAIL(VG_EINVAL, "sweep case: t_max = %g shorter than one block (%g)", c->t_max,
                        c->t_block);
     if (c->mx < 4)
-        return VG_FAIL(VG_EINVAL, "sweep case: mx = %zu, need >= 4 (the strip needs a column)", c->mx);
-    if (!(c->delta > 0.0))
-        return VG_FAIL(VG_EINVAL, "sweep case: delta = %g, need > 0", c->delta);
+        return VG_FAIL(VG_EINVAL, "sweep case: mx = %zu, need >= 4 (the strip needs a column)",
+                       c->mx);
+    if (!(c->delta > 0.0)) return VG_FAIL(VG_EINVAL, "sweep case: delta = %g, need > 0", c->delta);
     return VG_OK;
 }
 
@@ -93,7 +91,8 @@ static size_t transient_blocks(const vg_order *o, int *steady)
             f[i] = fabs(vg_order_block_f1(o, i));
         }
         vg_order_steady_result a, b;
-        if (nb >= 20 && vg_order_steady(ke, nb, &a) == VG_OK && vg_order_steady(f, nb, &b) == VG_OK) {
+        if (nb >= 20 && vg_order_steady(ke, nb, &a) == VG_OK &&
+            vg_order_steady(f, nb, &b) == VG_OK) {
             d = a.trunc > b.trunc ? a.trunc : b.trunc;
             *steady = a.steady && b.steady;
         }
@@ -110,23 +109,18 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
     char path[4096];
     vg_status st;
     /* fields.csv: lengths in lambda_bar. */
-    if ((st = vg_io_join(path, sizeof path, dir, "fields.csv")) != VG_OK)
-        return st;
-    if ((st = vg_sample_write_csv(acc, path, 1.0 / lambda, 1.0)) != VG_OK)
-        return st;
+    if ((st = vg_io_join(path, sizeof path, dir, "fields.csv")) != VG_OK) return st;
+    if ((st = vg_sample_write_csv(acc, path, 1.0 / lambda, 1.0)) != VG_OK) return st;
     /* blocks.csv */
-    if ((st = vg_io_join(path, sizeof path, dir, "blocks.csv")) != VG_OK)
-        return st;
+    if ((st = vg_io_join(path, sizeof path, dir, "blocks.csv")) != VG_OK) return st;
     vg_afile *af = NULL;
-    if ((st = vg_afile_open(path, &af)) != VG_OK)
-        return st;
+    if ((st = vg_afile_open(path, &af)) != VG_OK) return st;
     FILE *fp = vg_afile_stream(af);
     fprintf(fp, "t,kinetic_energy,f1,transient\n");
     for (size_t i = 0; i < vg_order_n_blocks(ord); ++i)
         fprintf(fp, "%.17g,%.17g,%.17g,%d\n", vg_order_block_t(ord, i),
                 vg_order_block_monitor(ord, i), vg_order_block_f1(ord, i), i < first);
-    if ((st = vg_afile_commit(af)) != VG_OK)
-        return st;
+    if ((st = vg_afile_commit(af)) != VG_OK) return st;
     /* rhobar.csv: y (lambda_bar), rho_bar and rho_x of every strip column. */
     double *cnt = malloc(mx * my * sizeof *cnt), *rho = malloc(mx * my * sizeof *rho),
            *rb = malloc(my * sizeof *rb);
@@ -145,8 +139,7 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
         fprintf(fp, "y,rho_bar");
         for (size_t ix = 0; ix < mx; ++ix) {
             double xc = ((double)ix + 0.5) / (double)mx;
-            if (xc >= c->strip_lo && xc <= c->strip_hi)
-                fprintf(fp, ",x=%.4g", xc * c->lx / lambda);
+            if (xc >= c->strip_lo && xc <= c->strip_hi) fprintf(fp, ",x=%.4g", xc * c->lx / lambda);
         }
         fprintf(fp, "\n");
         for (size_t iy = 0; iy < my; ++iy) {
@@ -167,18 +160,15 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
 
 vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_result *res)
 {
-    if (!c || !res)
-        return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
+    if (!c || !res) return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
     memset(res, 0, sizeof *res);
     res->delta = c->delta;
     res->steady_time = res->t_end = res->ke_mean = NAN;
     double cpu0 = thread_cpu();
     vg_status st = check_case(c);
-    if (st != VG_OK)
-        return res->status = st;
+    if (st != VG_OK) return res->status = st;
     sweep_engine *e = NULL;
-    if ((st = sweep_engine_new(c, &e)) != VG_OK)
-        return res->status = st;
+    if ((st = sweep_engine_new(c, &e)) != VG_OK) return res->status = st;
     double lx, ly, lambda;
     size_t np;
     sweep_engine_geometry(e, &lx, &ly, &lambda, &np);
@@ -203,8 +193,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         (st = vg_order_new(&oc, &ord)) != VG_OK)
         goto done;
     size_t ns = (size_t)floor(c->t_block / c->t_sample + 0.5);
-    if (ns < 1)
-        ns = 1;
+    if (ns < 1) ns = 1;
     double t = 0.0;
     size_t first = 0;
     int steady = 0;
@@ -213,16 +202,14 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         double ke = 0.0;
         for (size_t k = 1; k <= ns; ++k) {
             double ts = t + (double)k * c->t_block / (double)ns;
-            if ((st = sweep_engine_run_until(e, ts)) != VG_OK)
-                goto done;
+            if ((st = sweep_engine_run_until(e, ts)) != VG_OK) goto done;
             sweep_engine_sample(e, blk);
             ke += sweep_engine_ke(e);
         }
         t += c->t_block;
         per_block = vg_sample_snapshots(blk);
         vg_sample_counts(blk, cnt);
-        if ((st = vg_order_add_block(ord, t, cnt, ke / (double)ns)) != VG_OK)
-            goto done;
+        if ((st = vg_order_add_block(ord, t, cnt, ke / (double)ns)) != VG_OK) goto done;
         /* Keep the raw sums of every block so the post-transient fields can be rebuilt. */
         size_t len;
         const double *r = vg_sample_raw(blk, &len);
@@ -254,10 +241,8 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     }
     size_t nb = vg_order_n_blocks(ord);
     first = transient_blocks(ord, &steady);
-    if (first >= nb)
-        first = nb - 1;
-    if ((st = vg_order_result_get(ord, first, &res->order)) != VG_OK)
-        goto done;
+    if (first >= nb) first = nb - 1;
+    if ((st = vg_order_result_get(ord, first, &res->order)) != VG_OK) goto done;
     res->steady = steady;
     res->steady_time = first ? vg_order_block_t(ord, first - 1) : 0.0;
     res->t_end = t;
@@ -277,8 +262,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
                 sum[k] += raw[i][k];
         st = vg_sample_restore(acc, sum, raw_len, res->samples);
         free(sum);
-        if (st == VG_OK)
-            st = write_outputs(dir, c, ord, first, acc, lambda, mx, my, ly);
+        if (st == VG_OK) st = write_outputs(dir, c, ord, first, acc, lambda, mx, my, ly);
     }
 done:
     if (raw) {
@@ -298,8 +282,7 @@ done:
 vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
                        vg_sweep_result *res)
 {
-    if ((!cases || !res) && n)
-        return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
+    if ((!cases || !res) && n) return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
     long long ni = (long long)n;
 #pragma omp parallel for schedule(dynamic, 1)
     for (long long i = 0; i < ni; ++i) {
