@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 OUT       ?= out
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test check asan fuzz memcheck bench validate install clean format format-check
+.PHONY: all deps configure build run test check asan fuzz memcheck bench validate symbols install clean format format-check
 
 all: build
 
@@ -52,6 +52,17 @@ memcheck: deps
 bench: build
 	@if [ -x bench/run-all.sh ]; then bench/run-all.sh $(BUILD); else echo "no benchmarks yet"; fi
 
+# Long validation runs (minutes each), results go to docs/validation*.md.
+validate: build
+	@for s in bench/validate/*.sh; do echo "== $$s"; bash $$s $(BUILD) || exit 1; done
+
+# The shared library exports only the vg_ API (style.md section 3).
+symbols: deps
+	cmake -S . -B build-shared -DVG_SHARED=ON -DVG_BUILD_TESTS=OFF -DVG_BUILD_BENCH=OFF -DVG_WERROR=ON $(CMAKE_FLAGS)
+	cmake --build build-shared -j $(JOBS) --target vibrogas
+	@bad=$$(nm -D --defined-only build-shared/libvibrogas.so | awk '{print $$3}' | grep -v '^vg_' || true); \
+	if [ -n "$$bad" ]; then echo "unprefixed exports:"; echo "$$bad"; exit 1; else echo "symbols: only vg_ exported"; fi
+
 install: build
 	cmake --install $(BUILD) --prefix $(PREFIX)
 
@@ -62,4 +73,4 @@ format-check:
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(MEMCHECK_BUILD) build-fuzz
+	rm -rf $(BUILD) $(ASAN_BUILD) $(MEMCHECK_BUILD) build-fuzz build-shared
