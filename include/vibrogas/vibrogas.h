@@ -18,5 +18,17 @@
 #include "vibrogas/core.h"
 #include "vibrogas/io.h"
 #include "vibrogas/version.h"
+#include "vibrogas/rng.h"
+#include "vibrogas/transport.h"
+#include "vibrogas/refstate.h"
+#include "vibrogas/walls.h"
+#include "vibrogas/stability.h"
+#include "vibrogas/sample.h"
+#include "vibrogas/dsmc.h"
+#include "vibrogas/edmd.h"
+#include "vibrogas/order.h"
+#include "vibrogas/sweep.h"
+#include "vibrogas/checkpoint.h"
+#include "vibrogas/restart.h"
 
 #endif
