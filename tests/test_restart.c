@@ -6,6 +6,7 @@
  * must write the same fields.csv and timeseries.csv bytes as an uninterrupted
  * run. Corrupted checkpoints are refused and left untouched.
  */
+#include <glob.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -259,6 +260,116 @@ static void cli_resume_refusals(const char *dir, const char *engine, int sig)
     vg_test_int(run_cli(args, log), 1, "%s: missing run directory: exit status 1", engine);
 }
 
+/* Paths of the files NAME under DIR/cases/<case>/ (glob), at most cap. */
+static size_t case_files(const char *dir, const char *name, char paths[][1024], size_t cap)
+{
+    char pat[1024];
+    snprintf(pat, sizeof pat, "%s/cases/*/%s", dir, name);
+    glob_t g;
+    size_t n = 0;
+    if (glob(pat, 0, NULL, &g) == 0) {
+        for (size_t i = 0; i < g.gl_pathc && n < cap; ++i)
+            snprintf(paths[n++], 1024, "%s", g.gl_pathv[i]);
+        globfree(&g);
+    }
+    return n;
+}
+
+/*
+ * Sweep resume: a sweep killed with SIGKILL once one case has finished and
+ * another has written its checkpoint, then rerun with --resume, gives the same
+ * sweep.csv and per-case fields.csv as an uninterrupted sweep; finished cases
+ * are not rerun (their result files are untouched); a corrupted case
+ * checkpoint makes that case fail with a message naming the problem.
+ */
+static void cli_sweep_resume(const char *dir)
+{
+    const char *opts = "sweep --engine dsmc --alpha 0.8 --lx 5 --delta 1:2:0.5 --t-max 600 "
+                       "--t-block 10 --ppc 10 --case-dirs";
+    char a[1024], b[1024], log[1024], args[4096], pa[2048], pb[2048];
+    snprintf(a, sizeof a, "%s/sweep-a", dir);
+    snprintf(b, sizeof b, "%s/sweep-b", dir);
+    snprintf(log, sizeof log, "%s/sweep.log", dir);
+    snprintf(args, sizeof args, "%s -o %s", opts, a);
+    vg_test_int(run_cli(args, log), 0, "sweep: uninterrupted sweep exits 0");
+
+    snprintf(args, sizeof args, "%s -o %s", opts, b);
+    pid_t pid = spawn(args, log);
+    char done[8][1024], ckpt[8][1024];
+    size_t n_done = 0, n_ckpt = 0;
+    int waited = 0, st = 0;
+    for (; waited < 120000; waited += 2) {
+        n_done = case_files(b, "result.vgck", done, 8);
+        n_ckpt = case_files(b, "case.vgck", ckpt, 8);
+        if (n_done >= 1 && n_ckpt >= 1)
+            break;
+        if (waitpid(pid, &st, WNOHANG) == pid) {
+            pid = -1;
+            break;
+        }
+        sleep_ms(2);
+    }
+    if (pid > 0) {
+        kill(pid, SIGKILL);
+        waitpid(pid, &st, 0);
+    }
+    vg_test(pid > 0 && WIFSIGNALED(st) && n_done >= 1 && n_ckpt >= 1 && n_done < 3,
+            "sweep: killed with %zu case(s) finished and %zu checkpointed (after %d ms)", n_done,
+            n_ckpt, waited);
+    struct stat before[8];
+    for (size_t i = 0; i < n_done; ++i)
+        stat(done[i], &before[i]);
+
+    snprintf(args, sizeof args, "%s --resume -o %s", opts, b);
+    vg_test_int(run_cli(args, log), 0, "sweep: resumed sweep exits 0");
+    snprintf(pa, sizeof pa, "%s/sweep.csv", a);
+    snprintf(pb, sizeof pb, "%s/sweep.csv", b);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "sweep: sweep.csv byte-identical");
+    char fa[8][1024], fb[8][1024];
+    size_t na = case_files(a, "fields.csv", fa, 8), nb = case_files(b, "fields.csv", fb, 8);
+    int same = na == 3 && nb == 3;
+    for (size_t i = 0; same && i < na; ++i)
+        same = same_file(fa[i], fb[i]);
+    vg_test(same, "sweep: fields.csv of every case byte-identical (%zu cases)", na);
+    int untouched = 1;
+    for (size_t i = 0; i < n_done; ++i) {
+        struct stat now;
+        untouched &= stat(done[i], &now) == 0 && now.st_ino == before[i].st_ino &&
+                     now.st_mtim.tv_sec == before[i].st_mtim.tv_sec &&
+                     now.st_mtim.tv_nsec == before[i].st_mtim.tv_nsec;
+    }
+    vg_test(untouched, "sweep: finished cases were not rerun (result files untouched)");
+
+    /* A corrupted case checkpoint: that case fails, naming the file and the problem. */
+    char c1[2048];
+    snprintf(c1, sizeof c1, "%s/cases/d1.500000_s0/result.vgck", b);
+    size_t n = 0;
+    unsigned char *img = slurp(c1, &n);
+    if (img && n > 80) {
+        char c2[2048];
+        snprintf(c2, sizeof c2, "%s/cases/d1.500000_s0/case.vgck", b);
+        img[n - 3] ^= 1;
+        FILE *fp = fopen(c2, "wb");
+        fwrite(img, 1, n, fp);
+        fclose(fp);
+        remove(c1);
+        snprintf(args, sizeof args, "%s --resume -o %s", opts, b);
+        vg_test_int(run_cli(args, log), 1, "sweep: corrupted case checkpoint: exit status 1");
+        size_t nl = 0;
+        unsigned char *msg = slurp(log, &nl);
+        vg_test(msg && strstr((char *)msg, "case.vgck") && strstr((char *)msg, "corrupted"),
+                "sweep: the message names the file and the problem");
+        free(msg);
+        size_t n2 = 0;
+        unsigned char *after = slurp(c2, &n2);
+        vg_test(after && n2 == n && !memcmp(after, img, n), "sweep: corrupted file left as it was");
+        free(after);
+    } else {
+        vg_test(0, "sweep: result file to corrupt");
+    }
+    free(img);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -329,5 +440,6 @@ int main(void)
     cli_kill_resume(dir, "md", md_opts, SIGKILL, "md SIGKILL");
     cli_kill_resume(dir, "md", md_opts, SIGTERM, "md SIGTERM");
     cli_resume_refusals(dir, "md", SIGKILL);
+    cli_sweep_resume(dir);
     return vg_test_summary("test_restart");
 }

@@ -64,6 +64,10 @@ typedef struct vg_sweep_case {
     size_t min_blocks; /**< Blocks required after the transient. Default 20. */
     double target_err; /**< Absolute target for f1_err (until_steady). Default 1e-3. */
     uint64_t seed;     /**< Seed of the case (derive one per case). Default 1. */
+    int resume;        /**< With a case directory: 1 = read back a finished case
+                            (dir/result.vgck) and continue an interrupted one (dir/case.vgck,
+                            written every 4 blocks) when the file holds this very case; 0 = start
+                            afresh. Default 0. Not a physical parameter. */
 } vg_sweep_case;
 
 /** Defaults as documented in ::vg_sweep_case. */

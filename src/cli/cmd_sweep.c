@@ -173,8 +173,13 @@ int cmd_sweep(int argc, char **argv)
         {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
         {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
-         "keep DIR/cases/d<Delta>_s<k>/ (fields.csv, blocks.csv, rhobar.csv)", CLI_ANY, 0, 0, NULL,
-         0},
+         "keep DIR/cases/d<Delta>_s<k>/ (fields.csv, blocks.csv, rhobar.csv; with checkpoints, "
+         "so that --resume can continue)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"resume", 0, CLI_FLAG, &c->resume, NULL,
+         "continue the sweep in -o DIR (run with --case-dirs and the same options): finished "
+         "cases are read back, interrupted ones continue from their checkpoint",
+         CLI_ANY, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
@@ -220,7 +225,17 @@ int cmd_sweep(int argc, char **argv)
     p.delta_max = delta.max;
     p.delta_step = delta.n > 1 ? delta.step : 1.0;
     p.dir = out;
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) return rc;
+    if (c->resume) {
+        /* The directory of an earlier run of the same sweep: its cases are reused. */
+        if (force) {
+            cli_error("--force and --resume exclude each other");
+            return VG_EXIT_USAGE;
+        }
+        p.case_dirs = 1;
+        if ((rc = cli_prepare_resume(out)) != VG_EXIT_OK) return rc;
+    } else if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) {
+        return rc;
+    }
     double xs = vg_sweep_case_xi(c);
     if (cli_sweep_write_runjson(out, &p, xs) != VG_OK) {
         cli_error("%s", vg_errmsg());

@@ -158,6 +158,9 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
     return st;
 }
 
+/* A case in a directory checkpoints every this many blocks (src/sweep/resume.c). */
+#define SWEEP_CKPT_BLOCKS 4
+
 vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_result *res)
 {
     if (!c || !res) return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
@@ -167,6 +170,12 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     double cpu0 = thread_cpu();
     vg_status st = check_case(c);
     if (st != VG_OK) return res->status = st;
+    if (dir && c->resume) {
+        /* Finished in an earlier run (same case, bit for bit): read back, not rerun. */
+        int found = 0;
+        if ((st = sweep_result_load(dir, c, res, &found)) != VG_OK) return res->status = st;
+        if (found) return res->status;
+    }
     sweep_engine *e = NULL;
     if ((st = sweep_engine_new(c, &e)) != VG_OK) return res->status = st;
     double lx, ly, lambda;
@@ -197,6 +206,21 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     double t = 0.0;
     size_t first = 0;
     int steady = 0;
+    if (dir && c->resume) {
+        /* Interrupted in an earlier run: continue from the case's checkpoint, bit for bit. */
+        sweep_blocks b = {0};
+        int found = 0;
+        st = sweep_case_load(dir, c, e, ord, blk, cnt, &b, &found);
+        if (b.raw) {
+            raw = b.raw;
+            cap_raw = b.cap_raw;
+            n_raw = b.n_raw;
+            raw_len = b.raw_len;
+            per_block = b.per_block;
+            t = b.t;
+        }
+        if (st != VG_OK) goto done;
+    }
     while (t + 0.5 * c->t_block <= c->t_max) {
         vg_sample_reset(blk);
         double ke = 0.0;
@@ -238,6 +262,10 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
                 (orr.f1_err <= c->target_err || orr.f1_abs >= 5.0 * orr.f1_err))
                 break;
         }
+        if (dir && nb % SWEEP_CKPT_BLOCKS == 0) {
+            sweep_blocks b = {t, raw, n_raw, cap_raw, raw_len, per_block};
+            if ((st = sweep_case_save(dir, c, e, ord, &b)) != VG_OK) goto done;
+        }
     }
     size_t nb = vg_order_n_blocks(ord);
     first = transient_blocks(ord, &steady);
@@ -263,6 +291,11 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         st = vg_sample_restore(acc, sum, raw_len, res->samples);
         free(sum);
         if (st == VG_OK) st = write_outputs(dir, c, ord, first, acc, lambda, mx, my, ly);
+    }
+    if (dir && st == VG_OK) {
+        res->cpu_seconds = thread_cpu() - cpu0;
+        res->status = VG_OK;
+        st = sweep_result_save(dir, c, res);
     }
 done:
     if (raw) {
