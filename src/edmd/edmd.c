@@ -478,6 +478,7 @@ static vg_status sync_all(vg_edmd *s)
     }
     s->t_base += t0;
     s->now = 0;
+    s->view -= t0;
     if (s->reorder) {
         vg_status rc = reorder(s);
         if (rc)
@@ -503,6 +504,8 @@ vg_status vg_edmd_step(vg_edmd *s)
         return VG_FAIL(VG_ESTATE, "no event left to process (all disks at rest)");
     if (t > s->now)
         s->now = t;
+    if (s->now > s->view)
+        s->view = s->now;
     s->st.events++;
     edmd_particle *p = &s->p[i];
     edmd_cold *pc = &s->c[i];
@@ -546,8 +549,8 @@ vg_status vg_edmd_run_until(vg_edmd *s, double t_abs)
             return rc;
     }
     double tl = t_abs - s->t_base;
-    if (tl > s->now)
-        s->now = tl;
+    if (tl > s->view)
+        s->view = tl; /* the dynamics clock stays at the last event */
     return VG_OK;
 }
 
@@ -753,6 +756,7 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
         cell_insert(s, i, cy * s->ncx + cx);
     }
     s->now = 0;
+    s->view = 0;
     if (s->reorder && (rc = reorder(s)) != VG_OK) {
         vg_edmd_free(s);
         return rc;
@@ -779,7 +783,7 @@ void vg_edmd_free(vg_edmd *s)
 
 /* --- queries --------------------------------------------------------------------------------- */
 
-double vg_edmd_time(const vg_edmd *s) { return s->t_base + s->now; }
+double vg_edmd_time(const vg_edmd *s) { return s->t_base + s->view; }
 size_t vg_edmd_n_particles(const vg_edmd *s) { return s->n; }
 const vg_edmd_config *vg_edmd_config_get(const vg_edmd *s) { return &s->cfg; }
 uint64_t vg_edmd_seed(const vg_edmd *s) { return s->cfg.seed; }
@@ -789,7 +793,7 @@ void vg_edmd_state(const vg_edmd *s, double *x, double *y, double *vx, double *v
 {
     for (uint32_t i = 0; i < s->n; ++i) {
         const edmd_particle *p = &s->p[i];
-        double dt = s->now - p->t;
+        double dt = s->view - p->t;
         double xi = p->x + p->vx * dt, yi = p->y + p->vy * dt;
         if (s->periodic) {
             xi -= s->lx * floor(xi / s->lx);
@@ -821,7 +825,7 @@ vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
     int ncx = (int)s->ncx, ncy = (int)s->ncy;
     for (uint32_t i = 0; i < s->n; ++i) {
         const edmd_particle *p = &s->p[i];
-        double dti = s->now - p->t;
+        double dti = s->view - p->t;
         double xi = p->x + p->vx * dti, yi = p->y + p->vy * dti;
         int cx = (int)(p->cell % s->ncx), cy = (int)(p->cell / s->ncx);
         for (int dy = -1; dy <= 1; ++dy)
@@ -835,7 +839,7 @@ vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
                     if (j <= i)
                         continue;
                     const edmd_particle *q = &s->p[j];
-                    double dtj = s->now - q->t;
+                    double dtj = s->view - q->t;
                     double rx = xi - (q->x + q->vx * dtj), ry = yi - (q->y + q->vy * dtj);
                     if (s->periodic) {
                         rx -= s->lx * nearbyint(rx / s->lx);
@@ -855,7 +859,7 @@ vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
         *min_dist = dmin;
     if (dmin < 1.0 - tol)
         return VG_FAIL(VG_EPHYS, "disks %u and %u overlap: centre distance %.12g sigma at t = %g",
-                       (unsigned)bi, (unsigned)bj, dmin, s->t_base + s->now);
+                       (unsigned)bi, (unsigned)bj, dmin, s->t_base + s->view);
     return VG_OK;
 }
 
@@ -865,6 +869,7 @@ vg_status vg_edmd_set_velocities(vg_edmd *s, const double *vx, const double *vy)
         if (!isfinite(vx[i]) || !isfinite(vy[i]))
             return VG_FAIL(VG_EINVAL, "velocity of disk %u is not finite", (unsigned)i);
     }
+    s->now = s->view; /* the new velocities hold from the current time on */
     for (uint32_t i = 0; i < s->n; ++i) {
         advance(s, &s->p[i]);
         s->p[i].vx = vx[i];
@@ -884,6 +889,7 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
             return VG_FAIL(VG_EINVAL, "disk %u at (%g, %g) is outside the allowed range", (unsigned)i, x[i],
                            y[i]);
     }
+    s->now = s->view;
     for (size_t c = 0; c < (size_t)s->ncx * s->ncy; ++c)
         s->head[c] = NONE;
     for (uint32_t i = 0; i < s->n; ++i) {
@@ -912,7 +918,7 @@ vg_status vg_edmd_check(const vg_edmd *s)
         const edmd_particle *p = &s->p[i];
         if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->vx) || !isfinite(p->vy) || !isfinite(p->t))
             return VG_FAIL(VG_EPHYS, "disk %u has a non-finite state", (unsigned)i);
-        double dt = s->now - p->t, x = p->x + p->vx * dt, y = p->y + p->vy * dt;
+        double dt = s->view - p->t, x = p->x + p->vx * dt, y = p->y + p->vy * dt;
         double tol = 1e-6;
         int out = s->periodic ? (x < -tol || x > s->lx + tol || y < -tol || y > s->ly + tol)
                               : (x < s->lo_x - tol || x > s->hi_x + tol || y < s->lo_y - tol || y > s->hi_y + tol);

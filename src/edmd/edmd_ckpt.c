@@ -10,7 +10,7 @@
 #define T_CFGD VG_CKPT_TAG('M', 'C', 'F', 'D') /* config doubles */
 #define T_CFGU VG_CKPT_TAG('M', 'C', 'F', 'U') /* config integers */
 #define T_GEOM VG_CKPT_TAG('M', 'G', 'E', 'O') /* n, cells, buckets, record sizes */
-#define T_CLK  VG_CKPT_TAG('M', 'C', 'L', 'K') /* now, t_base, calendar w, t0 */
+#define T_CLK  VG_CKPT_TAG('M', 'C', 'L', 'K') /* now, t_base, calendar w, t0, view */
 #define T_CNT  VG_CKPT_TAG('M', 'C', 'N', 'T') /* next_sync, calendar cur, n_heap, n_in_slots */
 #define T_STAT VG_CKPT_TAG('M', 'S', 'T', 'A') /* vg_edmd_stats, as u64 + doubles */
 #define T_STAD VG_CKPT_TAG('M', 'S', 'T', 'D')
@@ -22,7 +22,7 @@
 #define T_CHED VG_CKPT_TAG('M', 'C', 'H', 'D') /* calendar bucket heads */
 #define T_RNG  VG_CKPT_TAG('M', 'R', 'N', 'G') /* thermal-wall stream */
 
-enum { N_CFGD = 8, N_CFGU = 7, N_GEOM = 7, N_CLK = 4, N_CNT = 4, N_STAT = 7, N_STAD = 5 };
+enum { N_CFGD = 8, N_CFGU = 7, N_GEOM = 7, N_CLK = 5, N_CNT = 4, N_STAT = 7, N_STAD = 5 };
 
 vg_status vg_edmd_save_to(const vg_edmd *s, vg_ckpt_writer *w)
 {
@@ -35,7 +35,7 @@ vg_status vg_edmd_save_to(const vg_edmd *s, vg_ckpt_writer *w)
                                    c->sync_events, (uint64_t)(c->reorder + 1), (uint64_t)c->debug, c->seed};
     const uint64_t geom[N_GEOM] = {s->n, s->ncx, s->ncy, s->cal.nb, sizeof(edmd_particle), sizeof(edmd_cold),
                                    sizeof(cal_entry)};
-    const double clk[N_CLK] = {s->now, s->t_base, s->cal.w, s->cal.t0};
+    const double clk[N_CLK] = {s->now, s->t_base, s->cal.w, s->cal.t0, s->view};
     const uint64_t cnt[N_CNT] = {s->next_sync, s->cal.cur, s->cal.n_heap, s->cal.n_in_slots};
     const vg_edmd_stats *t = &s->st;
     const uint64_t stat[N_STAT] = {t->events, t->collisions, t->tc_collisions, t->wall_hits,
@@ -126,6 +126,7 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
     s->t_base = clk[1];
     s->cal.w = clk[2];
     s->cal.t0 = clk[3];
+    s->view = clk[4];
     s->next_sync = cnt[0];
     s->cal.cur = cnt[1];
     s->cal.n_heap = (uint32_t)cnt[2];

@@ -108,7 +108,8 @@ struct vg_edmd {
     int periodic;
     int reorder;           /* renumber in cell order at each sync */
     vg_cal cal;
-    double now;            /* local clock; absolute time = t_base + now */
+    double now;            /* dynamics clock: time of the last event (local; absolute = t_base + now) */
+    double view;           /* time that state queries report (>= now; set by run_until) */
     double t_base;
     uint64_t next_sync;
     vg_rng rng_wall;       /* thermal wall draws (stream 1) */
