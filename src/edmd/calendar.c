@@ -10,8 +10,9 @@ vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb)
     *c = (vg_cal){0};
     c->n = n;
     c->nb = nb ? nb : 1;
-    c->e = malloc((size_t)n * sizeof *c->e);
-    c->heap = malloc(((size_t)n + 1) * sizeof *c->heap);
+    /* Zeroed: checkpoints write these arrays whole, unused entries and padding included. */
+    c->e = calloc((size_t)n, sizeof *c->e);
+    c->heap = calloc((size_t)n + 1, sizeof *c->heap);
     c->head = malloc(((size_t)c->nb + 1) * sizeof *c->head);
     if (!c->e || !c->heap || !c->head) {
         vg_cal_clear(c);
