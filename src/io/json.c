@@ -7,9 +7,10 @@
 
 #include "vibrogas/io.h"
 
+/* Items at depth d are indented by d + 1 levels (the top-level object is depth 0). */
 static void indent(vg_json *j)
 {
-    for (int i = 0; i < j->depth; ++i)
+    for (int i = 0; i <= j->depth; ++i)
         fputs("  ", j->fp);
 }
 
@@ -97,7 +98,8 @@ void vg_json_close(vg_json *j)
     j->depth--;
     if (had) {
         fputc('\n', j->fp);
-        indent(j);
+        for (int i = 0; i <= j->depth; ++i)
+            fputs("  ", j->fp);
     }
     fputc(c, j->fp);
 }
