@@ -22,7 +22,7 @@ static double cpu_seconds(void)
 static void usage(void)
 {
     fprintf(stderr, "usage: bench_edmd --particles N --nu NU --alpha A --wall periodic|sawtooth "
-                    "--collisions C [--lx LX] [--cell L] [--warmup W] [--seed S] [--header]\n"
+                    "--collisions C [--lx LX] [--cell L] [--warmup W] [--sync EVENTS] [--seed S] [--header]\n"
                     "Elastic periodic: square box. Sawtooth: L_x = 100 sigma (0.01/nu) by default, so\n"
                     "that L_x/lambda_bar = 3.6 as in the paper's MD runs, L_y from N. The first W\n"
                     "collisions (default C/5) are not timed.\n");
@@ -31,7 +31,7 @@ static void usage(void)
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
-    double n = 1e4, nu = 0.01, alpha = 1.0, coll = 1e6, lx = 0, cell = 0, warm = -1;
+    double n = 1e4, nu = 0.01, alpha = 1.0, coll = 1e6, lx = 0, cell = 0, warm = -1, sync = 0;
     const char *wall = "periodic";
     unsigned long long seed = 1;
     int header = 0;
@@ -40,6 +40,7 @@ int main(int argc, char **argv)
                                        {"collisions", 1, 0, 'c'}, {"lx", 1, 0, 'x'},
                                        {"cell", 1, 0, 'l'},      {"warmup", 1, 0, 'W'},
                                        {"seed", 1, 0, 's'},      {"header", 0, 0, 'H'},
+                                       {"sync", 1, 0, 'S'},
                                        {"help", 0, 0, 'h'},      {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", lo, NULL)) != -1) {
@@ -54,6 +55,7 @@ int main(int argc, char **argv)
         case 'W': warm = atof(optarg); break;
         case 's': seed = strtoull(optarg, NULL, 10); break;
         case 'H': header = 1; break;
+        case 'S': sync = atof(optarg); break;
         default: usage(); return o == 'h' ? 0 : 2;
         }
     }
@@ -61,6 +63,7 @@ int main(int argc, char **argv)
     c.alpha = alpha;
     c.seed = seed;
     c.cell_size = cell;
+    c.sync_events = (uint64_t)sync;
     c.n_particles = (size_t)llround(n);
     double area = c.n_particles * 3.14159265358979323846 / (4.0 * nu);
     if (!strcmp(wall, "periodic")) {
