@@ -238,6 +238,24 @@ int main(void)
         vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "CLI: missing config file exits 2");
     }
 
+    /* Output-directory policy through an engine command: at start, before any work. */
+    {
+        char cmd[8192], out[4096];
+        const char *run = "dsmc --alpha 0.9 --lx 4 --ly 2 --ppc 5 --time 2 --seed 3 -q";
+        write_file("notadir", "x\n");
+        snprintf(cmd, sizeof cmd, "'%s' %s -o notadir/run 2>&1", VG_CLI, run);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 1, "CLI: unwritable output directory exits 1");
+        vg_test(strstr(out, "vibrogas: error: cannot create directory 'notadir/run'") != NULL,
+                "CLI: clear message at start: %s", out);
+        snprintf(cmd, sizeof cmd, "'%s' %s -o clirun 2>&1", VG_CLI, run);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "CLI: first run exits 0");
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "CLI: second run into it exits 2");
+        vg_test(strstr(out, "holds the results of a previous run") && strstr(out, "--force"),
+                "CLI: refusal names --force: %s", out);
+        snprintf(cmd, sizeof cmd, "'%s' %s -o clirun --force 2>&1", VG_CLI, run);
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "CLI: --force overwrites");
+    }
+
     /* The same reader on a string (the fuzzing entry point). */
     reset();
     const char text[] = "[dsmc]\nalpha=0.25\n";
