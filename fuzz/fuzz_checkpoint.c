@@ -30,17 +30,14 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 static void exercise(const uint8_t *data, size_t size)
 {
     vg_ckpt_reader *r = NULL;
-    if (vg_ckpt_reader_open_mem(data, size, "fuzz.vgck", 0, &r) != VG_OK)
-        return;
+    if (vg_ckpt_reader_open_mem(data, size, "fuzz.vgck", 0, &r) != VG_OK) return;
     for (size_t i = 0; i < vg_ckpt_reader_count(r); ++i) {
         uint32_t tag = vg_ckpt_reader_tag(r, i);
         const void *p;
         size_t n = 0;
-        if (vg_ckpt_find(r, tag, &p, &n) != VG_OK)
-            abort(); /* a listed tag must be found */
+        if (vg_ckpt_find(r, tag, &p, &n) != VG_OK) abort(); /* a listed tag must be found */
         const char *s;
-        if (vg_ckpt_get_str(r, tag, &s) == VG_OK && strlen(s) + 1 != n)
-            abort();
+        if (vg_ckpt_get_str(r, tag, &s) == VG_OK && strlen(s) + 1 != n) abort();
         char **strs = NULL;
         size_t ns = 0;
         if (vg_ckpt_get_strings(r, tag, &ns, &strs) == VG_OK) {
@@ -51,8 +48,7 @@ static void exercise(const uint8_t *data, size_t size)
         size_t nd = 0;
         if (vg_ckpt_count(r, tag, sizeof(double), &nd) == VG_OK && nd <= (1u << 20)) {
             double *d = malloc((nd ? nd : 1) * sizeof *d);
-            if (d && vg_ckpt_get_doubles(r, tag, d, nd) != VG_OK)
-                abort();
+            if (d && vg_ckpt_get_doubles(r, tag, d, nd) != VG_OK) abort();
             free(d);
         }
         vg_rng rng[4];
@@ -97,11 +93,9 @@ static void exercise(const uint8_t *data, size_t size)
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     exercise(data, size);
-    if (size < VG_CKPT_HEADER_SIZE)
-        return 0;
+    if (size < VG_CKPT_HEADER_SIZE) return 0;
     uint8_t *b = malloc(size);
-    if (!b)
-        return 0;
+    if (!b) return 0;
     memcpy(b, data, size);
     const uint32_t endian = 0x01020304u, version = VG_CKPT_FORMAT_VERSION,
                    hsize = VG_CKPT_HEADER_SIZE;

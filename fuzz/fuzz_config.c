@@ -25,15 +25,14 @@ static cli_opt opts[] = {
      0},
     {"lx", 0, CLI_DOUBLE, &lx, "L", "length", CLI_LO_OPEN, 0, 0, NULL, 0},
     {"xi", 0, CLI_DOUBLE, &xi, "X", "any", 0, 0, 0, NULL, 0},
-    {"particles", 'n', CLI_SIZE, &n_part, "N", "count", CLI_LO_CLOSED | CLI_HI_CLOSED, 1, 1e8,
-     NULL, 0},
+    {"particles", 'n', CLI_SIZE, &n_part, "N", "count", CLI_LO_CLOSED | CLI_HI_CLOSED, 1, 1e8, NULL,
+     0},
     {"seed", 's', CLI_U64, &seed, "S", "seed", 0, 0, 0, NULL, 0},
     {"out", 'o', CLI_STRING, &out_dir, "DIR", "output", 0, 0, 0, NULL, 0},
     {"resume", 0, CLI_STRING, &resume, "DIR", "resume", 0, 0, 0, NULL, 0},
     {"verbose", 'v', CLI_FLAG, &verbose, NULL, "chatty", 0, 0, 0, NULL, 0},
     {"wall", 'w', CLI_CHOICE, &wall, "KIND", "wall", 0, 0, 0, walls, 0},
-    {"grid", 'g', CLI_GRID, grid, "MX:MY", "grid", CLI_LO_CLOSED | CLI_HI_CLOSED, 1, 4096, NULL,
-     0},
+    {"grid", 'g', CLI_GRID, grid, "MX:MY", "grid", CLI_LO_CLOSED | CLI_HI_CLOSED, 1, 4096, NULL, 0},
     {"delta", 'd', CLI_RANGE, &range, "MIN:MAX:N", "range", CLI_LO_OPEN, 0, 0, NULL, 0},
     {"t", 't', CLI_STEPS, &steps, "MIN:MAX:STEP", "steps", CLI_LO_CLOSED, 0, 0, NULL, 0},
 };
@@ -71,14 +70,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             (void)cli_parse("dsmc", opts, N_OPTS, argc, argv);
             /* Consume every parsed value so that a dangling pointer shows up under ASan. */
             volatile size_t sink = 0;
-            if (out_dir)
-                sink += strlen(out_dir);
-            if (resume)
-                sink += strlen(resume);
-            if (range.n)
-                sink += (size_t)(cli_range_at(&range, range.n - 1) != 0);
-            if (steps.n)
-                sink += (size_t)(cli_range_at(&steps, steps.n - 1) != 0);
+            if (out_dir) sink += strlen(out_dir);
+            if (resume) sink += strlen(resume);
+            if (range.n) sink += (size_t)(cli_range_at(&range, range.n - 1) != 0);
+            if (steps.n) sink += (size_t)(cli_range_at(&steps, steps.n - 1) != 0);
             (void)sink;
         }
         free(words);

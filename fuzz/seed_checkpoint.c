@@ -51,8 +51,7 @@ int main(int argc, char **argv)
     /* 2: no records at all. */
     vg_io_join(path, sizeof path, argv[1], "empty.vgck");
     bad |= vg_ckpt_writer_open(path, VG_CKPT_TAG('E', 'D', 'M', 'D'), &w) != VG_OK;
-    if (!bad)
-        bad |= vg_ckpt_writer_commit(w) != VG_OK;
+    if (!bad) bad |= vg_ckpt_writer_commit(w) != VG_OK;
     /* 3: one record of each size class 0..9 bytes (padding). */
     vg_io_join(path, sizeof path, argv[1], "padding.vgck");
     bad |= vg_ckpt_writer_open(path, VG_CKPT_TAG('S', 'W', 'E', 'P'), &w) != VG_OK;
@@ -61,7 +60,6 @@ int main(int argc, char **argv)
             vg_ckpt_add(w, VG_CKPT_TAG('P', 'A', 'D', '0' + k), "0123456789", (size_t)k);
         bad |= vg_ckpt_writer_commit(w) != VG_OK;
     }
-    if (bad)
-        fprintf(stderr, "seed_checkpoint: %s\n", vg_errmsg());
+    if (bad) fprintf(stderr, "seed_checkpoint: %s\n", vg_errmsg());
     return bad;
 }

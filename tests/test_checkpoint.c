@@ -28,8 +28,7 @@ enum { NPOS = 37, NRNG = 5 };
 static unsigned char *slurp(const char *path, size_t *n)
 {
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     fseek(fp, 0, SEEK_END);
     long len = ftell(fp);
     fseek(fp, 0, SEEK_SET);
@@ -94,8 +93,7 @@ static void count_log(vg_log_level level, const char *msg, void *ud)
 {
     (void)msg;
     (void)ud;
-    if (level == VG_LOG_WARN)
-        n_warnings++;
+    if (level == VG_LOG_WARN) n_warnings++;
 }
 
 int main(void)
@@ -103,8 +101,7 @@ int main(void)
     gsl_set_error_handler_off();
     const char *dir = vg_test_tmpdir("checkpoint");
     vg_test(dir != NULL, "temporary directory");
-    if (!dir)
-        return vg_test_summary("test_checkpoint");
+    if (!dir) return vg_test_summary("test_checkpoint");
     char path[4096], bad[4096];
     vg_io_join(path, sizeof path, dir, "checkpoint.vgck");
     vg_io_join(bad, sizeof bad, dir, "bad.vgck");
@@ -213,8 +210,7 @@ int main(void)
         vg_test_int(vg_ckpt_get_sample(r, T_SAMP, samp2), VG_OK, "sampler restored");
         size_t l1, l2;
         const double *s1 = vg_sample_raw(samp, &l1), *s2 = vg_sample_raw(samp2, &l2);
-        vg_test(l1 == l2 && memcmp(s1, s2, l1 * sizeof *s1) == 0 &&
-                    vg_sample_snapshots(samp2) == 2,
+        vg_test(l1 == l2 && memcmp(s1, s2, l1 * sizeof *s1) == 0 && vg_sample_snapshots(samp2) == 2,
                 "sampler sums and snapshot count identical");
         vg_test_int(vg_ckpt_get_series(r, T_SER, ser2), VG_OK, "series restored");
         ok = vg_series_length(ser2) == 11;
@@ -313,11 +309,11 @@ int main(void)
         memcpy(img, good, n);
         img[k] ^= (unsigned char)(1u << (k % 8));
         vg_status rc = vg_ckpt_reader_open_mem(img, n, "mem", KIND_A, &r);
-        const char *want = k < 4     ? "not a vibrogas checkpoint"
-                           : k < 8   ? "endianness"
-                           : k < 12  ? "format version"
-                           : k < 64  ? "header checksum mismatch"
-                                     : "(checksum mismatch)";
+        const char *want = k < 4    ? "not a vibrogas checkpoint"
+                           : k < 8  ? "endianness"
+                           : k < 12 ? "format version"
+                           : k < 64 ? "header checksum mismatch"
+                                    : "(checksum mismatch)";
         if (rc != VG_EFORMAT || !strstr(vg_errmsg(), want)) {
             all = 0;
             printf("bit flip at %zu: %s\n", k, vg_errmsg());

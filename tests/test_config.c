@@ -87,10 +87,8 @@ static int parse(const char *line)
     int lines = 0;
     for (char *p = errbuf; *p; ++p)
         lines += *p == '\n';
-    if (nl && nl[1] == '\0')
-        *nl = '\0';
-    if (lines > 1)
-        printf("more than one error line: %s\n", errbuf);
+    if (nl && nl[1] == '\0') *nl = '\0';
+    if (lines > 1) printf("more than one error line: %s\n", errbuf);
     return rc;
 }
 
@@ -108,14 +106,12 @@ int main(void)
     gsl_set_error_handler_off();
     const char *tmp = vg_test_tmpdir("config");
     vg_test(tmp != NULL, "temporary directory");
-    if (!tmp)
-        return vg_test_summary("test_config");
+    if (!tmp) return vg_test_summary("test_config");
     char dir[4096], ini[4096];
     snprintf(dir, sizeof dir, "%s", tmp);
     vg_io_join(errpath, sizeof errpath, dir, "stderr.txt");
     vg_io_join(ini, sizeof ini, dir, "run.ini");
-    if (chdir(dir) != 0)
-        return vg_test_summary("test_config");
+    if (chdir(dir) != 0) return vg_test_summary("test_config");
 
     /* Command line only: domain errors keep their documented form. */
     vg_test_int(parse("--alpha 1.5"), CLI_PARSE_ERROR, "alpha 1.5 rejected");
@@ -177,8 +173,7 @@ int main(void)
             "type error message: %s", errbuf);
     write_file("run.ini", "alpha = 0.5\nthis line has no equals sign\n");
     vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "syntax error rejected");
-    vg_test(strstr(errbuf, "run.ini:2: syntax error") != NULL, "syntax error message: %s",
-            errbuf);
+    vg_test(strstr(errbuf, "run.ini:2: syntax error") != NULL, "syntax error message: %s", errbuf);
     write_file("run.ini", "alpha = 0.5\n[dsmc]\nalpha = 0.6\n");
     vg_test_int(parse("--config run.ini"), CLI_PARSE_ERROR, "duplicate key rejected");
     vg_test(strstr(errbuf, "run.ini:3: key 'alpha' set twice (first on line 1)") != NULL,
@@ -244,7 +239,8 @@ int main(void)
         const char *run = "dsmc --alpha 0.9 --lx 4 --ly 2 --ppc 5 --time 2 --seed 3 -q";
         write_file("notadir", "x\n");
         snprintf(cmd, sizeof cmd, "'%s' %s -o notadir/run 2>&1", VG_CLI, run);
-        vg_test_int(vg_test_run(cmd, out, sizeof out), 1, "CLI: unwritable output directory exits 1");
+        vg_test_int(vg_test_run(cmd, out, sizeof out), 1,
+                    "CLI: unwritable output directory exits 1");
         vg_test(strstr(out, "vibrogas: error: cannot create directory 'notadir/run'") != NULL,
                 "CLI: clear message at start: %s", out);
         snprintf(cmd, sizeof cmd, "'%s' %s -o clirun 2>&1", VG_CLI, run);
@@ -324,8 +320,9 @@ int main(void)
         char *av[] = {a0, a1, a2, a3, a4, NULL};
         vg_ckpt_reader *rd = NULL;
         vg_test_int(cli_parse("dsmc", ropts, nr, 5, av), CLI_PARSE_OK, "run options parse");
-        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 5, av, &outd, VG_CKPT_TAG('T', 'E', 'S',
-                    'T'), may_change, &rd), VG_EXIT_OK, "fresh run starts");
+        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 5, av, &outd,
+                                  VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
+                    VG_EXIT_OK, "fresh run starts");
         vg_test(rd == NULL && vg_io_exists("rc"), "fresh: no reader, directory made");
         vg_test(!cli_run_due(&run, 0.49) && cli_run_due(&run, 0.5) && !cli_run_due(&run, 0.7) &&
                     cli_run_due(&run, 1.2) && !cli_run_due(&run, 1.4),
@@ -368,8 +365,7 @@ int main(void)
         fp = fopen("rc/checkpoint.vgck", "rb");
         char before[4096], after[4096];
         size_t nb = fp ? fread(before, 1, sizeof before, fp) : 0;
-        if (fp)
-            fclose(fp);
+        if (fp) fclose(fp);
         memset(&run, 0, sizeof run);
         for (size_t i = 0; i < nr; ++i)
             ropts[i].seen = 0;
@@ -379,8 +375,7 @@ int main(void)
                     VG_EXIT_RUNTIME, "corrupted checkpoint: exit status 1");
         fp = fopen("rc/checkpoint.vgck", "rb");
         size_t na = fp ? fread(after, 1, sizeof after, fp) : 0;
-        if (fp)
-            fclose(fp);
+        if (fp) fclose(fp);
         vg_test(rd == NULL && nb > 64 && na == nb && !memcmp(before, after, nb),
                 "corrupted checkpoint left as it was");
     }
@@ -397,8 +392,7 @@ int main(void)
         int ok = cli_interrupted() == 0;
         raise(SIGTERM);
         ok = ok && cli_interrupted() == SIGTERM;
-        if (!ok)
-            _exit(3);
+        if (!ok) _exit(3);
         raise(SIGTERM);
         _exit(4); /* not reached if the second signal killed */
     }

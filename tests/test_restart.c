@@ -8,6 +8,7 @@
  */
 #include <glob.h>
 #include <signal.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,7 +16,6 @@
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-#include <stdint.h>
 
 #include "dsmc/dsmc_impl.h"
 #include "vg_test.h"
@@ -26,8 +26,7 @@ static unsigned char *slurp(const char *path, size_t *n)
 {
     FILE *fp = fopen(path, "rb");
     *n = 0;
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     fseek(fp, 0, SEEK_END);
     long len = ftell(fp);
     fseek(fp, 0, SEEK_SET);
@@ -64,8 +63,7 @@ static int dsmc_same(const vg_dsmc *a, const vg_dsmc *b)
     vg_dsmc_particles(a, &pa[0], &pa[1], &pa[2], &pa[3]);
     vg_dsmc_particles(b, &pb[0], &pb[1], &pb[2], &pb[3]);
     for (int k = 0; k < 4; ++k)
-        if (memcmp(pa[k], pb[k], n * sizeof(double)))
-            return 0;
+        if (memcmp(pa[k], pb[k], n * sizeof(double))) return 0;
     return memcmp(a->gmax, b->gmax, a->nc * sizeof(double)) == 0 &&
            memcmp(a->rem, b->rem, a->nc * sizeof(double)) == 0 &&
            memcmp(a->start, b->start, (a->nc + 1) * sizeof(uint32_t)) == 0;
@@ -88,8 +86,7 @@ static void dsmc_library_restart(const char *dir, vg_wall_kind kind, const char 
     vg_dsmc *a = NULL, *b = NULL, *c = NULL;
     vg_test_int(vg_dsmc_new(&cfg, &a), VG_OK, "%s: run A created", what);
     vg_dsmc_new(&cfg, &b);
-    if (!a || !b)
-        return;
+    if (!a || !b) return;
     for (int i = 0; i < 2 * n_steps; ++i)
         vg_dsmc_step(a);
     for (int i = 0; i < n_steps; ++i)
@@ -146,8 +143,7 @@ static int run_cli(const char *args, const char *log)
 {
     int st = 0;
     pid_t pid = spawn(args, log);
-    if (pid < 0 || waitpid(pid, &st, 0) != pid)
-        return -1;
+    if (pid < 0 || waitpid(pid, &st, 0) != pid) return -1;
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
@@ -301,8 +297,7 @@ static void cli_sweep_resume(const char *dir)
     for (; waited < 120000; waited += 2) {
         n_done = case_files(b, "result.vgck", done, 8);
         n_ckpt = case_files(b, "case.vgck", ckpt, 8);
-        if (n_done >= 1 && n_ckpt >= 1)
-            break;
+        if (n_done >= 1 && n_ckpt >= 1) break;
         if (waitpid(pid, &st, WNOHANG) == pid) {
             pid = -1;
             break;
@@ -375,8 +370,7 @@ int main(void)
     gsl_set_error_handler_off();
     const char *tmp = vg_test_tmpdir("restart");
     vg_test(tmp != NULL, "temporary directory");
-    if (!tmp)
-        return vg_test_summary("test_restart");
+    if (!tmp) return vg_test_summary("test_restart");
     char dir[512];
     snprintf(dir, sizeof dir, "%s", tmp);
 

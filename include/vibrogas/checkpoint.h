@@ -56,8 +56,8 @@ extern "C" {
  * Four-character code as a uint32 whose bytes in memory (and in the file) on a
  * little-endian machine spell a, b, c, d: VG_CKPT_TAG('P','A','R','T').
  */
-#define VG_CKPT_TAG(a, b, c, d)                                                                  \
-    ((uint32_t)(unsigned char)(a) | ((uint32_t)(unsigned char)(b) << 8) |                        \
+#define VG_CKPT_TAG(a, b, c, d)                                                                    \
+    ((uint32_t)(unsigned char)(a) | ((uint32_t)(unsigned char)(b) << 8) |                          \
      ((uint32_t)(unsigned char)(c) << 16) | ((uint32_t)(unsigned char)(d) << 24))
 
 /** Writes the printable form of @p tag ("PART", non-printable bytes as '?') into buf[5]. */

@@ -17,15 +17,15 @@ void cli_warn(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 /* Option value types. */
 typedef enum cli_opt_type {
-    CLI_DOUBLE,  /* double *dest */
-    CLI_SIZE,    /* size_t *dest (non-negative integer) */
-    CLI_U64,     /* uint64_t *dest (seeds) */
-    CLI_STRING,  /* const char **dest (points into argv or config storage) */
-    CLI_CHOICE,  /* int *dest: index into choices[] */
-    CLI_FLAG,    /* int *dest set to 1 */
-    CLI_RANGE,   /* cli_range *dest: "X" or "MIN:MAX:N" (N points, N >= 1) */
-    CLI_STEPS,   /* cli_range *dest: "X" or "MIN:MAX:STEP" (step > 0) */
-    CLI_GRID     /* size_t dest[2]: "MX:MY" */
+    CLI_DOUBLE, /* double *dest */
+    CLI_SIZE,   /* size_t *dest (non-negative integer) */
+    CLI_U64,    /* uint64_t *dest (seeds) */
+    CLI_STRING, /* const char **dest (points into argv or config storage) */
+    CLI_CHOICE, /* int *dest: index into choices[] */
+    CLI_FLAG,   /* int *dest set to 1 */
+    CLI_RANGE,  /* cli_range *dest: "X" or "MIN:MAX:N" (N points, N >= 1) */
+    CLI_STEPS,  /* cli_range *dest: "X" or "MIN:MAX:STEP" (step > 0) */
+    CLI_GRID    /* size_t dest[2]: "MX:MY" */
 } cli_opt_type;
 
 /* Domain of numeric options, checked on the value (and both ends of a range). */
@@ -47,16 +47,16 @@ typedef struct cli_range {
 double cli_range_at(const cli_range *r, size_t i);
 
 typedef struct cli_opt {
-    const char *name;            /* long option name without "--" (also the INI key) */
-    int short_name;              /* single-letter alias, 0 for none */
+    const char *name; /* long option name without "--" (also the INI key) */
+    int short_name;   /* single-letter alias, 0 for none */
     cli_opt_type type;
-    void *dest;                  /* where the parsed value goes */
-    const char *metavar;         /* e.g. "A" or "MIN:MAX:N"; NULL for flags */
-    const char *help;            /* one line */
-    unsigned bounds;             /* CLI_LO_* | CLI_HI_* */
-    double lo, hi;               /* bounds of the domain */
-    const char *const *choices;  /* CLI_CHOICE: NULL-terminated names */
-    int seen;                    /* set to 1 by the parser when the option was given */
+    void *dest;                 /* where the parsed value goes */
+    const char *metavar;        /* e.g. "A" or "MIN:MAX:N"; NULL for flags */
+    const char *help;           /* one line */
+    unsigned bounds;            /* CLI_LO_* | CLI_HI_* */
+    double lo, hi;              /* bounds of the domain */
+    const char *const *choices; /* CLI_CHOICE: NULL-terminated names */
+    int seen;                   /* set to 1 by the parser when the option was given */
 } cli_opt;
 
 /* Result of cli_parse. */
@@ -165,7 +165,17 @@ typedef struct cli_run {
 } cli_run;
 
 /* Table entries for --checkpoint-every, --resume and --force. */
-#define CLI_RUN_OPTS(r)                                                                               {"checkpoint-every", 0, CLI_DOUBLE, &(r)->checkpoint_every, "T",                                 "write DIR/checkpoint.vgck every T of simulated time and on SIGINT/SIGTERM (0: signals "        "only)",                                                                                         CLI_LO_CLOSED, 0, 0, NULL, 0},                                                                      {"resume", 0, CLI_STRING, &(r)->resume, "DIR",                                                   "continue the run in DIR from DIR/checkpoint.vgck (its options are reused)", 0, 0, 0,           NULL, 0},                                                                                       {"force", 0, CLI_FLAG, &(r)->force, NULL,                                                        "overwrite the results of a previous run in the output directory", 0, 0, 0, NULL, 0}
+/* clang-format off */
+#define CLI_RUN_OPTS(r)                                                                           \
+    {"checkpoint-every", 0, CLI_DOUBLE, &(r)->checkpoint_every, "T",                              \
+     "write DIR/checkpoint.vgck every T of simulated time and on SIGINT/SIGTERM (0: signals only)", \
+     CLI_LO_CLOSED, 0, 0, NULL, 0},                                                               \
+    {"resume", 0, CLI_STRING, &(r)->resume, "DIR",                                                \
+     "continue the run in DIR from DIR/checkpoint.vgck (its options are reused)",                 \
+     CLI_ANY, 0, 0, NULL, 0},                                                                     \
+    {"force", 0, CLI_FLAG, &(r)->force, NULL,                                                     \
+     "overwrite the results of a previous run in the output directory", CLI_ANY, 0, 0, NULL, 0}
+/* clang-format on */
 
 /*
  * Resolves a fresh or resumed run after cli_parse(). Fresh: applies the

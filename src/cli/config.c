@@ -34,8 +34,7 @@ int cli_keep(void *block)
     if (n_store == cap_store) {
         size_t cap = cap_store ? 2 * cap_store : 16;
         char **p = realloc(store, cap * sizeof *p);
-        if (!p)
-            return -1;
+        if (!p) return -1;
         store = p;
         cap_store = cap;
     }
@@ -47,8 +46,7 @@ static char *store_copy(const char *s)
 {
     size_t len = strlen(s);
     char *c = malloc(len + 1);
-    if (!c)
-        return NULL;
+    if (!c) return NULL;
     memcpy(c, s, len + 1);
     if (cli_keep(c) != 0) {
         free(c);
@@ -59,12 +57,12 @@ static char *store_copy(const char *s)
 
 /* The input, read line by line so that errors can name the line. */
 typedef struct cfg_input {
-    FILE *fp;          /* file input, or */
-    const char *text;  /* string input (may contain NUL only at its end) */
+    FILE *fp;         /* file input, or */
+    const char *text; /* string input (may contain NUL only at its end) */
     size_t len, pos;
-    int line;          /* number of the line last handed to inih (1-based) */
-    int too_long;      /* a line did not fit inih's buffer */
-    int section_line;  /* line of the last "[section]" header */
+    int line;         /* number of the line last handed to inih (1-based) */
+    int too_long;     /* a line did not fit inih's buffer */
+    int section_line; /* line of the last "[section]" header */
 } cfg_input;
 
 typedef struct cfg_state {
@@ -73,20 +71,18 @@ typedef struct cfg_state {
     size_t n_opts;
     const char *name; /* file name for messages */
     cfg_input *in;
-    int *key_line;    /* line where each option was set, 0 if not yet */
-    int failed;       /* an error was reported */
+    int *key_line; /* line where each option was set, 0 if not yet */
+    int failed;    /* an error was reported */
 } cfg_state;
 
 /* inih reader: one line per call (like fgets), counting lines. */
 static char *cfg_reader(char *buf, int num, void *stream)
 {
     cfg_input *in = stream;
-    if (in->too_long || num < 2)
-        return NULL;
+    if (in->too_long || num < 2) return NULL;
     size_t cap = (size_t)num - 1, k = 0;
     if (in->fp) {
-        if (!fgets(buf, num, in->fp))
-            return NULL;
+        if (!fgets(buf, num, in->fp)) return NULL;
         k = strlen(buf);
         /* A line filling the buffer without its newline is longer than inih accepts. */
         if (k == cap && buf[k - 1] != '\n' && !feof(in->fp)) {
@@ -98,15 +94,12 @@ static char *cfg_reader(char *buf, int num, void *stream)
             }
         }
     } else {
-        if (in->pos >= in->len)
-            return NULL;
+        if (in->pos >= in->len) return NULL;
         while (k < cap && in->pos < in->len) {
             char c = in->text[in->pos++];
-            if (c == '\0')
-                c = ' '; /* an embedded NUL would end the line early: treat as a blank */
+            if (c == '\0') c = ' '; /* an embedded NUL would end the line early: treat as a blank */
             buf[k++] = c;
-            if (c == '\n')
-                break;
+            if (c == '\n') break;
         }
         buf[k] = '\0';
         if (k == cap && buf[k - 1] != '\n' && in->pos < in->len) {
@@ -119,28 +112,24 @@ static char *cfg_reader(char *buf, int num, void *stream)
     const char *p = buf;
     while (*p == ' ' || *p == '\t')
         ++p;
-    if (*p == '[')
-        in->section_line = in->line;
+    if (*p == '[') in->section_line = in->line;
     return buf;
 }
 
 static int section_known(const char *section)
 {
     for (int i = 0; known_commands[i]; ++i)
-        if (!strcmp(section, known_commands[i]))
-            return 1;
+        if (!strcmp(section, known_commands[i])) return 1;
     return 0;
 }
 
 static int cfg_handler(void *user, const char *section, const char *key, const char *value)
 {
     cfg_state *st = user;
-    if (st->failed)
-        return 1; /* only the first error is reported */
+    if (st->failed) return 1; /* only the first error is reported */
     const int line = st->in->line;
     if (section[0] != '\0' && strcmp(section, st->command) != 0) {
-        if (section_known(section))
-            return 1; /* another command's section */
+        if (section_known(section)) return 1; /* another command's section */
         cli_error("%s:%d: unknown section [%s] (expected [%s] or none)", st->name,
                   st->in->section_line ? st->in->section_line : line, section, st->command);
         st->failed = 1;
@@ -221,11 +210,9 @@ static int cfg_run(const char *command, cli_opt *opts, size_t n_opts, cfg_input 
     }
     int rc = ini_parse_stream(cfg_reader, in, cfg_handler, &st);
     free(st.key_line);
-    if (st.failed)
-        return -1;
+    if (st.failed) return -1;
     if (in->too_long) {
-        cli_error("%s:%d: line too long (at most %d characters)", name, in->line,
-                  INI_MAX_LINE - 2);
+        cli_error("%s:%d: line too long (at most %d characters)", name, in->line, INI_MAX_LINE - 2);
         return -1;
     }
     if (rc == -2) {

@@ -31,20 +31,16 @@ void cli_warn(const char *fmt, ...)
 
 double cli_range_at(const cli_range *r, size_t i)
 {
-    if (r->n <= 1)
-        return r->min;
-    if (r->step > 0.0)
-        return r->min + (double)i * r->step;
-    if (i + 1 == r->n)
-        return r->max; /* exact end point */
+    if (r->n <= 1) return r->min;
+    if (r->step > 0.0) return r->min + (double)i * r->step;
+    if (i + 1 == r->n) return r->max; /* exact end point */
     return r->min + (r->max - r->min) * (double)i / (double)(r->n - 1);
 }
 
 cli_opt *cli_find(cli_opt *opts, size_t n_opts, const char *name)
 {
     for (size_t i = 0; i < n_opts; ++i)
-        if (!strcmp(opts[i].name, name))
-            return &opts[i];
+        if (!strcmp(opts[i].name, name)) return &opts[i];
     return NULL;
 }
 
@@ -52,46 +48,36 @@ cli_opt *cli_find(cli_opt *opts, size_t n_opts, const char *name)
 static void domain_text(const cli_opt *o, char *buf, size_t cap)
 {
     char lo[32] = "-inf", hi[32] = "inf";
-    if (o->bounds & (CLI_LO_OPEN | CLI_LO_CLOSED))
-        snprintf(lo, sizeof lo, "%g", o->lo);
-    if (o->bounds & (CLI_HI_OPEN | CLI_HI_CLOSED))
-        snprintf(hi, sizeof hi, "%g", o->hi);
+    if (o->bounds & (CLI_LO_OPEN | CLI_LO_CLOSED)) snprintf(lo, sizeof lo, "%g", o->lo);
+    if (o->bounds & (CLI_HI_OPEN | CLI_HI_CLOSED)) snprintf(hi, sizeof hi, "%g", o->hi);
     snprintf(buf, cap, "%c%s, %s%c", (o->bounds & CLI_LO_CLOSED) ? '[' : '(', lo, hi,
              (o->bounds & CLI_HI_CLOSED) ? ']' : ')');
 }
 
 static int in_domain(const cli_opt *o, double v)
 {
-    if (!isfinite(v))
-        return 0;
-    if ((o->bounds & CLI_LO_OPEN) && !(v > o->lo))
-        return 0;
-    if ((o->bounds & CLI_LO_CLOSED) && !(v >= o->lo))
-        return 0;
-    if ((o->bounds & CLI_HI_OPEN) && !(v < o->hi))
-        return 0;
-    if ((o->bounds & CLI_HI_CLOSED) && !(v <= o->hi))
-        return 0;
+    if (!isfinite(v)) return 0;
+    if ((o->bounds & CLI_LO_OPEN) && !(v > o->lo)) return 0;
+    if ((o->bounds & CLI_LO_CLOSED) && !(v >= o->lo)) return 0;
+    if ((o->bounds & CLI_HI_OPEN) && !(v < o->hi)) return 0;
+    if ((o->bounds & CLI_HI_CLOSED) && !(v <= o->hi)) return 0;
     return 1;
 }
 
 static int parse_double(const char *s, double *out)
 {
-    if (!s || !*s)
-        return 0;
+    if (!s || !*s) return 0;
     char *end = NULL;
     errno = 0;
     double v = strtod(s, &end);
-    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
-        return 0;
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) return 0;
     *out = v;
     return 1;
 }
 
 static int parse_size(const char *s, size_t *out)
 {
-    if (!s || !*s)
-        return 0;
+    if (!s || !*s) return 0;
     /* Accept plain integers and exact floating forms such as 1e6. */
     char *end = NULL;
     errno = 0;
@@ -101,16 +87,14 @@ static int parse_size(const char *s, size_t *out)
         return v <= (unsigned long long)SIZE_MAX;
     }
     double d;
-    if (!parse_double(s, &d) || d < 0 || d > 9.007199254740992e15 || d != floor(d))
-        return 0;
+    if (!parse_double(s, &d) || d < 0 || d > 9.007199254740992e15 || d != floor(d)) return 0;
     *out = (size_t)d;
     return 1;
 }
 
 static int check_value(const cli_opt *o, double v, const char *origin, const char *text)
 {
-    if (in_domain(o, v))
-        return 1;
+    if (in_domain(o, v)) return 1;
     char dom[96];
     domain_text(o, dom, sizeof dom);
     cli_error("%s must be in %s, got %s", origin, dom, text);
@@ -125,13 +109,11 @@ static int split_colon(const char *value, char parts[3][64])
     for (;;) {
         const char *q = strchr(p, ':');
         size_t len = q ? (size_t)(q - p) : strlen(p);
-        if (n >= 3 || len >= 64)
-            return -1;
+        if (n >= 3 || len >= 64) return -1;
         memcpy(parts[n], p, len);
         parts[n][len] = '\0';
         n++;
-        if (!q)
-            break;
+        if (!q) break;
         p = q + 1;
     }
     return n;
@@ -156,8 +138,7 @@ int cli_set(cli_opt *o, const char *value, const char *origin)
             cli_error("%s expects a number, got '%s'", origin, value ? value : "");
             return -1;
         }
-        if (!check_value(o, v, origin, value))
-            return -1;
+        if (!check_value(o, v, origin, value)) return -1;
         *(double *)o->dest = v;
         break;
     }
@@ -167,8 +148,7 @@ int cli_set(cli_opt *o, const char *value, const char *origin)
             cli_error("%s expects a non-negative integer, got '%s'", origin, value ? value : "");
             return -1;
         }
-        if (!check_value(o, (double)v, origin, value))
-            return -1;
+        if (!check_value(o, (double)v, origin, value)) return -1;
         *(size_t *)o->dest = v;
         break;
     }
@@ -308,8 +288,7 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
         lo[i].val = 256 + (int)i;
         if (opts[i].short_name && ns + 3 < sizeof shorts) {
             shorts[ns++] = (char)opts[i].short_name;
-            if (opts[i].type != CLI_FLAG)
-                shorts[ns++] = ':';
+            if (opts[i].type != CLI_FLAG) shorts[ns++] = ':';
         }
     }
     shorts[ns] = '\0';
@@ -352,8 +331,7 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
             o = &opts[c - 256];
         else if (c != '?' && c != ':')
             for (size_t i = 0; i < n_opts; ++i)
-                if (opts[i].short_name == c)
-                    o = &opts[i];
+                if (opts[i].short_name == c) o = &opts[i];
         if (!o) {
             const char *bad = argv[optind - 1];
             if (c == ':' || (optopt && strchr(shorts, optopt) && optopt != '?'))
@@ -380,8 +358,7 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
     for (size_t i = 0; rc == CLI_PARSE_OK && i < n_args; ++i) {
         char origin[80];
         snprintf(origin, sizeof origin, "--%s", args[i].opt->name);
-        if (cli_set(args[i].opt, args[i].value, origin) != 0)
-            rc = CLI_PARSE_ERROR;
+        if (cli_set(args[i].opt, args[i].value, origin) != 0) rc = CLI_PARSE_ERROR;
     }
     free(args);
     free(lo);

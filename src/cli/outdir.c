@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Output-directory policy: never overwrite a previous run unless asked; fail early if unwritable. */
+/* Output-directory policy: never overwrite a previous run unless asked; fail early if unwritable.
+ */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>

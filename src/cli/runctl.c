@@ -10,7 +10,7 @@
 #include "cli.h"
 #include "vibrogas/io.h"
 
-#define TAG_ARGV VG_CKPT_TAG('A', 'R', 'G', 'V')
+#define TAG_ARGV  VG_CKPT_TAG('A', 'R', 'G', 'V')
 #define CKPT_NAME "checkpoint.vgck"
 
 static int skip_in_dump(const char *name)
@@ -23,14 +23,12 @@ static int format_value(const cli_opt *o, char *buf, size_t cap)
 {
     switch (o->type) {
     case CLI_FLAG:
-        if (!*(const int *)o->dest)
-            return 0;
+        if (!*(const int *)o->dest) return 0;
         buf[0] = '\0';
         return 1;
     case CLI_STRING: {
         const char *s = *(const char *const *)o->dest;
-        if (!s)
-            return 0;
+        if (!s) return 0;
         return snprintf(buf, cap, "%s", s) < (int)cap;
     }
     case CLI_DOUBLE:
@@ -77,8 +75,7 @@ char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n)
         count++;
     }
     char **v = malloc((count + 1) * sizeof *v + total + 1);
-    if (!v)
-        return NULL;
+    if (!v) return NULL;
     char *p = (char *)(v + count + 1);
     size_t k = 0;
     for (size_t i = 0; i < n_opts; ++i) {
@@ -98,8 +95,7 @@ char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n)
 static int in_list(const char *name, const char *const *list)
 {
     for (size_t i = 0; list && list[i]; ++i)
-        if (!strcmp(name, list[i]))
-            return 1;
+        if (!strcmp(name, list[i])) return 1;
     return 0;
 }
 
@@ -111,8 +107,7 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
     run->next_checkpoint = run->checkpoint_every > 0 ? run->checkpoint_every : INFINITY;
     if (!run->resume) {
         int rc = cli_prepare_outdir(*out_dir, run->force);
-        if (rc != VG_EXIT_OK)
-            return rc;
+        if (rc != VG_EXIT_OK) return rc;
         cli_signals_install();
         run->signals = 1;
         return VG_EXIT_OK;
@@ -134,8 +129,7 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
         return VG_EXIT_USAGE;
     }
     int rc = cli_prepare_resume(dir);
-    if (rc != VG_EXIT_OK)
-        return rc;
+    if (rc != VG_EXIT_OK) return rc;
     char path[4096];
     if (vg_io_join(path, sizeof path, dir, CKPT_NAME) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -169,8 +163,7 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
      * this call (CLI_STRING options point into them): they stay allocated until exit. */
     if (cli_parse(command, opts, n_opts, (int)n_saved + 1, av) != CLI_PARSE_OK ||
         cli_parse(command, opts, n_opts, argc, argv) != CLI_PARSE_OK) {
-        cli_error("cannot resume: the options stored in '%s' are not valid for this build",
-                  path);
+        cli_error("cannot resume: the options stored in '%s' are not valid for this build", path);
         free(av);
         free(saved);
         vg_ckpt_reader_free(r);
@@ -188,12 +181,10 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
 
 int cli_run_due(cli_run *run, double t)
 {
-    if (!(run->checkpoint_every > 0))
-        return 0;
+    if (!(run->checkpoint_every > 0)) return 0;
     if (!isfinite(run->next_checkpoint))
         run->next_checkpoint = (floor(t / run->checkpoint_every) + 1.0) * run->checkpoint_every;
-    if (t < run->next_checkpoint)
-        return 0;
+    if (t < run->next_checkpoint) return 0;
     while (run->next_checkpoint <= t)
         run->next_checkpoint += run->checkpoint_every;
     return 1;
@@ -240,8 +231,7 @@ int cli_run_save(const cli_run *run, const char *dir, uint32_t kind, const char 
 int cli_check_memory(const char *what, double value, double bytes)
 {
     long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-    if (pages <= 0 || page <= 0)
-        return VG_EXIT_OK; /* unknown: nothing to compare with */
+    if (pages <= 0 || page <= 0) return VG_EXIT_OK; /* unknown: nothing to compare with */
     double have = (double)pages * (double)page;
     if (!(bytes <= have)) {
         const double gib = 1024.0 * 1024.0 * 1024.0;

@@ -26,8 +26,8 @@ enum { N_CFGD = 9, N_CFGU = 4, N_GEOM = 4, N_CNTS = 4, N_SUMS = 4 };
 vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
 {
     const vg_dsmc_config *c = &s->cfg;
-    const double cfgd[N_CFGD] = {c->alpha,  c->lx,        c->ly,      c->wall.v_b, c->wall.t_wall,
-                                 c->ppc,    c->cell_frac, c->dt_frac, c->t_init};
+    const double cfgd[N_CFGD] = {c->alpha, c->lx,        c->ly,      c->wall.v_b, c->wall.t_wall,
+                                 c->ppc,   c->cell_frac, c->dt_frac, c->t_init};
     /* The seed actually used, so that a run seeded from the OS continues its own streams. */
     const uint64_t cfgu[N_CFGU] = {(uint64_t)c->wall.kind, (uint64_t)c->n_particles, s->seed,
                                    (uint64_t)c->n_threads};
@@ -125,8 +125,7 @@ vg_status vg_dsmc_save(const vg_dsmc *s, const char *path)
 {
     vg_ckpt_writer *w = NULL;
     vg_status rc = vg_ckpt_writer_open(path, VG_CKPT_KIND_DSMC, &w);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     vg_dsmc_save_to(s, w);
     return vg_ckpt_writer_commit(w);
 }
@@ -136,8 +135,7 @@ vg_status vg_dsmc_load(const char *path, vg_dsmc **out)
     *out = NULL;
     vg_ckpt_reader *r = NULL;
     vg_status rc = vg_ckpt_reader_open(path, VG_CKPT_KIND_DSMC, &r);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     rc = vg_dsmc_load_from(r, 0, out);
     vg_ckpt_reader_free(r);
     return rc;

@@ -101,8 +101,7 @@ vg_status vg_ckpt_writer_open(const char *path, uint32_t kind, vg_ckpt_writer **
 {
     *out = NULL;
     vg_ckpt_writer *w = calloc(1, sizeof *w);
-    if (!w)
-        return VG_FAIL(VG_ENOMEM, "allocating a checkpoint writer");
+    if (!w) return VG_FAIL(VG_ENOMEM, "allocating a checkpoint writer");
     vg_status rc = vg_afile_open(path, &w->af);
     if (rc != VG_OK) {
         free(w);
@@ -120,8 +119,7 @@ vg_status vg_ckpt_writer_open(const char *path, uint32_t kind, vg_ckpt_writer **
 
 static void writer_bytes(vg_ckpt_writer *w, const void *data, size_t n)
 {
-    if (w->err != VG_OK || n == 0)
-        return;
+    if (w->err != VG_OK || n == 0) return;
     if (fwrite(data, 1, n, w->fp) != n) {
         w->err = VG_FAIL(VG_EIO, "writing a checkpoint record failed: %s", strerror(errno));
         return;
@@ -133,8 +131,7 @@ static void writer_bytes(vg_ckpt_writer *w, const void *data, size_t n)
 /* Starts a record of @p size bytes: checks the tag, writes the record header. */
 static int writer_begin(vg_ckpt_writer *w, uint32_t tag, size_t size)
 {
-    if (w->err != VG_OK)
-        return 0;
+    if (w->err != VG_OK) return 0;
     char name[5];
     vg_ckpt_tag_name(tag, name);
     for (size_t i = 0; i < w->n_records; ++i) {
@@ -178,8 +175,7 @@ vg_status vg_ckpt_add(vg_ckpt_writer *w, uint32_t tag, const void *data, size_t 
 {
     if (size > 0 && !data && w->err == VG_OK)
         w->err = VG_FAIL(VG_EINVAL, "checkpoint record with no data");
-    if (!writer_begin(w, tag, size))
-        return w->err;
+    if (!writer_begin(w, tag, size)) return w->err;
     writer_bytes(w, data, size);
     return writer_end(w, size);
 }
@@ -211,13 +207,11 @@ vg_status vg_ckpt_add_u64(vg_ckpt_writer *w, uint32_t tag, uint64_t v)
 vg_status vg_ckpt_add_rngs(vg_ckpt_writer *w, uint32_t tag, const vg_rng *r, size_t n)
 {
     if (n > SIZE_MAX / CK_RNG_BYTES) {
-        if (w->err == VG_OK)
-            w->err = VG_FAIL(VG_ENOMEM, "checkpoint record too large");
+        if (w->err == VG_OK) w->err = VG_FAIL(VG_ENOMEM, "checkpoint record too large");
         return w->err;
     }
     size_t size = n * CK_RNG_BYTES;
-    if (!writer_begin(w, tag, size))
-        return w->err;
+    if (!writer_begin(w, tag, size)) return w->err;
     for (size_t i = 0; i < n; ++i) {
         unsigned char b[CK_RNG_BYTES];
         put_u64(b, 0, r[i].seed);
@@ -240,8 +234,7 @@ vg_status vg_ckpt_add_strings(vg_ckpt_writer *w, uint32_t tag, size_t n, const c
     size_t size = 0;
     for (size_t i = 0; i < n; ++i)
         size += strlen(s[i]) + 1;
-    if (!writer_begin(w, tag, size))
-        return w->err;
+    if (!writer_begin(w, tag, size)) return w->err;
     for (size_t i = 0; i < n; ++i)
         writer_bytes(w, s[i], strlen(s[i]) + 1);
     return writer_end(w, size);
@@ -254,8 +247,7 @@ vg_status vg_ckpt_add_sample(vg_ckpt_writer *w, uint32_t tag, const vg_sample *s
     size_t len = 0;
     const double *raw = vg_sample_raw(s, &len);
     size_t size = 7 * 8 + len * sizeof *raw;
-    if (!writer_begin(w, tag, size))
-        return w->err;
+    if (!writer_begin(w, tag, size)) return w->err;
     unsigned char b[56];
     put_u64(b, 0, (uint64_t)c->mx);
     put_u64(b, 8, (uint64_t)c->my);
@@ -273,8 +265,7 @@ vg_status vg_ckpt_add_series(vg_ckpt_writer *w, uint32_t tag, const vg_series *s
 {
     size_t n = vg_series_length(s);
     size_t size = n * CK_SERIES_BYTES;
-    if (!writer_begin(w, tag, size))
-        return w->err;
+    if (!writer_begin(w, tag, size)) return w->err;
     for (size_t i = 0; i < n; ++i) {
         const vg_series_row *row = vg_series_at(s, i);
         unsigned char b[CK_SERIES_BYTES];
@@ -325,8 +316,7 @@ vg_status vg_ckpt_writer_commit(vg_ckpt_writer *w)
 
 void vg_ckpt_writer_abort(vg_ckpt_writer *w)
 {
-    if (!w)
-        return;
+    if (!w) return;
     vg_afile_abort(w->af);
     writer_free(w);
 }
@@ -353,8 +343,7 @@ struct vg_ckpt_reader {
 
 void vg_ckpt_reader_free(vg_ckpt_reader *r)
 {
-    if (!r)
-        return;
+    if (!r) return;
     free(r->buf);
     free(r->rec);
     free(r->name);
@@ -370,15 +359,14 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
     if (n < 4) {
         if (n > 0 && memcmp(b, CK_MAGIC, n) == 0)
             return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes)", name, n);
-        if (n == 0)
-            return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (empty file)", name);
+        if (n == 0) return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (empty file)", name);
         return VG_FAIL(VG_EFORMAT, "'%s' is not a vibrogas checkpoint (bad magic)", name);
     }
     if (memcmp(b, CK_MAGIC, 4) != 0)
         return VG_FAIL(VG_EFORMAT, "'%s' is not a vibrogas checkpoint (bad magic)", name);
     if (n < 12)
-        return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes, header needs %u)", name,
-                       n, VG_CKPT_HEADER_SIZE);
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes, header needs %u)",
+                       name, n, VG_CKPT_HEADER_SIZE);
     uint32_t endian = get_u32(b, H_ENDIAN);
     if (endian == CK_ENDIAN_SWAP)
         return VG_FAIL(VG_EFORMAT,
@@ -393,8 +381,8 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
                        "version %u)",
                        name, (unsigned)version, VG_CKPT_FORMAT_VERSION);
     if (n < VG_CKPT_HEADER_SIZE)
-        return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes, header needs %u)", name,
-                       n, VG_CKPT_HEADER_SIZE);
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes, header needs %u)",
+                       name, n, VG_CKPT_HEADER_SIZE);
     uint32_t hcrc = crc_update((uint32_t)crc32(0L, Z_NULL, 0), b, H_HCRC);
     if (hcrc != get_u32(b, H_HCRC))
         return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is corrupted (header checksum mismatch)", name);
@@ -404,9 +392,8 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
     uint64_t psize = get_u64(b, H_PSIZE);
     uint64_t have = (uint64_t)(n - VG_CKPT_HEADER_SIZE);
     if (psize > have)
-        return VG_FAIL(VG_EFORMAT,
-                       "checkpoint '%s' is truncated (%zu bytes, header says %llu)", name, n,
-                       (unsigned long long)(psize + VG_CKPT_HEADER_SIZE));
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s' is truncated (%zu bytes, header says %llu)",
+                       name, n, (unsigned long long)(psize + VG_CKPT_HEADER_SIZE));
     if (psize < have)
         return VG_FAIL(VG_EFORMAT, "checkpoint '%s' has %llu trailing bytes after the payload",
                        name, (unsigned long long)(have - psize));
@@ -426,8 +413,7 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
         return VG_FAIL(VG_EFORMAT, "checkpoint '%s': corrupt record table (%u records)", name,
                        (unsigned)nrec);
     r->rec = calloc(nrec ? nrec : 1, sizeof *r->rec);
-    if (!r->rec)
-        return VG_FAIL(VG_ENOMEM, "allocating %u checkpoint records", (unsigned)nrec);
+    if (!r->rec) return VG_FAIL(VG_ENOMEM, "allocating %u checkpoint records", (unsigned)nrec);
     size_t pos = VG_CKPT_HEADER_SIZE;
     for (uint32_t i = 0; i < nrec; ++i) {
         if (n - pos < CK_RECHEAD)
@@ -444,8 +430,7 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
             if (r->rec[j].tag == tag) {
                 char tn[5];
                 vg_ckpt_tag_name(tag, tn);
-                return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' appears twice", name,
-                               tn);
+                return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' appears twice", name, tn);
             }
         }
         r->rec[r->n_rec].tag = tag;
@@ -455,8 +440,8 @@ static vg_status reader_validate(vg_ckpt_reader *r, uint32_t expected_kind)
         pos += (size_t)padded;
     }
     if (pos != n)
-        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': corrupt record table (%zu unused bytes)",
-                       name, n - pos);
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': corrupt record table (%zu unused bytes)", name,
+                       n - pos);
     if (expected_kind != 0 && r->kind != expected_kind) {
         char got[5], want[5];
         vg_ckpt_tag_name(r->kind, got);
@@ -471,8 +456,7 @@ static vg_status reader_new(const char *name, vg_ckpt_reader **out)
 {
     vg_ckpt_reader *r = calloc(1, sizeof *r);
     size_t len = strlen(name);
-    if (r)
-        r->name = malloc(len + 1);
+    if (r) r->name = malloc(len + 1);
     if (!r || !r->name) {
         free(r);
         return VG_FAIL(VG_ENOMEM, "allocating a checkpoint reader");
@@ -499,15 +483,13 @@ vg_status vg_ckpt_reader_open_mem(const void *data, size_t size, const char *nam
     *out = NULL;
     vg_ckpt_reader *r = NULL;
     vg_status rc = reader_new(name ? name : "(memory)", &r);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     r->buf = malloc(size ? size : 1);
     if (!r->buf) {
         vg_ckpt_reader_free(r);
         return VG_FAIL(VG_ENOMEM, "allocating %zu bytes for a checkpoint", size);
     }
-    if (size)
-        memcpy(r->buf, data, size);
+    if (size) memcpy(r->buf, data, size);
     r->size = size;
     return reader_finish(r, expected_kind, out);
 }
@@ -516,8 +498,7 @@ vg_status vg_ckpt_reader_open(const char *path, uint32_t expected_kind, vg_ckpt_
 {
     *out = NULL;
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return VG_FAIL(VG_EIO, "cannot read checkpoint '%s': %s", path, strerror(errno));
+    if (!fp) return VG_FAIL(VG_EIO, "cannot read checkpoint '%s': %s", path, strerror(errno));
     struct stat st;
     if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
         fclose(fp);
@@ -578,8 +559,7 @@ uint32_t vg_ckpt_reader_tag(const vg_ckpt_reader *r, size_t i)
 static ck_record *reader_lookup(const vg_ckpt_reader *r, uint32_t tag)
 {
     for (size_t i = 0; i < r->n_rec; ++i)
-        if (r->rec[i].tag == tag)
-            return &r->rec[i];
+        if (r->rec[i].tag == tag) return &r->rec[i];
     return NULL;
 }
 
@@ -615,12 +595,9 @@ vg_status vg_ckpt_get(vg_ckpt_reader *r, uint32_t tag, void *dst, size_t size)
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
-    if (have != size)
-        return size_mismatch(r, tag, have, size);
-    if (size)
-        memcpy(dst, data, size);
+    if (rc != VG_OK) return rc;
+    if (have != size) return size_mismatch(r, tag, have, size);
+    if (size) memcpy(dst, data, size);
     return VG_OK;
 }
 
@@ -629,14 +606,13 @@ vg_status vg_ckpt_count(vg_ckpt_reader *r, uint32_t tag, size_t elem_size, size_
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     if (elem_size == 0 || have % elem_size != 0) {
         char tn[5];
         vg_ckpt_tag_name(tag, tn);
         return VG_FAIL(VG_EFORMAT,
-                       "checkpoint '%s': record '%s' has %zu bytes, not a multiple of %zu",
-                       r->name, tn, have, elem_size);
+                       "checkpoint '%s': record '%s' has %zu bytes, not a multiple of %zu", r->name,
+                       tn, have, elem_size);
     }
     *n = have / elem_size;
     return VG_OK;
@@ -644,15 +620,13 @@ vg_status vg_ckpt_count(vg_ckpt_reader *r, uint32_t tag, size_t elem_size, size_
 
 vg_status vg_ckpt_get_doubles(vg_ckpt_reader *r, uint32_t tag, double *v, size_t n)
 {
-    if (n > SIZE_MAX / sizeof *v)
-        return VG_FAIL(VG_EINVAL, "too many doubles requested");
+    if (n > SIZE_MAX / sizeof *v) return VG_FAIL(VG_EINVAL, "too many doubles requested");
     return vg_ckpt_get(r, tag, v, n * sizeof *v);
 }
 
 vg_status vg_ckpt_get_u64s(vg_ckpt_reader *r, uint32_t tag, uint64_t *v, size_t n)
 {
-    if (n > SIZE_MAX / sizeof *v)
-        return VG_FAIL(VG_EINVAL, "too many integers requested");
+    if (n > SIZE_MAX / sizeof *v) return VG_FAIL(VG_EINVAL, "too many integers requested");
     return vg_ckpt_get(r, tag, v, n * sizeof *v);
 }
 
@@ -671,8 +645,7 @@ vg_status vg_ckpt_get_rngs(vg_ckpt_reader *r, uint32_t tag, vg_rng *v, size_t n)
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     if (n > SIZE_MAX / CK_RNG_BYTES || have != n * CK_RNG_BYTES)
         return size_mismatch(r, tag, have, n * CK_RNG_BYTES);
     const unsigned char *b = data;
@@ -701,8 +674,7 @@ vg_status vg_ckpt_get_str(vg_ckpt_reader *r, uint32_t tag, const char **s)
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     const char *p = data;
     if (have == 0 || memchr(p, '\0', have) != p + have - 1) {
         char tn[5];
@@ -720,25 +692,22 @@ vg_status vg_ckpt_get_strings(vg_ckpt_reader *r, uint32_t tag, size_t *n, char *
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     const char *p = data;
     if (have > 0 && p[have - 1] != '\0') {
         char tn[5];
         vg_ckpt_tag_name(tag, tn);
-        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' is not a list of strings",
-                       r->name, tn);
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' is not a list of strings", r->name,
+                       tn);
     }
     size_t count = 0;
     for (size_t i = 0; i < have; ++i)
         count += p[i] == '\0';
     size_t ptr_bytes = (count + 1) * sizeof(char *);
     char **v = malloc(ptr_bytes + have + 1);
-    if (!v)
-        return VG_FAIL(VG_ENOMEM, "allocating %zu strings", count);
+    if (!v) return VG_FAIL(VG_ENOMEM, "allocating %zu strings", count);
     char *text = (char *)v + ptr_bytes;
-    if (have)
-        memcpy(text, p, have);
+    if (have) memcpy(text, p, have);
     size_t k = 0;
     for (size_t i = 0; i < have; i += strlen(text + i) + 1)
         v[k++] = text + i;
@@ -753,15 +722,12 @@ vg_status vg_ckpt_get_sample(vg_ckpt_reader *r, uint32_t tag, vg_sample *s)
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     char tn[5];
     vg_ckpt_tag_name(tag, tn);
     const unsigned char *b = data;
-    if (have < 56)
-        return size_mismatch(r, tag, have, 56);
-    uint64_t mx = get_u64(b, 0), my = get_u64(b, 8), snaps = get_u64(b, 40),
-             len = get_u64(b, 48);
+    if (have < 56) return size_mismatch(r, tag, have, 56);
+    uint64_t mx = get_u64(b, 0), my = get_u64(b, 8), snaps = get_u64(b, 40), len = get_u64(b, 48);
     double lx, ly, mass;
     memcpy(&lx, b + 16, 8);
     memcpy(&ly, b + 24, 8);
@@ -786,8 +752,7 @@ vg_status vg_ckpt_get_series(vg_ckpt_reader *r, uint32_t tag, vg_series *s)
     const void *data;
     size_t have;
     vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     if (have % CK_SERIES_BYTES != 0)
         return size_mismatch(r, tag, have, have - have % CK_SERIES_BYTES);
     vg_series_clear(s);
@@ -799,8 +764,7 @@ vg_status vg_ckpt_get_series(vg_ckpt_reader *r, uint32_t tag, vg_series *s)
         memcpy(&row.wall_power, b + 16, 8);
         memcpy(&row.dissipation, b + 24, 8);
         row.collisions = get_u64(b, 32);
-        if ((rc = vg_series_append(s, &row)) != VG_OK)
-            return rc;
+        if ((rc = vg_series_append(s, &row)) != VG_OK) return rc;
     }
     return VG_OK;
 }

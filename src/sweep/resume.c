@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Sweep resume: finished cases read back from their result file, interrupted ones from their checkpoint. */
+/* Sweep resume: finished cases read back from their result file, interrupted ones from their
+ * checkpoint. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,11 +26,12 @@ enum { N_CASD = 13, N_CASU = 6, N_RESD = 18, N_RESU = 5 };
 /* Every field of the case, so that only a bit-identical case reuses a file. */
 static void case_pack(const vg_sweep_case *c, double *d, uint64_t *u)
 {
-    const double dd[N_CASD] = {c->alpha,    c->lx,       c->delta,   c->nu,     c->ppc,
-                               c->dt_frac,  c->cell_frac, c->strip_lo, c->strip_hi, c->t_max,
-                               c->t_block,  c->t_sample, c->target_err};
-    const uint64_t uu[N_CASU] = {(uint64_t)c->engine, (uint64_t)c->n_particles, (uint64_t)c->mx,
-                                 (uint64_t)c->until_steady, (uint64_t)c->min_blocks, c->seed};
+    const double dd[N_CASD] = {c->alpha,   c->lx,        c->delta,     c->nu,       c->ppc,
+                               c->dt_frac, c->cell_frac, c->strip_lo,  c->strip_hi, c->t_max,
+                               c->t_block, c->t_sample,  c->target_err};
+    const uint64_t uu[N_CASU] = {(uint64_t)c->engine,     (uint64_t)c->n_particles,
+                                 (uint64_t)c->mx,         (uint64_t)c->until_steady,
+                                 (uint64_t)c->min_blocks, c->seed};
     memcpy(d, dd, sizeof dd);
     memcpy(u, uu, sizeof uu);
 }
@@ -66,19 +68,16 @@ vg_status sweep_result_load(const char *dir, const vg_sweep_case *c, vg_sweep_re
     *found = 0;
     char path[4096];
     vg_status st = vg_io_join(path, sizeof path, dir, "result.vgck");
-    if (st != VG_OK || !vg_io_exists(path))
-        return st;
+    if (st != VG_OK || !vg_io_exists(path)) return st;
     vg_ckpt_reader *r = NULL;
-    if ((st = vg_ckpt_reader_open(path, KIND_RES, &r)) != VG_OK)
-        return st;
+    if ((st = vg_ckpt_reader_open(path, KIND_RES, &r)) != VG_OK) return st;
     double d[N_RESD];
     uint64_t u[N_RESU];
-    if ((st = case_check(r, c, path)) == VG_OK && (st = vg_ckpt_get_doubles(r, T_RESD, d, N_RESD)) ==
-                                                       VG_OK)
+    if ((st = case_check(r, c, path)) == VG_OK &&
+        (st = vg_ckpt_get_doubles(r, T_RESD, d, N_RESD)) == VG_OK)
         st = vg_ckpt_get_u64s(r, T_RESU, u, N_RESU);
     vg_ckpt_reader_free(r);
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     memset(res, 0, sizeof *res);
     res->status = (vg_status)u[0];
     res->n_particles = (size_t)u[1];
@@ -116,21 +115,19 @@ vg_status sweep_result_save(const char *dir, const vg_sweep_case *c, const vg_sw
         (st = vg_io_join(ck, sizeof ck, dir, "case.vgck")) != VG_OK)
         return st;
     const vg_order_result *o = &res->order;
-    const double d[N_RESD] = {res->delta,      res->lambda_bar, o->f1,           o->f2,
-                              o->f3,           o->f1_abs,       o->f1_err,       o->f1_block_abs,
-                              o->noise_floor,  o->noise_harm,   o->noise_block,  o->noise_poisson,
-                              o->snr,          o->strip_counts, res->steady_time, res->t_end,
-                              res->ke_mean,    res->cpu_seconds};
+    const double d[N_RESD] = {
+        res->delta,     res->lambda_bar,  o->f1,           o->f2,           o->f3,
+        o->f1_abs,      o->f1_err,        o->f1_block_abs, o->noise_floor,  o->noise_harm,
+        o->noise_block, o->noise_poisson, o->snr,          o->strip_counts, res->steady_time,
+        res->t_end,     res->ke_mean,     res->cpu_seconds};
     const uint64_t u[N_RESU] = {(uint64_t)res->status, (uint64_t)res->n_particles,
                                 (uint64_t)o->n_blocks, (uint64_t)res->steady, res->samples};
     vg_ckpt_writer *w = NULL;
-    if ((st = vg_ckpt_writer_open(path, KIND_RES, &w)) != VG_OK)
-        return st;
+    if ((st = vg_ckpt_writer_open(path, KIND_RES, &w)) != VG_OK) return st;
     case_add(w, c);
     vg_ckpt_add_doubles(w, T_RESD, d, N_RESD);
     vg_ckpt_add_u64s(w, T_RESU, u, N_RESU);
-    if ((st = vg_ckpt_writer_commit(w)) != VG_OK)
-        return st;
+    if ((st = vg_ckpt_writer_commit(w)) != VG_OK) return st;
     /* The result is safe; the case's checkpoint is not needed any more. */
     if (remove(ck) != 0 && errno != ENOENT)
         return VG_FAIL(VG_EIO, "removing '%s': %s", ck, strerror(errno));
@@ -142,8 +139,7 @@ vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_e
 {
     char path[4096];
     vg_status st = vg_io_join(path, sizeof path, dir, "case.vgck");
-    if (st != VG_OK)
-        return st;
+    if (st != VG_OK) return st;
     size_t nb = b->n_raw;
     double *ts = malloc((nb ? nb : 1) * sizeof *ts), *ke = malloc((nb ? nb : 1) * sizeof *ke);
     if (!ts || !ke) {
@@ -183,18 +179,15 @@ vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_e
     return st;
 }
 
-vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e,
-                          vg_order *ord, vg_sample *blk, double *cnt, sweep_blocks *b,
-                          int *found)
+vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e, vg_order *ord,
+                          vg_sample *blk, double *cnt, sweep_blocks *b, int *found)
 {
     *found = 0;
     char path[4096];
     vg_status st = vg_io_join(path, sizeof path, dir, "case.vgck");
-    if (st != VG_OK || !vg_io_exists(path))
-        return st;
+    if (st != VG_OK || !vg_io_exists(path)) return st;
     vg_ckpt_reader *r = NULL;
-    if ((st = vg_ckpt_reader_open(path, KIND_CASE, &r)) != VG_OK)
-        return st;
+    if ((st = vg_ckpt_reader_open(path, KIND_CASE, &r)) != VG_OK) return st;
     uint64_t n3[3];
     const void *raw_all = NULL, *ts = NULL, *ke = NULL;
     size_t raw_bytes = 0, ts_bytes = 0, ke_bytes = 0;
@@ -250,7 +243,6 @@ vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine 
         }
     }
     vg_ckpt_reader_free(r);
-    if (st == VG_OK)
-        *found = 1;
+    if (st == VG_OK) *found = 1;
     return st;
 }
