@@ -28,6 +28,10 @@ int main(void)
     vg_status rc = VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", 1.5);
     vg_test_int(rc, VG_EINVAL, "VG_FAIL returns its code");
     vg_test(strcmp(vg_errmsg(), "alpha = 1.5, need 0 < alpha <= 1") == 0, "VG_FAIL formats message");
+    /* Wrapping the previous message (a common pattern in loaders) keeps it intact. */
+    VG_FAIL(VG_EFORMAT, "checkpoint: %s", vg_errmsg());
+    vg_test(strcmp(vg_errmsg(), "checkpoint: alpha = 1.5, need 0 < alpha <= 1") == 0,
+            "VG_FAIL may wrap vg_errmsg() (got '%s')", vg_errmsg());
 
     const char *dir = vg_test_tmpdir("core");
     vg_test(dir != NULL, "temporary directory");

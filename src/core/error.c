@@ -2,6 +2,7 @@
 /* Status strings, per-thread error messages and the error hook. */
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "vibrogas/core.h"
 
@@ -53,10 +54,15 @@ vg_status vg_fail_at(vg_status code, const char *file, int line, const char *fmt
 {
     (void)file;
     (void)line;
+    /* Format into a local buffer first: callers may pass vg_errmsg() itself as an
+     * argument (wrapping a lower-level message), and vsnprintf must not read the
+     * buffer it writes. */
+    char tmp[sizeof errbuf];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(errbuf, sizeof errbuf, fmt, ap);
+    vsnprintf(tmp, sizeof tmp, fmt, ap);
     va_end(ap);
+    memcpy(errbuf, tmp, sizeof errbuf);
     vg_error_hook();
     return code;
 }
