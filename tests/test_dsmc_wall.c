@@ -32,7 +32,7 @@ int main(void)
     const vg_dsmc_info in = vg_dsmc_info_get(sim);
     vg_test_rel(in.xi_star, xi_star, 1e-14, "xi_x* = 1.015");
     const size_t n = vg_dsmc_n_particles(sim), mx = 20;
-    vg_sample_config sc = {mx, 1, cfg.lx, cfg.ly, 1.0};
+    vg_sample_config sc = {mx, 1, cfg.lx, cfg.ly, 1.0, 0.0};
     vg_sample *smp = NULL;
     vg_test_int(vg_sample_new(&sc, &smp), VG_OK, "sampler of %zu columns", mx);
     if (!smp) return vg_test_summary("test_dsmc_wall");

@@ -90,17 +90,22 @@ int main(void)
     if (f) {
         char line[1024];
         vg_test(fgets(line, sizeof line, f) && !strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n"), "fields header");
-        double v[8], sn = 0, xmax = 0;
+        double v[8], sna = 0, xmax = 0;
         int rows = 0;
         while (fscanf(f, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
                       &v[7]) == 8) {
-            sn += v[2];
+            /* Reachable area of the bin (5 x 25 sigma bins; centres stay 0.5 from the walls). */
+            int ix = rows % 10, iy = rows / 10;
+            double ax = (ix == 0 || ix == 9) ? 4.5 : 5.0, ay = (iy == 0 || iy == 3) ? 24.5 : 25.0;
+            sna += v[2] * ax * ay;
             xmax = fmax(xmax, v[0]);
             rows++;
         }
         fclose(f);
         vg_test_int(rows, 40, "10 x 4 bins");
-        vg_test_rel(sn / rows, 1.0, 1e-12, "mean of n/n_bar over equal bins is 1");
+        /* n is the count per reachable area over n_bar = N/(L_x L_y), so the reachable-area
+         * weighted sum of n/n_bar is L_x L_y = 5000 exactly (every disk is counted once). */
+        vg_test_rel(sna, 5000.0, 1e-12, "sum of n/n_bar times reachable bin area is L_x L_y");
         /* x in lambda_bar: last bin centre at 0.95 L_x / lambda_bar, lambda_bar = 1/(2 sqrt 2 n_bar),
          * n_bar = 64/(50*100) (N = round(4 * 0.01 * 5000 / pi) = 64). */
         double lam = 1.0 / (2.0 * sqrt(2.0) * 64.0 / 5000.0);

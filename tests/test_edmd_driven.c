@@ -53,7 +53,7 @@ int main(void)
         return vg_test_summary("test_edmd_driven");
     size_t n = vg_edmd_n_particles(md);
     double lam = 1.0 / (2.0 * sqrt(2.0) * n / (c.lx * c.ly));
-    vg_sample_config sc = {MX, 1, c.lx, c.ly, 1.0};
+    vg_sample_config sc = {MX, 1, c.lx, c.ly, 1.0, 0.0};
     vg_sample *smd = NULL;
     vg_sample_new(&sc, &smd);
     double *buf = malloc(4 * n * sizeof *buf);
@@ -92,7 +92,7 @@ int main(void)
     vg_dsmc *ds = NULL;
     vg_test_int(vg_dsmc_new(&dc, &ds), VG_OK, "DSMC new (%s)", vg_errmsg());
     if (ds) {
-        vg_sample_config sd = {MX, 1, dc.lx, dc.ly, 1.0};
+        vg_sample_config sd = {MX, 1, dc.lx, dc.ly, 1.0, 0.0};
         vg_sample *sds = NULL;
         vg_sample_new(&sd, &sds);
         vg_dsmc_run_until(ds, 300.0);

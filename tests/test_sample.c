@@ -12,7 +12,7 @@ int main(void)
 {
     gsl_set_error_handler_off();
     vg_sample *s = NULL;
-    vg_sample_config bad = {0, 3, 1.0, 1.0, 1.0};
+    vg_sample_config bad = {0, 3, 1.0, 1.0, 1.0, 0.0};
     vg_test_int(vg_sample_new(&bad, &s), VG_EINVAL, "empty grid rejected");
     vg_test(s == NULL, "no sampler on failure");
     bad.mx = 4;
@@ -24,7 +24,7 @@ int main(void)
      * particles have v = u + (+-a, +-c) with u = (0.2 b, -0.1), so T_x = m a^2,
      * T_y = m c^2 exactly (the +- pattern is balanced with an even count per bin by
      * sampling each particle twice with opposite signs). */
-    vg_sample_config cfg = {4, 3, 2.0, 1.5, 1.7};
+    vg_sample_config cfg = {4, 3, 2.0, 1.5, 1.7, 0.0};
     vg_test_int(vg_sample_new(&cfg, &s), VG_OK, "sampler created");
     const double a = 0.3, c = 0.45;
     double x[200], y[200], vx[200], vy[200];
@@ -60,7 +60,7 @@ int main(void)
 
     /* Edge positions go to edge bins; NaN goes to bin 0 rather than out of bounds. */
     vg_sample *e = NULL;
-    vg_sample_config ec = {2, 2, 1.0, 1.0, 1.0};
+    vg_sample_config ec = {2, 2, 1.0, 1.0, 1.0, 0.0};
     vg_sample_new(&ec, &e);
     double ex[3] = {1.0, 0.0, NAN}, ey[3] = {1.0, -1e-300, 0.5}, ev[3] = {0, 0, 0};
     vg_sample_add(e, 3, ex, ey, ev, ev);
@@ -68,6 +68,42 @@ int main(void)
     vg_sample_counts(e, cnt);
     vg_test(cnt[3] == 1 && cnt[0] == 1 && cnt[2] == 1, "edge and NaN positions are clamped");
     vg_sample_free(e);
+
+    /* Wall margin (MD disks: centres stay sigma/2 from every wall). Centres uniformly on a fine
+     * lattice filling only [m, lx - m] x [m, ly - m] must give the same density in edge and
+     * interior bins, n/n_bar = lx ly / ((lx - 2m)(ly - 2m)) with n_bar = N/(lx ly). Box
+     * 3 x 2, 6 x 4 bins of 0.5, margin 0.125; lattice pitch 0.0125 divides every edge. */
+    {
+        vg_sample_config mc = {6, 4, 3.0, 2.0, 1.0, 0.125};
+        vg_sample *ms = NULL;
+        vg_test_int(vg_sample_new(&mc, &ms), VG_OK, "sampler with a wall margin");
+        const double h = 0.0125;
+        const size_t nxl = (size_t)((3.0 - 0.25) / h + 0.5), nyl = (size_t)((2.0 - 0.25) / h + 0.5);
+        size_t nl = nxl * nyl;
+        double *lx_ = malloc(4 * nl * sizeof *lx_);
+        double *ly_ = lx_ + nl, *lvx = ly_ + nl, *lvy = lvx + nl;
+        for (size_t i = 0; i < nxl; ++i)
+            for (size_t k = 0; k < nyl; ++k) {
+                lx_[i * nyl + k] = 0.125 + (i + 0.5) * h;
+                ly_[i * nyl + k] = 0.125 + (k + 0.5) * h;
+                lvx[i * nyl + k] = lvy[i * nyl + k] = 0.0;
+            }
+        vg_sample_add(ms, nl, lx_, ly_, lvx, lvy);
+        double mn[24];
+        vg_fields mf = {mn, NULL, NULL, NULL, NULL, NULL};
+        vg_sample_fields(ms, &mf);
+        const double want = 3.0 * 2.0 / (2.75 * 1.75);
+        double worst = 0;
+        for (int b = 0; b < 24; ++b)
+            worst = fmax(worst, fabs(mn[b] / want - 1));
+        vg_test(worst < 1e-12, "uniform centres: same n/n_bar in edge and interior bins (worst %.1e)",
+                worst);
+        mc.margin = 1.0;
+        vg_sample *bad2 = NULL;
+        vg_test_int(vg_sample_new(&mc, &bad2), VG_EINVAL, "margin wider than half the box rejected");
+        free(lx_);
+        vg_sample_free(ms);
+    }
 
     /* CSV: header + 12 rows; raw state restores bit for bit. */
     const char *dir = vg_test_tmpdir("sample");

@@ -24,6 +24,9 @@ typedef struct vg_sample_config {
     size_t mx, my; /**< Number of bins along x and y (>= 1). */
     double lx, ly; /**< Box size in engine length units (> 0). */
     double mass;   /**< Particle mass (> 0). Default 1. */
+    double margin; /**< Width of the strip along each wall that no particle centre can enter
+                        (sigma/2 for MD disks at walls; 0 for DSMC points or periodic boxes).
+                        Densities are counts per reachable bin area. Default 0. */
 } vg_sample_config;
 
 /** Field accumulator (opaque). */
@@ -50,7 +53,9 @@ VG_API uint64_t vg_sample_snapshots(const vg_sample *s);
 
 /** Per-bin time-averaged fields, arrays of mx*my values. Any pointer may be NULL. */
 typedef struct vg_fields {
-    double *n;    /**< n / n_bar (mean over bins = 1 for equal bins). */
+    double *n;    /**< n / n_bar with n_bar = N / (lx ly): bin count over the bin's reachable
+                       area (the part at least margin from every wall), relative to N / (lx ly).
+                       With margin = 0 the mean over bins is 1. */
     double *T;    /**< Temperature (Tx + Ty)/2, m <|v-u|^2>/2 in 2D; NaN in empty bins. */
     double *Tx;   /**< m <(vx-ux)^2>. */
     double *Ty;   /**< m <(vy-uy)^2>. */

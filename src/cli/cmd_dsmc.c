@@ -469,7 +469,7 @@ int cmd_dsmc(int argc, char **argv)
     if (series_steps < 1) series_steps = 1;
     series_every = (double)series_steps * in.dt;
 
-    vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0};
+    vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0, 0.0}; /* point particles: no margin */
     vg_sample *smp = NULL;
     vg_series *ser = NULL;
     if (vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {

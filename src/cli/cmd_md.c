@@ -391,7 +391,9 @@ int cmd_md(int argc, char **argv)
     su.series_every = series_every > 0 ? series_every : t_run / 200.0;
     su.dump_every = dump_every;
 
-    vg_sample_config sc = {su.mx, su.my, rc_cfg->lx, rc_cfg->ly, 1.0};
+    /* Disk centres stay sigma/2 (= 0.5) from every wall: densities per reachable bin area. */
+    vg_sample_config sc = {su.mx, su.my, rc_cfg->lx, rc_cfg->ly, 1.0,
+                           rc_cfg->wall.kind == VG_WALL_PERIODIC ? 0.0 : 0.5};
     vg_sample *smp = NULL;
     vg_series *ser = NULL;
     double *buf = malloc(4 * n * sizeof *buf);

@@ -29,6 +29,8 @@ vg_status vg_sample_new(const vg_sample_config *cfg, vg_sample **out)
         return VG_FAIL(VG_EINVAL, "sampling box %g x %g, need positive sizes", cfg->lx, cfg->ly);
     if (!(cfg->mass > 0 && isfinite(cfg->mass)))
         return VG_FAIL(VG_EINVAL, "particle mass %g, need > 0", cfg->mass);
+    if (!(cfg->margin >= 0 && 2 * cfg->margin < fmin(cfg->lx, cfg->ly)))
+        return VG_FAIL(VG_EINVAL, "wall margin %g, need 0 <= margin < min(lx, ly)/2", cfg->margin);
     vg_sample *s = calloc(1, sizeof *s);
     if (!s)
         return VG_FAIL(VG_ENOMEM, "allocating a sampler");
@@ -96,6 +98,13 @@ uint64_t vg_sample_snapshots(const vg_sample *s)
     return s->snapshots;
 }
 
+/* Length of [i h, (i+1) h] inside [margin, L - margin]. */
+static double reachable(size_t i, double h, double margin, double L)
+{
+    double lo = fmax((double)i * h, margin), hi = fmin((double)(i + 1) * h, L - margin);
+    return hi > lo ? hi - lo : 0.0;
+}
+
 vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
 {
     if (s->snapshots == 0)
@@ -106,8 +115,14 @@ vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
     double total = 0.0;
     for (size_t b = 0; b < nb; ++b)
         total += c[b];
-    const double mean = total / (double)nb, m = s->cfg.mass;
+    const double m = s->cfg.mass, mg = s->cfg.margin;
+    const size_t mx = s->cfg.mx, my = s->cfg.my;
+    const double dx = s->cfg.lx / (double)mx, dy = s->cfg.ly / (double)my;
+    /* n_b / n_bar = (c_b / A_b) / (total / (lx ly)), A_b the reachable area of bin b;
+     * with margin = 0 this is c_b / mean count. */
+    const double nbar_area = total / (s->cfg.lx * s->cfg.ly);
     for (size_t b = 0; b < nb; ++b) {
+        double area = reachable(b % mx, dx, mg, s->cfg.lx) * reachable(b / mx, dy, mg, s->cfg.ly);
         double ux = NAN, uy = NAN, tx = NAN, ty = NAN;
         if (c[b] > 0) {
             ux = sx[b] / c[b];
@@ -115,8 +130,12 @@ vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
             tx = m * (sxx[b] / c[b] - ux * ux);
             ty = m * (syy[b] / c[b] - uy * uy);
         }
-        if (f->n)
-            f->n[b] = mean > 0 ? c[b] / mean : 0.0;
+        if (f->n) {
+            if (mg > 0)
+                f->n[b] = (nbar_area > 0 && area > 0) ? c[b] / (area * nbar_area) : 0.0;
+            else
+                f->n[b] = total > 0 ? c[b] * (double)nb / total : 0.0;
+        }
         if (f->ux)
             f->ux[b] = ux;
         if (f->uy)
