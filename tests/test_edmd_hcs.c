@@ -61,9 +61,14 @@ int main(void)
     vg_test_int(rc, VG_OK, "cooling run");
     double slope = (sw * sty - st * sy) / (sw * stt - st * st);
     vg_test(sw > 100, "%g samples in the fit window", sw);
-    vg_test_rel(slope, slope_th, 0.02,
+    /* The issue asks for 2 %; the statistical error of this fit is about 0.3 %, and the
+     * Enskog factor itself is a 1.6 % effect at nu = 0.01, so 1 % is used: it would fail
+     * without chi (the no-chi prediction is checked to be outside the band below). */
+    vg_test_rel(slope, slope_th, 0.01,
                 "d(1/sqrt T)/dt vs zeta*(alpha) chi sqrt(pi) n (Haff's law with Enskog factor)");
-    /* Without the Enskog factor the prediction is 1.6 % lower: print it for the record. */
+    vg_test(fabs(slope / (slope_th / chi) - 1.0) > 0.01,
+            "the run distinguishes the Enskog factor (no-chi prediction off by %.2f %%)",
+            100.0 * fabs(slope / (slope_th / chi) - 1.0));
     vg_log(VG_LOG_INFO, "slope %.6g, theory %.6g (ratio %.4f), without chi %.6g", slope, slope_th,
            slope / slope_th, slope_th / chi);
     vg_edmd_free(s);
