@@ -37,6 +37,10 @@ int main(void)
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "--nu with --particles: exit 2");
     snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 2>&1", VG_CLI);
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "missing -o: exit 2");
+    snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 --grid 100000:100000 --time 1 -o %s/g 2>&1", VG_CLI,
+             dir);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "grid too large for memory: exit 2");
+    vg_test(strstr(buf, "vibrogas: error: --grid") != NULL, "one-line error names --grid");
 
     /* A short thermal-wall run (N = 64, 50 x 100 sigma) twice with the same seed. */
     char d1[4096], d2[4096], p[4200];

@@ -127,11 +127,11 @@ static void write_units(vg_json *j, const char *vu)
                 "m (velocity unit)^2, total over all simulated particles, so T = "
                 "kinetic_energy / N in 2D");
     vg_json_str(j, "wall_power",
-                "energy per unit time injected by the wall at x = 0, averaged since the previous "
-                "row (0 in the first row), simulated particles");
+                "m (velocity unit)^3 / lambda_bar: energy per unit time injected by the wall at "
+                "x = 0, averaged since the previous row (0 in the first row), simulated particles");
     vg_json_str(j, "dissipation",
-                "energy per unit time lost in collisions, averaged since the previous row "
-                "(0 in the first row), simulated particles");
+                "m (velocity unit)^3 / lambda_bar: energy per unit time lost in collisions, "
+                "averaged since the previous row (0 in the first row), simulated particles");
     vg_json_str(j, "collisions", "cumulative number of collisions (pairs)");
     vg_json_close(j);
     vg_json_close(j);

@@ -82,7 +82,7 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_object(j, "fields.csv");
     vg_json_str(j, "x", "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");
     vg_json_str(j, "y", "lambda_bar (bin centre)");
-    vg_json_str(j, "n", "n / n_bar (time-averaged bin count over its mean)");
+    vg_json_str(j, "n", "n / n_bar, n_bar = N/(L_x L_y): time-averaged bin count per reachable bin area (centres stay sigma/2 from walls)");
     vg_json_str(j, "T", t_unit);
     vg_json_str(j, "Tx", t_unit);
     vg_json_str(j, "Ty", t_unit);
@@ -92,8 +92,8 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_object(j, "timeseries.csv");
     vg_json_str(j, "t", time_unit);
     vg_json_str(j, "kinetic_energy", "m (velocity unit)^2, total over all disks (T = kinetic_energy / N in 2D)");
-    vg_json_str(j, "wall_power", "energy per unit time injected by the wall at x = 0 since the previous row (0 in the first row)");
-    vg_json_str(j, "dissipation", "energy per unit time lost in pair collisions since the previous row (0 in the first row)");
+    vg_json_str(j, "wall_power", "m (velocity unit)^3 / sigma: energy per unit time injected by the wall at x = 0 since the previous row (0 in the first row)");
+    vg_json_str(j, "dissipation", "m (velocity unit)^3 / sigma: energy per unit time lost in pair collisions since the previous row (0 in the first row)");
     vg_json_str(j, "collisions", "cumulative number of pair collisions");
     vg_json_close(j);
     vg_json_close(j);
@@ -397,13 +397,19 @@ int cmd_md(int argc, char **argv)
     vg_sample *smp = NULL;
     vg_series *ser = NULL;
     double *buf = malloc(4 * n * sizeof *buf);
-    if (!buf || vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {
-        cli_error("%s", buf ? vg_errmsg() : "out of memory");
+    vg_status src = buf ? vg_sample_new(&sc, &smp) : VG_ENOMEM;
+    if (src != VG_OK || vg_series_new(&ser) != VG_OK) {
+        /* A grid that does not fit (VG_EINVAL) is a parameter out of range: exit 2, as dsmc. */
+        if (src == VG_EINVAL)
+            cli_error("--grid %zu:%zu: %s", sc.mx, sc.my, vg_errmsg());
+        else
+            cli_error("%s", buf ? vg_errmsg() : "out of memory");
         vg_ckpt_reader_free(ck);
         free(buf);
         vg_sample_free(smp);
+        vg_series_free(ser);
         vg_edmd_free(sim);
-        return VG_EXIT_RUNTIME;
+        return src == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     double *x = buf, *y = buf + n, *vx = buf + 2 * n, *vy = buf + 3 * n;
     char path[4096];
