@@ -177,14 +177,18 @@ typedef struct vg_sweep_summary {
     vg_sweep_case *cases;     /**< Their configurations ... */
     vg_sweep_result *results; /**< ... and results. */
     double xi_star;           /**< xi_x* of the series (full first Sonine). */
-    vg_sweep_dc thr[3];       /**< Threshold estimates at 5x, 10x, 20x the floor. */
-    vg_sweep_dc pitchfork;    /**< Pitchfork fit (points above 3x floor, at most 5). */
-    double wkb, exact;        /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
+    double ref_floor;   /**< Reference floor of the threshold criterion (see vg_sweep_plan_run). */
+    vg_sweep_dc thr[3]; /**< Threshold estimates at 5x, 10x, 20x the reference floor. */
+    vg_sweep_dc pitchfork; /**< Pitchfork fit (points above 3x floor, at most 5). */
+    double wkb, exact;     /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
 } vg_sweep_summary;
 
 /**
  * Runs a plan: the grid (cases in parallel), then the refinement rounds,
- * then the Delta_c estimates. With p->dir writes sweep.csv (delta, f1,
+ * then the Delta_c estimates. The threshold criterion compares |f_1| with
+ * the paper's "reference-state value": the median noise floor of the points
+ * whose |f_1| is below 3x their own floor (each point's floor if there is no
+ * such point); the pitchfork fit uses each point's floor. With p->dir writes sweep.csv (delta, f1,
  * f1_err, noise_floor, steady_time, samples, then n_seeds, n_ok, n_steady),
  * cases.csv (one row per case) and delta_c.json. Per-case failures do not
  * stop the sweep; they show as n_ok < n_seeds.

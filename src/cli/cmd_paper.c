@@ -51,8 +51,8 @@ static const series quick_series[] = {
      10.0,
      0,
      0,
-     {2.0, 2.3, 2.5, 2.65, 2.8, 3.0, 3.3},
-     7,
+     {2.0, 2.3, 2.5, 2.65, 2.8, 3.0},
+     6,
      0,
      0,
      1},
@@ -162,7 +162,7 @@ static const series full_series[] = {
 };
 
 static const profile profiles[] = {
-    {"quick", 1, 6.0, 2500.0, 20.0, 0.5, 3e-3, 2500.0, 20.0, 0.5, 5e-3, 30, quick_series,
+    {"quick", 1, 5.0, 1500.0, 20.0, 0.5, 3e-3, 2000.0, 20.0, 0.5, 5e-3, 30, quick_series,
      sizeof quick_series / sizeof quick_series[0]},
     {"full", 2, 20.0, 6000.0, 25.0, 0.5, 5e-4, 10000.0, 25.0, 0.5, 2e-3, 40, full_series,
      sizeof full_series / sizeof full_series[0]},

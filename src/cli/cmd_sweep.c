@@ -34,10 +34,12 @@ void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
                 p->noise_floor, p->f1 / p->noise_floor, s->steady_time[i], s->n_steady[i],
                 s->n_ok[i]);
     }
+    fprintf(fp, "reference floor (median floor of the points below 3x their floor) = %.3e\n",
+            s->ref_floor);
     static const double f[3] = {5, 10, 20};
     for (int i = 0; i < 3; ++i) {
         if (s->thr[i].found)
-            fprintf(fp, "Delta_c (|f1| = %2.0fx floor) = %.4f +- %.4f  [%g, %g]\n", f[i],
+            fprintf(fp, "Delta_c (|f1| = %2.0fx reference floor) = %.4f +- %.4f  [%g, %g]\n", f[i],
                     s->thr[i].value, s->thr[i].err, s->thr[i].lo, s->thr[i].hi);
         else
             fprintf(fp, "Delta_c (|f1| = %2.0fx floor): not bracketed by the Delta range\n", f[i]);

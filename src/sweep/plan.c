@@ -168,12 +168,46 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
 
 static const double factors[3] = {5.0, 10.0, 20.0};
 
+static int cmp_dbl(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* Reference floor (the paper's "reference-state value"): median floor of the points
+   whose |f1| is below 3x their own floor; NaN if there is none. */
+static double reference_floor(const vg_sweep_summary *s)
+{
+    double *v = malloc((s->n_points ? s->n_points : 1) * sizeof *v);
+    size_t m = 0;
+    if (!v) return NAN;
+    for (size_t i = 0; i < s->n_points; ++i)
+        if (s->points[i].f1 < 3.0 * s->points[i].noise_floor) v[m++] = s->points[i].noise_floor;
+    double r = NAN;
+    if (m) {
+        qsort(v, m, sizeof *v, cmp_dbl);
+        r = m % 2 ? v[m / 2] : 0.5 * (v[m / 2 - 1] + v[m / 2]);
+    }
+    free(v);
+    return r;
+}
+
 static vg_status estimate(vg_sweep_summary *s)
 {
     vg_status st;
+    s->ref_floor = reference_floor(s);
+    vg_sweep_point *q = malloc((s->n_points ? s->n_points : 1) * sizeof *q);
+    if (!q) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    for (size_t i = 0; i < s->n_points; ++i) {
+        q[i] = s->points[i];
+        if (isfinite(s->ref_floor)) q[i].noise_floor = s->ref_floor;
+    }
     for (int i = 0; i < 3; ++i)
-        if ((st = vg_sweep_dc_threshold(s->points, s->n_points, factors[i], &s->thr[i])) != VG_OK)
+        if ((st = vg_sweep_dc_threshold(q, s->n_points, factors[i], &s->thr[i])) != VG_OK) {
+            free(q);
             return st;
+        }
+    free(q);
     return vg_sweep_dc_pitchfork(s->points, s->n_points, 3.0, 5, &s->pitchfork);
 }
 
@@ -241,14 +275,18 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
     vg_json_num(&j, "xi_star", s->xi_star);
     vg_json_num(&j, "delta_c_wkb", s->wkb);
     vg_json_num(&j, "delta_c_exact", s->exact);
+    vg_json_num(&j, "reference_floor", s->ref_floor);
     vg_json_array(&j, "threshold");
     for (int i = 0; i < 3; ++i)
         json_dc(&j, NULL, &s->thr[i], factors[i]);
     vg_json_close(&j);
     json_dc(&j, "pitchfork", &s->pitchfork, 0.0);
-    vg_json_str(&j, "threshold_method",
-                "last Delta with |f1| < factor*floor and the next one; ln(|f1|/floor) linear in "
-                "between; err = crossings of |f1|+-f1_err (half range) (+) bracket/sqrt(12)");
+    vg_json_str(
+        &j, "threshold_method",
+        "floor = reference_floor (median floor of the points with |f1| < 3x their own floor; "
+        "per-point floors if none); last Delta with |f1| < factor*floor and the next one; "
+        "ln(|f1|/floor) linear in "
+        "between; err = crossings of |f1|+-f1_err (half range) (+) bracket/sqrt(12)");
     vg_json_str(&j, "pitchfork_method",
                 "weighted LSQ |f1|^2 - (pi/2) floor^2 = A (Delta - Delta_c) on the first <= 5 "
                 "points above 3*floor; err from the covariance, scaled by chi2/dof if > 1");
@@ -296,9 +334,8 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     free(grid);
     if (st == VG_OK) st = aggregate(&ps, s);
     for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
-        vg_sweep_dc b;
-        if ((st = vg_sweep_dc_threshold(s->points, s->n_points, 10.0, &b)) != VG_OK || !b.found)
-            break;
+        if ((st = estimate(s)) != VG_OK || !s->thr[1].found) break;
+        vg_sweep_dc b = s->thr[1];
         size_t np = p->bisect_points;
         double *nd_ = malloc(np * sizeof *nd_);
         if (!nd_) {
