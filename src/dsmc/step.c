@@ -24,19 +24,6 @@ typedef struct block_acc {
     vg_wall_ledger wall;
 } block_acc;
 
-/* Philox block @p ctr of stream @p stream (the same layout as vg_rng, rng_inline.h). */
-static inline void philox_block(uint64_t seed, uint64_t stream, uint64_t ctr, uint32_t *out)
-{
-    philox4x32_ctr_t c = {
-        {(uint32_t)ctr, (uint32_t)(ctr >> 32), (uint32_t)stream, (uint32_t)(stream >> 32)}};
-    philox4x32_key_t k = {{(uint32_t)seed, (uint32_t)(seed >> 32)}};
-    philox4x32_ctr_t o = philox4x32(c, k);
-    out[0] = o.v[0];
-    out[1] = o.v[1];
-    out[2] = o.v[2];
-    out[3] = o.v[3];
-}
-
 /* Candidates per batch of pre-generated words (two words each). */
 #define VG_DSMC_BATCH 64
 
@@ -99,7 +86,7 @@ static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, bl
             const uint64_t mk = ncand - k0 < VG_DSMC_BATCH ? ncand - k0 : VG_DSMC_BATCH;
             const uint64_t nblk = (2 * mk + 3) / 4;
             for (uint64_t q = 0; q < nblk; ++q)
-                philox_block(s->seed, stream, ctr + q, w + 4 * q);
+                vg_rng_block_i(s->seed, stream, ctr + q, w + 4 * q);
             ctr += nblk;
             for (uint64_t k = 0; k < mk; ++k) {
                 /* One word picks the ordered pair: i from the high half of w N_c, j from

@@ -9,16 +9,22 @@
 
 #include "vibrogas/rng.h"
 
+/* Block @p ctr of stream @p stream of @p seed: the four words a vg_rng at that counter yields. */
+static inline void vg_rng_block_i(uint64_t seed, uint64_t stream, uint64_t ctr, uint32_t out[4])
+{
+    philox4x32_ctr_t c = {
+        {(uint32_t)ctr, (uint32_t)(ctr >> 32), (uint32_t)stream, (uint32_t)(stream >> 32)}};
+    philox4x32_key_t k = {{(uint32_t)seed, (uint32_t)(seed >> 32)}};
+    philox4x32_ctr_t o = philox4x32(c, k);
+    out[0] = o.v[0];
+    out[1] = o.v[1];
+    out[2] = o.v[2];
+    out[3] = o.v[3];
+}
+
 static inline void vg_rng_refill_(vg_rng *r)
 {
-    philox4x32_ctr_t c = {{(uint32_t)r->counter, (uint32_t)(r->counter >> 32),
-                           (uint32_t)r->stream, (uint32_t)(r->stream >> 32)}};
-    philox4x32_key_t k = {{(uint32_t)r->seed, (uint32_t)(r->seed >> 32)}};
-    philox4x32_ctr_t o = philox4x32(c, k);
-    r->buf[0] = o.v[0];
-    r->buf[1] = o.v[1];
-    r->buf[2] = o.v[2];
-    r->buf[3] = o.v[3];
+    vg_rng_block_i(r->seed, r->stream, r->counter, r->buf);
     r->counter++;
     r->used = 0;
 }
