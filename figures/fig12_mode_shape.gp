@@ -12,8 +12,8 @@ t = dir."/data/fig12_mode_theory.csv"
 m = dir."/data/fig12_mode_dsmc.csv"
 stats m using 2 nooutput
 last = STATS_max > -STATS_min ? STATS_max : STATS_min
-stats m using 1:2 every ::STATS_records-1::STATS_records-1 nooutput
-lastv = STATS_max_y
+stats m using 2 every ::STATS_records-1::STATS_records-1 nooutput
+lastv = STATS_max
 set xlabel "x / L_x"
 set ylabel "{/Symbol r} amplitude / value at the last column"
 set grid lc rgb "#dddddd"
