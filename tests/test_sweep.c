@@ -8,6 +8,10 @@
 
 #include <gsl/gsl_errno.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "vg_test.h"
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
@@ -25,6 +29,11 @@ static char *slurp(const char *path)
 int main(void)
 {
     gsl_set_error_handler_off();
+#ifdef _OPENMP
+    /* The library run uses two threads even on a one-CPU machine, so that the comparison with
+       the one-thread CLI run below tests thread independence. */
+    omp_set_num_threads(2);
+#endif
     /* The CI case: alpha = 0.8, Lx = 5 lambda_bar (xi_x* = 1.090; Delta_c = 2.38 WKB, 2.69 exact
        NS), few particles (5 per cell), 250 lambda_bar/v_b per case (about 3 s of CPU in all).
        Delta = 1.2 is far below both thresholds, Delta = 3.2 above both, and there the q = 1

@@ -184,7 +184,9 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     res->lambda_bar = lambda;
     res->n_particles = np;
     size_t mx = c->mx, my = grid_my(c);
-    vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0};
+    /* MD disk centres stay sigma/2 (= 0.5 in MD units) from every wall. */
+    vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0,
+                           .margin = c->engine == VG_SWEEP_MD ? 0.5 : 0.0};
     vg_sample *blk = NULL, *acc = NULL;
     vg_order_config oc = vg_order_config_default(mx, my);
     oc.strip_lo = c->strip_lo;
