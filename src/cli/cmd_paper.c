@@ -438,7 +438,7 @@ int cmd_paper(int argc, char **argv)
     if (write_theory(data)) return VG_EXIT_RUNTIME;
     row rows[16];
     size_t n_rows = 0;
-    int failed = 0;
+    int failed = 0, missing = 0;
     vg_afile *pts = NULL;
     if (path_in(path, sizeof path, data, "fig01_points.csv") ||
         vg_afile_open(path, &pts) != VG_OK) {
@@ -484,6 +484,7 @@ int cmd_paper(int argc, char **argv)
                 vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, xi, &e) !=
                     VG_OK) {
                 cli_error("theory at xi = %g: %s", xi, vg_errmsg());
+                vg_afile_abort(pts);
                 return VG_EXIT_RUNTIME;
             }
             double lo = 0.8 * fmin(w.delta_c, e.delta_c), hi = 1.15 * fmax(w.delta_c, e.delta_c);
@@ -493,10 +494,14 @@ int cmd_paper(int argc, char **argv)
             p.n_deltas = se->grid_points;
         }
         char sdir[4096];
-        if (path_in(sdir, sizeof sdir, out, se->name)) return VG_EXIT_RUNTIME;
+        if (path_in(sdir, sizeof sdir, out, se->name)) {
+            vg_afile_abort(pts);
+            return VG_EXIT_RUNTIME;
+        }
         p.dir = sdir;
         if (vg_io_mkdir_p(sdir) != VG_OK || cli_sweep_write_runjson(sdir, &p, xi) != VG_OK) {
             cli_error("%s", vg_errmsg());
+            vg_afile_abort(pts);
             return VG_EXIT_RUNTIME;
         }
         double ts = now();
@@ -528,21 +533,21 @@ int cmd_paper(int argc, char **argv)
             case_dir(cd, sizeof cd, sdir, 2.0);
             snprintf(src, sizeof src, "%s/fields.csv", cd);
             snprintf(dst, sizeof dst, "%s/fig02_fields.csv", data);
-            copy_file(src, dst);
+            missing += copy_file(src, dst) != 0;
             snprintf(dst, sizeof dst, "%s/fig03_profiles.csv", data);
             write_profiles(cd, 2.0, s->xi_star, dst);
             case_dir(cd, sizeof cd, sdir, 2.65);
             snprintf(src, sizeof src, "%s/fields.csv", cd);
             snprintf(dst, sizeof dst, "%s/fig04_fields.csv", data);
-            copy_file(src, dst);
+            missing += copy_file(src, dst) != 0;
             snprintf(dst, sizeof dst, "%s/fig05_profiles.csv", data);
             write_profiles(cd, 2.65, s->xi_star, dst);
             snprintf(src, sizeof src, "%s/rhobar.csv", cd);
             snprintf(dst, sizeof dst, "%s/fig06_rhox.csv", data);
-            copy_file(src, dst);
+            missing += copy_file(src, dst) != 0;
             snprintf(src, sizeof src, "%s/sweep.csv", sdir);
             snprintf(dst, sizeof dst, "%s/fig07_f1.csv", data);
-            copy_file(src, dst);
+            missing += copy_file(src, dst) != 0;
             /* Mode shape (extra figure): exact neutral mode phi/cosh^2 vs the measured
                amplitude f1(x) of rho_x per column at Delta = 2.65. */
             vg_stability_point e;
@@ -593,16 +598,16 @@ int cmd_paper(int argc, char **argv)
             snprintf(src, sizeof src, "%s/sweep.csv", sdir);
             snprintf(dst, sizeof dst, "%s/fig11_md_f1_%s.csv", data,
                      se->role == 2 ? "nu0.01" : "nu0.00617");
-            copy_file(src, dst);
+            missing += copy_file(src, dst) != 0;
             if (se->role == 2) {
                 case_dir(cd, sizeof cd, sdir, 6.4);
                 snprintf(src, sizeof src, "%s/fields.csv", cd);
                 snprintf(dst, sizeof dst, "%s/fig08_fields.csv", data);
-                copy_file(src, dst);
+                missing += copy_file(src, dst) != 0;
                 case_dir(cd, sizeof cd, sdir, 7.0);
                 snprintf(src, sizeof src, "%s/fields.csv", cd);
                 snprintf(dst, sizeof dst, "%s/fig09_fields.csv", data);
-                copy_file(src, dst);
+                missing += copy_file(src, dst) != 0;
                 snprintf(dst, sizeof dst, "%s/fig10_rhobar.csv", data);
                 write_rhobar_long(sdir, s, dst);
             }
@@ -655,7 +660,11 @@ int cmd_paper(int argc, char **argv)
     /* run.json */
     if (path_in(path, sizeof path, out, "run.json")) return VG_EXIT_RUNTIME;
     vg_afile *rj = NULL;
-    if (vg_afile_open(path, &rj) == VG_OK) {
+    if (vg_afile_open(path, &rj) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    {
         vg_json j;
         vg_json_begin(&j, vg_afile_stream(rj));
         vg_json_provenance(&j, cli_argc, cli_argv);
@@ -673,6 +682,12 @@ int cmd_paper(int argc, char **argv)
         vg_json_object(&j, "units");
         vg_json_str(&j, "table.csv", "delta_c: L_y/L_x; wall_seconds: s");
         vg_json_str(&j, "times", "lambda_bar/v_b");
+        vg_json_str(&j, "data/*_fields.csv", "as fields.csv of vibrogas dsmc/md: x, y in lambda_bar, "
+                                             "n = n/n_bar, T in m v_b^2, u in v_b");
+        vg_json_str(&j, "data/*_profiles.csv, *_rhox.csv, *_rhobar.csv",
+                    "y in lambda_bar; n/n_bar and rho (dimensionless)");
+        vg_json_str(&j, "data/fig01_points.csv, *_f1.csv",
+                    "delta and delta_c: L_y/L_x; f1, err, floor: dimensionless; xi: xi_x*");
         vg_json_close(&j);
         vg_json_end(&j);
         if (vg_afile_commit(rj) != VG_OK) {
@@ -684,6 +699,8 @@ int cmd_paper(int argc, char **argv)
         cli_error("some series failed (messages above)");
         return VG_EXIT_RUNTIME;
     }
+    if (missing)
+        cli_warn("%d figure data file(s) could not be copied from the case directories", missing);
     if (bad_fig) cli_warn("%d figure(s) not rendered", bad_fig);
     return VG_EXIT_OK;
 }
