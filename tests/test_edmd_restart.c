@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "vg_test.h"
+#include "edmd/edmd_impl.h"
 #include "vibrogas/edmd.h"
 
 static void state(const vg_edmd *s, double *buf)
@@ -83,5 +84,32 @@ int main(void)
     }
     vg_edmd *s = (vg_edmd *)path;
     vg_test(vg_edmd_load(path, &s) != VG_OK && s == NULL, "corrupted checkpoint refused, *out = NULL");
+
+    /* A checkpoint with valid checksums but inconsistent links (as a crafted file could
+     * have) must be refused by the structural checks on load, not followed later: break a
+     * cell-list back link, a calendar heap slot and a bucket link in turn, save, load. */
+    for (int what = 0; what < 3; ++what) {
+        vg_edmd_config c = vg_edmd_config_default();
+        c.ly = 300;
+        c.seed = 99;
+        vg_edmd *a = NULL;
+        vg_edmd_new(&c, &a);
+        vg_edmd_run_until(a, 300.0);
+        vg_test_int(vg_edmd_check(a), VG_OK, "state consistent before tampering");
+        uint32_t i = a->n / 2;
+        if (what == 0)
+            a->p[i].prev = (a->p[i].prev == UINT32_MAX) ? (i + 1) % a->n : UINT32_MAX;
+        else if (what == 1 && a->cal.n_heap > 0)
+            a->cal.heap[1].id = (a->cal.heap[1].id + 1) % a->n;
+        else
+            a->cal.e[i].loc = a->n + 7; /* a heap position beyond the heap */
+        vg_test_int(vg_edmd_check(a), VG_EPHYS, "tampered state %d fails vg_edmd_check", what);
+        snprintf(path, sizeof path, "%s/tampered%d.vgck", dir, what);
+        vg_edmd_save(a, path);
+        vg_edmd *t = (vg_edmd *)path;
+        vg_test(vg_edmd_load(path, &t) == VG_EFORMAT && t == NULL,
+                "checkpoint with broken links %d refused on load", what);
+        vg_edmd_free(a);
+    }
     return vg_test_summary("test_edmd_restart");
 }

@@ -51,6 +51,47 @@ uint32_t vg_cal_size(const vg_cal *c)
     return k;
 }
 
+vg_status vg_cal_check(const vg_cal *c)
+{
+    if (c->n_heap > c->n)
+        return VG_FAIL(VG_EPHYS, "calendar heap holds %u of %u ids", (unsigned)c->n_heap,
+                       (unsigned)c->n);
+    for (uint32_t k = 1; k <= c->n_heap; ++k) {
+        uint32_t id = c->heap[k].id;
+        if (id >= c->n || c->e[id].loc != k)
+            return VG_FAIL(VG_EPHYS, "calendar heap slot %u is inconsistent", (unsigned)k);
+        if (k > 1 && c->heap[k >> 1].t > c->heap[k].t)
+            return VG_FAIL(VG_EPHYS, "calendar heap order broken at slot %u", (unsigned)k);
+    }
+    /* Every listed id is reached exactly once from its bucket head with consistent links. */
+    uint32_t listed = 0, in_slots = 0;
+    for (uint32_t b = 0; b <= c->nb; ++b) {
+        uint32_t prev = CAL_NONE;
+        for (uint32_t id = c->head[b]; id != CAL_NONE; id = c->e[id].next) {
+            if (id >= c->n || c->e[id].loc != CAL_IN_LIST || c->e[id].bucket != b ||
+                c->e[id].prev != prev || ++listed > c->n)
+                return VG_FAIL(VG_EPHYS, "calendar bucket list %u is inconsistent", (unsigned)b);
+            in_slots += b < c->nb;
+            prev = id;
+        }
+    }
+    uint32_t want_listed = 0;
+    for (uint32_t i = 0; i < c->n; ++i) {
+        uint32_t loc = c->e[i].loc;
+        if (loc == CAL_IN_LIST)
+            want_listed++;
+        else if (loc != CAL_NONE && (loc == 0 || loc > c->n_heap))
+            return VG_FAIL(VG_EPHYS, "calendar entry %u has an invalid position", (unsigned)i);
+    }
+    if (listed != want_listed || in_slots != c->n_in_slots)
+        return VG_FAIL(VG_EPHYS, "calendar lists hold %u ids (%u in buckets), entries say %u (%u)",
+                       (unsigned)listed, (unsigned)in_slots, (unsigned)want_listed,
+                       (unsigned)c->n_in_slots);
+    if (!(c->w > 0) || !isfinite(c->w) || !isfinite(c->t0))
+        return VG_FAIL(VG_EPHYS, "calendar bucket width %g or origin %g invalid", c->w, c->t0);
+    return VG_OK;
+}
+
 /* --- heap (1-based implicit binary heap of (key, id)) ----------------------------------------- */
 
 static void sift_up(vg_cal *c, uint32_t k)

@@ -926,15 +926,22 @@ vg_status vg_edmd_check(const vg_edmd *s)
             return VG_FAIL(VG_EPHYS, "disk %u at (%g, %g) is outside the box", (unsigned)i, x, y);
         if (p->cell >= nc || (s->c[i].cand != NONE && s->c[i].cand >= s->n))
             return VG_FAIL(VG_EPHYS, "disk %u has an invalid cell or partner index", (unsigned)i);
+        if (p->own_type > EV_WALL_YL)
+            return VG_FAIL(VG_EPHYS, "disk %u has an invalid event type %u", (unsigned)i,
+                           (unsigned)p->own_type);
     }
-    for (size_t c = 0; c < nc; ++c)
+    for (size_t c = 0; c < nc; ++c) {
+        uint32_t prev = NONE;
         for (uint32_t i = s->head[c]; i != NONE; i = s->p[i].next) {
-            if (i >= s->n || s->p[i].cell != c || ++seen > s->n)
+            if (i >= s->n || s->p[i].cell != c || s->p[i].prev != prev || ++seen > s->n)
                 return VG_FAIL(VG_EPHYS, "cell list %zu is inconsistent", c);
+            prev = i;
         }
+    }
     if (seen != s->n)
         return VG_FAIL(VG_EPHYS, "cell lists hold %zu of %u disks", seen, (unsigned)s->n);
-    return VG_OK;
+    /* The calendar too: a checkpoint restores it as stored, and its indices are trusted later. */
+    return vg_cal_check(&s->cal);
 }
 
 size_t vg_edmd_memory(const vg_edmd *s)

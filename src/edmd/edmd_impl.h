@@ -61,6 +61,9 @@ void vg_cal_set(vg_cal *c, uint32_t id, double t);
 uint32_t vg_cal_top(vg_cal *c, double *t);
 /* Number of ids present. */
 uint32_t vg_cal_size(const vg_cal *c);
+/* Structural check of a calendar (heap positions and order, list links, buckets, counts), for
+ * states read from checkpoints: VG_EPHYS with a message on the first inconsistency. O(n + nb). */
+vg_status vg_cal_check(const vg_cal *c);
 
 /* ---------------------------------------------------------------------------------------------
  * Particle records. Lubachevsky's lazy positions: (x, y) is the position at the particle's own
