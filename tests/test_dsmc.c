@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "dsmc/dsmc_impl.h"
 #include "vg_test.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/refstate.h"
@@ -142,6 +143,15 @@ static void test_elastic_conservation(void)
     vg_test_abs(py / (double)n, 0.0, 1e-13, "y momentum conserved (initially zero)");
     vg_test_int((long long)vg_dsmc_n_particles(sim), (long long)n, "particle number constant");
     vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants after 200 steps");
+    /* A non-monotone cell offset table (possible in a crafted checkpoint) is reported before
+     * any particle range is walked (under ASan an out-of-bounds read would abort here). */
+    if (sim->nc >= 2) {
+        uint32_t keep = sim->start[1];
+        sim->start[1] = (uint32_t)sim->n + 5;
+        vg_test_int(vg_dsmc_check(sim), VG_ESTATE, "invalid cell offsets detected");
+        sim->start[1] = keep;
+        vg_test_int(vg_dsmc_check(sim), VG_OK, "restored offsets pass again");
+    }
     vg_dsmc_free(sim);
 }
 

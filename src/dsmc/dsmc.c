@@ -418,9 +418,12 @@ vg_status vg_dsmc_check(const vg_dsmc *s)
     if (s->start[0] != 0 || s->start[s->nc] != s->n)
         return VG_FAIL(VG_ESTATE, "cells hold %u particles, expected %zu",
                        s->start[s->nc] - s->start[0], s->n);
+    /* The whole offset table first: the particle loop below trusts it (a checkpoint with
+     * valid checksums could still hold a non-monotone table). */
+    for (size_t c = 0; c < s->nc; ++c)
+        if (s->start[c + 1] < s->start[c] || s->start[c + 1] > s->n)
+            return VG_FAIL(VG_ESTATE, "cell %zu has an invalid particle range", c);
     for (size_t c = 0; c < s->nc; ++c) {
-        if (s->start[c + 1] < s->start[c])
-            return VG_FAIL(VG_ESTATE, "cell %zu has a negative size", c);
         if (!(s->gmax[c] > 0.0 && isfinite(s->gmax[c])))
             return VG_FAIL(VG_ESTATE, "cell %zu has g_max = %g", c, s->gmax[c]);
         if (!(s->rem[c] >= 0.0 && s->rem[c] < 1.0))
