@@ -107,5 +107,16 @@ install(DIRECTORY include/vibrogas DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
 install(FILES ${CMAKE_BINARY_DIR}/include/vibrogas/version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vibrogas)
+# The .pc file finds its prefix from where it is installed (LIBDIR/pkgconfig), so that
+# `cmake --install --prefix P` gives a working file for any P.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}")
+  set(VG_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+else()
+  set(VG_PC_PREFIX "\${pcfiledir}/..")
+  string(REPLACE "/" ";" _libdir_parts "${CMAKE_INSTALL_LIBDIR}")
+  foreach(_part ${_libdir_parts})
+    string(APPEND VG_PC_PREFIX "/..")
+  endforeach()
+endif()
 configure_file(cmake/vibrogas.pc.in ${CMAKE_BINARY_DIR}/vibrogas.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/vibrogas.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -51,3 +51,11 @@ vg_add_test(test_edmd_driven LABELS slow TIMEOUT 300)
 vg_add_test(test_sweep LABELS regression threads cli TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
+
+# The installed library, headers, vibrogas.pc and executable work from a fresh prefix
+# (not under sanitizers: the example links the instrumented static library without them).
+if(NOT VG_SANITIZE)
+  add_test(NAME test_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh
+    ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+  set_tests_properties(test_install PROPERTIES LABELS cli TIMEOUT 120)
+endif()
