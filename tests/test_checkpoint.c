@@ -27,15 +27,7 @@ enum { NPOS = 37, NRNG = 5 };
 
 static unsigned char *slurp(const char *path, size_t *n)
 {
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return NULL;
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = malloc(len > 0 ? (size_t)len : 1);
-    *n = b ? fread(b, 1, (size_t)len, fp) : 0;
-    fclose(fp);
-    return b;
+    return (unsigned char *)vg_test_slurp(path, n);
 }
 
 static void spit(const char *path, const void *b, size_t n)

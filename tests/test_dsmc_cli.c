@@ -18,17 +18,7 @@ static char *slurp(const char *dir, const char *name, size_t *len)
 {
     char path[2048];
     snprintf(path, sizeof path, "%s/%s", dir, name);
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return NULL;
-    fseek(fp, 0, SEEK_END);
-    long sz = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    char *buf = malloc((size_t)sz + 1);
-    size_t got = fread(buf, 1, (size_t)sz, fp);
-    fclose(fp);
-    buf[got] = '\0';
-    *len = got;
-    return buf;
+    return vg_test_slurp(path, len);
 }
 
 static int same_file(const char *d1, const char *d2, const char *name)

@@ -7,20 +7,6 @@
 
 #include "vg_test.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    size_t got = fread(b, 1, (size_t)n, f);
-    b[got] = 0;
-    fclose(f);
-    return b;
-}
 
 int main(void)
 {
@@ -116,7 +102,7 @@ int main(void)
         vg_test_rel(xmax, 0.95 * 50.0 / lam, 1e-12, "x reported in lambda_bar");
     }
     snprintf(p, sizeof p, "%s/run.json", d1);
-    char *js = slurp(p);
+    char *js = vg_test_slurp(p, NULL);
     vg_test(js && strstr(js, "\"xi_x\"") && strstr(js, "\"tc_fraction\"") && strstr(js, "\"units\""),
             "run.json has xi_x, tc_fraction and units");
     free(js);
@@ -124,7 +110,7 @@ int main(void)
     int frames_ok = 1;
     for (int k = 0; k < 5; ++k) {
         snprintf(p, sizeof p, "%s/snapshot_%06d.xyz", d1, k);
-        char *xyz = slurp(p);
+        char *xyz = vg_test_slurp(p, NULL);
         int lines = 0;
         for (char *q = xyz; q && *q; ++q)
             lines += *q == '\n';
@@ -135,7 +121,7 @@ int main(void)
     char q1[4200], q2[4200];
     snprintf(q1, sizeof q1, "%s/fields.csv", d1);
     snprintf(q2, sizeof q2, "%s/fields.csv", d2);
-    char *a = slurp(q1), *b = slurp(q2);
+    char *a = vg_test_slurp(q1, NULL), *b = vg_test_slurp(q2, NULL);
     vg_test(a && b && !strcmp(a, b), "same seed: identical fields.csv");
     free(a);
     free(b);
@@ -161,14 +147,14 @@ int main(void)
     snprintf(q2, sizeof q2, "%s/timeseries.csv", d3);
     char p1[4200];
     snprintf(p1, sizeof p1, "%s/timeseries.csv", d1);
-    a = slurp(q2);
-    b = slurp(p1);
+    a = vg_test_slurp(q2, NULL);
+    b = vg_test_slurp(p1, NULL);
     vg_test(a && b && !strcmp(a, b), "resumed run: timeseries.csv identical to the uninterrupted run");
     free(a);
     free(b);
     snprintf(p1, sizeof p1, "%s/fields.csv", d1);
-    a = slurp(q1);
-    b = slurp(p1);
+    a = vg_test_slurp(q1, NULL);
+    b = vg_test_slurp(p1, NULL);
     vg_test(a && b && !strcmp(a, b), "resumed run: fields.csv identical to the uninterrupted run");
     free(a);
     free(b);

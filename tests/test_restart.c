@@ -24,16 +24,7 @@
 
 static unsigned char *slurp(const char *path, size_t *n)
 {
-    FILE *fp = fopen(path, "rb");
-    *n = 0;
-    if (!fp) return NULL;
-    fseek(fp, 0, SEEK_END);
-    long len = ftell(fp);
-    fseek(fp, 0, SEEK_SET);
-    unsigned char *b = malloc(len > 0 ? (size_t)len : 1);
-    *n = b ? fread(b, 1, (size_t)len, fp) : 0;
-    fclose(fp);
-    return b;
+    return (unsigned char *)vg_test_slurp(path, n);
 }
 
 static int same_file(const char *a, const char *b)

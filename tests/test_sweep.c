@@ -16,15 +16,6 @@
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
 
-static char *slurp(const char *path)
-{
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return NULL;
-    char *buf = calloc(1, 1 << 20);
-    if (buf) fread(buf, 1, (1 << 20) - 1, fp);
-    fclose(fp);
-    return buf;
-}
 
 int main(void)
 {
@@ -77,11 +68,11 @@ int main(void)
     /* Outputs exist with the documented header. */
     char path[8192];
     snprintf(path, sizeof path, "%s/sweep.csv", dir);
-    char *csv = slurp(path);
+    char *csv = vg_test_slurp(path, NULL);
     vg_test(csv && !strncmp(csv, "delta,f1,f1_err,noise_floor,steady_time,samples", 47),
             "sweep.csv header");
     snprintf(path, sizeof path, "%s/delta_c.json", dir);
-    char *js = slurp(path);
+    char *js = vg_test_slurp(path, NULL);
     vg_test(js && strstr(js, "\"pitchfork\"") && strstr(js, "\"threshold\""),
             "delta_c.json written");
     free(js);
@@ -96,7 +87,7 @@ int main(void)
              VG_CLI, dir2);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "vibrogas sweep with one thread");
     snprintf(path, sizeof path, "%s/sweep.csv", dir2);
-    char *csv1 = slurp(path);
+    char *csv1 = vg_test_slurp(path, NULL);
     vg_test(csv && csv1 && !strcmp(csv, csv1),
             "sweep.csv identical for 1 thread and the library run");
     free(csv);

@@ -112,3 +112,34 @@ const char *vg_test_tmpdir(const char *tag)
         return NULL;
     return path;
 }
+
+char *vg_test_slurp(const char *path, size_t *len)
+{
+    if (len)
+        *len = 0;
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return NULL;
+    char *buf = NULL;
+    size_t used = 0, cap = 0, got;
+    do {
+        if (used + 4096 + 1 > cap) {
+            size_t ncap = cap ? 2 * cap : 65536;
+            char *nb = realloc(buf, ncap);
+            if (!nb) {
+                free(buf);
+                fclose(fp);
+                return NULL;
+            }
+            buf = nb;
+            cap = ncap;
+        }
+        got = fread(buf + used, 1, cap - used - 1, fp);
+        used += got;
+    } while (got > 0);
+    fclose(fp);
+    buf[used] = '\0';
+    if (len)
+        *len = used;
+    return buf;
+}

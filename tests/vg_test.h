@@ -26,6 +26,9 @@ void vg_test_int(long long result, long long expected, const char *fmt, ...) VG_
 int vg_test_summary(const char *name);
 /* Runs a shell command, returns its exit status (or -1), capturing stdout into buf if non-NULL. */
 int vg_test_run(const char *cmd, char *buf, size_t cap);
+/* Reads a whole file into a malloc'ed, NUL-terminated buffer (NULL if it cannot be read);
+ * *len (if not NULL) gets its size in bytes. */
+char *vg_test_slurp(const char *path, size_t *len);
 /* Creates a fresh empty temporary directory under the build tree; returns its path (static). */
 const char *vg_test_tmpdir(const char *tag);
 
