@@ -12,6 +12,7 @@
 
 #include "sweep_impl.h"
 #include "vibrogas/io.h"
+#include "vibrogas/refstate.h"
 #include "vibrogas/transport.h"
 
 vg_sweep_case vg_sweep_case_default(void)
@@ -44,9 +45,10 @@ double vg_sweep_case_xi(const vg_sweep_case *c)
     double a = vg_transport_a(c->alpha, VG_SONINE_FULL);
     if (!(a > 0.0)) return NAN;
     double lx_over_lambda = c->lx;
-    if (c->engine ==
-        VG_SWEEP_MD) /* Lx/lambda_bar = 2 sqrt(2) nbar sigma Lx, nbar sigma^2 = 4 nu/pi */
-        lx_over_lambda = 2.0 * sqrt(2.0) * 4.0 * c->nu / VG_PI * c->lx;
+    /* MD: the series' nominal nu (each case rounds N to an integer, which moves its own
+     * xi_x* by about 1/N; run.json of the case reports that value). */
+    if (c->engine == VG_SWEEP_MD)
+        lx_over_lambda = vg_lx_over_lambda_md(c->nu, c->lx);
     return sqrt(a) * lx_over_lambda;
 }
 
