@@ -187,40 +187,48 @@ static void test_ledger(vg_wall_kind kind)
     vg_dsmc_free(sim);
 }
 
-/* The same run with 1 and 2 threads gives bit-identical particles and totals. */
+/* The same run with 1, 2 and 5 threads gives bit-identical particles and totals. The work
+ * split follows measured timings (load balance), so it differs from step to step and run to
+ * run; 5 ranges on fewer cores also exercises ranges that share a core. */
 static void test_threads(vg_wall_kind kind)
 {
-    vg_dsmc *sim[2] = {NULL, NULL};
-    for (int k = 0; k < 2; ++k) {
+    enum { K = 3 };
+    const int nthr[K] = {1, 2, 5};
+    vg_dsmc *sim[K] = {NULL, NULL, NULL};
+    for (int k = 0; k < K; ++k) {
         vg_dsmc_config cfg = vg_dsmc_config_default();
         cfg.alpha = 0.77;
         cfg.wall.kind = kind;
         cfg.lx = 6.1;
         cfg.ly = 3.7;
         cfg.seed = 2024;
-        cfg.n_threads = k + 1;
-        vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", k + 1);
-        if (!sim[k]) return;
+        cfg.n_threads = nthr[k];
+        vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", nthr[k]);
+        if (!sim[k]) goto done;
         for (int s = 0; s < 120; ++s)
             vg_dsmc_step(sim[k]);
     }
     size_t n = vg_dsmc_n_particles(sim[0]);
     const double *a[4], *b[4];
     vg_dsmc_particles(sim[0], &a[0], &a[1], &a[2], &a[3]);
-    vg_dsmc_particles(sim[1], &b[0], &b[1], &b[2], &b[3]);
-    int same = 1;
-    for (int q = 0; q < 4; ++q)
-        same &= memcmp(a[q], b[q], n * sizeof(double)) == 0;
-    vg_test(same, "%s: 1 and 2 threads give identical particle arrays", vg_wall_kind_name(kind));
-    double d0 = vg_dsmc_dissipated(sim[0]), d1 = vg_dsmc_dissipated(sim[1]);
-    vg_wall_ledger w0 = vg_dsmc_wall_ledger(sim[0]), w1 = vg_dsmc_wall_ledger(sim[1]);
-    vg_test(memcmp(&d0, &d1, sizeof d0) == 0, "%s: identical dissipation", vg_wall_kind_name(kind));
-    vg_test(memcmp(&w0.energy, &w1.energy, sizeof(double)) == 0 && w0.hits == w1.hits,
-            "%s: identical wall ledger", vg_wall_kind_name(kind));
-    vg_test_int((long long)vg_dsmc_collisions(sim[0]), (long long)vg_dsmc_collisions(sim[1]),
-                "%s: identical collision count", vg_wall_kind_name(kind));
-    vg_dsmc_free(sim[0]);
-    vg_dsmc_free(sim[1]);
+    for (int k = 1; k < K; ++k) {
+        const char *w = vg_wall_kind_name(kind);
+        vg_dsmc_particles(sim[k], &b[0], &b[1], &b[2], &b[3]);
+        int same = 1;
+        for (int q = 0; q < 4; ++q)
+            same &= memcmp(a[q], b[q], n * sizeof(double)) == 0;
+        vg_test(same, "%s: 1 and %d threads give identical particle arrays", w, nthr[k]);
+        double d0 = vg_dsmc_dissipated(sim[0]), d1 = vg_dsmc_dissipated(sim[k]);
+        vg_wall_ledger w0 = vg_dsmc_wall_ledger(sim[0]), w1 = vg_dsmc_wall_ledger(sim[k]);
+        vg_test(memcmp(&d0, &d1, sizeof d0) == 0, "%s: identical dissipation (%d)", w, nthr[k]);
+        vg_test(memcmp(&w0.energy, &w1.energy, sizeof(double)) == 0 && w0.hits == w1.hits,
+                "%s: identical wall ledger (%d)", w, nthr[k]);
+        vg_test_int((long long)vg_dsmc_collisions(sim[0]), (long long)vg_dsmc_collisions(sim[k]),
+                    "%s: identical collision count (%d)", w, nthr[k]);
+    }
+done:
+    for (int k = 0; k < K; ++k)
+        vg_dsmc_free(sim[k]);
 }
 
 int main(void)

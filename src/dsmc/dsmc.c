@@ -125,6 +125,10 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->hist);
     free(s->off);
     free(s->thr_block);
+    free(s->thr_share);
+    free(s->emig);
+    free(s->emig_n);
+    free(s->thr_busy);
     free(s->gmax);
     free(s->rem);
     free(s->blk_diss);
@@ -205,6 +209,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         size_t cap = 1 + info.n_particles / 20000;
         int m = omp_get_max_threads();
         info.n_threads = (size_t)m < cap ? m : (int)cap;
+        if (info.n_threads > 1024) info.n_threads = 1024;
     }
 #else
     info.n_threads = 1;
@@ -249,6 +254,10 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->hist = calloc(nt * nc, sizeof(uint32_t));
     s->off = calloc(nt * nc, sizeof(uint32_t));
     s->thr_block = calloc(nt + 1, sizeof(size_t));
+    s->thr_share = calloc(nt, sizeof(double));
+    s->emig = malloc(n * sizeof(uint32_t));
+    s->emig_n = calloc(nt, sizeof(uint32_t));
+    s->thr_busy = calloc(nt, sizeof(double));
     s->gmax = malloc(nc * sizeof(double));
     s->rem = calloc(nc, sizeof(double));
     s->blk_diss = calloc(s->n_blocks, sizeof(double));
@@ -256,8 +265,9 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_coll = calloc(s->n_blocks, sizeof(uint64_t));
     s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
     if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 || !s->cell ||
-        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block || !s->gmax ||
-        !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
+        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
+        !s->thr_share || !s->emig || !s->emig_n || !s->thr_busy || !s->gmax || !s->rem ||
+        !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);
     }

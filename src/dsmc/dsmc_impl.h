@@ -11,7 +11,7 @@
 
 /* Cells per reduction block: per-block partial sums are combined in block order,
  * so floating-point totals do not depend on how blocks are shared among threads. */
-#define VG_DSMC_BLOCK 64
+#define VG_DSMC_BLOCK 16
 
 /* Random stream ids: tag in the top byte, work item (cell or particle index) below.
  * The Philox counter is (step << 32) + block number within the step. */
@@ -44,7 +44,11 @@ struct vg_dsmc {
     uint32_t *start2;  /* the same for the order being built */
     uint32_t *hist;    /* n_threads x nc counts of particles per new cell, per range */
     uint32_t *off;     /* n_threads x nc scatter offsets, per range */
+    uint32_t *emig;    /* n: emigrant indices, range t's list at its first particle */
+    uint32_t *emig_n;  /* n_threads: length of each range's emigrant list */
     size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
+    double *thr_share; /* n_threads fractions of the particles each range gets (sum 1) */
+    double *thr_busy;  /* n_threads seconds each range took in the last step (0: unknown) */
 
     /* Per-cell collision state (part of the exact state of a run). */
     double *gmax; /* estimate of the largest relative speed */

@@ -2,6 +2,7 @@
 /* The DSMC time step: NTC collisions per cell, free streaming with walls, stable counting sort. */
 #include <math.h>
 #include <string.h>
+#include <time.h>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -9,6 +10,14 @@
 
 #include "../rng/rng_inline.h"
 #include "dsmc_impl.h"
+
+/* Monotonic wall time in seconds, for the load balance only (never for results). */
+static inline double clock_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 /* A Philox stream positioned at block 0 of @p step (plain vg_rng data, see rng.h). */
 static inline vg_rng stream_at(uint64_t seed, uint64_t stream, uint64_t step)
@@ -186,10 +195,24 @@ static inline double wrap(double x, double l)
     return x;
 }
 
+/* What phase 1 of one range needs besides the block: the range's histogram of new cells,
+ * its span of cells [clo, clo + span), and its list of emigrants (particles whose new cell
+ * lies outside that span, which the range owning the cell will scatter). */
+typedef struct range_ctx {
+    uint32_t *h;
+    uint32_t clo, span;
+    uint32_t *emig;
+    uint32_t ne;
+} range_ctx;
+
 /* Collisions in the cells of block b, then streaming of their particles; files each particle
- * under its new cell in cell[] and counts it in this thread's histogram @p h. */
-static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
+ * under its new cell in cell[], counts it in the range's histogram and lists emigrants. */
+static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
 {
+    uint32_t *restrict h = rc->h;
+    const uint32_t clo = rc->clo, span = rc->span;
+    uint32_t *restrict emig = rc->emig;
+    uint32_t ne = rc->ne;
     block_acc acc;
     memset(&acc, 0, sizeof acc);
     const size_t c0 = b * VG_DSMC_BLOCK;
@@ -221,6 +244,7 @@ static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
                 CELL_OF(xn, yn);
                 cell[i] = cn;
                 rank[i] = h[cn]++;
+                if (cn - clo >= span) emig[ne++] = (uint32_t)i;
             }
         } else {
             for (size_t i = p0; i < p1; ++i) {
@@ -237,28 +261,70 @@ static void block_collide_move(vg_dsmc *s, size_t b, uint32_t *restrict h)
                 CELL_OF(xn, yn);
                 cell[i] = cn;
                 rank[i] = h[cn]++;
+                if (cn - clo >= span) emig[ne++] = (uint32_t)i;
             }
         }
     }
 #undef CELL_OF
+    rc->ne = ne;
     s->blk_diss[b] = acc.diss;
     s->blk_coll[b] = acc.coll;
     s->blk_cand[b] = acc.cand;
     s->blk_wall[b] = acc.wall;
 }
 
-/* Splits the blocks among nt threads in contiguous, ordered ranges of about equal particle
- * counts (the split only affects speed, never results). */
+/* First particle of the range that starts at block thr_block[t] (n if none is left). */
+static inline uint32_t range_first(const vg_dsmc *s, int t)
+{
+    const size_t c = s->thr_block[t] * VG_DSMC_BLOCK;
+    return s->start[c < s->nc ? c : s->nc];
+}
+
+/*
+ * Splits the blocks among nt ranges, contiguous and ordered, range t getting about the
+ * fraction thr_share[t] of the particles (the split only affects speed, never results).
+ * The shares follow the measured speed of each range in the previous step: a range that
+ * took longer per particle gets fewer particles. This balances cores of unequal speed (a
+ * shared or virtualised machine, a core busy with interrupts) and unequal work per
+ * particle (dense regions collide more), which a split by particle count alone cannot.
+ */
 static void partition(vg_dsmc *s, int nt)
 {
+    /* nt <= 1024 (vg_dsmc_new). */
+    if (nt > 1) {
+        double sum = 0.0, rate[1024];
+        int known = 1;
+        for (int t = 0; t < nt; ++t) {
+            const double np = (double)(range_first(s, t + 1) - range_first(s, t));
+            if (!(s->thr_busy[t] > 0.0) || np < 1.0) known = 0;
+            rate[t] = known ? np / s->thr_busy[t] : 0.0;
+            sum += rate[t];
+        }
+        for (int t = 0; t < nt; ++t) {
+            double f = known && sum > 0.0 ? rate[t] / sum : 1.0 / nt;
+            if (!(s->thr_share[t] > 0.0)) s->thr_share[t] = 1.0 / nt;
+            /* Damped update: one step's timing is noisy; never below a tenth of even. */
+            s->thr_share[t] = 0.75 * s->thr_share[t] + 0.25 * f;
+            if (s->thr_share[t] < 0.1 / nt) s->thr_share[t] = 0.1 / nt;
+        }
+    }
     const size_t nb = s->n_blocks;
+    double cum = 0.0, tot = 0.0;
+    for (int t = 0; t < nt; ++t)
+        tot += nt > 1 ? s->thr_share[t] : 1.0;
     size_t b = 0;
     s->thr_block[0] = 0;
     for (int t = 1; t < nt; ++t) {
-        const uint64_t target = (uint64_t)s->n * (uint64_t)t / (uint64_t)nt;
+        cum += s->thr_share[t - 1];
+        const double target = (double)s->n * cum / tot;
+        /* First block end at or past the target, then the nearer of it and the one before. */
         while (b < nb) {
             size_t cend = (b + 1) * VG_DSMC_BLOCK < s->nc ? (b + 1) * VG_DSMC_BLOCK : s->nc;
-            if (s->start[cend] > target) break;
+            if ((double)s->start[cend] >= target) {
+                if ((double)s->start[cend] - target < target - (double)s->start[b * VG_DSMC_BLOCK])
+                    ++b;
+                break;
+            }
             ++b;
         }
         s->thr_block[t] = b;
@@ -266,51 +332,95 @@ static void partition(vg_dsmc *s, int nt)
     s->thr_block[nt] = nb;
 }
 
-/* Scatter of the particles of virtual thread v (the cells of its blocks) to their places. */
-static void scatter(vg_dsmc *s, int v)
+/* First cell of range t and the number of its cells. */
+static inline void range_cells(const vg_dsmc *s, int t, uint32_t *clo, uint32_t *span)
 {
-    const size_t nc = s->nc, n = s->n;
-    const size_t cb0 = s->thr_block[v] * VG_DSMC_BLOCK;
-    size_t cb1 = s->thr_block[v + 1] * VG_DSMC_BLOCK;
-    if (cb1 > nc) cb1 = nc;
-    const size_t i0 = cb0 < nc ? s->start[cb0] : n, i1 = s->start[cb1];
-    const uint32_t *restrict h = s->off + (size_t)v * nc;
-    const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
-    const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
-    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2,
-                     *restrict VY2 = s->vy2;
-    for (size_t i = i0; i < i1; ++i) {
-        uint32_t d = h[cell[i]] + rank[i]; /* no store-to-load chain through h */
-        X2[d] = X[i];
-        Y2[d] = Y[i];
-        VX2[d] = VX[i];
-        VY2[d] = VY[i];
-    }
+    size_t c0 = s->thr_block[t] * VG_DSMC_BLOCK, c1 = s->thr_block[t + 1] * VG_DSMC_BLOCK;
+    if (c0 > s->nc) c0 = s->nc;
+    if (c1 > s->nc) c1 = s->nc;
+    *clo = (uint32_t)c0;
+    *span = (uint32_t)(c1 - c0);
 }
 
-/* Scatter offsets of range v: exclusive prefix sum over (cell, range) in that order, which
- * gives the stable counting sort, identical for any split of the particles into ordered
- * ranges. Every range computes its own offsets from the shared (read-only) histograms, so
- * no barrier is needed between the prefix sum and the scatter; range 0 also writes the new
- * cell starts. Cost n_cells x n_ranges per range, small against the particle work. */
+/*
+ * Offsets of range v's cells (the sort is the stable counting sort by new cell of the old
+ * order; the old order is the sequence of ranges, so within a new cell the particles of
+ * range 0 come first, then those of range 1, ...): start2[c] = particles in cells before c,
+ * off_v[c] = start2[c] + the particles of ranges before v going to c. Each range computes
+ * the base of its first cell from the shared (read-only) histograms and then fills its own
+ * cells only, so no barrier is needed between this and the scatter.
+ */
 static void prefix(vg_dsmc *s, int v)
 {
     const size_t nc = s->nc, nv = (size_t)s->n_threads;
+    uint32_t clo, span;
+    range_cells(s, v, &clo, &span);
     uint32_t *restrict off = s->off + (size_t)v * nc;
     const uint32_t *restrict hist = s->hist;
     uint32_t base = 0;
-    for (size_t c = 0; c < nc; ++c) {
+    for (size_t u = 0; u < nv; ++u) {
+        const uint32_t *hu = hist + u * nc;
+        for (size_t c = 0; c < clo; ++c)
+            base += hu[c];
+    }
+    for (size_t c = clo; c < (size_t)clo + span; ++c) {
         uint32_t before = 0, tot = 0;
         for (size_t u = 0; u < nv; ++u) {
             uint32_t k = hist[u * nc + c];
             before += u < (size_t)v ? k : 0;
             tot += k;
         }
+        s->start2[c] = base;
         off[c] = base + before;
-        if (v == 0) s->start2[c] = base;
         base += tot;
     }
-    if (v == 0) s->start2[nc] = base;
+}
+
+/*
+ * Scatter by destination: range v writes every particle whose new cell is one of its own
+ * cells, its own particles (skipping its emigrants) and then the immigrants from the
+ * emigrant lists of the other ranges. Each line of the target arrays is so written by one
+ * thread only; writing the few particles that cross a range boundary from the source side
+ * instead made the boundary lines bounce between the cores' caches, which cost as much as
+ * the whole scatter at N = 1e4.
+ */
+static void scatter(vg_dsmc *s, int v)
+{
+    const size_t nc = s->nc, nv = (size_t)s->n_threads;
+    uint32_t clo, span;
+    range_cells(s, v, &clo, &span);
+    const size_t i0 = range_first(s, v), i1 = range_first(s, v + 1);
+    const uint32_t *restrict h = s->off + (size_t)v * nc;
+    const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
+    const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
+    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2,
+                     *restrict VY2 = s->vy2;
+    for (size_t i = i0; i < i1; ++i) {
+        const uint32_t c = cell[i];
+        if (c - clo >= span) continue; /* emigrant */
+        uint32_t d = h[c] + rank[i];   /* no store-to-load chain through h */
+        X2[d] = X[i];
+        Y2[d] = Y[i];
+        VX2[d] = VX[i];
+        VY2[d] = VY[i];
+    }
+    const uint32_t *restrict hist = s->hist;
+    for (size_t u = 0; u < nv; ++u) {
+        if (u == (size_t)v) continue;
+        const uint32_t *restrict em = s->emig + range_first(s, (int)u);
+        const uint32_t ne = s->emig_n[u];
+        for (uint32_t k = 0; k < ne; ++k) {
+            const uint32_t i = em[k], c = cell[i];
+            if (c - clo >= span) continue;
+            uint32_t d = s->start2[c] + rank[i];
+            for (size_t w = 0; w < u; ++w)
+                d += hist[w * nc + c];
+            X2[d] = X[i];
+            Y2[d] = Y[i];
+            VX2[d] = VX[i];
+            VY2[d] = VY[i];
+        }
+    }
 }
 
 vg_status vg_dsmc_step(vg_dsmc *s)
@@ -319,6 +429,7 @@ vg_status vg_dsmc_step(vg_dsmc *s)
     const size_t nc = s->nc;
     const int nv = s->n_threads; /* work is split into nv ordered ranges ("virtual threads") */
     partition(s, nv);
+    s->start2[nc] = (uint32_t)s->n;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(nv)
 #endif
@@ -330,18 +441,27 @@ vg_status vg_dsmc_step(vg_dsmc *s)
 #endif
         /* Phase 1: collide and stream the blocks of each range, counting the new cells. */
         for (int v = t; v < nv; v += nt) {
-            uint32_t *h = s->hist + (size_t)v * nc;
-            memset(h, 0, nc * sizeof *h);
+            const double t0 = clock_now();
+            range_ctx rc;
+            rc.h = s->hist + (size_t)v * nc;
+            memset(rc.h, 0, nc * sizeof *rc.h);
+            range_cells(s, v, &rc.clo, &rc.span);
+            rc.emig = s->emig + range_first(s, v);
+            rc.ne = 0;
             for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
-                block_collide_move(s, b, h);
+                block_collide_move(s, b, &rc);
+            s->emig_n[v] = rc.ne;
+            s->thr_busy[v] = clock_now() - t0;
         }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
         /* Phase 2: offsets and scatter of each range (the same particles as in phase 1). */
         for (int v = t; v < nv; v += nt) {
+            const double t0 = clock_now();
             prefix(s, v);
             scatter(s, v);
+            s->thr_busy[v] += clock_now() - t0;
         }
     }
     double *tp;
