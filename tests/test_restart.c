@@ -21,6 +21,7 @@
 #include "vg_test.h"
 #include "vibrogas/io.h"
 #include "vibrogas/restart.h"
+#include "vibrogas/sweep.h"
 
 static unsigned char *slurp(const char *path, size_t *n)
 {
@@ -197,6 +198,45 @@ static void cli_kill_resume(const char *dir, const char *engine, const char *opt
     vg_test(vg_io_exists(pa) && same_file(pa, pb), "%s: timeseries.csv byte-identical", what);
 }
 
+/*
+ * A runtime invariant that breaks during a run (injected through VIBROGAS_FAULT_AT, see
+ * docs/reliability.md) stops it with exit status 1 and a message, writes no results, and
+ * keeps the last good checkpoint: resuming from it gives the uninterrupted run's files
+ * byte for byte (run A of cli_kill_resume with SIGKILL).
+ */
+static void cli_fault_stop(const char *dir, const char *engine, const char *options,
+                           const char *fault_at, const char *what)
+{
+    char f[1024], log[1024], args[4096], pa[2048], pb[2048];
+    snprintf(f, sizeof f, "%s/%s-fault", dir, engine);
+    snprintf(log, sizeof log, "%s/%s-fault.log", dir, engine);
+    snprintf(args, sizeof args, "%s %s -q -o %s", engine, options, f);
+    setenv("VIBROGAS_FAULT_AT", fault_at, 1);
+    int rc = run_cli(args, log);
+    unsetenv("VIBROGAS_FAULT_AT");
+    vg_test_int(rc, 1, "%s: invariant violation at t >= %s: exit status 1", what, fault_at);
+    size_t nl = 0;
+    char *msg = (char *)slurp(log, &nl);
+    vg_test(msg && strstr(msg, "invariant check failed") && strstr(msg, "last checkpoint kept"),
+            "%s: message: %s", what, msg ? msg : "(none)");
+    free(msg);
+    snprintf(pb, sizeof pb, "%s/fields.csv", f);
+    snprintf(pa, sizeof pa, "%s/run.json", f);
+    vg_test(!vg_io_exists(pb) && !vg_io_exists(pa), "%s: no results written", what);
+    snprintf(pb, sizeof pb, "%s/checkpoint.vgck", f);
+    vg_test(vg_io_exists(pb), "%s: last good checkpoint kept", what);
+    snprintf(args, sizeof args, "%s --resume %s -q", engine, f);
+    vg_test_int(run_cli(args, log), 0, "%s: resumed from the kept checkpoint", what);
+    snprintf(pa, sizeof pa, "%s/%s-%d-a/fields.csv", dir, engine, SIGKILL);
+    snprintf(pb, sizeof pb, "%s/fields.csv", f);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "%s: fields.csv as the uninterrupted run's",
+            what);
+    snprintf(pa, sizeof pa, "%s/%s-%d-a/timeseries.csv", dir, engine, SIGKILL);
+    snprintf(pb, sizeof pb, "%s/timeseries.csv", f);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "%s: timeseries.csv as the uninterrupted run's",
+            what);
+}
+
 /* Resume refusals through the tool: corrupted checkpoint (exit 1, one line, file untouched),
  * changed physics option (exit 2), missing directory (exit 1). */
 static void cli_resume_refusals(const char *dir, const char *engine, int sig)
@@ -356,6 +396,124 @@ static void cli_sweep_resume(const char *dir)
     free(img);
 }
 
+/*
+ * A finished sweep case is read back only for the very same case: changing any one field
+ * of vg_sweep_case makes resume refuse the old result (VG_EINVAL, "other parameters"),
+ * while the stop flag and the resume flag, which are not parameters, change nothing.
+ */
+#if UINTPTR_MAX == UINT64_MAX
+_Static_assert(sizeof(vg_sweep_case) == 168,
+               "vg_sweep_case changed: add the new field to the table in sweep_case_identity "
+               "and to case_pack in src/sweep/resume.c");
+#endif
+static void sweep_case_identity(const char *dir)
+{
+    char d[1024];
+    snprintf(d, sizeof d, "%s/sweep-identity", dir);
+    vg_io_mkdir_p(d);
+    vg_sweep_case c = vg_sweep_case_default();
+    c.alpha = 0.8;
+    c.lx = 5.0;
+    c.delta = 1.0;
+    c.ppc = 5.0;
+    c.t_max = 40.0;
+    c.t_block = 10.0;
+    c.seed = 77;
+    vg_sweep_result r0, r1;
+    vg_test_int(vg_sweep_run_case(&c, d, &r0), VG_OK, "identity: the case runs");
+    c.resume = 1;
+    volatile sig_atomic_t never = 0;
+    c.stop = &never;
+    vg_test_int(vg_sweep_run_case(&c, d, &r1), VG_OK, "identity: the same case is read back");
+    vg_test(r1.order.f1_abs == r0.order.f1_abs && r1.t_end == r0.t_end && r1.samples == r0.samples,
+            "identity: read-back result equals the run's");
+    vg_sweep_case m[19];
+    const char *name[19];
+    size_t k = 0;
+#define MUT(f, val)                                                                                \
+    do {                                                                                           \
+        m[k] = c;                                                                                  \
+        m[k].f = val;                                                                              \
+        name[k++] = #f;                                                                            \
+    } while (0)
+    MUT(engine, VG_SWEEP_MD);
+    MUT(alpha, 0.81);
+    MUT(lx, 5.0 * (1.0 + 1e-15));
+    MUT(delta, 1.01);
+    MUT(nu, 0.011);
+    MUT(n_particles, 4000);
+    MUT(ppc, 5.5);
+    MUT(dt_frac, 0.1);
+    MUT(cell_frac, 0.25);
+    MUT(strip_lo, 0.7);
+    MUT(strip_hi, 0.99);
+    MUT(mx, 21);
+    MUT(t_max, 50.0);
+    MUT(t_block, 5.0);
+    MUT(t_sample, 0.25);
+    MUT(until_steady, 1);
+    MUT(min_blocks, 21);
+    MUT(target_err, 2e-3);
+    MUT(seed, 78);
+#undef MUT
+    for (size_t i = 0; i < k; ++i) {
+        vg_sweep_result r;
+        vg_status st = vg_sweep_run_case(&m[i], d, &r);
+        vg_test(st == VG_EINVAL && strstr(vg_errmsg(), "other parameters") != NULL,
+                "identity: changed %s: old result refused (status %d: %s)", name[i], (int)st,
+                vg_errmsg());
+    }
+}
+
+/*
+ * SIGINT during a sweep: every running case checkpoints at the end of its block, the tool
+ * exits with status 130 and says how to continue; --resume then gives the uninterrupted
+ * sweep's files (sweep-a of cli_sweep_resume) byte for byte.
+ */
+static void cli_sweep_sigint(const char *dir)
+{
+    const char *opts = "sweep --engine dsmc --alpha 0.8 --lx 5 --delta 1:2:0.5 --t-max 600 "
+                       "--t-block 10 --ppc 10 --case-dirs";
+    char b[1024], log[1024], args[4096], pa[2048], pb[2048], ck[8][1024];
+    snprintf(b, sizeof b, "%s/sweep-int", dir);
+    snprintf(log, sizeof log, "%s/sweep-int.log", dir);
+    snprintf(args, sizeof args, "%s -o %s", opts, b);
+    pid_t pid = spawn(args, log);
+    int waited = 0, st = 0;
+    for (; waited < 120000; waited += 2) {
+        if (case_files(b, "case.vgck", ck, 8) >= 1) break;
+        if (waitpid(pid, &st, WNOHANG) == pid) {
+            pid = -1;
+            break;
+        }
+        sleep_ms(2);
+    }
+    if (pid > 0) {
+        kill(pid, SIGINT);
+        waitpid(pid, &st, 0);
+    }
+    vg_test(pid > 0 && WIFEXITED(st) && WEXITSTATUS(st) == 130,
+            "sweep SIGINT: exit status 130 (status %d, after %d ms)", st, waited);
+    size_t nl = 0;
+    char *msg = (char *)slurp(log, &nl);
+    vg_test(msg && strstr(msg, "interrupted") && strstr(msg, "--resume"),
+            "sweep SIGINT: message says how to continue: %s", msg ? msg : "(none)");
+    free(msg);
+    snprintf(pb, sizeof pb, "%s/sweep.csv", b);
+    vg_test(!vg_io_exists(pb), "sweep SIGINT: no sweep.csv from the interrupted run");
+    snprintf(args, sizeof args, "%s --resume -o %s", opts, b);
+    vg_test_int(run_cli(args, log), 0, "sweep SIGINT: resumed sweep exits 0");
+    snprintf(pa, sizeof pa, "%s/sweep-a/sweep.csv", dir);
+    vg_test(vg_io_exists(pa) && same_file(pa, pb), "sweep SIGINT: sweep.csv byte-identical");
+    char fa[8][1024], fb[8][1024];
+    snprintf(pa, sizeof pa, "%s/sweep-a", dir);
+    size_t na = case_files(pa, "fields.csv", fa, 8), nb = case_files(b, "fields.csv", fb, 8);
+    int same = na == 3 && nb == 3;
+    for (size_t i = 0; same && i < na; ++i)
+        same = same_file(fa[i], fb[i]);
+    vg_test(same, "sweep SIGINT: fields.csv of every case byte-identical");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -419,12 +577,16 @@ int main(void)
     cli_kill_resume(dir, "dsmc", dsmc_opts, SIGKILL, "dsmc SIGKILL");
     cli_kill_resume(dir, "dsmc", dsmc_opts, SIGTERM, "dsmc SIGTERM");
     cli_resume_refusals(dir, "dsmc", SIGKILL);
+    cli_fault_stop(dir, "dsmc", dsmc_opts, "42", "dsmc fault");
     /* MD: ~1300 disks, ~5e5 collisions; checkpoints every 50 time units of 1000. */
     const char *md_opts = "--alpha 0.9 --nu 0.05 --lx 100 --delta 2 --seed 2385 --time 1000 "
                           "--transient 200 --series-every 10 --checkpoint-every 50";
     cli_kill_resume(dir, "md", md_opts, SIGKILL, "md SIGKILL");
     cli_kill_resume(dir, "md", md_opts, SIGTERM, "md SIGTERM");
     cli_resume_refusals(dir, "md", SIGKILL);
+    cli_fault_stop(dir, "md", md_opts, "420", "md fault");
     cli_sweep_resume(dir);
+    cli_sweep_sigint(dir);
+    sweep_case_identity(dir);
     return vg_test_summary("test_restart");
 }

@@ -151,6 +151,14 @@ VG_API vg_status vg_dsmc_set_velocities(vg_dsmc *sim, const double *vx, const do
  */
 VG_API vg_status vg_dsmc_check(const vg_dsmc *sim);
 
+/**
+ * Fault injection, for tests of what happens when an invariant breaks during a
+ * run: makes the velocity of particle @p i (current order) non-finite, a state
+ * no valid run reaches and that vg_dsmc_check reports (VG_EPHYS). The
+ * simulation must not be stepped afterwards. VG_EINVAL if i >= N.
+ */
+VG_API vg_status vg_dsmc_inject_fault(vg_dsmc *sim, size_t i);
+
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
  *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (physics.md 0). */
 VG_API double vg_dsmc_tau(double t, double n_rel);

@@ -42,28 +42,31 @@ typedef struct vg_edmd vg_edmd;
 
 /** Configuration. Lengths in sigma, times in sigma / (velocity unit). */
 typedef struct vg_edmd_config {
-    size_t n_particles;   /**< Number of disks N; 0 = derive from nu. Default 0. */
-    double nu;            /**< Area fraction N pi / (4 L_x L_y), used when n_particles = 0
-                               (N = round(4 nu L_x L_y / pi)). Default 0.01. */
-    double lx, ly;        /**< Wall-to-wall box lengths (> 1; >= 3 when periodic). Default 100 x 640. */
-    double alpha;         /**< Normal restitution, 0 < alpha <= 1. Default 0.925. */
-    vg_wall_config wall;  /**< Wall at x = 0 (sawtooth, thermal) or a fully periodic box. Default sawtooth, v_b = 1. */
-    double t_init;        /**< Initial temperature (Gaussian velocities, m v^2 units). Default 1. */
-    double tc;            /**< TC model contact time: a collision within tc of either partner's
-                               previous collision is elastic. 0 = off (default). */
-    double cell_size;     /**< Minimum cell side (>= 1); 0 = automatic (1/sqrt(n_bar): one disk per cell). */
-    double collapse_dt;   /**< Inelastic-collapse watch: a particle whose successive collisions are
-                               closer than this in time ... Default 1e-9. */
-    unsigned collapse_count; /**< ... collapse_count times in a row stops the run with VG_EPHYS. Default 1000. */
+    size_t n_particles; /**< Number of disks N; 0 = derive from nu. Default 0. */
+    double nu;          /**< Area fraction N pi / (4 L_x L_y), used when n_particles = 0
+                             (N = round(4 nu L_x L_y / pi)). Default 0.01. */
+    double lx, ly; /**< Wall-to-wall box lengths (> 1; >= 3 when periodic). Default 100 x 640. */
+    double alpha;  /**< Normal restitution, 0 < alpha <= 1. Default 0.925. */
+    vg_wall_config wall; /**< Wall at x = 0 (sawtooth, thermal) or a fully periodic box. Default
+                            sawtooth, v_b = 1. */
+    double t_init;       /**< Initial temperature (Gaussian velocities, m v^2 units). Default 1. */
+    double tc;           /**< TC model contact time: a collision within tc of either partner's
+                              previous collision is elastic. 0 = off (default). */
+    double cell_size;    /**< Minimum cell side (>= 1); 0 = automatic (1/sqrt(n_bar): one disk per
+                            cell). */
+    double collapse_dt;  /**< Inelastic-collapse watch: a particle whose successive collisions are
+                              closer than this in time ... Default 1e-9. */
+    unsigned collapse_count; /**< ... collapse_count times in a row stops the run with VG_EPHYS.
+                                Default 1000. */
     uint64_t sync_events; /**< Every this many events all particles are brought to the current time
                                and the clock is rebased (bounds round-off).
                                0 = automatic, max(2^20, 20 N) (default). */
-    int reorder;          /**< Renumber the disks in cell order at each sync (cache locality at large N):
-                               1 yes, 0 no, -1 = automatic (N >= 32768). Default -1. State arrays
-                               (vg_edmd_state) follow the current numbering. */
-    int debug;            /**< 1 = check contact distance at every collision and for overlaps at every
-                               sync (slow). Default 0. */
-    uint64_t seed;        /**< Random seed; 0 = draw one (see vg_edmd_seed). Default 0. */
+    int reorder;   /**< Renumber the disks in cell order at each sync (cache locality at large N):
+                        1 yes, 0 no, -1 = automatic (N >= 32768). Default -1. State arrays
+                        (vg_edmd_state) follow the current numbering. */
+    int debug;     /**< 1 = check contact distance at every collision and for overlaps at every
+                        sync (slow). Default 0. */
+    uint64_t seed; /**< Random seed; 0 = draw one (see vg_edmd_seed). Default 0. */
 } vg_edmd_config;
 
 /** Defaults (see the field comments). */
@@ -122,10 +125,11 @@ typedef struct vg_edmd_stats {
     uint64_t crossings;     /**< Cell crossings. */
     uint64_t stale;         /**< Invalidated collision predictions redone. */
     double dissipated;      /**< Energy lost in pair collisions, sum of (m/4)(1-alpha^2)(g.n)^2. */
-    double virial;          /**< Sum over pair collisions of r_ij . Delta p_i (= sigma m (1+alpha)/2 |g.n|);
-                                 p A = E_kin + virial / (2 t) in 2D (elastic, periodic). */
-    vg_wall_ledger drive;   /**< What the driving wall at x = 0 delivered. */
-    double impulse_xl;      /**< Normal momentum given to the wall at x = L_x (its pressure times L_y t). */
+    double virial; /**< Sum over pair collisions of r_ij . Delta p_i (= sigma m (1+alpha)/2 |g.n|);
+                        p A = E_kin + virial / (2 t) in 2D (elastic, periodic). */
+    vg_wall_ledger drive; /**< What the driving wall at x = 0 delivered. */
+    double
+        impulse_xl; /**< Normal momentum given to the wall at x = L_x (its pressure times L_y t). */
 } vg_edmd_stats;
 
 /** The counters. */
@@ -158,6 +162,14 @@ VG_API vg_status vg_edmd_set_state(vg_edmd *sim, const double *x, const double *
  * lists and partner indices. VG_EPHYS names the first violation.
  */
 VG_API vg_status vg_edmd_check(const vg_edmd *sim);
+
+/**
+ * Fault injection, for tests of what happens when an invariant breaks during a
+ * run: makes the velocity of disk @p i non-finite, a state no valid run
+ * reaches and that vg_edmd_check reports (VG_EPHYS). The simulation must not
+ * be advanced afterwards. VG_EINVAL if i >= N.
+ */
+VG_API vg_status vg_edmd_inject_fault(vg_edmd *sim, size_t i);
 
 /**
  * Exact restarts (checkpoint.h container, kind VG_CKPT_KIND_EDMD, tags 'M...').

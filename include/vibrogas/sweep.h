@@ -30,6 +30,7 @@
 #ifndef VIBROGAS_SWEEP_H
 #define VIBROGAS_SWEEP_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -68,6 +69,11 @@ typedef struct vg_sweep_case {
                             (dir/result.vgck) and continue an interrupted one (dir/case.vgck,
                             written every 4 blocks) when the file holds this very case; 0 = start
                             afresh. Default 0. Not a physical parameter. */
+    const volatile sig_atomic_t *stop; /**< Not NULL: polled after every block; once *stop is
+                            non-zero the case writes dir/case.vgck (with a directory), stops
+                            and returns VG_EINTR, so that resume continues it. A case not yet
+                            started returns VG_EINTR at once. Default NULL. Not a parameter
+                            of the case: resume ignores it. */
 } vg_sweep_case;
 
 /** Defaults as documented in ::vg_sweep_case. */
@@ -101,7 +107,8 @@ VG_API vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_s
  * Runs @p n cases in parallel (OpenMP, dynamic schedule; each case has its own
  * engine and seed, so results do not depend on the thread count). @p dirs may
  * be NULL or hold NULL entries. Returns VG_OK when every case was attempted;
- * per-case failures are in res[i].status.
+ * per-case failures are in res[i].status. VG_EINTR if a case's stop flag ended
+ * one or more cases early (their res[i].status is VG_EINTR).
  */
 VG_API vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
                               vg_sweep_result *res);

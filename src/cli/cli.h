@@ -199,6 +199,15 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
 int cli_run_due(cli_run *run, double t);
 
 /*
+ * Fault injection for the reliability tests (docs/reliability.md): with the
+ * environment variable VIBROGAS_FAULT_AT=T (simulated time, the run's units),
+ * returns 1 once, at the first invariant check at or after T; the caller then
+ * breaks the engine's state (vg_*_inject_fault) before the check, which must
+ * stop the run and keep the last good checkpoint. 0 otherwise.
+ */
+int cli_fault_due(double t);
+
+/*
  * Domain check for sizes that must fit memory: fails with exit status 2 and
  * "vibrogas: error: --particles 1e+10 needs 1.3e+03 GiB, more than this
  * machine's 125 GiB of memory" when @p bytes exceeds the physical memory.

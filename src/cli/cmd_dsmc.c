@@ -541,6 +541,7 @@ int cmd_dsmc(int argc, char **argv)
          * passing invariant check (a failing one stops the run and keeps the last good file). */
         const int due = cli_run_due(&run, t);
         if (due || interrupted || k % CHECK_EVERY == 0) {
+            if (cli_fault_due(t)) vg_dsmc_inject_fault(sim, 0);
             if (vg_dsmc_check(sim) != VG_OK) {
                 cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t,
                           vg_errmsg());

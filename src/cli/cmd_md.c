@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas md: run the event-driven MD engine, sample fields and energy series, write a run directory. */
+/* vibrogas md: run the event-driven MD engine, sample fields and energy series, write a run
+ * directory. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -49,8 +50,7 @@ static vg_status md_fill(vg_ckpt_writer *w, void *ctx)
     double v[N_LOOP];
     memcpy(v, c->lp, sizeof v);
     vg_status rc = vg_edmd_save_to(c->sim, w);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     vg_ckpt_add_sample(w, TAG_SAMP, c->smp);
     vg_ckpt_add_series(w, TAG_SERS, c->ser);
     return vg_ckpt_add_doubles(w, TAG_LOOP, v, N_LOOP);
@@ -75,14 +75,18 @@ static void write_units(vg_json *j, const char *vu)
     snprintf(t_unit, sizeof t_unit, "m %s^2", vu);
     snprintf(time_unit, sizeof time_unit, "sigma / %s", vu);
     vg_json_object(j, "units");
-    vg_json_str(j, "length", "sigma (disk diameter) = 1 in the engine; fields.csv x, y in lambda_bar");
+    vg_json_str(j, "length",
+                "sigma (disk diameter) = 1 in the engine; fields.csv x, y in lambda_bar");
     vg_json_str(j, "mass", "m (disk mass) = 1");
     vg_json_str(j, "velocity", vu);
     vg_json_str(j, "time", time_unit);
     vg_json_object(j, "fields.csv");
-    vg_json_str(j, "x", "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");
+    vg_json_str(j, "x",
+                "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");
     vg_json_str(j, "y", "lambda_bar (bin centre)");
-    vg_json_str(j, "n", "n / n_bar, n_bar = N/(L_x L_y): time-averaged bin count per reachable bin area (centres stay sigma/2 from walls)");
+    vg_json_str(j, "n",
+                "n / n_bar, n_bar = N/(L_x L_y): time-averaged bin count per reachable bin area "
+                "(centres stay sigma/2 from walls)");
     vg_json_str(j, "T", t_unit);
     vg_json_str(j, "Tx", t_unit);
     vg_json_str(j, "Ty", t_unit);
@@ -91,32 +95,39 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_close(j);
     vg_json_object(j, "timeseries.csv");
     vg_json_str(j, "t", time_unit);
-    vg_json_str(j, "kinetic_energy", "m (velocity unit)^2, total over all disks (T = kinetic_energy / N in 2D)");
-    vg_json_str(j, "wall_power", "m (velocity unit)^3 / sigma: energy per unit time injected by the wall at x = 0 since the previous row (0 in the first row)");
-    vg_json_str(j, "dissipation", "m (velocity unit)^3 / sigma: energy per unit time lost in pair collisions since the previous row (0 in the first row)");
+    vg_json_str(j, "kinetic_energy",
+                "m (velocity unit)^2, total over all disks (T = kinetic_energy / N in 2D)");
+    vg_json_str(j, "wall_power",
+                "m (velocity unit)^3 / sigma: energy per unit time injected by the wall at x = 0 "
+                "since the previous row (0 in the first row)");
+    vg_json_str(j, "dissipation",
+                "m (velocity unit)^3 / sigma: energy per unit time lost in pair collisions since "
+                "the previous row (0 in the first row)");
     vg_json_str(j, "collisions", "cumulative number of pair collisions");
     vg_json_close(j);
     vg_json_close(j);
 }
 
 /* One extended-XYZ frame (OVITO reads Lattice, Properties, Time and pbc). */
-static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const double *y, const double *vx,
-                       const double *vy)
+static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const double *y,
+                       const double *vx, const double *vy)
 {
     const vg_edmd_config *c = vg_edmd_config_get(sim);
     size_t n = vg_edmd_n_particles(sim);
     int per = c->wall.kind == VG_WALL_PERIODIC;
     fprintf(fp, "%zu\n", n);
-    fprintf(fp,
-            "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 "
-            "Time=%.17g pbc=\"%s\"\n",
-            c->lx, c->ly, vg_edmd_time(sim), per ? "T T F" : "F F F");
+    fprintf(
+        fp,
+        "Lattice=\"%.17g 0 0 0 %.17g 0 0 0 1\" Properties=species:S:1:pos:R:3:velo:R:3:radius:R:1 "
+        "Time=%.17g pbc=\"%s\"\n",
+        c->lx, c->ly, vg_edmd_time(sim), per ? "T T F" : "F F F");
     for (size_t i = 0; i < n; ++i)
         fprintf(fp, "D %.10g %.10g 0 %.10g %.10g 0 0.5\n", x[i], y[i], vx[i], vy[i]);
 }
 
 /* DIR/snapshot_NNNNNN.xyz (frame k), atomically; OVITO reads the numbered sequence. */
-static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x, double *y, double *vx, double *vy)
+static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x, double *y,
+                     double *vx, double *vy)
 {
     char name[64], path[4096];
     snprintf(name, sizeof name, "snapshot_%06llu.xyz", (unsigned long long)k);
@@ -134,7 +145,8 @@ static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x,
     return VG_EXIT_OK;
 }
 
-static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *su, const md_totals *rt)
+static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *su,
+                          const md_totals *rt)
 {
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
@@ -155,8 +167,7 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
     vg_json_object(&j, "parameters");
     vg_json_num(&j, "alpha", c->alpha);
     vg_json_str(&j, "wall", vg_wall_kind_name(c->wall.kind));
-    if (c->wall.kind == VG_WALL_SAWTOOTH)
-        vg_json_num(&j, "v_b", c->wall.v_b);
+    if (c->wall.kind == VG_WALL_SAWTOOTH) vg_json_num(&j, "v_b", c->wall.v_b);
     vg_json_u64(&j, "particles", n);
     vg_json_num(&j, "nu", c->nu);
     vg_json_num(&j, "lx", c->lx);
@@ -178,8 +189,7 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
     vg_json_int(&j, "grid_y", (long long)su->my);
     vg_json_num(&j, "sample_every", su->sample_every);
     vg_json_num(&j, "series_every", su->series_every);
-    if (su->dump_every > 0)
-        vg_json_num(&j, "dump_every", su->dump_every);
+    if (su->dump_every > 0) vg_json_num(&j, "dump_every", su->dump_every);
     vg_json_close(&j);
     vg_json_object(&j, "results");
     vg_json_num(&j, "t_end", rt->t_end);
@@ -206,8 +216,7 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
     vg_json_num(&j, "mean_dissipation", rt->avg_dissipation);
     if (c->wall.kind != VG_WALL_PERIODIC)
         vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
-    if (rt->frames)
-        vg_json_u64(&j, "dump_frames", rt->frames); /* snapshot_NNNNNN.xyz */
+    if (rt->frames) vg_json_u64(&j, "dump_frames", rt->frames); /* snapshot_NNNNNN.xyz */
     vg_json_close(&j);
     write_units(&j, vu);
     vg_json_end(&j);
@@ -243,35 +252,40 @@ int cmd_md(int argc, char **argv)
         {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
          "wall at x = 0 (default sawtooth; thermal: T_w = 1; periodic: no walls)", CLI_ANY, 0, 0,
          wall_names, 0},
-        {"vb", 0, CLI_DOUBLE, &vb, "V", "sawtooth wall speed in code units (default 1: the velocity unit)",
+        {"vb", 0, CLI_DOUBLE, &vb, "V",
+         "sawtooth wall speed in code units (default 1: the velocity unit)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
-        {"time", 't', CLI_DOUBLE, &t_run, "T", "simulated time in sigma/(velocity unit) (default 1e5)",
-         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e15, NULL, 0},
+        {"time", 't', CLI_DOUBLE, &t_run, "T",
+         "simulated time in sigma/(velocity unit) (default 1e5)", CLI_LO_OPEN | CLI_HI_CLOSED, 0.0,
+         1e15, NULL, 0},
         {"transient", 0, CLI_DOUBLE, &transient, "T0",
          "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
         {"grid", 0, CLI_GRID, grid, "MX:MY",
-         "sampling bins (default about lambda_bar/4: round(4 L_x/lambda_bar):round(4 L_y/lambda_bar))",
+         "sampling bins (default about lambda_bar/4: round(4 L_x/lambda_bar):round(4 "
+         "L_y/lambda_bar))",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
         {"sample-every", 0, CLI_DOUBLE, &sample_every, "DT",
          "time between field snapshots (default lambda_bar/2: about a mean free time at T ~ 1)",
          CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
         {"series-every", 0, CLI_DOUBLE, &series_every, "DT",
-         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+         "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL,
+         0},
         {"tc", 0, CLI_DOUBLE, &tc, "TC",
          "TC model: collisions within TC of a disk's previous one are elastic (default 0: off)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"cell", 0, CLI_DOUBLE, &cell, "L", "cell side in sigma (default 0: automatic)", CLI_LO_CLOSED,
-         0.0, 0.0, NULL, 0},
+        {"cell", 0, CLI_DOUBLE, &cell, "L", "cell side in sigma (default 0: automatic)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
         {"dump-every", 0, CLI_DOUBLE, &dump_every, "DT",
-         "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)", CLI_LO_CLOSED, 0.0,
-         0.0, NULL, 0},
-        {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY, 0, 0,
-         NULL, 0},
-        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY, 0, 0,
-         NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL, 0},
-        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR", CLI_ANY,
+         "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)",
+         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY,
          0, 0, NULL, 0},
+        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
+         0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+         0},
+        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
+         CLI_ANY, 0, 0, NULL, 0},
         {"checkpoint-every", 0, CLI_DOUBLE, &run.checkpoint_every, "T",
          "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
@@ -289,29 +303,31 @@ int cmd_md(int argc, char **argv)
         "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
         "or a periodic box. The box is L_x x (Delta L_x) sigma, wall to wall, with N = round(4 nu\n"
         "L_x L_y / pi) disks or --particles N. Code units sigma = m = 1, velocities in v_b,\n"
-        "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; n/n_bar;\n"
+        "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; "
+        "n/n_bar;\n"
         "T, Tx, Ty, ux, uy), DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,\n"
         "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
-        "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what was\n"
+        "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
+        "was\n"
         "sampled, then exit 130; --resume DIR continues bit-identically.";
     int rc = cli_parse("md", opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "md",
-                 "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
-                 "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
-                 "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
-                 about, opts, n_opts);
+        cli_help(
+            stdout, "md",
+            "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
+            "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
+            "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
+            about, opts, n_opts);
         return VG_EXIT_OK;
     }
-    if (rc != CLI_PARSE_OK)
-        return VG_EXIT_USAGE;
+    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     vg_ckpt_reader *ck = NULL;
     run.force = force;
     if (run.resume) {
         static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
-        rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, may_change, &ck);
-        if (rc != VG_EXIT_OK)
-            return rc;
+        rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
+                           may_change, &ck);
+        if (rc != VG_EXIT_OK) return rc;
     }
     if (!out) {
         cli_error("--out DIR is required (see 'vibrogas md --help')");
@@ -325,8 +341,7 @@ int cmd_md(int argc, char **argv)
         cli_error("--cell must be 0 (automatic) or >= 1, got %g", cell);
         return VG_EXIT_USAGE;
     }
-    if (wall == 3)
-        wall = 0;
+    if (wall == 3) wall = 0;
     cfg.alpha = alpha;
     cfg.lx = lx;
     cfg.ly = delta * lx;
@@ -341,8 +356,8 @@ int cmd_md(int argc, char **argv)
     if (cfg.wall.kind == VG_WALL_SAWTOOTH && alpha == 1.0)
         cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
 
-    if (!ck && (rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, NULL,
-                                   &ck)) != VG_EXIT_OK)
+    if (!ck && (rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
+                                   NULL, &ck)) != VG_EXIT_OK)
         return rc;
     vg_edmd *sim = NULL;
     vg_status st = ck ? vg_edmd_load_from(ck, &sim) : vg_edmd_new(&cfg, &sim);
@@ -385,15 +400,17 @@ int cmd_md(int argc, char **argv)
         vg_edmd_free(sim);
         return VG_EXIT_USAGE;
     }
-    su.mx = opts[O_GRID].seen ? grid[0] : (size_t)fmax(1.0, floor(4.0 * rc_cfg->lx / su.lambda_bar + 0.5));
-    su.my = opts[O_GRID].seen ? grid[1] : (size_t)fmax(1.0, floor(4.0 * rc_cfg->ly / su.lambda_bar + 0.5));
+    su.mx = opts[O_GRID].seen ? grid[0]
+                              : (size_t)fmax(1.0, floor(4.0 * rc_cfg->lx / su.lambda_bar + 0.5));
+    su.my = opts[O_GRID].seen ? grid[1]
+                              : (size_t)fmax(1.0, floor(4.0 * rc_cfg->ly / su.lambda_bar + 0.5));
     su.sample_every = opts[O_SEVERY].seen ? sample_every : 0.5 * su.lambda_bar;
     su.series_every = series_every > 0 ? series_every : t_run / 200.0;
     su.dump_every = dump_every;
 
     /* Disk centres stay sigma/2 (= 0.5) from every wall: densities per reachable bin area. */
-    vg_sample_config sc = {su.mx, su.my, rc_cfg->lx, rc_cfg->ly, 1.0,
-                           rc_cfg->wall.kind == VG_WALL_PERIODIC ? 0.0 : 0.5};
+    vg_sample_config sc = {su.mx,      su.my, rc_cfg->lx,
+                           rc_cfg->ly, 1.0,   rc_cfg->wall.kind == VG_WALL_PERIODIC ? 0.0 : 0.5};
     vg_sample *smp = NULL;
     vg_series *ser = NULL;
     double *buf = malloc(4 * n * sizeof *buf);
@@ -419,10 +436,12 @@ int cmd_md(int argc, char **argv)
     memset(&rt, 0, sizeof rt);
     md_loop lp;
     memset(&lp, 0, sizeof lp);
-    /* Event times on fixed grids: samples at transient + k dt_s, rows at k dt_r, frames at k dt_d. */
+    /* Event times on fixed grids: samples at transient + k dt_s, rows at k dt_r, frames at k dt_d.
+     */
     if (ck) {
         double v[N_LOOP];
-        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK || vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
+        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK ||
+            vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
             vg_ckpt_get_doubles(ck, TAG_LOOP, v, N_LOOP) != VG_OK) {
             cli_error("cannot resume: %s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
@@ -491,19 +510,24 @@ int cmd_md(int argc, char **argv)
                 lp.prev_d = es.dissipated;
                 lp.prev_t = t_next;
             }
-            if (t_next == t_r)
-                lp.k_series++;
+            if (t_next == t_r) lp.k_series++;
         }
-        /* Checkpoint at this boundary: the state is exactly that of an uninterrupted run
-         * (run_until never alters the dynamics), after a passing invariant check. */
+        /* Invariant check at every time-series row and before every checkpoint; checkpoint at
+         * this boundary: the state is exactly that of an uninterrupted run (run_until never
+         * alters the dynamics). A failing check stops the run and keeps the last good file. */
         const int due = cli_run_due(&run, t_next);
-        if (due || interrupted) {
+        if (due || interrupted || t_next == t_r || last) {
+            if (cli_fault_due(t_next)) vg_edmd_inject_fault(sim, 0);
             if (vg_edmd_check(sim) != VG_OK) {
-                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t_next, vg_errmsg());
+                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t_next,
+                          vg_errmsg());
                 status = VG_EXIT_RUNTIME;
                 break;
             }
-            if (cli_run_save(&run, out, VG_CKPT_KIND_EDMD, "md", opts, n_opts, md_fill, &ckc) != VG_EXIT_OK) {
+        }
+        if (due || interrupted) {
+            if (cli_run_save(&run, out, VG_CKPT_KIND_EDMD, "md", opts, n_opts, md_fill, &ckc) !=
+                VG_EXIT_OK) {
                 status = VG_EXIT_RUNTIME;
                 break;
             }
@@ -518,13 +542,10 @@ int cmd_md(int argc, char **argv)
                         vg_edmd_kinetic_energy(sim) / (double)n);
             }
         }
-        if (interrupted)
-            rt.interrupted = 1;
-        if (last)
-            break;
+        if (interrupted) rt.interrupted = 1;
+        if (last) break;
     }
-    if (show)
-        fputc('\n', stderr);
+    if (show) fputc('\n', stderr);
     rt.st = vg_edmd_stats_get(sim);
     rt.ke0 = lp.ke0;
     rt.avg_t0 = lp.avg_t0;
@@ -535,7 +556,8 @@ int cmd_md(int argc, char **argv)
     if (rt.t_end > rt.avg_t0 && lp.started) {
         rt.avg_wall_power = (rt.st.drive.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
         rt.avg_dissipation = (rt.st.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar = (rt.st.drive.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
+        rt.wall_pxx_over_nbar =
+            (rt.st.drive.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
     }
     if (rt.st.tc_collisions > 0)
         cli_warn("TC model made %.3g%% of the collisions elastic",
@@ -550,8 +572,9 @@ int cmd_md(int argc, char **argv)
         } else {
             cli_warn("no field snapshot was taken (run ended in the transient): no fields.csv");
         }
-        if (status == VG_EXIT_OK && (vg_io_join(path, sizeof path, out, "timeseries.csv") != VG_OK ||
-                                     vg_series_write_csv(ser, path) != VG_OK)) {
+        if (status == VG_EXIT_OK &&
+            (vg_io_join(path, sizeof path, out, "timeseries.csv") != VG_OK ||
+             vg_series_write_csv(ser, path) != VG_OK)) {
             cli_error("%s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
         }
@@ -568,7 +591,6 @@ int cmd_md(int argc, char **argv)
     vg_series_free(ser);
     vg_sample_free(smp);
     vg_edmd_free(sim);
-    if (status == VG_EXIT_OK && rt.interrupted)
-        return VG_EXIT_SIGNAL;
+    if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
     return status;
 }

@@ -243,9 +243,25 @@ int cmd_sweep(int argc, char **argv)
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
+    /* SIGINT/SIGTERM: every running case checkpoints at the end of its current block and
+     * stops; cases not started are left for --resume. */
+    cli_signals_install();
+    p.base.stop = &cli_signal_flag;
     vg_sweep_summary *s = NULL;
-    if (vg_sweep_plan_run(&p, &s) != VG_OK) {
+    vg_status st = vg_sweep_plan_run(&p, &s);
+    if (st == VG_EINTR) {
+        if (p.case_dirs)
+            cli_error("interrupted: finished cases and checkpoints are in '%s'; continue with "
+                      "the same command and --resume",
+                      out);
+        else
+            cli_error("interrupted (without --case-dirs nothing can be resumed)");
+        vg_sweep_summary_free(s);
+        return VG_EXIT_SIGNAL;
+    }
+    if (st != VG_OK) {
         cli_error("sweep: %s", vg_errmsg());
+        vg_sweep_summary_free(s);
         return VG_EXIT_RUNTIME;
     }
     cli_sweep_print(stdout, s);

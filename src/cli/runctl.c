@@ -241,3 +241,16 @@ int cli_check_memory(const char *what, double value, double bytes)
     }
     return VG_EXIT_OK;
 }
+
+int cli_fault_due(double t)
+{
+    static int done = 0;
+    if (done) return 0;
+    const char *v = getenv("VIBROGAS_FAULT_AT");
+    if (!v || !*v) return 0;
+    char *end = NULL;
+    double at = strtod(v, &end);
+    if (end == v || *end != '\0' || !(t >= at)) return 0;
+    done = 1;
+    return 1;
+}

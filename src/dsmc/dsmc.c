@@ -423,6 +423,13 @@ vg_status vg_dsmc_set_velocities(vg_dsmc *s, const double *vx, const double *vy)
     return VG_OK;
 }
 
+vg_status vg_dsmc_inject_fault(vg_dsmc *s, size_t i)
+{
+    if (i >= s->n) return VG_FAIL(VG_EINVAL, "fault injection: particle %zu of %zu", i, s->n);
+    s->vx[i] = NAN;
+    return VG_OK;
+}
+
 vg_status vg_dsmc_check(const vg_dsmc *s)
 {
     if (s->start[0] != 0 || s->start[s->nc] != s->n)

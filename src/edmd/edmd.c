@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Event-driven MD of inelastic hard disks: lazy positions, cell lists, one calendar entry per particle. */
+/* Event-driven MD of inelastic hard disks: lazy positions, cell lists, one calendar entry per
+ * particle. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -8,7 +9,6 @@
 #include "edmd_impl.h"
 
 #define NONE UINT32_MAX
-
 
 vg_edmd_config vg_edmd_config_default(void)
 {
@@ -41,8 +41,7 @@ static void cell_insert(vg_edmd *s, uint32_t i, uint32_t c)
     p->cell = c;
     p->prev = NONE;
     p->next = h;
-    if (h != NONE)
-        s->p[h].prev = i;
+    if (h != NONE) s->p[h].prev = i;
     s->head[c] = i;
 }
 
@@ -53,17 +52,14 @@ static void cell_remove(vg_edmd *s, uint32_t i)
         s->p[p->prev].next = p->next;
     else
         s->head[p->cell] = p->next;
-    if (p->next != NONE)
-        s->p[p->next].prev = p->prev;
+    if (p->next != NONE) s->p[p->next].prev = p->prev;
 }
 
 static uint32_t cell_coord(double x, double w, uint32_t nc)
 {
     double c = floor(x / w);
-    if (!(c > 0))
-        return 0;
-    if (c >= nc)
-        return nc - 1;
+    if (!(c > 0)) return 0;
+    if (c >= nc) return nc - 1;
     return (uint32_t)c;
 }
 
@@ -120,14 +116,10 @@ static void predict_own(vg_edmd *s, uint32_t i)
             ey = EV_WALL_Y0;
         }
     }
-    if (!(tx > 0))
-        tx = 0; /* round-off: already on the boundary */
-    if (!(ty > 0))
-        ty = 0;
-    if (ex == EV_NONE)
-        tx = INFINITY;
-    if (ey == EV_NONE)
-        ty = INFINITY;
+    if (!(tx > 0)) tx = 0; /* round-off: already on the boundary */
+    if (!(ty > 0)) ty = 0;
+    if (ex == EV_NONE) tx = INFINITY;
+    if (ey == EV_NONE) ty = INFINITY;
     if (tx <= ty) {
         pc->t_own = s->now + tx;
         p->own_type = ex;
@@ -149,15 +141,13 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
     double ry = p->y - (q->y + q->vy * dtq + sy);
     double vx = p->vx - q->vx, vy = p->vy - q->vy;
     double b = rx * vx + ry * vy;
-    if (b >= 0)
-        return INFINITY;
+    if (b >= 0) return INFINITY;
     double c = rx * rx + ry * ry - 1.0;
     if (c <= 0)
         return s->now; /* touching or overlapping by round-off and approaching: collide now */
     double v2 = vx * vx + vy * vy;
     double d = b * b - v2 * c;
-    if (d < 0)
-        return INFINITY;
+    if (d < 0) return INFINITY;
     return s->now + c / (sqrt(d) - b);
 }
 
@@ -174,13 +164,11 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
         int jy = cy + dy;
         double sy = 0;
         if (jy < 0) {
-            if (!s->periodic)
-                continue;
+            if (!s->periodic) continue;
             jy += ncy;
             sy = -s->ly;
         } else if (jy >= ncy) {
-            if (!s->periodic)
-                continue;
+            if (!s->periodic) continue;
             jy -= ncy;
             sy = s->ly;
         }
@@ -188,20 +176,17 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
             int jx = cx + dx;
             double sx = 0;
             if (jx < 0) {
-                if (!s->periodic)
-                    continue;
+                if (!s->periodic) continue;
                 jx += ncx;
                 sx = -s->lx;
             } else if (jx >= ncx) {
-                if (!s->periodic)
-                    continue;
+                if (!s->periodic) continue;
                 jx -= ncx;
                 sx = s->lx;
             }
             for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE;
                  j = s->p[j].next) {
-                if (j == i)
-                    continue;
+                if (j == i) continue;
                 double t = pair_time(s, p, &s->p[j], sx, sy);
                 if (t < best) {
                     best = t;
@@ -213,8 +198,7 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
     if (bj != pc->cand || best != pc->t_cand) {
         pc->t_cand = best;
         pc->cand = bj;
-        if (bj != NONE)
-            pc->cand_count = s->p[bj].count;
+        if (bj != NONE) pc->cand_count = s->p[bj].count;
     }
 }
 
@@ -255,8 +239,8 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
     }
     double r = sqrt(rx * rx + ry * ry);
     if (s->cfg.debug && fabs(r - 1.0) > 1e-8)
-        return VG_FAIL(VG_EPHYS, "collision of %u and %u at distance %.12g sigma (t = %g)", (unsigned)i,
-                       (unsigned)j, r, s->t_base + s->now);
+        return VG_FAIL(VG_EPHYS, "collision of %u and %u at distance %.12g sigma (t = %g)",
+                       (unsigned)i, (unsigned)j, r, s->t_base + s->now);
     double nx = rx / r, ny = ry / r;
     double gn = (p->vx - q->vx) * nx + (p->vy - q->vy) * ny;
     if (gn < 0) {
@@ -282,10 +266,11 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
         for (int k = 0; k < 2; ++k) {
             if (s->now - cc[k]->t_last < s->cfg.collapse_dt) {
                 if (++pp[k]->rapid >= s->cfg.collapse_count && s->cfg.collapse_count > 0)
-                    return VG_FAIL(VG_EPHYS,
-                                   "inelastic collapse at t = %.10g: %u collisions of one disk within "
-                                   "%g of each other (try the TC model, --tc)",
-                                   s->t_base + s->now, (unsigned)pp[k]->rapid, s->cfg.collapse_dt);
+                    return VG_FAIL(
+                        VG_EPHYS,
+                        "inelastic collapse at t = %.10g: %u collisions of one disk within "
+                        "%g of each other (try the TC model, --tc)",
+                        s->t_base + s->now, (unsigned)pp[k]->rapid, s->cfg.collapse_dt);
             } else {
                 pp[k]->rapid = 0;
             }
@@ -398,8 +383,7 @@ static void rebuild_calendar(vg_edmd *s)
     double mean = k ? sum / (double)k : 1.0;
     /* The buckets span about three mean look-ahead times, so few keys overflow. */
     double w = 3.0 * mean / s->cal.nb;
-    if (!(w > 0))
-        w = 1.0;
+    if (!(w > 0)) w = 1.0;
     vg_cal_reset(&s->cal, s->now, w);
     for (uint32_t i = 0; i < s->n; ++i)
         schedule(s, i);
@@ -429,8 +413,7 @@ static vg_status reorder(vg_edmd *s)
         }
     /* Permute in place by following cycles (no second copy of the particle array). */
     for (uint32_t i = 0; i < n; ++i) {
-        if (old_of[i] == i || old_of[i] == NONE)
-            continue;
+        if (old_of[i] == i || old_of[i] == NONE) continue;
         edmd_particle tmp = s->p[i];
         edmd_cold tmpc = s->c[i];
         uint32_t j = i;
@@ -449,16 +432,12 @@ static vg_status reorder(vg_edmd *s)
     }
     for (uint32_t i = 0; i < n; ++i) {
         edmd_particle *p = &s->p[i];
-        if (s->c[i].cand != NONE)
-            s->c[i].cand = new_of[s->c[i].cand];
-        if (p->next != NONE)
-            p->next = new_of[p->next];
-        if (p->prev != NONE)
-            p->prev = new_of[p->prev];
+        if (s->c[i].cand != NONE) s->c[i].cand = new_of[s->c[i].cand];
+        if (p->next != NONE) p->next = new_of[p->next];
+        if (p->prev != NONE) p->prev = new_of[p->prev];
     }
     for (size_t c = 0; c < nc; ++c)
-        if (s->head[c] != NONE)
-            s->head[c] = new_of[s->head[c]];
+        if (s->head[c] != NONE) s->head[c] = new_of[s->head[c]];
     free(old_of);
     free(new_of);
     return VG_OK;
@@ -481,31 +460,26 @@ static vg_status sync_all(vg_edmd *s)
     s->view -= t0;
     if (s->reorder) {
         vg_status rc = reorder(s);
-        if (rc)
-            return rc;
+        if (rc) return rc;
     }
     rebuild_calendar(s);
     if (s->cfg.debug) {
         double dmin;
         vg_status rc = vg_edmd_check_overlaps(s, 1e-9, &dmin);
-        if (rc)
-            return rc;
+        if (rc) return rc;
     }
     return VG_OK;
 }
 
 vg_status vg_edmd_step(vg_edmd *s)
 {
-    if (s->failed)
-        return VG_FAIL(s->failed, "simulation stopped after an earlier error");
+    if (s->failed) return VG_FAIL(s->failed, "simulation stopped after an earlier error");
     double t;
     uint32_t i = vg_cal_top(&s->cal, &t);
     if (i == CAL_NONE || !isfinite(t))
         return VG_FAIL(VG_ESTATE, "no event left to process (all disks at rest)");
-    if (t > s->now)
-        s->now = t;
-    if (s->now > s->view)
-        s->view = s->now;
+    if (t > s->now) s->now = t;
+    if (s->now > s->view) s->view = s->now;
     s->st.events++;
     edmd_particle *p = &s->p[i];
     edmd_cold *pc = &s->c[i];
@@ -532,8 +506,7 @@ vg_status vg_edmd_step(vg_edmd *s)
         s->next_sync = s->st.events + s->cfg.sync_events;
         rc = sync_all(s);
     }
-    if (rc)
-        s->failed = rc;
+    if (rc) s->failed = rc;
     return rc;
 }
 
@@ -542,15 +515,12 @@ vg_status vg_edmd_run_until(vg_edmd *s, double t_abs)
     for (;;) {
         double t;
         uint32_t i = vg_cal_top(&s->cal, &t);
-        if (i == CAL_NONE || s->t_base + t > t_abs)
-            break;
+        if (i == CAL_NONE || s->t_base + t > t_abs) break;
         vg_status rc = vg_edmd_step(s);
-        if (rc)
-            return rc;
+        if (rc) return rc;
     }
     double tl = t_abs - s->t_base;
-    if (tl > s->view)
-        s->view = tl; /* the dynamics clock stays at the last event */
+    if (tl > s->view) s->view = tl; /* the dynamics clock stays at the last event */
     return VG_OK;
 }
 
@@ -561,8 +531,7 @@ static vg_status check_config(const vg_edmd_config *c)
     if (!(c->alpha > 0.0 && c->alpha <= 1.0))
         return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", c->alpha);
     vg_status rc = vg_wall_config_check(&c->wall);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     int periodic = c->wall.kind == VG_WALL_PERIODIC;
     double lmin = periodic ? 3.0 : 1.0;
     if (!(c->lx > lmin && isfinite(c->lx)) || !(c->ly > lmin && isfinite(c->ly)))
@@ -590,23 +559,20 @@ static vg_status place_disks(vg_edmd *s, vg_rng *rng)
      * centres are >= 1 apart (also across a periodic edge) and inside the allowed range. */
     uint64_t nx = (uint64_t)floor(wx), ny = (uint64_t)floor(wy);
     uint64_t mx = (uint64_t)ceil(sqrt((double)s->n * wx / wy));
-    if (mx < 1)
-        mx = 1;
-    if (mx > nx)
-        mx = nx;
+    if (mx < 1) mx = 1;
+    if (mx > nx) mx = nx;
     uint64_t my = mx ? (s->n + mx - 1) / mx : 0;
     if (my > ny) {
         my = ny;
         mx = my ? (s->n + my - 1) / my : 0;
     }
     if (mx == 0 || my == 0 || mx > nx || mx * my < s->n)
-        return VG_FAIL(VG_EINVAL, "%u disks do not fit on a lattice in a %g x %g box", (unsigned)s->n,
-                       s->lx, s->ly);
+        return VG_FAIL(VG_EINVAL, "%u disks do not fit on a lattice in a %g x %g box",
+                       (unsigned)s->n, s->lx, s->ly);
     double ax = wx / (double)mx, ay = wy / (double)my;
     uint64_t n_sites = mx * my;
     uint32_t *site = malloc(n_sites * sizeof *site);
-    if (!site)
-        return VG_FAIL(VG_ENOMEM, "placement of %u disks", (unsigned)s->n);
+    if (!site) return VG_FAIL(VG_ENOMEM, "placement of %u disks", (unsigned)s->n);
     for (uint64_t k = 0; k < n_sites; ++k)
         site[k] = (uint32_t)k;
     double jx = 0.999 * (ax - 1.0), jy = 0.999 * (ay - 1.0);
@@ -672,17 +638,16 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
 {
     *out = NULL;
     vg_status rc = check_config(cfg);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     vg_edmd_config c = *cfg;
-    if (c.n_particles == 0)
-        c.n_particles = (size_t)llround(4.0 * c.nu * c.lx * c.ly / VG_PI);
+    if (c.n_particles == 0) c.n_particles = (size_t)llround(4.0 * c.nu * c.lx * c.ly / VG_PI);
     if (c.n_particles < 1 || c.n_particles > UINT32_MAX - 2)
         return VG_FAIL(VG_EINVAL, "N = %zu disks, need 1 <= N < 2^32 - 2", c.n_particles);
     int periodic = c.wall.kind == VG_WALL_PERIODIC;
     double area_free = periodic ? c.lx * c.ly : (c.lx - 1.0) * (c.ly - 1.0);
     if (c.n_particles * VG_PI / 4.0 > 0.7 * area_free)
-        return VG_FAIL(VG_EINVAL, "%zu disks in %g x %g: area fraction above 0.7", c.n_particles, c.lx, c.ly);
+        return VG_FAIL(VG_EINVAL, "%zu disks in %g x %g: area fraction above 0.7", c.n_particles,
+                       c.lx, c.ly);
     c.nu = c.n_particles * VG_PI / (4.0 * c.lx * c.ly);
     /* Cell side: at least sigma (pairs only in adjacent cells), else one disk per cell on
      * average, 1/sqrt(n_bar): this balances pair checks against crossing events (measured
@@ -696,21 +661,19 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
             ell = fmin(ell, fmin(c.lx, c.ly) / 3.0);
     }
     double ncx_d = floor(c.lx / ell), ncy_d = floor(c.ly / ell);
-    if (ncx_d < 1)
-        ncx_d = 1;
-    if (ncy_d < 1)
-        ncy_d = 1;
+    if (ncx_d < 1) ncx_d = 1;
+    if (ncy_d < 1) ncy_d = 1;
     if (periodic && (ncx_d < 3 || ncy_d < 3))
-        return VG_FAIL(VG_EINVAL, "periodic box %g x %g needs at least 3 cells of %g sigma each way", c.lx,
+        return VG_FAIL(VG_EINVAL,
+                       "periodic box %g x %g needs at least 3 cells of %g sigma each way", c.lx,
                        c.ly, ell);
     if (ncx_d * ncy_d > 4.0 * c.n_particles + 1e6 || ncx_d * ncy_d > (double)(UINT32_MAX / 2))
-        return VG_FAIL(VG_EINVAL, "cell size %g sigma gives too many cells for %zu disks", ell, c.n_particles);
-    if (c.seed == 0)
-        c.seed = vg_rng_entropy_seed();
+        return VG_FAIL(VG_EINVAL, "cell size %g sigma gives too many cells for %zu disks", ell,
+                       c.n_particles);
+    if (c.seed == 0) c.seed = vg_rng_entropy_seed();
 
     vg_edmd *s = calloc(1, sizeof *s);
-    if (!s)
-        return VG_FAIL(VG_ENOMEM, "MD simulation handle");
+    if (!s) return VG_FAIL(VG_ENOMEM, "MD simulation handle");
     s->cfg = c;
     s->n = (uint32_t)c.n_particles;
     s->periodic = periodic;
@@ -727,10 +690,8 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->hi_y = c.ly - 0.5;
     s->p = aligned_alloc(64, (size_t)s->n * sizeof *s->p);
     s->c = malloc((size_t)s->n * sizeof *s->c);
-    if (s->p)
-        memset(s->p, 0, (size_t)s->n * sizeof *s->p);
-    if (s->c)
-        memset(s->c, 0, (size_t)s->n * sizeof *s->c);
+    if (s->p) memset(s->p, 0, (size_t)s->n * sizeof *s->p);
+    if (s->c) memset(s->c, 0, (size_t)s->n * sizeof *s->c);
     s->head = malloc((size_t)s->ncx * s->ncy * sizeof *s->head);
     uint32_t nb = s->n / 8 > 64 ? s->n / 8 : 64;
     if (!s->p || !s->c || !s->head || vg_cal_init(&s->cal, s->n, nb) != VG_OK) {
@@ -772,8 +733,7 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
 
 void vg_edmd_free(vg_edmd *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->p);
     free(s->c);
     free(s->head);
@@ -783,11 +743,26 @@ void vg_edmd_free(vg_edmd *s)
 
 /* --- queries --------------------------------------------------------------------------------- */
 
-double vg_edmd_time(const vg_edmd *s) { return s->t_base + s->view; }
-size_t vg_edmd_n_particles(const vg_edmd *s) { return s->n; }
-const vg_edmd_config *vg_edmd_config_get(const vg_edmd *s) { return &s->cfg; }
-uint64_t vg_edmd_seed(const vg_edmd *s) { return s->cfg.seed; }
-vg_edmd_stats vg_edmd_stats_get(const vg_edmd *s) { return s->st; }
+double vg_edmd_time(const vg_edmd *s)
+{
+    return s->t_base + s->view;
+}
+size_t vg_edmd_n_particles(const vg_edmd *s)
+{
+    return s->n;
+}
+const vg_edmd_config *vg_edmd_config_get(const vg_edmd *s)
+{
+    return &s->cfg;
+}
+uint64_t vg_edmd_seed(const vg_edmd *s)
+{
+    return s->cfg.seed;
+}
+vg_edmd_stats vg_edmd_stats_get(const vg_edmd *s)
+{
+    return s->st;
+}
 
 void vg_edmd_state(const vg_edmd *s, double *x, double *y, double *vx, double *vy)
 {
@@ -799,14 +774,10 @@ void vg_edmd_state(const vg_edmd *s, double *x, double *y, double *vx, double *v
             xi -= s->lx * floor(xi / s->lx);
             yi -= s->ly * floor(yi / s->ly);
         }
-        if (x)
-            x[i] = xi;
-        if (y)
-            y[i] = yi;
-        if (vx)
-            vx[i] = p->vx;
-        if (vy)
-            vy[i] = p->vy;
+        if (x) x[i] = xi;
+        if (y) y[i] = yi;
+        if (vx) vx[i] = p->vx;
+        if (vy) vy[i] = p->vy;
     }
 }
 
@@ -831,13 +802,12 @@ vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) {
                 int jx = cx + dx, jy = cy + dy;
-                if (!s->periodic && (jx < 0 || jx >= ncx || jy < 0 || jy >= ncy))
-                    continue;
+                if (!s->periodic && (jx < 0 || jx >= ncx || jy < 0 || jy >= ncy)) continue;
                 jx = (jx + ncx) % ncx;
                 jy = (jy + ncy) % ncy;
-                for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE; j = s->p[j].next) {
-                    if (j <= i)
-                        continue;
+                for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE;
+                     j = s->p[j].next) {
+                    if (j <= i) continue;
                     const edmd_particle *q = &s->p[j];
                     double dtj = s->view - q->t;
                     double rx = xi - (q->x + q->vx * dtj), ry = yi - (q->y + q->vy * dtj);
@@ -855,11 +825,17 @@ vg_status vg_edmd_check_overlaps(const vg_edmd *s, double tol, double *min_dist)
             }
     }
     double dmin = sqrt(dmin2);
-    if (min_dist)
-        *min_dist = dmin;
+    if (min_dist) *min_dist = dmin;
     if (dmin < 1.0 - tol)
         return VG_FAIL(VG_EPHYS, "disks %u and %u overlap: centre distance %.12g sigma at t = %g",
                        (unsigned)bi, (unsigned)bj, dmin, s->t_base + s->view);
+    return VG_OK;
+}
+
+vg_status vg_edmd_inject_fault(vg_edmd *s, size_t i)
+{
+    if (i >= s->n) return VG_FAIL(VG_EINVAL, "fault injection: disk %zu of %u", i, (unsigned)s->n);
+    s->p[i].vx = NAN;
     return VG_OK;
 }
 
@@ -879,15 +855,16 @@ vg_status vg_edmd_set_velocities(vg_edmd *s, const double *vx, const double *vy)
     return VG_OK;
 }
 
-vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const double *vx, const double *vy)
+vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const double *vx,
+                            const double *vy)
 {
     for (uint32_t i = 0; i < s->n; ++i) {
         if (!isfinite(x[i]) || !isfinite(y[i]) || !isfinite(vx[i]) || !isfinite(vy[i]))
             return VG_FAIL(VG_EINVAL, "state of disk %u is not finite", (unsigned)i);
         if (s->periodic ? (x[i] < 0 || x[i] >= s->lx || y[i] < 0 || y[i] >= s->ly)
                         : (x[i] < s->lo_x || x[i] > s->hi_x || y[i] < s->lo_y || y[i] > s->hi_y))
-            return VG_FAIL(VG_EINVAL, "disk %u at (%g, %g) is outside the allowed range", (unsigned)i, x[i],
-                           y[i]);
+            return VG_FAIL(VG_EINVAL, "disk %u at (%g, %g) is outside the allowed range",
+                           (unsigned)i, x[i], y[i]);
     }
     s->now = s->view;
     for (size_t c = 0; c < (size_t)s->ncx * s->ncy; ++c)
@@ -906,8 +883,7 @@ vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const 
     }
     predict_everything(s);
     vg_status rc = vg_edmd_check_overlaps(s, 1e-12, NULL);
-    if (rc)
-        s->failed = rc;
+    if (rc) s->failed = rc;
     return rc;
 }
 
@@ -916,12 +892,14 @@ vg_status vg_edmd_check(const vg_edmd *s)
     size_t nc = (size_t)s->ncx * s->ncy, seen = 0;
     for (uint32_t i = 0; i < s->n; ++i) {
         const edmd_particle *p = &s->p[i];
-        if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->vx) || !isfinite(p->vy) || !isfinite(p->t))
+        if (!isfinite(p->x) || !isfinite(p->y) || !isfinite(p->vx) || !isfinite(p->vy) ||
+            !isfinite(p->t))
             return VG_FAIL(VG_EPHYS, "disk %u has a non-finite state", (unsigned)i);
         double dt = s->view - p->t, x = p->x + p->vx * dt, y = p->y + p->vy * dt;
         double tol = 1e-6;
         int out = s->periodic ? (x < -tol || x > s->lx + tol || y < -tol || y > s->ly + tol)
-                              : (x < s->lo_x - tol || x > s->hi_x + tol || y < s->lo_y - tol || y > s->hi_y + tol);
+                              : (x < s->lo_x - tol || x > s->hi_x + tol || y < s->lo_y - tol ||
+                                 y > s->hi_y + tol);
         if (out)
             return VG_FAIL(VG_EPHYS, "disk %u at (%g, %g) is outside the box", (unsigned)i, x, y);
         if (p->cell >= nc || (s->c[i].cand != NONE && s->c[i].cand >= s->n))
@@ -946,7 +924,8 @@ vg_status vg_edmd_check(const vg_edmd *s)
 
 size_t vg_edmd_memory(const vg_edmd *s)
 {
-    size_t b = sizeof *s + (size_t)s->n * (sizeof *s->p + sizeof *s->c) + (size_t)s->ncx * s->ncy * sizeof *s->head;
+    size_t b = sizeof *s + (size_t)s->n * (sizeof *s->p + sizeof *s->c) +
+               (size_t)s->ncx * s->ncy * sizeof *s->head;
     b += (size_t)s->cal.n * (sizeof(cal_entry) + sizeof(cal_node));
     b += ((size_t)s->cal.nb + 1) * sizeof(uint32_t);
     return b;

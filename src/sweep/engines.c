@@ -105,6 +105,11 @@ vg_status sweep_engine_run_until(sweep_engine *e, double t)
     return vg_dsmc_run_until(e->dsmc, t * e->tscale);
 }
 
+vg_status sweep_engine_check(const sweep_engine *e)
+{
+    return e->kind == VG_SWEEP_MD ? vg_edmd_check(e->md) : vg_dsmc_check(e->dsmc);
+}
+
 void sweep_engine_sample(sweep_engine *e, vg_sample *s)
 {
     if (e->kind == VG_SWEEP_MD) {
@@ -144,8 +149,7 @@ vg_status sweep_engine_load_from(sweep_engine *e, vg_ckpt_reader *r)
     vg_status st;
     if (e->kind == VG_SWEEP_MD) {
         vg_edmd *md = NULL;
-        if ((st = vg_edmd_load_from(r, &md)) != VG_OK)
-            return st;
+        if ((st = vg_edmd_load_from(r, &md)) != VG_OK) return st;
         if (vg_edmd_n_particles(md) != e->n) {
             vg_edmd_free(md);
             return VG_FAIL(VG_EFORMAT, "sweep checkpoint: particle count differs from the case");
@@ -154,8 +158,7 @@ vg_status sweep_engine_load_from(sweep_engine *e, vg_ckpt_reader *r)
         e->md = md;
     } else {
         vg_dsmc *ds = NULL;
-        if ((st = vg_dsmc_load_from(r, 0, &ds)) != VG_OK)
-            return st;
+        if ((st = vg_dsmc_load_from(r, 0, &ds)) != VG_OK) return st;
         if (vg_dsmc_n_particles(ds) != e->n) {
             vg_dsmc_free(ds);
             return VG_FAIL(VG_EFORMAT, "sweep checkpoint: particle count differs from the case");

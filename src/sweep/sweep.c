@@ -47,8 +47,7 @@ double vg_sweep_case_xi(const vg_sweep_case *c)
     double lx_over_lambda = c->lx;
     /* MD: the series' nominal nu (each case rounds N to an integer, which moves its own
      * xi_x* by about 1/N; run.json of the case reports that value). */
-    if (c->engine == VG_SWEEP_MD)
-        lx_over_lambda = vg_lx_over_lambda_md(c->nu, c->lx);
+    if (c->engine == VG_SWEEP_MD) lx_over_lambda = vg_lx_over_lambda_md(c->nu, c->lx);
     return sqrt(a) * lx_over_lambda;
 }
 
@@ -172,6 +171,9 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     double cpu0 = thread_cpu();
     vg_status st = check_case(c);
     if (st != VG_OK) return res->status = st;
+    if (c->stop && *c->stop)
+        return res->status =
+                   VG_FAIL(VG_EINTR, "sweep case Delta = %g not started (stopped)", c->delta);
     if (dir && c->resume) {
         /* Finished in an earlier run (same case, bit for bit): read back, not rerun. */
         int found = 0;
@@ -187,7 +189,11 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     res->n_particles = np;
     size_t mx = c->mx, my = grid_my(c);
     /* MD disk centres stay sigma/2 (= 0.5 in MD units) from every wall. */
-    vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0,
+    vg_sample_config sc = {.mx = mx,
+                           .my = my,
+                           .lx = lx,
+                           .ly = ly,
+                           .mass = 1.0,
                            .margin = c->engine == VG_SWEEP_MD ? 0.5 : 0.0};
     vg_sample *blk = NULL, *acc = NULL;
     vg_order_config oc = vg_order_config_default(mx, my);
@@ -266,10 +272,27 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
                 (orr.f1_err <= c->target_err || orr.f1_abs >= 5.0 * orr.f1_err))
                 break;
         }
-        if (dir && nb % SWEEP_CKPT_BLOCKS == 0) {
+        /* Checkpoint every few blocks and when asked to stop, after a passing invariant check
+         * (a failing one ends the case and keeps the last good checkpoint). */
+        const int stop = c->stop && *c->stop;
+        if ((nb % SWEEP_CKPT_BLOCKS == 0 || stop) && (st = sweep_engine_check(e)) != VG_OK) {
+            st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
+                         t, vg_errmsg());
+            goto done;
+        }
+        if (dir && (nb % SWEEP_CKPT_BLOCKS == 0 || stop)) {
             sweep_blocks b = {t, raw, n_raw, cap_raw, raw_len, per_block};
             if ((st = sweep_case_save(dir, c, e, ord, &b)) != VG_OK) goto done;
         }
+        if (stop) {
+            st = VG_FAIL(VG_EINTR, "sweep case Delta = %g stopped at t = %g%s", c->delta, t,
+                         dir ? " (checkpoint written)" : "");
+            goto done;
+        }
+    }
+    if ((st = sweep_engine_check(e)) != VG_OK) {
+        st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s", c->delta, t, vg_errmsg());
+        goto done;
     }
     size_t nb = vg_order_n_blocks(ord);
     first = transient_blocks(ord, &steady);
@@ -324,8 +347,11 @@ vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *
 #pragma omp parallel for schedule(dynamic, 1)
     for (long long i = 0; i < ni; ++i) {
         vg_status st = vg_sweep_run_case(&cases[i], dirs ? dirs[i] : NULL, &res[i]);
-        if (st != VG_OK)
+        if (st != VG_OK && st != VG_EINTR)
             vg_log(VG_LOG_WARN, "sweep case Delta = %g failed: %s", cases[i].delta, vg_errmsg());
     }
+    for (size_t i = 0; i < n; ++i)
+        if (res[i].status == VG_EINTR)
+            return VG_FAIL(VG_EINTR, "sweep stopped before its cases finished");
     return VG_OK;
 }

@@ -13,6 +13,8 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out);
 void sweep_engine_free(sweep_engine *e);
 /* Advances to time t in lambda_bar/v_b. */
 vg_status sweep_engine_run_until(sweep_engine *e, double t);
+/* The engine's runtime invariant check (vg_dsmc_check / vg_edmd_check). */
+vg_status sweep_engine_check(const sweep_engine *e);
 /* Adds a snapshot of the current state to @p s. */
 void sweep_engine_sample(sweep_engine *e, vg_sample *s);
 /* Kinetic energy per particle (m v_b^2). */
@@ -40,8 +42,8 @@ vg_status sweep_result_save(const char *dir, const vg_sweep_case *c, const vg_sw
 
 /* State of a case between blocks: what sweep.c needs to continue exactly. */
 typedef struct sweep_blocks {
-    double t;          /* time reached (end of the last block) */
-    double **raw;      /* raw sampler sums of each block */
+    double t;     /* time reached (end of the last block) */
+    double **raw; /* raw sampler sums of each block */
     size_t n_raw, cap_raw, raw_len;
     uint64_t per_block; /* snapshots per block */
 } sweep_blocks;
@@ -54,8 +56,7 @@ vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_e
  * (re-added to @p ord through @p blk and @p cnt, scratch of the case's grid)
  * and sets *found. Another case's or a corrupted file is an error.
  */
-vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e,
-                          vg_order *ord, vg_sample *blk, double *cnt, sweep_blocks *b,
-                          int *found);
+vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e, vg_order *ord,
+                          vg_sample *blk, double *cnt, sweep_blocks *b, int *found);
 
 #endif
