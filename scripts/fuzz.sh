@@ -9,7 +9,7 @@ seconds=${1:-60}
 shift || true
 harnesses=("$@")
 if [[ ${#harnesses[@]} -eq 0 ]]; then
-  harnesses=(config checkpoint)
+  harnesses=(config checkpoint engine)
 fi
 build=${FUZZ_BUILD:-build-fuzz}
 
@@ -53,19 +53,36 @@ clang $cflags fuzz/seed_checkpoint.c "${objs[@]}" $libs -o "$build/seed_checkpoi
 mkdir -p "$build/seeds/checkpoint"
 ASAN_OPTIONS=detect_leaks=1 "$build/seed_checkpoint" "$build/seeds/checkpoint"
 
+# The engine loaders: the whole library (without OpenMP; the loaders are serial).
+eobjs=()
+for s in src/*/*.c; do
+  case $s in src/cli/*) continue ;; esac
+  o="$build/obj/$(echo "$s" | tr / _).o"
+  # shellcheck disable=SC2086
+  [[ " ${objs[*]} " == *" $o "* ]] || clang $cflags -fsanitize=fuzzer-no-link -c "$s" -o "$o"
+  eobjs+=("$o")
+done
+clang $cflags -fsanitize=fuzzer fuzz/fuzz_engine.c "${eobjs[@]}" $libs -o "$build/fuzz_engine"
+clang $cflags fuzz/seed_engine.c "${eobjs[@]}" $libs -o "$build/seed_engine"
+mkdir -p "$build/seeds/engine"
+ASAN_OPTIONS=detect_leaks=1 "$build/seed_engine" "$build/seeds/engine"
+
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
 for h in "${harnesses[@]}"; do
   work="$build/corpus/$h"
   mkdir -p "$work"
-  seeds=("fuzz/corpus/$h")
+  seeds=()
+  [[ -d "fuzz/corpus/$h" ]] && seeds+=("fuzz/corpus/$h")
   [[ -d "$build/seeds/$h" ]] && seeds+=("$build/seeds/$h")
   log="$build/fuzz-$h.log"
+  max_len=8192
+  [[ $h == engine ]] && max_len=32768 # the seed checkpoints are 3-12 kB
   echo "fuzz: $h for ${seconds}s (log $log)" >&2
   # New inputs go to the first (scratch) corpus; the committed seeds are read only.
   if ! "$build/fuzz_$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-      -max_len=8192 -close_fd_mask=2 -print_final_stats=1 -dict="fuzz/$h.dict" \
+      -max_len="$max_len" -close_fd_mask=2 -print_final_stats=1 -dict="fuzz/$h.dict" \
       -artifact_prefix="$build/artifacts/$h-" "$work" "${seeds[@]}" >"$log" 2>&1; then
     echo "fuzz: $h FAILED; crash input under $build/artifacts/, report:" >&2
     grep -E "ERROR|runtime error|SUMMARY|==[0-9]+==" "$log" | head -n 40 >&2 || tail -n 40 "$log" >&2

@@ -162,9 +162,8 @@ void vg_dsmc_sort_serial_(vg_dsmc *s)
     t = s->vy, s->vy = s->vy2, s->vy2 = t;
 }
 
-vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
+vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out)
 {
-    *out = NULL;
     vg_status rc = validate(cfg);
     if (rc != VG_OK) return rc;
 
@@ -215,6 +214,17 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     info.n_threads = 1;
 #endif
     if (info.n_threads < 1) info.n_threads = 1;
+    *out = info;
+    return VG_OK;
+}
+
+vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
+{
+    *out = NULL;
+    vg_dsmc_info info;
+    vg_status rc = vg_dsmc_resolve_(cfg, &info);
+    if (rc != VG_OK) return rc;
+    const size_t nc = info.n_cx * info.n_cy;
 
     vg_dsmc *s = calloc(1, sizeof *s);
     if (!s) return VG_FAIL(VG_ENOMEM, "allocating a DSMC simulation");

@@ -79,7 +79,24 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
     c.seed = cfgu[2];
     c.n_threads = n_threads > 0 ? n_threads : (int)cfgu[3];
     /* The simulation is rebuilt from its configuration (sizes, dt, cells), then its state is
-     * replaced by the saved one. A different resolved geometry means a different build. */
+     * replaced by the saved one. A different resolved geometry means a different build. The
+     * sizes are checked against the records before anything is allocated, so a crafted file
+     * cannot make the loader allocate more than the file holds. */
+    vg_dsmc_info info;
+    if ((rc = vg_dsmc_resolve_(&c, &info)) != VG_OK)
+        return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: saved configuration rejected: %s",
+                       vg_errmsg());
+    size_t n_rec = 0, nc_rec = 0;
+    if ((rc = vg_ckpt_count(r, T_X, sizeof(double), &n_rec)) != VG_OK ||
+        (rc = vg_ckpt_count(r, T_GMAX, sizeof(double), &nc_rec)) != VG_OK)
+        return rc;
+    if (geom[0] != info.n_particles || geom[1] != info.n_cx || geom[2] != info.n_cy ||
+        n_rec != info.n_particles || nc_rec != info.n_cx * info.n_cy)
+        return VG_FAIL(VG_EFORMAT,
+                       "DSMC checkpoint: saved run had %llu particles, %llux%llu cells; this "
+                       "build resolves the same configuration differently",
+                       (unsigned long long)geom[0], (unsigned long long)geom[1],
+                       (unsigned long long)geom[2]);
     vg_dsmc *s = NULL;
     if ((rc = vg_dsmc_new(&c, &s)) != VG_OK)
         return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: saved configuration rejected: %s",

@@ -65,6 +65,10 @@ struct vg_dsmc {
     vg_wall_ledger ledger;
 };
 
+/* Validates @p cfg and resolves it (particle count, cells, dt, threads) without allocating:
+ * what vg_dsmc_new would build. */
+vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out);
+
 /* Counting sort of all particles by their cell[] entries into the x2.. arrays,
  * serial (used once at set-up); swaps the buffers. */
 void vg_dsmc_sort_serial_(vg_dsmc *s);

@@ -534,9 +534,11 @@ static vg_status check_config(const vg_edmd_config *c)
     if (rc) return rc;
     int periodic = c->wall.kind == VG_WALL_PERIODIC;
     double lmin = periodic ? 3.0 : 1.0;
-    if (!(c->lx > lmin && isfinite(c->lx)) || !(c->ly > lmin && isfinite(c->ly)))
-        return VG_FAIL(VG_EINVAL, "box %g x %g sigma, need both > %g sigma%s", c->lx, c->ly, lmin,
-                       periodic ? " in a periodic box" : "");
+    /* The upper bound keeps lattice and cell counts far inside integer range (a box of 1e9
+     * sigma holds more disks than any machine can store at a useful density). */
+    if (!(c->lx > lmin && c->lx <= 1e9) || !(c->ly > lmin && c->ly <= 1e9))
+        return VG_FAIL(VG_EINVAL, "box %g x %g sigma, need both in (%g, 1e9] sigma%s", c->lx, c->ly,
+                       lmin, periodic ? " in a periodic box" : "");
     if (c->n_particles == 0 && !(c->nu > 0 && c->nu < 0.7))
         return VG_FAIL(VG_EINVAL, "area fraction nu = %g, need 0 < nu < 0.7", c->nu);
     if (!(c->t_init > 0 && isfinite(c->t_init)))

@@ -113,7 +113,16 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
     c.reorder = (int)cfgu[4] - 1;
     c.debug = (int)cfgu[5];
     c.seed = cfgu[6];
-    /* The same config rebuilds the same geometry; the state is then overwritten. */
+    /* The same config rebuilds the same geometry; the state is then overwritten. The disk
+     * count is checked against the particle records first, so a crafted file cannot make the
+     * loader build (allocate, place) more disks than the file holds. */
+    const void *rec = NULL;
+    size_t rec_size = 0;
+    if ((rc = vg_ckpt_find(r, T_PART, &rec, &rec_size)) != VG_OK) return rc;
+    if (cfgu[0] != geom[0] || rec_size != geom[0] * sizeof(edmd_particle))
+        return VG_FAIL(VG_EFORMAT, "MD checkpoint: %llu disks configured, %llu saved, %zu bytes of "
+                                   "particle records",
+                       (unsigned long long)cfgu[0], (unsigned long long)geom[0], rec_size);
     vg_edmd *s = NULL;
     if ((rc = vg_edmd_new(&c, &s)) != VG_OK)
         return VG_FAIL(VG_EFORMAT, "MD checkpoint: configuration rejected: %s", vg_errmsg());
