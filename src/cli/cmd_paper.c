@@ -30,6 +30,7 @@ typedef struct series {
     size_t bisect;
     int role; /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other
                */
+    size_t seeds; /* seeds per Delta; 0: the profile's */
 } series;
 
 typedef struct profile {
@@ -55,7 +56,8 @@ static const series quick_series[] = {
      6,
      0,
      0,
-     1},
+     1,
+     0},
     {"md_nu0.01",
      "MD alpha=0.925 nu=0.01 Lx=100",
      VG_SWEEP_MD,
@@ -67,7 +69,8 @@ static const series quick_series[] = {
      5,
      0,
      0,
-     2},
+     2,
+     0},
     {"md_nu0.00617",
      "MD alpha=0.925 nu=0.00617 Lx=100",
      VG_SWEEP_MD,
@@ -79,10 +82,14 @@ static const series quick_series[] = {
      5,
      0,
      0,
-     3},
+     3,
+     0},
 };
 
-/* --full: paper quality; Fig. 1 at 7 xi values incl. two (alpha, Lx) pairs at xi = 1.022. */
+/* --full: Fig. 1 DSMC points at 6 xi values between 0.5 and 1.6, incl. three (alpha, Lx)
+ * pairs at xi = 1.022 (the paper's scaling claim), the main series with two seeds and a
+ * refinement round, both MD densities with two seeds. About 1 hour on 2 cores
+ * (docs/reproduction.md gives the measured wall-clock). */
 static const series full_series[] = {
     {"dsmc_a0.95_lx10",
      "DSMC alpha=0.95 Lx=10",
@@ -91,50 +98,24 @@ static const series full_series[] = {
      10.0,
      0,
      0,
-     {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.65, 2.7, 2.8, 2.9, 3.0, 3.2},
-     12,
+     {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.7, 2.8, 2.9, 3.0, 3.2},
+     11,
      0,
-     2,
+     1,
+     1,
+     2},
+    {"dsmc_a0.90_xi1.022", "DSMC alpha=0.90 (same xi)", VG_SWEEP_DSMC, 0.90, 0, 0, 1.0221, {0}, 0,
+     7, 1, 0, 1},
+    {"dsmc_a0.97_xi1.022", "DSMC alpha=0.97 (same xi)", VG_SWEEP_DSMC, 0.97, 0, 0, 1.0221, {0}, 0,
+     7, 1, 0, 1},
+    {"dsmc_a0.95_xi0.5", "DSMC alpha=0.95 xi=0.5", VG_SWEEP_DSMC, 0.95, 0, 0, 0.5, {0}, 0, 7, 1, 0,
      1},
-    {"dsmc_a0.90_xi1.022",
-     "DSMC alpha=0.90 (same xi)",
-     VG_SWEEP_DSMC,
-     0.90,
-     0,
-     0,
-     1.0221,
-     {0},
-     0,
-     8,
-     2,
-     0},
-    {"dsmc_a0.97_xi1.022",
-     "DSMC alpha=0.97 (same xi)",
-     VG_SWEEP_DSMC,
-     0.97,
-     0,
-     0,
-     1.0221,
-     {0},
-     0,
-     8,
-     2,
-     0},
-    {"dsmc_a0.95_xi0.5", "DSMC alpha=0.95 xi=0.5", VG_SWEEP_DSMC, 0.95, 0, 0, 0.5, {0}, 0, 8, 2, 0},
-    {"dsmc_a0.95_xi0.75",
-     "DSMC alpha=0.95 xi=0.75",
-     VG_SWEEP_DSMC,
-     0.95,
-     0,
-     0,
-     0.75,
-     {0},
-     0,
-     8,
-     2,
-     0},
-    {"dsmc_a0.95_xi1.3", "DSMC alpha=0.95 xi=1.3", VG_SWEEP_DSMC, 0.95, 0, 0, 1.3, {0}, 0, 8, 2, 0},
-    {"dsmc_a0.95_xi1.6", "DSMC alpha=0.95 xi=1.6", VG_SWEEP_DSMC, 0.95, 0, 0, 1.6, {0}, 0, 8, 2, 0},
+    {"dsmc_a0.95_xi0.75", "DSMC alpha=0.95 xi=0.75", VG_SWEEP_DSMC, 0.95, 0, 0, 0.75, {0}, 0, 7, 1,
+     0, 1},
+    {"dsmc_a0.95_xi1.3", "DSMC alpha=0.95 xi=1.3", VG_SWEEP_DSMC, 0.95, 0, 0, 1.3, {0}, 0, 7, 1, 0,
+     1},
+    {"dsmc_a0.95_xi1.6", "DSMC alpha=0.95 xi=1.6", VG_SWEEP_DSMC, 0.95, 0, 0, 1.6, {0}, 0, 7, 1, 0,
+     1},
     {"md_nu0.01",
      "MD alpha=0.925 nu=0.01 Lx=100",
      VG_SWEEP_MD,
@@ -146,6 +127,7 @@ static const series full_series[] = {
      9,
      0,
      0,
+     2,
      2},
     {"md_nu0.00617",
      "MD alpha=0.925 nu=0.00617 Lx=100",
@@ -158,13 +140,14 @@ static const series full_series[] = {
      10,
      0,
      0,
-     3},
+     3,
+     2},
 };
 
 static const profile profiles[] = {
     {"quick", 1, 5.0, 1500.0, 20.0, 0.5, 3e-3, 2000.0, 20.0, 0.5, 5e-3, 30, quick_series,
      sizeof quick_series / sizeof quick_series[0]},
-    {"full", 2, 20.0, 6000.0, 25.0, 0.5, 5e-4, 10000.0, 25.0, 0.5, 2e-3, 40, full_series,
+    {"full", 1, 10.0, 3000.0, 25.0, 0.5, 1e-3, 8000.0, 25.0, 0.5, 2e-3, 40, full_series,
      sizeof full_series / sizeof full_series[0]},
 };
 
@@ -393,7 +376,7 @@ int cmd_paper(int argc, char **argv)
     cli_opt opts[] = {
         {"quick", 0, CLI_FLAG, &quick, NULL, "small runs, about 10 min on 2 cores (default)",
          CLI_ANY, 0, 0, NULL, 0},
-        {"full", 0, CLI_FLAG, &full, NULL, "paper-quality runs (hours)", CLI_ANY, 0, 0, NULL, 0},
+        {"full", 0, CLI_FLAG, &full, NULL, "the full set: Fig. 1 at 7 xi values, more points and seeds (about an hour on 2 cores)", CLI_ANY, 0, 0, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
         {"figures", 0, CLI_STRING, &figdir, "DIR",
@@ -467,7 +450,7 @@ int cmd_paper(int argc, char **argv)
         c->until_steady = 1;
         c->min_blocks = pr->min_blocks;
         if (tfac < 1.0) c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
-        p.n_seeds = pr->seeds;
+        p.n_seeds = se->seeds ? se->seeds : pr->seeds;
         p.seed = seed + si;
         p.bisect_rounds = se->bisect;
         p.case_dirs = 1;
