@@ -25,12 +25,13 @@ typedef struct series {
     double alpha, lx, nu;
     double xi_target; /* > 0: Lx from xi (DSMC) */
     double deltas[MAXD];
-    size_t n_deltas; /* 0: grid from the theory, 0.8 WKB .. 1.15 exact */
+    size_t n_deltas; /* 0: grid from the theory, 0.8 WKB .. 1.05 exact */
     size_t grid_points;
     size_t bisect;
     int role; /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other
                */
     size_t seeds; /* seeds per Delta; 0: the profile's */
+    double t_max; /* run cap per case; 0: the profile's */
 } series;
 
 typedef struct profile {
@@ -57,6 +58,7 @@ static const series quick_series[] = {
      0,
      0,
      1,
+     0,
      0},
     {"md_nu0.01",
      "MD alpha=0.925 nu=0.01 Lx=100",
@@ -70,6 +72,7 @@ static const series quick_series[] = {
      0,
      0,
      2,
+     0,
      0},
     {"md_nu0.00617",
      "MD alpha=0.925 nu=0.00617 Lx=100",
@@ -83,6 +86,7 @@ static const series quick_series[] = {
      0,
      0,
      3,
+     0,
      0},
 };
 
@@ -103,7 +107,8 @@ static const series full_series[] = {
      0,
      1,
      1,
-     2},
+     2,
+     0},
     {"dsmc_a0.90_xi1.022",
      "DSMC alpha=0.90 (same xi)",
      VG_SWEEP_DSMC,
@@ -116,7 +121,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"dsmc_a0.97_xi1.022",
      "DSMC alpha=0.97 (same xi)",
      VG_SWEEP_DSMC,
@@ -129,7 +135,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"dsmc_a0.95_xi0.5",
      "DSMC alpha=0.95 xi=0.5",
      VG_SWEEP_DSMC,
@@ -142,7 +149,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"dsmc_a0.95_xi0.75",
      "DSMC alpha=0.95 xi=0.75",
      VG_SWEEP_DSMC,
@@ -155,7 +163,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"dsmc_a0.95_xi1.3",
      "DSMC alpha=0.95 xi=1.3",
      VG_SWEEP_DSMC,
@@ -168,7 +177,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"dsmc_a0.95_xi1.6",
      "DSMC alpha=0.95 xi=1.6",
      VG_SWEEP_DSMC,
@@ -181,7 +191,8 @@ static const series full_series[] = {
      7,
      1,
      0,
-     1},
+     1,
+     2000.0},
     {"md_nu0.01",
      "MD alpha=0.925 nu=0.01 Lx=100",
      VG_SWEEP_MD,
@@ -194,7 +205,8 @@ static const series full_series[] = {
      0,
      0,
      2,
-     2},
+     2,
+     0},
     {"md_nu0.00617",
      "MD alpha=0.925 nu=0.00617 Lx=100",
      VG_SWEEP_MD,
@@ -207,7 +219,8 @@ static const series full_series[] = {
      0,
      0,
      3,
-     2},
+     2,
+     0},
 };
 
 static const profile profiles[] = {
@@ -435,7 +448,7 @@ typedef struct row {
 
 int cmd_paper(int argc, char **argv)
 {
-    int quick = 0, full = 0, force = 0;
+    int quick = 0, full = 0, force = 0, resume = 0;
     const char *out = NULL, *figdir = "figures";
     uint64_t seed = 1;
     double tfac = 1.0;
@@ -454,6 +467,10 @@ int cmd_paper(int argc, char **argv)
          "multiply every run length (default 1; e.g. 0.05 for a smoke test)", CLI_LO_OPEN, 0.0, 0.0,
          NULL, 0},
         {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"resume", 0, CLI_FLAG, &resume, NULL,
+         "continue an interrupted run in DIR (same options): finished cases are read back, "
+         "interrupted ones continue from their checkpoint, bit for bit",
          CLI_ANY, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
@@ -478,7 +495,12 @@ int cmd_paper(int argc, char **argv)
         return VG_EXIT_USAGE;
     }
     const profile *pr = &profiles[full ? 1 : 0];
-    if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) return rc;
+    if (resume && force) {
+        cli_error("--force and --resume exclude each other");
+        return VG_EXIT_USAGE;
+    }
+    if ((rc = resume ? cli_prepare_resume(out) : cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+        return rc;
     char data[4096], path[4096];
     if (path_in(data, sizeof data, out, "data") || vg_io_mkdir_p(data) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -508,14 +530,15 @@ int cmd_paper(int argc, char **argv)
                     ? cli_sweep_lx_for_xi(se->engine, se->alpha, se->xi_target, se->nu)
                     : se->lx;
         int md = se->engine == VG_SWEEP_MD;
-        c->t_max = fmax(tfac * (md ? pr->md_t_max : pr->dsmc_t_max),
-                        md ? pr->md_t_block : pr->dsmc_t_block);
+        const double t_cap = se->t_max > 0.0 ? se->t_max : md ? pr->md_t_max : pr->dsmc_t_max;
+        c->t_max = fmax(tfac * t_cap, md ? pr->md_t_block : pr->dsmc_t_block);
         c->t_block = md ? pr->md_t_block : pr->dsmc_t_block;
         c->t_sample = md ? pr->md_t_sample : pr->dsmc_t_sample;
         c->target_err = md ? pr->md_target : pr->dsmc_target;
         c->ppc = md ? 0.0 : pr->dsmc_ppc;
         c->mx = md ? 10 : 20; /* MD: bins of 10 sigma (about 800 disks per case) */
         c->until_steady = 1;
+        c->resume = resume;
         c->min_blocks = pr->min_blocks;
         if (tfac < 1.0) c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
         p.n_seeds = se->seeds ? se->seeds : pr->seeds;
@@ -528,7 +551,10 @@ int cmd_paper(int argc, char **argv)
             p.deltas = se->deltas;
             p.n_deltas = se->n_deltas;
         } else {
-            /* Planning only: span the theory from 0.8 WKB to 1.15 exact. */
+            /* Planning only: span the theory from 0.8 WKB to 1.05 exact (every DSMC series
+             * measured so far clusters below the exact NS threshold; points deep in the
+             * cluster regime cost the most: the candidate count grows with the square of the
+             * local density). */
             vg_stability_point w, e;
             if (vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, xi, &w) !=
                     VG_OK ||
@@ -538,7 +564,7 @@ int cmd_paper(int argc, char **argv)
                 vg_afile_abort(pts);
                 return VG_EXIT_RUNTIME;
             }
-            double lo = 0.8 * fmin(w.delta_c, e.delta_c), hi = 1.15 * fmax(w.delta_c, e.delta_c);
+            double lo = 0.8 * fmin(w.delta_c, e.delta_c), hi = 1.05 * fmax(w.delta_c, e.delta_c);
             for (size_t k = 0; k < se->grid_points; ++k)
                 grid[k] = lo + (hi - lo) * (double)k / (double)(se->grid_points - 1);
             p.deltas = grid;
