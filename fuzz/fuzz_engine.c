@@ -12,8 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <zlib.h>
-
+#include "fuzz_util.h"
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
@@ -22,18 +21,11 @@
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 
-static void quiet(vg_log_level level, const char *msg, void *ud)
-{
-    (void)level;
-    (void)msg;
-    (void)ud;
-}
-
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc;
     (void)argv;
-    vg_set_log_handler(quiet, NULL);
+    vg_set_log_handler(fuzz_quiet, NULL);
     return 0;
 }
 
@@ -78,18 +70,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     uint8_t *b = malloc(size);
     if (!b) return 0;
     memcpy(b, data, size);
-    const uint32_t endian = 0x01020304u, version = VG_CKPT_FORMAT_VERSION,
-                   hsize = VG_CKPT_HEADER_SIZE;
-    const uint64_t psize = size - VG_CKPT_HEADER_SIZE;
-    memcpy(b, "VGCK", 4);
-    memcpy(b + 4, &endian, 4);
-    memcpy(b + 8, &version, 4);
-    memcpy(b + 12, &hsize, 4);
-    memcpy(b + 24, &psize, 8);
-    uint32_t pcrc = (uint32_t)crc32(0L, b + 64, (uInt)psize);
-    memcpy(b + 32, &pcrc, 4);
-    uint32_t hcrc = (uint32_t)crc32(0L, b, 60);
-    memcpy(b + 60, &hcrc, 4);
+    fuzz_seal(b, size);
     load(b, size);
     free(b);
     return 0;

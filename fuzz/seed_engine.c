@@ -4,6 +4,7 @@
  * calendar are in a running state. */
 #include <stdio.h>
 
+#include "fuzz_util.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
@@ -50,16 +51,9 @@ static int edmd_seed(const char *dir, const char *name, vg_wall_kind kind)
     return bad;
 }
 
-static void quiet(vg_log_level level, const char *msg, void *ud)
-{
-    (void)level;
-    (void)msg;
-    (void)ud;
-}
-
 int main(int argc, char **argv)
 {
-    vg_set_log_handler(quiet, NULL); /* the tiny boxes are outside the accurate range */
+    vg_set_log_handler(fuzz_quiet, NULL); /* the tiny boxes are outside the accurate range */
     if (argc != 2) {
         fprintf(stderr, "usage: seed_engine DIR\n");
         return 2;
