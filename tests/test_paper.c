@@ -49,6 +49,21 @@ int main(void)
             vg_test(exists(dir, name), "%s rendered", name);
         }
     }
+    /* --resume over the finished run reads every case back: the same results, byte for byte
+       (table.csv also holds wall-clock times, so the Fig. 1 points are compared). */
+    char path[8192];
+    snprintf(path, sizeof path, "%s/data/fig01_points.csv", dir);
+    char *t1 = vg_test_slurp(path, NULL);
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && '%s' paper --quick --time-factor 0.02 --resume -o '%s' 2>/dev/null",
+             VG_SOURCE_DIR, VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "vibrogas paper --resume runs");
+    char *t2 = vg_test_slurp(path, NULL);
+    vg_test(t1 && t2 && !strcmp(t1, t2), "--resume: the same fig01_points.csv");
+    free(t1);
+    free(t2);
+    snprintf(cmd, sizeof cmd, "'%s' paper --resume --force -o '%s' 2>&1", VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "--resume with --force is a usage error");
     snprintf(cmd, sizeof cmd, "'%s' paper --quick --full -o '%s' 2>&1", VG_CLI, dir);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "--quick with --full is a usage error");
     return vg_test_summary("test_paper");
