@@ -125,10 +125,8 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->hist);
     free(s->off);
     free(s->thr_block);
-    free(s->thr_share);
     free(s->emig);
-    free(s->emig_n);
-    free(s->thr_busy);
+    free(s->ranges);
     free(s->gmax);
     free(s->rem);
     free(s->blk_diss);
@@ -264,10 +262,10 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->hist = calloc(nt * nc, sizeof(uint32_t));
     s->off = calloc(nt * nc, sizeof(uint32_t));
     s->thr_block = calloc(nt + 1, sizeof(size_t));
-    s->thr_share = calloc(nt, sizeof(double));
-    s->emig = malloc(n * sizeof(uint32_t));
-    s->emig_n = calloc(nt, sizeof(uint32_t));
-    s->thr_busy = calloc(nt, sizeof(double));
+    /* Virtual memory for n records; only the pages of the few emigrants are ever touched. */
+    s->emig = malloc(n * sizeof(vg_dsmc_emig));
+    s->ranges = aligned_alloc(_Alignof(vg_dsmc_range), nt * sizeof(vg_dsmc_range));
+    if (s->ranges) memset(s->ranges, 0, nt * sizeof(vg_dsmc_range));
     s->gmax = malloc(nc * sizeof(double));
     s->rem = calloc(nc, sizeof(double));
     s->blk_diss = calloc(s->n_blocks, sizeof(double));
@@ -276,7 +274,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
     if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 || !s->cell ||
         !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
-        !s->thr_share || !s->emig || !s->emig_n || !s->thr_busy || !s->gmax || !s->rem ||
+        !s->emig || !s->ranges || !s->gmax || !s->rem ||
         !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);

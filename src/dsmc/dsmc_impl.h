@@ -22,6 +22,21 @@
 /* Largest particle count (indices and cell counts are 32-bit). */
 #define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - 1)
 
+/* A particle that leaves the cell range of its thread in a step, copied out by that thread
+ * so that the thread owning its new cell reads one packed record instead of six arrays
+ * (lines the owner writes again in the next step). */
+typedef struct vg_dsmc_emig {
+    double x, y, vx, vy;
+    uint32_t cell, pad;
+} vg_dsmc_emig;
+
+/* Per-range scheduling state, one cache line each (written by its thread every step). */
+typedef struct vg_dsmc_range {
+    _Alignas(64) double share; /* fraction of the particles the range gets (sum 1) */
+    double busy;               /* seconds the range took in the last step (0: unknown) */
+    uint32_t ne;               /* length of its emigrant list */
+} vg_dsmc_range;
+
 struct vg_dsmc {
     vg_dsmc_config cfg; /* as given */
     vg_dsmc_info info;  /* resolved */
@@ -38,17 +53,15 @@ struct vg_dsmc {
     /* Particles in cell order (structure of arrays) and the scatter target. */
     double *x, *y, *vx, *vy;
     double *x2, *y2, *vx2, *vy2;
-    uint32_t *cell;    /* cell of each particle after the move (scratch) */
-    uint32_t *rank;    /* its rank among the particles of its range going to that cell */
-    uint32_t *start;   /* nc + 1 first indices of the cells, current order */
-    uint32_t *start2;  /* the same for the order being built */
-    uint32_t *hist;    /* n_threads x nc counts of particles per new cell, per range */
-    uint32_t *off;     /* n_threads x nc scatter offsets, per range */
-    uint32_t *emig;    /* n: emigrant indices, range t's list at its first particle */
-    uint32_t *emig_n;  /* n_threads: length of each range's emigrant list */
-    size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
-    double *thr_share; /* n_threads fractions of the particles each range gets (sum 1) */
-    double *thr_busy;  /* n_threads seconds each range took in the last step (0: unknown) */
+    uint32_t *cell;        /* cell of each particle after the move (scratch) */
+    uint32_t *rank;        /* its rank among the particles of its range staying in that range */
+    uint32_t *start;       /* nc + 1 first indices of the cells, current order */
+    uint32_t *start2;      /* the same for the order being built */
+    uint32_t *hist;        /* n_threads x nc: particles of each range staying in each own cell */
+    uint32_t *off;         /* n_threads x nc: immigrant counts, then scatter cursors, per range */
+    vg_dsmc_emig *emig;    /* n: emigrant records, range t's list at its first particle */
+    size_t *thr_block;     /* n_threads + 1 block boundaries of the current partition */
+    vg_dsmc_range *ranges; /* n_threads per-range slots */
 
     /* Per-cell collision state (part of the exact state of a run). */
     double *gmax; /* estimate of the largest relative speed */

@@ -195,23 +195,42 @@ static inline double wrap(double x, double l)
     return x;
 }
 
-/* What phase 1 of one range needs besides the block: the range's histogram of new cells,
- * its span of cells [clo, clo + span), and its list of emigrants (particles whose new cell
- * lies outside that span, which the range owning the cell will scatter). */
+/* What phase 1 of one range needs besides the block: the range's counts of particles
+ * staying in its own cells, its span of cells [clo, clo + span), and its list of emigrants
+ * (particles whose new cell lies outside that span, which the range owning the cell will
+ * scatter). */
 typedef struct range_ctx {
     uint32_t *h;
     uint32_t clo, span;
-    uint32_t *emig;
+    vg_dsmc_emig *emig;
     uint32_t ne;
 } range_ctx;
 
+/* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
+ * the range's count of that cell, an emigrant is copied to the range's list. */
+static inline void file_particle(range_ctx *rc, uint32_t *restrict cell, uint32_t *restrict rank,
+                                 size_t i, uint32_t cn, double xn, double yn, double vx, double vy,
+                                 uint32_t *ne)
+{
+    if (cn - rc->clo < rc->span) {
+        cell[i] = cn;
+        rank[i] = rc->h[cn]++;
+    } else {
+        cell[i] = UINT32_MAX; /* skipped by the owner's scatter */
+        vg_dsmc_emig *e = rc->emig + (*ne)++;
+        e->x = xn;
+        e->y = yn;
+        e->vx = vx;
+        e->vy = vy;
+        e->cell = cn;
+        e->pad = 0;
+    }
+}
+
 /* Collisions in the cells of block b, then streaming of their particles; files each particle
- * under its new cell in cell[], counts it in the range's histogram and lists emigrants. */
+ * under its new cell (file_particle). */
 static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
 {
-    uint32_t *restrict h = rc->h;
-    const uint32_t clo = rc->clo, span = rc->span;
-    uint32_t *restrict emig = rc->emig;
     uint32_t ne = rc->ne;
     block_acc acc;
     memset(&acc, 0, sizeof acc);
@@ -242,9 +261,7 @@ static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
                 X[i] = xn;
                 Y[i] = yn;
                 CELL_OF(xn, yn);
-                cell[i] = cn;
-                rank[i] = h[cn]++;
-                if (cn - clo >= span) emig[ne++] = (uint32_t)i;
+                file_particle(rc, cell, rank, i, cn, xn, yn, VX[i], VY[i], &ne);
             }
         } else {
             for (size_t i = p0; i < p1; ++i) {
@@ -259,9 +276,7 @@ static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
                     yn = Y[i];
                 }
                 CELL_OF(xn, yn);
-                cell[i] = cn;
-                rank[i] = h[cn]++;
-                if (cn - clo >= span) emig[ne++] = (uint32_t)i;
+                file_particle(rc, cell, rank, i, cn, xn, yn, VX[i], VY[i], &ne);
             }
         }
     }
@@ -282,7 +297,7 @@ static inline uint32_t range_first(const vg_dsmc *s, int t)
 
 /*
  * Splits the blocks among nt ranges, contiguous and ordered, range t getting about the
- * fraction thr_share[t] of the particles (the split only affects speed, never results).
+ * fraction ranges[t].share of the particles (the split only affects speed, never results).
  * The shares follow the measured speed of each range in the previous step: a range that
  * took longer per particle gets fewer particles. This balances cores of unequal speed (a
  * shared or virtualised machine, a core busy with interrupts) and unequal work per
@@ -296,26 +311,26 @@ static void partition(vg_dsmc *s, int nt)
         int known = 1;
         for (int t = 0; t < nt; ++t) {
             const double np = (double)(range_first(s, t + 1) - range_first(s, t));
-            if (!(s->thr_busy[t] > 0.0) || np < 1.0) known = 0;
-            rate[t] = known ? np / s->thr_busy[t] : 0.0;
+            if (!(s->ranges[t].busy > 0.0) || np < 1.0) known = 0;
+            rate[t] = known ? np / s->ranges[t].busy : 0.0;
             sum += rate[t];
         }
         for (int t = 0; t < nt; ++t) {
             double f = known && sum > 0.0 ? rate[t] / sum : 1.0 / nt;
-            if (!(s->thr_share[t] > 0.0)) s->thr_share[t] = 1.0 / nt;
+            if (!(s->ranges[t].share > 0.0)) s->ranges[t].share = 1.0 / nt;
             /* Damped update: one step's timing is noisy; never below a tenth of even. */
-            s->thr_share[t] = 0.75 * s->thr_share[t] + 0.25 * f;
-            if (s->thr_share[t] < 0.1 / nt) s->thr_share[t] = 0.1 / nt;
+            s->ranges[t].share = 0.75 * s->ranges[t].share + 0.25 * f;
+            if (s->ranges[t].share < 0.1 / nt) s->ranges[t].share = 0.1 / nt;
         }
     }
     const size_t nb = s->n_blocks;
     double cum = 0.0, tot = 0.0;
     for (int t = 0; t < nt; ++t)
-        tot += nt > 1 ? s->thr_share[t] : 1.0;
+        tot += nt > 1 ? s->ranges[t].share : 1.0;
     size_t b = 0;
     s->thr_block[0] = 0;
     for (int t = 1; t < nt; ++t) {
-        cum += s->thr_share[t - 1];
+        cum += s->ranges[t - 1].share;
         const double target = (double)s->n * cum / tot;
         /* First block end at or past the target, then the nearer of it and the one before. */
         while (b < nb) {
@@ -342,83 +357,85 @@ static inline void range_cells(const vg_dsmc *s, int t, uint32_t *clo, uint32_t 
     *span = (uint32_t)(c1 - c0);
 }
 
-/*
- * Offsets of range v's cells (the sort is the stable counting sort by new cell of the old
- * order; the old order is the sequence of ranges, so within a new cell the particles of
- * range 0 come first, then those of range 1, ...): start2[c] = particles in cells before c,
- * off_v[c] = start2[c] + the particles of ranges before v going to c. Each range computes
- * the base of its first cell from the shared (read-only) histograms and then fills its own
- * cells only, so no barrier is needed between this and the scatter.
- */
-static void prefix(vg_dsmc *s, int v)
+/* Copies an emigrant record to slot d of the target arrays. */
+static inline void put_emig(vg_dsmc *s, const vg_dsmc_emig *e, uint32_t d)
 {
-    const size_t nc = s->nc, nv = (size_t)s->n_threads;
-    uint32_t clo, span;
-    range_cells(s, v, &clo, &span);
-    uint32_t *restrict off = s->off + (size_t)v * nc;
-    const uint32_t *restrict hist = s->hist;
-    uint32_t base = 0;
-    for (size_t u = 0; u < nv; ++u) {
-        const uint32_t *hu = hist + u * nc;
-        for (size_t c = 0; c < clo; ++c)
-            base += hu[c];
-    }
-    for (size_t c = clo; c < (size_t)clo + span; ++c) {
-        uint32_t before = 0, tot = 0;
-        for (size_t u = 0; u < nv; ++u) {
-            uint32_t k = hist[u * nc + c];
-            before += u < (size_t)v ? k : 0;
-            tot += k;
-        }
-        s->start2[c] = base;
-        off[c] = base + before;
-        base += tot;
-    }
+    s->x2[d] = e->x;
+    s->y2[d] = e->y;
+    s->vx2[d] = e->vx;
+    s->vy2[d] = e->vy;
 }
 
 /*
- * Scatter by destination: range v writes every particle whose new cell is one of its own
- * cells, its own particles (skipping its emigrants) and then the immigrants from the
- * emigrant lists of the other ranges. Each line of the target arrays is so written by one
- * thread only; writing the few particles that cross a range boundary from the source side
- * instead made the boundary lines bounce between the cores' caches, which cost as much as
- * the whole scatter at N = 1e4.
+ * Phase 2 of range v: the stable counting sort by new cell of the old order, restricted to
+ * the cells of v. The old order is the sequence of ranges, so within a new cell the
+ * particles of range 0 come first, then those of range 1, ...; the particles of range u
+ * entering a cell of v are the records of u's emigrant list, in old order.
+ *
+ * Everything v reads that another thread wrote is packed in those lists: the number of
+ * particles in cells before v's (its base) is the stayers of the ranges before v plus every
+ * emigrant going there, and the immigrants of each own cell are counted from the lists.
+ * Then start2 and a cursor per own cell are built, and the particles are written in old
+ * order: immigrants from ranges before v, v's own stayers (cursor + rank), immigrants from
+ * ranges after v. Each line of the target arrays is so written by one thread only, and no
+ * thread touches another's particle arrays: reading the particles that crossed a range
+ * boundary in place made those lines travel between the cores' caches twice a step, which
+ * cost as much as the whole scatter at N = 1e4.
  */
-static void scatter(vg_dsmc *s, int v)
+static void sort_range(vg_dsmc *s, int v)
 {
     const size_t nc = s->nc, nv = (size_t)s->n_threads;
     uint32_t clo, span;
     range_cells(s, v, &clo, &span);
+    const uint32_t chi = clo + span;
+    uint32_t *restrict cur = s->off + (size_t)v * nc;
+    const uint32_t *restrict h = s->hist + (size_t)v * nc;
+    uint32_t base = 0;
+    for (size_t c = clo; c < chi; ++c)
+        cur[c] = 0;
+    for (size_t u = 0; u < nv; ++u) {
+        const uint32_t f0 = range_first(s, (int)u), ne = s->ranges[u].ne;
+        const vg_dsmc_emig *restrict em = s->emig + f0;
+        if (u < (size_t)v) base += range_first(s, (int)u + 1) - f0 - ne;
+        for (uint32_t k = 0; k < ne; ++k) {
+            const uint32_t c = em[k].cell;
+            if (c < clo)
+                ++base;
+            else if (c < chi)
+                ++cur[c]; /* u != v: own emigrants are never in the own span */
+        }
+    }
+    for (size_t c = clo; c < chi; ++c) {
+        s->start2[c] = base;
+        base += cur[c] + h[c];
+        cur[c] = s->start2[c];
+    }
+    for (size_t u = 0; u < (size_t)v; ++u) {
+        const vg_dsmc_emig *restrict em = s->emig + range_first(s, (int)u);
+        for (uint32_t k = 0, ne = s->ranges[u].ne; k < ne; ++k)
+            if (em[k].cell - clo < span) put_emig(s, em + k, cur[em[k].cell]++);
+    }
     const size_t i0 = range_first(s, v), i1 = range_first(s, v + 1);
-    const uint32_t *restrict h = s->off + (size_t)v * nc;
     const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
     const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
     double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2,
                      *restrict VY2 = s->vy2;
     for (size_t i = i0; i < i1; ++i) {
         const uint32_t c = cell[i];
-        if (c - clo >= span) continue; /* emigrant */
-        uint32_t d = h[c] + rank[i];   /* no store-to-load chain through h */
+        if (c - clo >= span) continue; /* emigrant (cell UINT32_MAX) */
+        uint32_t d = cur[c] + rank[i]; /* no store-to-load chain through cur */
         X2[d] = X[i];
         Y2[d] = Y[i];
         VX2[d] = VX[i];
         VY2[d] = VY[i];
     }
-    const uint32_t *restrict hist = s->hist;
-    for (size_t u = 0; u < nv; ++u) {
-        if (u == (size_t)v) continue;
-        const uint32_t *restrict em = s->emig + range_first(s, (int)u);
-        const uint32_t ne = s->emig_n[u];
-        for (uint32_t k = 0; k < ne; ++k) {
-            const uint32_t i = em[k], c = cell[i];
-            if (c - clo >= span) continue;
-            uint32_t d = s->start2[c] + rank[i];
-            for (size_t w = 0; w < u; ++w)
-                d += hist[w * nc + c];
-            X2[d] = X[i];
-            Y2[d] = Y[i];
-            VX2[d] = VX[i];
-            VY2[d] = VY[i];
+    if (v + 1 < (int)nv) {
+        for (size_t c = clo; c < chi; ++c)
+            cur[c] += h[c];
+        for (size_t u = (size_t)v + 1; u < nv; ++u) {
+            const vg_dsmc_emig *restrict em = s->emig + range_first(s, (int)u);
+            for (uint32_t k = 0, ne = s->ranges[u].ne; k < ne; ++k)
+                if (em[k].cell - clo < span) put_emig(s, em + k, cur[em[k].cell]++);
         }
     }
 }
@@ -443,15 +460,15 @@ vg_status vg_dsmc_step(vg_dsmc *s)
         for (int v = t; v < nv; v += nt) {
             const double t0 = clock_now();
             range_ctx rc;
-            rc.h = s->hist + (size_t)v * nc;
-            memset(rc.h, 0, nc * sizeof *rc.h);
             range_cells(s, v, &rc.clo, &rc.span);
+            rc.h = s->hist + (size_t)v * nc;
+            memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
             rc.emig = s->emig + range_first(s, v);
             rc.ne = 0;
             for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
                 block_collide_move(s, b, &rc);
-            s->emig_n[v] = rc.ne;
-            s->thr_busy[v] = clock_now() - t0;
+            s->ranges[v].ne = rc.ne;
+            s->ranges[v].busy = clock_now() - t0;
         }
 #ifdef _OPENMP
 #pragma omp barrier
@@ -459,9 +476,8 @@ vg_status vg_dsmc_step(vg_dsmc *s)
         /* Phase 2: offsets and scatter of each range (the same particles as in phase 1). */
         for (int v = t; v < nv; v += nt) {
             const double t0 = clock_now();
-            prefix(s, v);
-            scatter(s, v);
-            s->thr_busy[v] += clock_now() - t0;
+            sort_range(s, v);
+            s->ranges[v].busy += clock_now() - t0;
         }
     }
     double *tp;
