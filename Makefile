@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 OUT       ?= out
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test check asan fuzz memcheck bench validate symbols install clean format format-check
+.PHONY: all deps configure build run test check asan tsan fuzz memcheck bench validate symbols install clean format format-check
 
 all: build
 
@@ -34,6 +34,10 @@ asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVG_SANITIZE=ON -DVG_WERROR=ON -DVG_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE slow
+
+# ThreadSanitizer (clang, LLVM OpenMP + Archer) over the tests labelled threads or restart.
+tsan: deps
+	scripts/tsan.sh build-tsan
 
 # libFuzzer harnesses (clang, ASan + UBSan) for the option/config parser and the
 # checkpoint reader, FUZZ_SECONDS each; fails on any crash, leak or sanitizer report.

@@ -57,7 +57,10 @@ static void usage(void)
 {
     fprintf(stderr,
             "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
-            "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--header]\n"
+            "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--chunk K]\n"
+            "                  [--header]\n"
+            "--chunk K: steps per vg_dsmc_advance call (default 4: the interval at which\n"
+            "`vibrogas dsmc` samples at dt = 0.25 mean free time; 1 = vg_dsmc_step).\n"
             "--clock thread: the largest CPU time of any thread (run with\n"
             "OMP_WAIT_POLICY=passive so that waiting threads sleep): the work on the\n"
             "critical path, excluding time lost to descheduling on a loaded machine.\n");
@@ -67,7 +70,7 @@ int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
     double n_req = 1e5, ppc = 20.0;
-    long steps = 100, warmup = 10, repeat = 3, threads = 1;
+    long steps = 100, warmup = 10, repeat = 3, threads = 1, chunk = 4;
     int header = 0;
     static struct option lo[] = {{"particles", required_argument, 0, 'n'},
                                  {"ppc", required_argument, 0, 'p'},
@@ -77,6 +80,7 @@ int main(int argc, char **argv)
                                  {"repeat", required_argument, 0, 'r'},
                                  {"header", no_argument, 0, 'H'},
                                  {"clock", required_argument, 0, 'c'},
+                                 {"chunk", required_argument, 0, 'k'},
                                  {"help", no_argument, 0, 'h'},
                                  {0, 0, 0, 0}};
     int c;
@@ -111,13 +115,16 @@ int main(int argc, char **argv)
             use_cpu = !strcmp(optarg, "cpu");
             use_thread = !strcmp(optarg, "thread");
             break;
+        case 'k':
+            chunk = atol(optarg);
+            break;
         default:
             usage();
             return c == 'h' ? 0 : 2;
         }
     }
     if (!(n_req >= 100 && ppc >= 1 && steps > 0 && threads > 0 && threads <= 256 && repeat > 0 &&
-          repeat <= 99 && warmup >= 0)) {
+          repeat <= 99 && warmup >= 0 && chunk > 0)) {
         usage();
         return 2;
     }
@@ -145,8 +152,8 @@ int main(int argc, char **argv)
         double tt0[256], tt1[256];
         if (use_thread) thread_times((int)threads, tt0);
         double t0 = now();
-        for (long k = 0; k < steps; ++k)
-            vg_dsmc_step(sim);
+        for (long k = 0; k < steps; k += chunk)
+            vg_dsmc_advance(sim, (uint64_t)(steps - k < chunk ? steps - k : chunk));
         double el = now() - t0;
         if (use_cpu) el /= (double)threads;
         if (use_thread) {

@@ -97,7 +97,18 @@ static void test_resolved(void)
     vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants hold at t = 0");
     vg_test_int(vg_dsmc_run_until(sim, 10.3 * in.dt), VG_OK, "run_until");
     vg_test_int((long long)vg_dsmc_steps(sim), 10, "run_until 10.3 dt makes 10 steps");
-    vg_test_abs(vg_dsmc_time(sim), 10.0 * in.dt, 1e-15, "time = steps x dt");
+    vg_test_int(vg_dsmc_run_until(sim, 10.7 * in.dt), VG_OK, "run_until again");
+    vg_test_int((long long)vg_dsmc_steps(sim), 11, "run_until 10.7 dt makes 11 steps");
+    vg_test_int(vg_dsmc_run_until(sim, 5.0 * in.dt), VG_OK, "run_until an earlier time");
+    vg_test_int((long long)vg_dsmc_steps(sim), 11, "run_until an earlier time makes none");
+    vg_test_int(vg_dsmc_advance(sim, (uint64_t)1 << 32), VG_ESTATE,
+                "advance past 2^32 - 1 steps refused");
+    vg_test_int(vg_dsmc_run_until(sim, 5e9 * in.dt), VG_ESTATE,
+                "run_until past 2^32 - 1 steps refused");
+    vg_test_int((long long)vg_dsmc_steps(sim), 11, "a refused advance makes no step");
+    vg_test_int(vg_dsmc_advance(sim, 0), VG_OK, "advance 0 is a no-op");
+    vg_test_int((long long)vg_dsmc_steps(sim), 11, "still 11 steps");
+    vg_test_abs(vg_dsmc_time(sim), 11.0 * in.dt, 1e-15, "time = steps x dt");
     double *vx = malloc(in.n_particles * sizeof *vx), *vy = malloc(in.n_particles * sizeof *vy);
     for (size_t i = 0; i < in.n_particles; ++i)
         vx[i] = vy[i] = 0.25;
@@ -189,12 +200,15 @@ static void test_ledger(vg_wall_kind kind)
 
 /* The same run with 1, 2 and 5 threads gives bit-identical particles and totals. The work
  * split follows measured timings (load balance), so it differs from step to step and run to
- * run; 5 ranges on fewer cores also exercises ranges that share a core. */
+ * run; 5 ranges on fewer cores also exercises ranges that share a core. Runs 3 and 4 make
+ * the same 120 steps with vg_dsmc_advance, in irregular calls (odd and even lengths, longer
+ * than one partition interval, VG_DSMC_CHUNK = 16) and in one call; run 0 steps one by one. */
 static void test_threads(vg_wall_kind kind)
 {
-    enum { K = 3 };
-    const int nthr[K] = {1, 2, 5};
-    vg_dsmc *sim[K] = {NULL, NULL, NULL};
+    enum { K = 5 };
+    const int nthr[K] = {1, 2, 5, 2, 5};
+    static const uint64_t calls[] = {1, 37, 2, 16, 17, 47};
+    vg_dsmc *sim[K] = {NULL, NULL, NULL, NULL, NULL};
     for (int k = 0; k < K; ++k) {
         vg_dsmc_config cfg = vg_dsmc_config_default();
         cfg.alpha = 0.77;
@@ -205,8 +219,17 @@ static void test_threads(vg_wall_kind kind)
         cfg.n_threads = nthr[k];
         vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", nthr[k]);
         if (!sim[k]) goto done;
-        for (int s = 0; s < 120; ++s)
-            vg_dsmc_step(sim[k]);
+        if (k < 3) {
+            for (int s = 0; s < 120; ++s)
+                vg_dsmc_step(sim[k]);
+        } else if (k == 3) {
+            for (size_t c = 0; c < sizeof calls / sizeof calls[0]; ++c)
+                vg_test_int(vg_dsmc_advance(sim[k], calls[c]), VG_OK, "advance %llu",
+                            (unsigned long long)calls[c]);
+        } else {
+            vg_test_int(vg_dsmc_advance(sim[k], 120), VG_OK, "advance 120");
+        }
+        vg_test_int((long long)vg_dsmc_steps(sim[k]), 120, "120 steps (run %d)", k);
     }
     size_t n = vg_dsmc_n_particles(sim[0]);
     const double *a[4], *b[4];
@@ -217,7 +240,8 @@ static void test_threads(vg_wall_kind kind)
         int same = 1;
         for (int q = 0; q < 4; ++q)
             same &= memcmp(a[q], b[q], n * sizeof(double)) == 0;
-        vg_test(same, "%s: 1 and %d threads give identical particle arrays", w, nthr[k]);
+        vg_test(same, "%s: 1 and %d threads (run %d) give identical particle arrays", w, nthr[k],
+                k);
         double d0 = vg_dsmc_dissipated(sim[0]), d1 = vg_dsmc_dissipated(sim[k]);
         vg_wall_ledger w0 = vg_dsmc_wall_ledger(sim[0]), w1 = vg_dsmc_wall_ledger(sim[k]);
         vg_test(memcmp(&d0, &d1, sizeof d0) == 0, "%s: identical dissipation (%d)", w, nthr[k]);

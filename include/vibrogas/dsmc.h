@@ -98,6 +98,13 @@ VG_API void vg_dsmc_free(vg_dsmc *sim);
  */
 VG_API vg_status vg_dsmc_step(vg_dsmc *sim);
 
+/**
+ * @p nsteps time steps, the same as as many calls of vg_dsmc_step (bit for bit) but with
+ * fewer synchronisations of the threads: use it between samples. VG_ESTATE, and no step
+ * done, if the total would pass 2^32 - 1 steps.
+ */
+VG_API vg_status vg_dsmc_advance(vg_dsmc *sim, uint64_t nsteps);
+
 /** Steps until the time is within dt/2 of @p t (no step if it already is or t is earlier). */
 VG_API vg_status vg_dsmc_run_until(vg_dsmc *sim, double t);
 

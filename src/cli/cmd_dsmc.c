@@ -87,6 +87,42 @@ static void series_row(const vg_dsmc *sim, vg_series *ser, dsmc_loop *lp, double
 /* Steps between the cheap runtime invariant checks (vg_dsmc_check, O(N)). */
 #define CHECK_EVERY 256
 
+/* Steps advanced in one call at most (a signal waits that long). */
+#define ADVANCE_MAX 16
+
+/* The first multiple of @p m at or after @p k (m >= 1). */
+static uint64_t next_multiple(uint64_t k, uint64_t m)
+{
+    return (k + m - 1) / m * m;
+}
+
+/*
+ * The first step k' >= k at which the step loop does anything besides stepping: the last
+ * step, the first sample and every sample_every-th after it, series rows, invariant checks,
+ * the first step whose time (steps x dt, as vg_dsmc_time) reaches the next checkpoint;
+ * at most ADVANCE_MAX - 1 steps after k.
+ */
+static uint64_t next_event(uint64_t k, uint64_t n_steps, uint64_t first_sample,
+                           uint64_t sample_every, uint64_t series_steps, const cli_run *run,
+                           double dt)
+{
+    uint64_t e = n_steps;
+    if (k + ADVANCE_MAX - 1 < e) e = k + ADVANCE_MAX - 1;
+    uint64_t ns = k <= first_sample ? first_sample
+                                    : first_sample + next_multiple(k - first_sample, sample_every);
+    if (ns < e) e = ns;
+    if (next_multiple(k, series_steps) < e) e = next_multiple(k, series_steps);
+    if (next_multiple(k, CHECK_EVERY) < e) e = next_multiple(k, CHECK_EVERY);
+    if (run->checkpoint_every > 0 && isfinite(run->next_checkpoint)) {
+        for (uint64_t j = k; j < e; ++j)
+            if ((double)j * dt >= run->next_checkpoint) {
+                e = j;
+                break;
+            }
+    }
+    return e;
+}
+
 static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
                      size_t n)
 {
@@ -515,11 +551,16 @@ int cmd_dsmc(int argc, char **argv)
     size_t n = vg_dsmc_n_particles(sim);
     int status = VG_EXIT_OK;
     for (uint64_t k = vg_dsmc_steps(sim) + 1; k <= n_steps; ++k) {
-        if (vg_dsmc_step(sim) != VG_OK) {
+        /* Steps k .. k' in one call, k' the next step at which anything below can happen
+         * (sample, series row, check, checkpoint, end); a signal is seen at k'. */
+        const uint64_t kn =
+            next_event(k, n_steps, first_sample, sample_every, series_steps, &run, in.dt);
+        if (vg_dsmc_advance(sim, kn - k + 1) != VG_OK) {
             cli_error("%s", vg_errmsg());
             status = VG_EXIT_RUNTIME;
             break;
         }
+        k = kn;
         double t = vg_dsmc_time(sim);
         if (!lp.started && k == first_sample) {
             vg_wall_ledger l = vg_dsmc_wall_ledger(sim);

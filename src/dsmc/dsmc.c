@@ -255,27 +255,27 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->y2 = malloc(n * sizeof(double));
     s->vx2 = malloc(n * sizeof(double));
     s->vy2 = malloc(n * sizeof(double));
-    s->cell = malloc(n * sizeof(uint32_t));
-    s->rank = malloc(n * sizeof(uint32_t));
+    s->cell = malloc(2 * n * sizeof(uint32_t));
+    s->rank = malloc(2 * n * sizeof(uint32_t));
     s->start = calloc(nc + 1, sizeof(uint32_t));
     s->start2 = calloc(nc + 1, sizeof(uint32_t));
     s->hist = calloc(nt * nc, sizeof(uint32_t));
     s->off = calloc(nt * nc, sizeof(uint32_t));
     s->thr_block = calloc(nt + 1, sizeof(size_t));
-    /* Virtual memory for n records; only the pages of the few emigrants are ever touched. */
-    s->emig = malloc(n * sizeof(vg_dsmc_emig));
+    /* Virtual memory for 2 n records; only the pages of the few emigrants are ever touched. */
+    s->emig = malloc(2 * n * sizeof(vg_dsmc_emig));
     s->ranges = aligned_alloc(_Alignof(vg_dsmc_range), nt * sizeof(vg_dsmc_range));
     if (s->ranges) memset(s->ranges, 0, nt * sizeof(vg_dsmc_range));
     s->gmax = malloc(nc * sizeof(double));
     s->rem = calloc(nc, sizeof(double));
-    s->blk_diss = calloc(s->n_blocks, sizeof(double));
-    s->blk_wall = calloc(s->n_blocks, sizeof(vg_wall_ledger));
-    s->blk_coll = calloc(s->n_blocks, sizeof(uint64_t));
-    s->blk_cand = calloc(s->n_blocks, sizeof(uint64_t));
+    s->blk_diss = calloc(2 * s->n_blocks, sizeof(double));
+    s->blk_wall = calloc(2 * s->n_blocks, sizeof(vg_wall_ledger));
+    s->blk_coll = calloc(2 * s->n_blocks, sizeof(uint64_t));
+    s->blk_cand = calloc(2 * s->n_blocks, sizeof(uint64_t));
     if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 || !s->cell ||
-        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
-        !s->emig || !s->ranges || !s->gmax || !s->rem ||
-        !s->blk_diss || !s->blk_wall || !s->blk_coll || !s->blk_cand) {
+        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block || !s->emig ||
+        !s->ranges || !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll ||
+        !s->blk_cand) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_ENOMEM, "allocating %zu particles and %zu cells", n, nc);
     }
@@ -471,9 +471,15 @@ vg_status vg_dsmc_check(const vg_dsmc *s)
 
 vg_status vg_dsmc_run_until(vg_dsmc *s, double t)
 {
-    while ((double)s->step * s->dt + 0.5 * s->dt <= t) {
-        vg_status rc = vg_dsmc_step(s);
-        if (rc != VG_OK) return rc;
-    }
-    return VG_OK;
+    /* The first step count k >= step with k dt + dt/2 > t (monotone in k): from an estimate,
+     * corrected both ways with the exact test. */
+    const double dt = s->dt, est = t / dt - 0.5;
+    if (!((double)s->step * dt + 0.5 * dt <= t)) return VG_OK; /* also t NaN */
+    if (!(est < 4294967296.0)) return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+    uint64_t k = est > (double)s->step ? (uint64_t)est : s->step;
+    while (k > s->step && (double)(k - 1) * dt + 0.5 * dt > t)
+        --k;
+    while ((double)k * dt + 0.5 * dt <= t)
+        ++k;
+    return vg_dsmc_advance(s, k - s->step);
 }

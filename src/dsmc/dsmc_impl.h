@@ -13,6 +13,9 @@
  * so floating-point totals do not depend on how blocks are shared among threads. */
 #define VG_DSMC_BLOCK 16
 
+/* Steps run with one partition of the cells (and one parallel region) at most. */
+#define VG_DSMC_CHUNK 16
+
 /* Random stream ids: tag in the top byte, work item (cell or particle index) below.
  * The Philox counter is (step << 32) + block number within the step. */
 #define VG_DSMC_TAG_INIT ((uint64_t)1 << 56)
@@ -30,11 +33,12 @@ typedef struct vg_dsmc_emig {
     uint32_t cell, pad;
 } vg_dsmc_emig;
 
-/* Per-range scheduling state, one cache line each (written by its thread every step). */
+/* Per-range scheduling state, one cache line each (written by its thread only). */
 typedef struct vg_dsmc_range {
     _Alignas(64) double share; /* fraction of the particles the range gets (sum 1) */
-    double busy;               /* seconds the range took in the last step (0: unknown) */
-    uint32_t ne;               /* length of its emigrant list */
+    double busy;               /* seconds the range took in the last call's steps (0: unknown) */
+    uint32_t ne[2];            /* length of its emigrant list, per step parity */
+    uint32_t end;              /* end of its particles in the current order */
 } vg_dsmc_range;
 
 struct vg_dsmc {
@@ -67,7 +71,7 @@ struct vg_dsmc {
     double *gmax; /* estimate of the largest relative speed */
     double *rem;  /* fractional remainder of the candidate number, in [0, 1) */
 
-    /* Per-block partial sums of one step. */
+    /* Per-block partial sums of one step, 2 x n_blocks (per step parity). */
     double *blk_diss;
     vg_wall_ledger *blk_wall;
     uint64_t *blk_coll, *blk_cand;

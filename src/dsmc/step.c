@@ -33,6 +33,25 @@ typedef struct block_acc {
     vg_wall_ledger wall;
 } block_acc;
 
+/*
+ * The arrays of one step: it reads the particles in order k (the step's cell order),
+ * updates them in place (collisions, streaming) and writes them in order k + 1. Steps
+ * alternate between two sets, so that a thread can start step k + 1 on its own cells while
+ * another still sorts step k (the scratch arrays, emigrant lists and block sums are doubled
+ * for the same reason).
+ */
+typedef struct step_view {
+    double *x, *y, *vx, *vy;     /* order k */
+    double *x2, *y2, *vx2, *vy2; /* order k + 1 */
+    const uint32_t *start;       /* nc + 1 first indices of the cells, order k */
+    uint32_t *start2;            /* the same, order k + 1 */
+    uint32_t *cell, *rank;       /* per particle of order k: new cell (or UINT32_MAX), rank */
+    vg_dsmc_emig *emig;          /* emigrant lists, range u's at its first particle */
+    int par;                     /* parity of the step within the call: ranges[].ne[par] */
+    size_t blk;                  /* offset of this step's block sums */
+    uint64_t step;               /* step number k (the random streams' counter) */
+} step_view;
+
 /* Candidates per batch of pre-generated words (two words each). */
 #define VG_DSMC_BATCH 64
 
@@ -72,39 +91,40 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
  * each candidate (pair, acceptance), generated in batches so that Philox runs at its
  * throughput rather than its latency, and blocks [2^31, 2^32) for the impact parameters.
  */
-static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, block_acc *acc)
+static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
+                                block_acc *acc)
 {
     if (nc < 2) return;
-    double *restrict vx = s->vx + s0, *restrict vy = s->vy + s0;
+    double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
     double gm = s->gmax[c];
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
     s->rem[c] = m - (double)ncand;
     if (ncand == 0) return;
-    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = s->step << 32;
+    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = w->step << 32;
     vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
     double gm2 = gm * gm, diss = 0.0;
     const double h = s->half1pa;
     uint64_t coll = 0;
     const uint32_t nc1 = nc - 1;
     if (nc <= 512) {
-        uint32_t w[2 * VG_DSMC_BATCH];
+        uint32_t wd[2 * VG_DSMC_BATCH];
         uint64_t ctr = base;
         for (uint64_t k0 = 0; k0 < ncand; k0 += VG_DSMC_BATCH) {
             const uint64_t mk = ncand - k0 < VG_DSMC_BATCH ? ncand - k0 : VG_DSMC_BATCH;
             const uint64_t nblk = (2 * mk + 3) / 4;
             for (uint64_t q = 0; q < nblk; ++q)
-                vg_rng_block_i(s->seed, stream, ctr + q, w + 4 * q);
+                vg_rng_block_i(s->seed, stream, ctr + q, wd + 4 * q);
             ctr += nblk;
             for (uint64_t k = 0; k < mk; ++k) {
-                /* One word picks the ordered pair: i from the high half of w N_c, j from
+                /* One word picks the ordered pair: i from the high half of wd N_c, j from
                  * the fraction left over; non-uniformity below N_c^2 / 2^32 < 6.2e-5. */
-                uint64_t p = (uint64_t)w[2 * k] * nc;
+                uint64_t p = (uint64_t)wd[2 * k] * nc;
                 uint32_t i = (uint32_t)(p >> 32);
                 uint32_t j = (uint32_t)(((p & 0xffffffffu) * nc1) >> 32);
                 j += (j >= i);
-                coll += (uint64_t)try_pair(vx, vy, i, j, w[2 * k + 1], &gm2, h, &diss, &rb);
+                coll += (uint64_t)try_pair(vx, vy, i, j, wd[2 * k + 1], &gm2, h, &diss, &rb);
             }
         }
     } else {
@@ -130,9 +150,9 @@ static inline void collide_cell(vg_dsmc *s, size_t c, size_t s0, uint32_t nc, bl
  * the time left; corners can give several events. Walls at x = L_x, y = 0, y = L_y are
  * specular, the wall at x = 0 is the driving wall (vg_wall_drive).
  */
-static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
+static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, block_acc *acc)
 {
-    double x = s->x[i], y = s->y[i], vx = s->vx[i], vy = s->vy[i];
+    double x = w->x[i], y = w->y[i], vx = w->vx[i], vy = w->vy[i];
     const double lx = s->lx, ly = s->ly;
     double tl = s->dt;
     vg_rng r;
@@ -162,7 +182,7 @@ static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
             if (xn < 0.0) {
                 x = 0.0;
                 if (!have_rng && s->wall.kind == VG_WALL_THERMAL) {
-                    r = stream_at(s->seed, VG_DSMC_TAG_WALL | (uint64_t)i, s->step);
+                    r = stream_at(s->seed, VG_DSMC_TAG_WALL | (uint64_t)i, w->step);
                     have_rng = 1;
                 }
                 vg_wall_drive(&s->wall, 1.0, &vx, &vy, have_rng ? &r : NULL, &acc->wall);
@@ -178,10 +198,10 @@ static void move_walls(vg_dsmc *s, size_t i, block_acc *acc)
             vy = -vy;
         }
     }
-    s->x[i] = fmin(fmax(x, 0.0), lx);
-    s->y[i] = fmin(fmax(y, 0.0), ly);
-    s->vx[i] = vx;
-    s->vy[i] = vy;
+    w->x[i] = fmin(fmax(x, 0.0), lx);
+    w->y[i] = fmin(fmax(y, 0.0), ly);
+    w->vx[i] = vx;
+    w->vy[i] = vy;
 }
 
 /* x mod L in [0, L). */
@@ -196,12 +216,13 @@ static inline double wrap(double x, double l)
 }
 
 /* What phase 1 of one range needs besides the block: the range's counts of particles
- * staying in its own cells, its span of cells [clo, clo + span), and its list of emigrants
- * (particles whose new cell lies outside that span, which the range owning the cell will
- * scatter). */
+ * staying in its own cells, its span of cells [clo, clo + span) and the end of its
+ * particles in order k (start[clo + span], which the next range writes), and its list of
+ * emigrants (particles whose new cell lies outside that span, which the range owning the
+ * cell will scatter). */
 typedef struct range_ctx {
     uint32_t *h;
-    uint32_t clo, span;
+    uint32_t clo, span, end;
     vg_dsmc_emig *emig;
     uint32_t ne;
 } range_ctx;
@@ -229,18 +250,19 @@ static inline void file_particle(range_ctx *rc, uint32_t *restrict cell, uint32_
 
 /* Collisions in the cells of block b, then streaming of their particles; files each particle
  * under its new cell (file_particle). */
-static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
+static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
 {
     uint32_t ne = rc->ne;
     block_acc acc;
     memset(&acc, 0, sizeof acc);
     const size_t c0 = b * VG_DSMC_BLOCK;
     const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
-    const uint32_t *start = s->start;
-    /* No restrict here: move_walls and collide_cell reach the same arrays through s. */
-    double *X = s->x, *Y = s->y;
-    const double *VX = s->vx, *VY = s->vy;
-    uint32_t *cell = s->cell, *rank = s->rank;
+    const uint32_t *start = w->start;
+    const size_t chi = (size_t)rc->clo + rc->span;
+    /* No restrict here: move_walls and collide_cell reach the same arrays through w. */
+    double *X = w->x, *Y = w->y;
+    const double *VX = w->vx, *VY = w->vy;
+    uint32_t *cell = w->cell, *rank = w->rank;
     const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
     const size_t ncx = s->ncx, ncy = s->ncy;
 #define CELL_OF(px, py)                                                                            \
@@ -252,8 +274,8 @@ static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
         cn = (uint32_t)(iy_ * ncx + ix_);                                                          \
     } while (0)
     for (size_t c = c0; c < c1; ++c) {
-        const size_t p0 = start[c], p1 = start[c + 1];
-        collide_cell(s, c, p0, (uint32_t)(p1 - p0), &acc);
+        const size_t p0 = start[c], p1 = c + 1 < chi ? start[c + 1] : rc->end;
+        collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), &acc);
         if (s->periodic) {
             for (size_t i = p0; i < p1; ++i) {
                 double xn = wrap(X[i] + VX[i] * dt, lx), yn = wrap(Y[i] + VY[i] * dt, ly);
@@ -271,7 +293,7 @@ static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
                     X[i] = xn;
                     Y[i] = yn;
                 } else {
-                    move_walls(s, i, &acc);
+                    move_walls(s, w, i, &acc);
                     xn = X[i];
                     yn = Y[i];
                 }
@@ -282,17 +304,18 @@ static void block_collide_move(vg_dsmc *s, size_t b, range_ctx *rc)
     }
 #undef CELL_OF
     rc->ne = ne;
-    s->blk_diss[b] = acc.diss;
-    s->blk_coll[b] = acc.coll;
-    s->blk_cand[b] = acc.cand;
-    s->blk_wall[b] = acc.wall;
+    s->blk_diss[w->blk + b] = acc.diss;
+    s->blk_coll[w->blk + b] = acc.coll;
+    s->blk_cand[w->blk + b] = acc.cand;
+    s->blk_wall[w->blk + b] = acc.wall;
 }
 
-/* First particle of the range that starts at block thr_block[t] (n if none is left). */
-static inline uint32_t range_first(const vg_dsmc *s, int t)
+/* First particle, in the order of @p start, of the range that starts at block thr_block[t]
+ * (n if none is left). */
+static inline uint32_t range_first(const vg_dsmc *s, const uint32_t *start, int t)
 {
     const size_t c = s->thr_block[t] * VG_DSMC_BLOCK;
-    return s->start[c < s->nc ? c : s->nc];
+    return start[c < s->nc ? c : s->nc];
 }
 
 /*
@@ -310,7 +333,8 @@ static void partition(vg_dsmc *s, int nt)
         double sum = 0.0, rate[1024];
         int known = 1;
         for (int t = 0; t < nt; ++t) {
-            const double np = (double)(range_first(s, t + 1) - range_first(s, t));
+            const double np =
+                (double)(range_first(s, s->start, t + 1) - range_first(s, s->start, t));
             if (!(s->ranges[t].busy > 0.0) || np < 1.0) known = 0;
             rate[t] = known ? np / s->ranges[t].busy : 0.0;
             sum += rate[t];
@@ -358,12 +382,12 @@ static inline void range_cells(const vg_dsmc *s, int t, uint32_t *clo, uint32_t 
 }
 
 /* Copies an emigrant record to slot d of the target arrays. */
-static inline void put_emig(vg_dsmc *s, const vg_dsmc_emig *e, uint32_t d)
+static inline void put_emig(const step_view *w, const vg_dsmc_emig *e, uint32_t d)
 {
-    s->x2[d] = e->x;
-    s->y2[d] = e->y;
-    s->vx2[d] = e->vx;
-    s->vy2[d] = e->vy;
+    w->x2[d] = e->x;
+    w->y2[d] = e->y;
+    w->vx2[d] = e->vx;
+    w->vy2[d] = e->vy;
 }
 
 /*
@@ -380,9 +404,10 @@ static inline void put_emig(vg_dsmc *s, const vg_dsmc_emig *e, uint32_t d)
  * ranges after v. Each line of the target arrays is so written by one thread only, and no
  * thread touches another's particle arrays: reading the particles that crossed a range
  * boundary in place made those lines travel between the cores' caches twice a step, which
- * cost as much as the whole scatter at N = 1e4.
+ * cost as much as the whole scatter at N = 1e4. Returns the end of v's particles in order
+ * k + 1 (start2[clo + span]).
  */
-static void sort_range(vg_dsmc *s, int v)
+static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
 {
     const size_t nc = s->nc, nv = (size_t)s->n_threads;
     uint32_t clo, span;
@@ -394,9 +419,9 @@ static void sort_range(vg_dsmc *s, int v)
     for (size_t c = clo; c < chi; ++c)
         cur[c] = 0;
     for (size_t u = 0; u < nv; ++u) {
-        const uint32_t f0 = range_first(s, (int)u), ne = s->ranges[u].ne;
-        const vg_dsmc_emig *restrict em = s->emig + f0;
-        if (u < (size_t)v) base += range_first(s, (int)u + 1) - f0 - ne;
+        const uint32_t f0 = range_first(s, w->start, (int)u), ne = s->ranges[u].ne[w->par];
+        const vg_dsmc_emig *restrict em = w->emig + f0;
+        if (u < (size_t)v) base += range_first(s, w->start, (int)u + 1) - f0 - ne;
         for (uint32_t k = 0; k < ne; ++k) {
             const uint32_t c = em[k].cell;
             if (c < clo)
@@ -405,21 +430,22 @@ static void sort_range(vg_dsmc *s, int v)
                 ++cur[c]; /* u != v: own emigrants are never in the own span */
         }
     }
+    uint32_t *restrict start2 = w->start2;
     for (size_t c = clo; c < chi; ++c) {
-        s->start2[c] = base;
+        start2[c] = base;
         base += cur[c] + h[c];
-        cur[c] = s->start2[c];
+        cur[c] = start2[c];
     }
     for (size_t u = 0; u < (size_t)v; ++u) {
-        const vg_dsmc_emig *restrict em = s->emig + range_first(s, (int)u);
-        for (uint32_t k = 0, ne = s->ranges[u].ne; k < ne; ++k)
-            if (em[k].cell - clo < span) put_emig(s, em + k, cur[em[k].cell]++);
+        const vg_dsmc_emig *restrict em = w->emig + range_first(s, w->start, (int)u);
+        for (uint32_t k = 0, ne = s->ranges[u].ne[w->par]; k < ne; ++k)
+            if (em[k].cell - clo < span) put_emig(w, em + k, cur[em[k].cell]++);
     }
-    const size_t i0 = range_first(s, v), i1 = range_first(s, v + 1);
-    const uint32_t *restrict cell = s->cell, *restrict rank = s->rank;
-    const double *restrict X = s->x, *restrict Y = s->y, *restrict VX = s->vx, *restrict VY = s->vy;
-    double *restrict X2 = s->x2, *restrict Y2 = s->y2, *restrict VX2 = s->vx2,
-                     *restrict VY2 = s->vy2;
+    const size_t i0 = range_first(s, w->start, v), i1 = range_first(s, w->start, v + 1);
+    const uint32_t *restrict cell = w->cell, *restrict rank = w->rank;
+    const double *restrict X = w->x, *restrict Y = w->y, *restrict VX = w->vx, *restrict VY = w->vy;
+    double *restrict X2 = w->x2, *restrict Y2 = w->y2, *restrict VX2 = w->vx2,
+                     *restrict VY2 = w->vy2;
     for (size_t i = i0; i < i1; ++i) {
         const uint32_t c = cell[i];
         if (c - clo >= span) continue; /* emigrant (cell UINT32_MAX) */
@@ -433,20 +459,76 @@ static void sort_range(vg_dsmc *s, int v)
         for (size_t c = clo; c < chi; ++c)
             cur[c] += h[c];
         for (size_t u = (size_t)v + 1; u < nv; ++u) {
-            const vg_dsmc_emig *restrict em = s->emig + range_first(s, (int)u);
-            for (uint32_t k = 0, ne = s->ranges[u].ne; k < ne; ++k)
-                if (em[k].cell - clo < span) put_emig(s, em + k, cur[em[k].cell]++);
+            const vg_dsmc_emig *restrict em = w->emig + range_first(s, w->start, (int)u);
+            for (uint32_t k = 0, ne = s->ranges[u].ne[w->par]; k < ne; ++k)
+                if (em[k].cell - clo < span) put_emig(w, em + k, cur[em[k].cell]++);
         }
     }
+    return base;
 }
 
-vg_status vg_dsmc_step(vg_dsmc *s)
+/* The arrays of step @p k of a call (k = 0: the current order in s). */
+static step_view view_of(const vg_dsmc *s, uint64_t k)
 {
-    if (s->step >= UINT32_MAX) return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+    const int odd = (int)(k & 1);
+    step_view w;
+    w.x = odd ? s->x2 : s->x;
+    w.y = odd ? s->y2 : s->y;
+    w.vx = odd ? s->vx2 : s->vx;
+    w.vy = odd ? s->vy2 : s->vy;
+    w.x2 = odd ? s->x : s->x2;
+    w.y2 = odd ? s->y : s->y2;
+    w.vx2 = odd ? s->vx : s->vx2;
+    w.vy2 = odd ? s->vy : s->vy2;
+    w.start = odd ? s->start2 : s->start;
+    w.start2 = odd ? s->start : s->start2;
+    w.cell = s->cell + (odd ? s->n : 0);
+    w.rank = s->rank + (odd ? s->n : 0);
+    w.emig = s->emig + (odd ? s->n : 0);
+    w.par = odd;
+    w.blk = odd ? s->n_blocks : 0;
+    w.step = s->step + k;
+    return w;
+}
+
+/* Adds the block sums of one step to the totals, in block order: thread-count independent. */
+static void add_block_sums(vg_dsmc *s, const step_view *w)
+{
+    double diss = 0.0;
+    vg_wall_ledger l = {0.0, 0.0, 0};
+    for (size_t b = w->blk; b < w->blk + s->n_blocks; ++b) {
+        diss += s->blk_diss[b];
+        s->collisions += s->blk_coll[b];
+        s->candidates += s->blk_cand[b];
+        vg_wall_ledger_add(&l, &s->blk_wall[b]);
+    }
+    s->dissipated += diss;
+    vg_wall_ledger_add(&s->ledger, &l);
+}
+
+/*
+ * @p nsteps steps (>= 1) with one partition of the cells: one parallel region, and one
+ * barrier per step, between phase 1 (collide and stream each range, list its emigrants)
+ * and phase 2 (sort each range). No barrier is needed after phase 2: the next step's
+ * phase 1 of a range touches only what that range wrote itself (its cells, their particles
+ * in the new order, its histogram, and its end, which phase 2 returns), and everything
+ * another range may still read (the old order, the emigrant lists, the scratch arrays and
+ * block sums) alternates between two copies; a range can get two steps ahead of another
+ * only through a barrier, which it cannot pass alone. Thread 0 adds each step's block sums
+ * to the totals in phase 2 (the next writer of those sums is behind the next barrier).
+ */
+static void run_chunk(vg_dsmc *s, uint64_t nsteps)
+{
     const size_t nc = s->nc;
     const int nv = s->n_threads; /* work is split into nv ordered ranges ("virtual threads") */
     partition(s, nv);
-    s->start2[nc] = (uint32_t)s->n;
+    s->start[nc] = s->start2[nc] = (uint32_t)s->n;
+    for (int v = 0; v < nv; ++v) {
+        uint32_t clo, span;
+        range_cells(s, v, &clo, &span);
+        s->ranges[v].end = s->start[clo + span];
+        s->ranges[v].busy = 0.0;
+    }
 #ifdef _OPENMP
 #pragma omp parallel num_threads(nv)
 #endif
@@ -456,49 +538,64 @@ vg_status vg_dsmc_step(vg_dsmc *s)
 #else
         const int t = 0, nt = 1;
 #endif
-        /* Phase 1: collide and stream the blocks of each range, counting the new cells. */
-        for (int v = t; v < nv; v += nt) {
-            const double t0 = clock_now();
-            range_ctx rc;
-            range_cells(s, v, &rc.clo, &rc.span);
-            rc.h = s->hist + (size_t)v * nc;
-            memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
-            rc.emig = s->emig + range_first(s, v);
-            rc.ne = 0;
-            for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
-                block_collide_move(s, b, &rc);
-            s->ranges[v].ne = rc.ne;
-            s->ranges[v].busy = clock_now() - t0;
-        }
+        for (uint64_t k = 0; k < nsteps; ++k) {
+            const step_view w = view_of(s, k);
+            /* Phase 1: collide and stream the blocks of each range, listing its emigrants. */
+            for (int v = t; v < nv; v += nt) {
+                vg_dsmc_range *rg = s->ranges + v;
+                const double t0 = clock_now();
+                range_ctx rc;
+                range_cells(s, v, &rc.clo, &rc.span);
+                rc.end = rg->end;
+                rc.h = s->hist + (size_t)v * nc;
+                memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
+                rc.emig = w.emig + range_first(s, w.start, v);
+                rc.ne = 0;
+                for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
+                    block_collide_move(s, &w, b, &rc);
+                rg->ne[w.par] = rc.ne;
+                rg->busy += clock_now() - t0;
+            }
 #ifdef _OPENMP
 #pragma omp barrier
 #endif
-        /* Phase 2: offsets and scatter of each range (the same particles as in phase 1). */
-        for (int v = t; v < nv; v += nt) {
-            const double t0 = clock_now();
-            sort_range(s, v);
-            s->ranges[v].busy += clock_now() - t0;
+            /* Phase 2: sort each range (the same ranges as in phase 1). */
+            for (int v = t; v < nv; v += nt) {
+                vg_dsmc_range *rg = s->ranges + v;
+                const double t0 = clock_now();
+                rg->end = sort_range(s, &w, v);
+                rg->busy += clock_now() - t0;
+            }
+            if (t == 0) add_block_sums(s, &w);
         }
     }
-    double *tp;
-    tp = s->x, s->x = s->x2, s->x2 = tp;
-    tp = s->y, s->y = s->y2, s->y2 = tp;
-    tp = s->vx, s->vx = s->vx2, s->vx2 = tp;
-    tp = s->vy, s->vy = s->vy2, s->vy2 = tp;
-    uint32_t *sp = s->start;
-    s->start = s->start2;
-    s->start2 = sp;
-    /* Block partials combined in block order: thread-count independent. */
-    double diss = 0.0;
-    vg_wall_ledger w = {0.0, 0.0, 0};
-    for (size_t b = 0; b < s->n_blocks; ++b) {
-        diss += s->blk_diss[b];
-        s->collisions += s->blk_coll[b];
-        s->candidates += s->blk_cand[b];
-        vg_wall_ledger_add(&w, &s->blk_wall[b]);
+    if (nsteps & 1) {
+        double *tp;
+        tp = s->x, s->x = s->x2, s->x2 = tp;
+        tp = s->y, s->y = s->y2, s->y2 = tp;
+        tp = s->vx, s->vx = s->vx2, s->vx2 = tp;
+        tp = s->vy, s->vy = s->vy2, s->vy2 = tp;
+        uint32_t *sp = s->start;
+        s->start = s->start2;
+        s->start2 = sp;
     }
-    s->dissipated += diss;
-    vg_wall_ledger_add(&s->ledger, &w);
-    s->step++;
+    s->step += nsteps;
+}
+
+vg_status vg_dsmc_advance(vg_dsmc *s, uint64_t nsteps)
+{
+    if (nsteps > UINT32_MAX || s->step + nsteps > UINT32_MAX)
+        return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+    /* The partition is renewed every VG_DSMC_CHUNK steps from the time each range took. */
+    while (nsteps > 0) {
+        const uint64_t k = nsteps < VG_DSMC_CHUNK ? nsteps : VG_DSMC_CHUNK;
+        run_chunk(s, k);
+        nsteps -= k;
+    }
     return VG_OK;
+}
+
+vg_status vg_dsmc_step(vg_dsmc *s)
+{
+    return vg_dsmc_advance(s, 1);
 }
