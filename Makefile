@@ -74,6 +74,7 @@ format:
 	clang-format -i $$(git ls-files '*.c' '*.h')
 
 format-check:
+	VG_EXTRA_PACKAGES=clang-format scripts/install-deps.sh
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h')
 
 clean:

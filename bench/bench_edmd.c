@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Speed and memory of the MD engine: collisions and events per CPU second, peak RSS, as one CSV row. */
+/* Speed and memory of the MD engine: collisions and events per CPU second, peak RSS, as one CSV
+ * row. */
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -21,11 +22,13 @@ static double cpu_seconds(void)
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: bench_edmd --particles N --nu NU --alpha A --wall periodic|sawtooth "
-                    "--collisions C [--lx LX] [--cell L] [--warmup W] [--sync EVENTS] [--seed S] [--header]\n"
-                    "Elastic periodic: square box. Sawtooth: L_x = 100 sigma (0.01/nu) by default, so\n"
-                    "that L_x/lambda_bar = 3.6 as in the paper's MD runs, L_y from N. The first W\n"
-                    "collisions (default C/5) are not timed.\n");
+    fprintf(
+        stderr,
+        "usage: bench_edmd --particles N --nu NU --alpha A --wall periodic|sawtooth "
+        "--collisions C [--lx LX] [--cell L] [--warmup W] [--sync EVENTS] [--seed S] [--header]\n"
+        "Elastic periodic: square box. Sawtooth: L_x = 100 sigma (0.01/nu) by default, so\n"
+        "that L_x/lambda_bar = 3.6 as in the paper's MD runs, L_y from N. The first W\n"
+        "collisions (default C/5) are not timed.\n");
 }
 
 int main(int argc, char **argv)
@@ -35,28 +38,58 @@ int main(int argc, char **argv)
     const char *wall = "periodic";
     unsigned long long seed = 1;
     int header = 0;
-    static const struct option lo[] = {{"particles", 1, 0, 'n'}, {"nu", 1, 0, 'u'},
-                                       {"alpha", 1, 0, 'a'},     {"wall", 1, 0, 'w'},
-                                       {"collisions", 1, 0, 'c'}, {"lx", 1, 0, 'x'},
-                                       {"cell", 1, 0, 'l'},      {"warmup", 1, 0, 'W'},
-                                       {"seed", 1, 0, 's'},      {"header", 0, 0, 'H'},
+    static const struct option lo[] = {{"particles", 1, 0, 'n'},
+                                       {"nu", 1, 0, 'u'},
+                                       {"alpha", 1, 0, 'a'},
+                                       {"wall", 1, 0, 'w'},
+                                       {"collisions", 1, 0, 'c'},
+                                       {"lx", 1, 0, 'x'},
+                                       {"cell", 1, 0, 'l'},
+                                       {"warmup", 1, 0, 'W'},
+                                       {"seed", 1, 0, 's'},
+                                       {"header", 0, 0, 'H'},
                                        {"sync", 1, 0, 'S'},
-                                       {"help", 0, 0, 'h'},      {0, 0, 0, 0}};
+                                       {"help", 0, 0, 'h'},
+                                       {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", lo, NULL)) != -1) {
         switch (o) {
-        case 'n': n = atof(optarg); break;
-        case 'u': nu = atof(optarg); break;
-        case 'a': alpha = atof(optarg); break;
-        case 'w': wall = optarg; break;
-        case 'c': coll = atof(optarg); break;
-        case 'x': lx = atof(optarg); break;
-        case 'l': cell = atof(optarg); break;
-        case 'W': warm = atof(optarg); break;
-        case 's': seed = strtoull(optarg, NULL, 10); break;
-        case 'H': header = 1; break;
-        case 'S': sync = atof(optarg); break;
-        default: usage(); return o == 'h' ? 0 : 2;
+        case 'n':
+            n = atof(optarg);
+            break;
+        case 'u':
+            nu = atof(optarg);
+            break;
+        case 'a':
+            alpha = atof(optarg);
+            break;
+        case 'w':
+            wall = optarg;
+            break;
+        case 'c':
+            coll = atof(optarg);
+            break;
+        case 'x':
+            lx = atof(optarg);
+            break;
+        case 'l':
+            cell = atof(optarg);
+            break;
+        case 'W':
+            warm = atof(optarg);
+            break;
+        case 's':
+            seed = strtoull(optarg, NULL, 10);
+            break;
+        case 'H':
+            header = 1;
+            break;
+        case 'S':
+            sync = atof(optarg);
+            break;
+        default:
+            usage();
+            return o == 'h' ? 0 : 2;
         }
     }
     vg_edmd_config c = vg_edmd_config_default();
@@ -98,8 +131,7 @@ int main(int argc, char **argv)
                 fprintf(stderr, "bench_edmd: %s\n", vg_errmsg());
                 return 1;
             }
-        if (vg_edmd_stats_get(sim).collisions >= target)
-            break;
+        if (vg_edmd_stats_get(sim).collisions >= target) break;
     }
     double cpu = cpu_seconds() - t0;
     vg_edmd_stats s1 = vg_edmd_stats_get(sim);
@@ -107,9 +139,10 @@ int main(int argc, char **argv)
     getrusage(RUSAGE_SELF, &ru);
     double dc = (double)(s1.collisions - s0.collisions), de = (double)(s1.events - s0.events);
     if (header)
-        printf("particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_mb\n");
-    printf("%zu,%.17g,%.17g,%s,%.0f,%.0f,%.6g,%.6g,%.6g\n", vg_edmd_n_particles(sim), nu, alpha, wall, dc, de,
-           dc / cpu, de / cpu, ru.ru_maxrss / 1024.0);
+        printf("particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_"
+               "mb\n");
+    printf("%zu,%.17g,%.17g,%s,%.0f,%.0f,%.6g,%.6g,%.6g\n", vg_edmd_n_particles(sim), nu, alpha,
+           wall, dc, de, dc / cpu, de / cpu, ru.ru_maxrss / 1024.0);
     vg_edmd_free(sim);
     return 0;
 }

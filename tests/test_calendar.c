@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* MD event calendar: pops come out in key order under random updates, against a brute-force minimum. */
+/* MD event calendar: pops come out in key order under random updates, against a brute-force
+ * minimum. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -12,8 +13,7 @@ static double brute_min(const double *key, const int *present, uint32_t n)
 {
     double m = INFINITY;
     for (uint32_t i = 0; i < n; ++i)
-        if (present[i] && key[i] < m)
-            m = key[i];
+        if (present[i] && key[i] < m) m = key[i];
     return m;
 }
 
@@ -26,7 +26,8 @@ static double brute_min(const double *key, const int *present, uint32_t n)
 static void run(uint32_t n, uint32_t nb, double w, double far_prob, uint64_t seed)
 {
     vg_cal c;
-    vg_test_int(vg_cal_init(&c, n, nb), VG_OK, "calendar init n=%u nb=%u", (unsigned)n, (unsigned)nb);
+    vg_test_int(vg_cal_init(&c, n, nb), VG_OK, "calendar init n=%u nb=%u", (unsigned)n,
+                (unsigned)nb);
     vg_rng r;
     vg_rng_init(&r, seed, 0);
     double *key = malloc(n * sizeof *key);
@@ -43,16 +44,14 @@ static void run(uint32_t n, uint32_t nb, double w, double far_prob, uint64_t see
         double t;
         uint32_t id = vg_cal_top(&c, &t);
         double bm = brute_min(key, present, n);
-        if (id == CAL_NONE || t != bm || key[id] != t)
-            order_ok = 0;
-        if (t < now)
-            key_ok = 0;
+        if (id == CAL_NONE || t != bm || key[id] != t) order_ok = 0;
+        if (t < now) key_ok = 0;
         now = t;
         /* new key for the popped id */
         double u = vg_rng_uniform_i(&r);
-        double nk = u < far_prob ? now + 1e3 * (1 + vg_rng_uniform_i(&r)) : now - log(vg_rng_uniform_pos_i(&r));
-        if (u > 0.999)
-            nk = INFINITY;
+        double nk = u < far_prob ? now + 1e3 * (1 + vg_rng_uniform_i(&r))
+                                 : now - log(vg_rng_uniform_pos_i(&r));
+        if (u > 0.999) nk = INFINITY;
         key[id] = nk;
         vg_cal_set(&c, id, nk);
         /* two other ids move (earlier or later, never before now) */
@@ -64,11 +63,10 @@ static void run(uint32_t n, uint32_t nb, double w, double far_prob, uint64_t see
             key[j] = jk;
             vg_cal_set(&c, j, jk);
         }
-        if (!order_ok)
-            break;
+        if (!order_ok) break;
     }
-    vg_test(order_ok, "n=%u nb=%u w=%g far=%g: every pop is the minimum key", (unsigned)n, (unsigned)nb, w,
-            far_prob);
+    vg_test(order_ok, "n=%u nb=%u w=%g far=%g: every pop is the minimum key", (unsigned)n,
+            (unsigned)nb, w, far_prob);
     vg_test(key_ok, "n=%u nb=%u w=%g: keys never go back in time", (unsigned)n, (unsigned)nb, w);
     vg_test_int(vg_cal_size(&c), n, "all ids still present");
     free(key);
@@ -94,7 +92,8 @@ int main(void)
     vg_test_int(vg_cal_top(&c, &t), CAL_NONE, "empty calendar has no top");
     for (uint32_t i = 0; i < 4; ++i)
         vg_cal_set(&c, i, INFINITY);
-    vg_test(vg_cal_top(&c, &t) == CAL_NONE || !isfinite(t), "only infinite keys: nothing finite to pop");
+    vg_test(vg_cal_top(&c, &t) == CAL_NONE || !isfinite(t),
+            "only infinite keys: nothing finite to pop");
     vg_cal_set(&c, 2, 5.5);
     vg_test_int(vg_cal_top(&c, &t), 2, "finite key found among infinite ones");
     vg_test_rel(t, 5.5, 0, "its key");

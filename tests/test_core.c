@@ -10,8 +10,7 @@
 static long file_size(const char *path)
 {
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return -1;
+    if (!fp) return -1;
     fseek(fp, 0, SEEK_END);
     long n = ftell(fp);
     fclose(fp);
@@ -27,7 +26,8 @@ int main(void)
                 "vg_strerror(%d) is a non-empty string", c);
     vg_status rc = VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", 1.5);
     vg_test_int(rc, VG_EINVAL, "VG_FAIL returns its code");
-    vg_test(strcmp(vg_errmsg(), "alpha = 1.5, need 0 < alpha <= 1") == 0, "VG_FAIL formats message");
+    vg_test(strcmp(vg_errmsg(), "alpha = 1.5, need 0 < alpha <= 1") == 0,
+            "VG_FAIL formats message");
     /* Wrapping the previous message (a common pattern in loaders) keeps it intact. */
     VG_FAIL(VG_EFORMAT, "checkpoint: %s", vg_errmsg());
     vg_test(strcmp(vg_errmsg(), "checkpoint: alpha = 1.5, need 0 < alpha <= 1") == 0,

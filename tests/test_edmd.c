@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* MD engine: config checks, conservation laws, hard-disk equation of state, walls, collapse, determinism. */
+/* MD engine: config checks, conservation laws, hard-disk equation of state, walls, collapse,
+ * determinism. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,14 +49,16 @@ static void test_config(void)
     c = vg_edmd_config_default();
     c.wall.v_b = -1;
     vg_test_int(vg_edmd_new(&c, &s), VG_EINVAL, "negative v_b rejected");
-    /* N from nu: N = round(4 nu Lx Ly / pi) = 815 for the paper's Delta = 6.4 box (physics.md 2.3). */
+    /* N from nu: N = round(4 nu Lx Ly / pi) = 815 for the paper's Delta = 6.4 box (physics.md 2.3).
+     */
     c = vg_edmd_config_default();
     c.seed = 3;
     s = make(&c);
-    vg_test_int((long long)vg_edmd_n_particles(s), 815, "N = 4 nu Lx Ly / pi at nu = 0.01, 100 x 640");
+    vg_test_int((long long)vg_edmd_n_particles(s), 815,
+                "N = 4 nu Lx Ly / pi at nu = 0.01, 100 x 640");
     vg_test(vg_edmd_check_overlaps(s, 0, NULL) == VG_OK, "initial placement has no overlap");
-    vg_test(vg_edmd_memory(s) < 200 * vg_edmd_n_particles(s) + 100000, "memory %zu B < 200 B/disk + cells",
-            vg_edmd_memory(s));
+    vg_test(vg_edmd_memory(s) < 200 * vg_edmd_n_particles(s) + 100000,
+            "memory %zu B < 200 B/disk + cells", vg_edmd_memory(s));
     vg_edmd_free(s);
     vg_edmd_free(NULL);
 }
@@ -83,21 +86,18 @@ static void test_eos(double nu, size_t n, uint64_t n_coll, int check_energy)
     c.seed = 11;
     c.debug = check_energy;
     vg_edmd *s = make(&c);
-    if (!s)
-        return;
+    if (!s) return;
     double e0 = vg_edmd_kinetic_energy(s);
     double *vx = malloc(n * sizeof *vx), *vy = malloc(n * sizeof *vy);
     /* equilibrate from the lattice: 20 collisions per disk */
-    if (!run_collisions(s, 10 * n))
-        return;
+    if (!run_collisions(s, 10 * n)) return;
     enum { NB = 10 };
     double rate[NB], z[NB];
     double T = e0 / (double)(n - 1), nbar = n / (c.lx * c.ly);
     for (int b = 0; b < NB; ++b) {
         vg_edmd_stats s0 = vg_edmd_stats_get(s);
         double t0 = vg_edmd_time(s);
-        if (!run_collisions(s, n_coll / NB))
-            return;
+        if (!run_collisions(s, n_coll / NB)) return;
         vg_edmd_stats s1 = vg_edmd_stats_get(s);
         double dt = vg_edmd_time(s) - t0;
         rate[b] = 2.0 * (double)(s1.collisions - s0.collisions) / (double)n / dt;
@@ -117,7 +117,8 @@ static void test_eos(double nu, size_t n, uint64_t n_coll, int check_energy)
     double zh = (1.0 + nu * nu / 8.0) / ((1.0 - nu) * (1.0 - nu));
     vg_test(sqrt(vr) / mr < 3e-3, "nu = %g: collision-rate standard error %.2g%% < 0.3%%", nu,
             100 * sqrt(vr) / mr);
-    vg_test(sqrt(vz) / mz < 3e-3, "nu = %g: Z standard error %.2g%% < 0.3%%", nu, 100 * sqrt(vz) / mz);
+    vg_test(sqrt(vz) / mz < 3e-3, "nu = %g: Z standard error %.2g%% < 0.3%%", nu,
+            100 * sqrt(vz) / mz);
     vg_test_rel(mr, omega, 0.01, "nu = %g: collision frequency vs Enskog 2 n chi sqrt(pi T)", nu);
     vg_test_rel(mz, zh, 0.01, "nu = %g: virial Z vs Henderson (1 + nu^2/8)/(1 - nu)^2", nu);
     if (check_energy) {
@@ -134,7 +135,8 @@ static void test_eos(double nu, size_t n, uint64_t n_coll, int check_energy)
         vg_test_abs(px / n, 0, 1e-12, "total momentum x stays zero");
         vg_test_abs(py / n, 0, 1e-12, "total momentum y stays zero");
         double dmin;
-        vg_test_int(vg_edmd_check_overlaps(s, 1e-10, &dmin), VG_OK, "no overlaps after 1e6 collisions");
+        vg_test_int(vg_edmd_check_overlaps(s, 1e-10, &dmin), VG_OK,
+                    "no overlaps after 1e6 collisions");
         vg_test(dmin > 1 - 1e-10, "closest pair %.15g sigma", dmin);
     }
     free(vx);
@@ -155,15 +157,15 @@ static void test_driven(vg_wall_kind kind)
     c.seed = 21;
     c.debug = 1;
     vg_edmd *s = make(&c);
-    if (!s)
-        return;
+    if (!s) return;
     size_t n = vg_edmd_n_particles(s);
     double e0 = vg_edmd_kinetic_energy(s);
     vg_test(vg_edmd_run_until(s, 3000.0) == VG_OK, "%s: run to t = 3000", vg_wall_kind_name(kind));
     vg_edmd_stats st = vg_edmd_stats_get(s);
     double e1 = vg_edmd_kinetic_energy(s);
     vg_test(st.collisions > 10000 && st.drive.hits > 1000, "%s: %llu collisions, %llu drive hits",
-            vg_wall_kind_name(kind), (unsigned long long)st.collisions, (unsigned long long)st.drive.hits);
+            vg_wall_kind_name(kind), (unsigned long long)st.collisions,
+            (unsigned long long)st.drive.hits);
     vg_test_rel(e1 - e0, st.drive.energy - st.dissipated, 1e-9 * (st.drive.energy / fabs(e1 - e0)),
                 "%s: E(t) - E(0) = wall input - dissipation", vg_wall_kind_name(kind));
     double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
@@ -174,7 +176,8 @@ static void test_driven(vg_wall_kind kind)
                   y[i] <= c.ly - 0.5 + 1e-9;
     vg_test(inside, "%s: all %zu centres inside [1/2, L - 1/2]", vg_wall_kind_name(kind), n);
     vg_test_int((long long)vg_edmd_n_particles(s), (long long)n, "particle number conserved");
-    vg_test_int(vg_edmd_check_overlaps(s, 1e-10, NULL), VG_OK, "%s: no overlaps", vg_wall_kind_name(kind));
+    vg_test_int(vg_edmd_check_overlaps(s, 1e-10, NULL), VG_OK, "%s: no overlaps",
+                vg_wall_kind_name(kind));
     free(x);
     free(y);
     vg_edmd_free(s);
@@ -195,8 +198,7 @@ static void test_thermal_equilibrium(void)
     c.ly = 200;
     c.seed = 5;
     vg_edmd *s = make(&c);
-    if (!s)
-        return;
+    if (!s) return;
     size_t n = vg_edmd_n_particles(s);
     vg_edmd_run_until(s, 3000.0);
     double sum = 0;
@@ -228,8 +230,7 @@ static void test_collapse(void)
         c.tc = tc ? 1e-4 : 0;
         c.seed = 1;
         vg_edmd *s = make(&c);
-        if (!s)
-            return;
+        if (!s) return;
         vg_status rc = VG_OK;
         for (int k = 0; k < 100000 && rc == VG_OK; ++k)
             rc = vg_edmd_step(s);
@@ -269,8 +270,7 @@ static void test_determinism(void)
     c.seed = 99;
     c.sync_events = 5000; /* several syncs and rebases within the run */
     vg_edmd *a = make(&c), *b = make(&c);
-    if (!a || !b)
-        return;
+    if (!a || !b) return;
     vg_edmd_run_until(a, 2000.0);
     for (double t = 7.3; t < 2000.0; t += 7.3)
         vg_edmd_run_until(b, t);
@@ -279,7 +279,8 @@ static void test_determinism(void)
     double *sa = malloc(4 * n * sizeof *sa), *sb = malloc(4 * n * sizeof *sb);
     vg_edmd_state(a, sa, sa + n, sa + 2 * n, sa + 3 * n);
     vg_edmd_state(b, sb, sb + n, sb + 2 * n, sb + 3 * n);
-    vg_test(memcmp(sa, sb, 4 * n * sizeof *sa) == 0, "bitwise identical after different run_until splits");
+    vg_test(memcmp(sa, sb, 4 * n * sizeof *sa) == 0,
+            "bitwise identical after different run_until splits");
     vg_test_int((long long)vg_edmd_stats_get(a).events, (long long)vg_edmd_stats_get(b).events,
                 "same number of events");
     free(sa);

@@ -1,12 +1,12 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* vibrogas md through the tool: option errors, output files, energy bookkeeping of timeseries.csv, reproducibility. */
+/* vibrogas md through the tool: option errors, output files, energy bookkeeping of timeseries.csv,
+ * reproducibility. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "vg_test.h"
-
 
 int main(void)
 {
@@ -23,8 +23,8 @@ int main(void)
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "--nu with --particles: exit 2");
     snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 2>&1", VG_CLI);
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "missing -o: exit 2");
-    snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 --grid 100000:100000 --time 1 -o %s/g 2>&1", VG_CLI,
-             dir);
+    snprintf(cmd, sizeof cmd, "%s md --alpha 0.9 --grid 100000:100000 --time 1 -o %s/g 2>&1",
+             VG_CLI, dir);
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "grid too large for memory: exit 2");
     vg_test(strstr(buf, "vibrogas: error: --grid") != NULL, "one-line error names --grid");
 
@@ -79,11 +79,12 @@ int main(void)
     vg_test(f != NULL, "fields.csv written");
     if (f) {
         char line[1024];
-        vg_test(fgets(line, sizeof line, f) && !strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n"), "fields header");
+        vg_test(fgets(line, sizeof line, f) && !strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n"),
+                "fields header");
         double v[8], sna = 0, xmax = 0;
         int rows = 0;
-        while (fscanf(f, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6],
-                      &v[7]) == 8) {
+        while (fscanf(f, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4],
+                      &v[5], &v[6], &v[7]) == 8) {
             /* Reachable area of the bin (5 x 25 sigma bins; centres stay 0.5 from the walls). */
             int ix = rows % 10, iy = rows / 10;
             double ax = (ix == 0 || ix == 9) ? 4.5 : 5.0, ay = (iy == 0 || iy == 3) ? 24.5 : 25.0;
@@ -96,14 +97,15 @@ int main(void)
         /* n is the count per reachable area over n_bar = N/(L_x L_y), so the reachable-area
          * weighted sum of n/n_bar is L_x L_y = 5000 exactly (every disk is counted once). */
         vg_test_rel(sna, 5000.0, 1e-12, "sum of n/n_bar times reachable bin area is L_x L_y");
-        /* x in lambda_bar: last bin centre at 0.95 L_x / lambda_bar, lambda_bar = 1/(2 sqrt 2 n_bar),
-         * n_bar = 64/(50*100) (N = round(4 * 0.01 * 5000 / pi) = 64). */
+        /* x in lambda_bar: last bin centre at 0.95 L_x / lambda_bar, lambda_bar = 1/(2 sqrt 2
+         * n_bar), n_bar = 64/(50*100) (N = round(4 * 0.01 * 5000 / pi) = 64). */
         double lam = 1.0 / (2.0 * sqrt(2.0) * 64.0 / 5000.0);
         vg_test_rel(xmax, 0.95 * 50.0 / lam, 1e-12, "x reported in lambda_bar");
     }
     snprintf(p, sizeof p, "%s/run.json", d1);
     char *js = vg_test_slurp(p, NULL);
-    vg_test(js && strstr(js, "\"xi_x\"") && strstr(js, "\"tc_fraction\"") && strstr(js, "\"units\""),
+    vg_test(js && strstr(js, "\"xi_x\"") && strstr(js, "\"tc_fraction\"") &&
+                strstr(js, "\"units\""),
             "run.json has xi_x, tc_fraction and units");
     free(js);
     /* frames 0..4 at t = 0, 1000, ..., 4000 as numbered files, N + 2 lines each */
@@ -114,7 +116,8 @@ int main(void)
         int lines = 0;
         for (char *q = xyz; q && *q; ++q)
             lines += *q == '\n';
-        frames_ok &= xyz && lines == 64 + 2 && strstr(xyz, "Lattice=\"50 0 0 0 100 0 0 0 1\"") != NULL;
+        frames_ok &=
+            xyz && lines == 64 + 2 && strstr(xyz, "Lattice=\"50 0 0 0 100 0 0 0 1\"") != NULL;
         free(xyz);
     }
     vg_test(frames_ok, "5 extended-XYZ frames of N + 2 lines with the lattice line");
@@ -138,8 +141,7 @@ int main(void)
     snprintf(p, sizeof p, "%s/checkpoint.vgck", d3);
     FILE *ckf = fopen(p, "rb");
     vg_test(ckf != NULL, "checkpoint.vgck written");
-    if (ckf)
-        fclose(ckf);
+    if (ckf) fclose(ckf);
     snprintf(cmd, sizeof cmd, "%s md --resume %s -q 2>&1", VG_CLI, d3);
     int rrc = vg_test_run(cmd, buf, sizeof buf);
     vg_test_int(rrc, 0, "--resume from the last checkpoint exits 0 (%s)", buf);
@@ -149,7 +151,8 @@ int main(void)
     snprintf(p1, sizeof p1, "%s/timeseries.csv", d1);
     a = vg_test_slurp(q2, NULL);
     b = vg_test_slurp(p1, NULL);
-    vg_test(a && b && !strcmp(a, b), "resumed run: timeseries.csv identical to the uninterrupted run");
+    vg_test(a && b && !strcmp(a, b),
+            "resumed run: timeseries.csv identical to the uninterrupted run");
     free(a);
     free(b);
     snprintf(p1, sizeof p1, "%s/fields.csv", d1);

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* MD driven steady state at the paper's MD conditions against DSMC, exact balances and the reference state. */
+/* MD driven steady state at the paper's MD conditions against DSMC, exact balances and the
+ * reference state. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -49,8 +50,7 @@ int main(void)
     c.seed = 17;
     vg_edmd *md = NULL;
     vg_test_int(vg_edmd_new(&c, &md), VG_OK, "MD new");
-    if (!md)
-        return vg_test_summary("test_edmd_driven");
+    if (!md) return vg_test_summary("test_edmd_driven");
     size_t n = vg_edmd_n_particles(md);
     double lam = 1.0 / (2.0 * sqrt(2.0) * n / (c.lx * c.ly));
     vg_sample_config sc = {MX, 1, c.lx, c.ly, 1.0, 0.0};
@@ -61,16 +61,17 @@ int main(void)
     vg_edmd_stats s0 = vg_edmd_stats_get(md);
     const double t_end = 1e5 + 1e4;
     for (double t = 1e4; t <= t_end; t += 0.5 * lam) {
-        if (vg_edmd_run_until(md, t) != VG_OK)
-            break;
+        if (vg_edmd_run_until(md, t) != VG_OK) break;
         vg_edmd_state(md, buf, buf + n, buf + 2 * n, buf + 3 * n);
         vg_sample_add(smd, n, buf, buf + n, buf + 2 * n, buf + 3 * n);
     }
     vg_edmd_stats s1 = vg_edmd_stats_get(md);
     double win = vg_edmd_time(md) - 1e4;
-    double power = (s1.drive.energy - s0.drive.energy) / win, diss = (s1.dissipated - s0.dissipated) / win;
+    double power = (s1.drive.energy - s0.drive.energy) / win,
+           diss = (s1.dissipated - s0.dissipated) / win;
     vg_test_rel(power, diss, 0.01, "MD steady state: wall power = dissipation");
-    vg_test_rel(s1.drive.energy, c.wall.v_b * s1.drive.momentum, 1e-10, "sawtooth: energy = v_b x momentum");
+    vg_test_rel(s1.drive.energy, c.wall.v_b * s1.drive.momentum, 1e-10,
+                "sawtooth: energy = v_b x momentum");
     profile pm, pd;
     fill(smd, &pm);
     double mean = 0;
@@ -97,8 +98,7 @@ int main(void)
         vg_sample_new(&sd, &sds);
         vg_dsmc_run_until(ds, 300.0);
         for (double t = 300.0; t <= 900.0; t += 0.5) {
-            if (vg_dsmc_run_until(ds, t) != VG_OK)
-                break;
+            if (vg_dsmc_run_until(ds, t) != VG_OK) break;
             const double *x, *y, *vx, *vy;
             vg_dsmc_particles(ds, &x, &y, &vx, &vy);
             vg_sample_add(sds, vg_dsmc_n_particles(ds), x, y, vx, vy);
@@ -117,7 +117,8 @@ int main(void)
 
     /* Reference state: shapes relative to the bin at x/L_x = 0.55. */
     vg_dimless_params dl;
-    vg_phys_params pp = {c.alpha, (double)n, 1.0, 1.0, c.lx, c.ly, 1.0, 1.0, VG_WALL_SAWTOOTH, VG_SONINE_FULL};
+    vg_phys_params pp = {c.alpha, (double)n,        1.0,           1.0, c.lx, c.ly, 1.0,
+                         1.0,     VG_WALL_SAWTOOTH, VG_SONINE_FULL};
     vg_test_int(vg_params_to_dimless(&pp, &dl), VG_OK, "xi_x*");
     double xs = dl.xi_x, wn = 0, wt = 0;
     int mid = 5;
@@ -129,9 +130,11 @@ int main(void)
         wt = fmax(wt, fabs((pm.T[b] / pm.T[mid]) / tr - 1));
         wn = fmax(wn, fabs((pm.n[b] / pm.n[mid]) / nr - 1));
     }
-    vg_test(wt < 0.07, "MD vs reference state: T shape in 0.2 < x/L_x < 0.9 within 7 %% (worst %.2g%%)",
+    vg_test(wt < 0.07,
+            "MD vs reference state: T shape in 0.2 < x/L_x < 0.9 within 7 %% (worst %.2g%%)",
             100 * wt);
-    vg_test(wn < 0.12, "MD vs reference state: n shape in 0.2 < x/L_x < 0.9 within 12 %% (worst %.2g%%)",
+    vg_test(wn < 0.12,
+            "MD vs reference state: n shape in 0.2 < x/L_x < 0.9 within 12 %% (worst %.2g%%)",
             100 * wn);
     free(buf);
     vg_sample_free(smd);

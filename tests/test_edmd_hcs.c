@@ -32,8 +32,7 @@ int main(void)
     c.seed = 2024;
     vg_edmd *s = NULL;
     vg_test_int(vg_edmd_new(&c, &s), VG_OK, "new");
-    if (!s)
-        return vg_test_summary("test_edmd_hcs");
+    if (!s) return vg_test_summary("test_edmd_hcs");
     vg_transport tr;
     vg_test_int(vg_transport_eval(alpha, VG_SONINE_FULL, &tr), VG_OK, "transport at alpha = 0.9");
     double nbar = n / (c.lx * c.ly);
@@ -47,10 +46,8 @@ int main(void)
         rc = vg_edmd_run_until(s, t);
         double T = vg_edmd_kinetic_energy(s) / (n - 1.0);
         double per_disk = 2.0 * vg_edmd_stats_get(s).collisions / (double)n;
-        if (T < t0 / 9.0)
-            break;
-        if (per_disk < 3.0)
-            continue;
+        if (T < t0 / 9.0) break;
+        if (per_disk < 3.0) continue;
         double y = 1.0 / sqrt(T);
         sw += 1;
         st += t;

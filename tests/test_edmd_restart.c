@@ -4,8 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "vg_test.h"
 #include "edmd/edmd_impl.h"
+#include "vg_test.h"
 #include "vibrogas/edmd.h"
 
 static void state(const vg_edmd *s, double *buf)
@@ -26,8 +26,7 @@ static void one(vg_wall_kind kind, const char *dir)
     vg_edmd *a = NULL, *b = NULL, *r = NULL;
     vg_test_int(vg_edmd_new(&c, &a), VG_OK, "new A");
     vg_test_int(vg_edmd_new(&c, &b), VG_OK, "new B");
-    if (!a || !b)
-        return;
+    if (!a || !b) return;
     const double t1 = 1234.5, t2 = 2500.0;
     vg_edmd_run_until(a, t2);
     vg_edmd_run_until(b, t1);
@@ -36,20 +35,25 @@ static void one(vg_wall_kind kind, const char *dir)
         vg_edmd_step(b);
     char path[4200];
     snprintf(path, sizeof path, "%s/%s.vgck", dir, vg_wall_kind_name(kind));
-    vg_test_int(vg_edmd_save(b, path), VG_OK, "%s: save (%s)", vg_wall_kind_name(kind), vg_errmsg());
+    vg_test_int(vg_edmd_save(b, path), VG_OK, "%s: save (%s)", vg_wall_kind_name(kind),
+                vg_errmsg());
     vg_edmd_run_until(b, t2);
-    vg_test_int(vg_edmd_load(path, &r), VG_OK, "%s: load (%s)", vg_wall_kind_name(kind), vg_errmsg());
-    if (!r)
-        return;
-    vg_test_int(vg_edmd_check(r), VG_OK, "%s: restored state passes vg_edmd_check", vg_wall_kind_name(kind));
+    vg_test_int(vg_edmd_load(path, &r), VG_OK, "%s: load (%s)", vg_wall_kind_name(kind),
+                vg_errmsg());
+    if (!r) return;
+    vg_test_int(vg_edmd_check(r), VG_OK, "%s: restored state passes vg_edmd_check",
+                vg_wall_kind_name(kind));
     vg_edmd_run_until(r, t2);
     size_t n = vg_edmd_n_particles(a);
-    double *sa = malloc(4 * n * sizeof *sa), *sb = malloc(4 * n * sizeof *sb), *sr = malloc(4 * n * sizeof *sr);
+    double *sa = malloc(4 * n * sizeof *sa), *sb = malloc(4 * n * sizeof *sb),
+           *sr = malloc(4 * n * sizeof *sr);
     state(a, sa);
     state(b, sb);
     state(r, sr);
-    vg_test(!memcmp(sa, sb, 4 * n * sizeof *sa), "%s: saving does not perturb the run", vg_wall_kind_name(kind));
-    vg_test(!memcmp(sb, sr, 4 * n * sizeof *sa), "%s: restored run is bit-identical", vg_wall_kind_name(kind));
+    vg_test(!memcmp(sa, sb, 4 * n * sizeof *sa), "%s: saving does not perturb the run",
+            vg_wall_kind_name(kind));
+    vg_test(!memcmp(sb, sr, 4 * n * sizeof *sa), "%s: restored run is bit-identical",
+            vg_wall_kind_name(kind));
     vg_edmd_stats x = vg_edmd_stats_get(b), y = vg_edmd_stats_get(r);
     vg_test(x.events == y.events && x.collisions == y.collisions && x.drive.hits == y.drive.hits &&
                 !memcmp(&x.dissipated, &y.dissipated, sizeof(double)) &&
@@ -83,7 +87,8 @@ int main(void)
         fclose(f);
     }
     vg_edmd *s = (vg_edmd *)path;
-    vg_test(vg_edmd_load(path, &s) != VG_OK && s == NULL, "corrupted checkpoint refused, *out = NULL");
+    vg_test(vg_edmd_load(path, &s) != VG_OK && s == NULL,
+            "corrupted checkpoint refused, *out = NULL");
 
     /* A checkpoint with valid checksums but inconsistent links (as a crafted file could
      * have) must be refused by the structural checks on load, not followed later: break a

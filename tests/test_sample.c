@@ -96,11 +96,12 @@ int main(void)
         double worst = 0;
         for (int b = 0; b < 24; ++b)
             worst = fmax(worst, fabs(mn[b] / want - 1));
-        vg_test(worst < 1e-12, "uniform centres: same n/n_bar in edge and interior bins (worst %.1e)",
-                worst);
+        vg_test(worst < 1e-12,
+                "uniform centres: same n/n_bar in edge and interior bins (worst %.1e)", worst);
         mc.margin = 1.0;
         vg_sample *bad2 = NULL;
-        vg_test_int(vg_sample_new(&mc, &bad2), VG_EINVAL, "margin wider than half the box rejected");
+        vg_test_int(vg_sample_new(&mc, &bad2), VG_EINVAL,
+                    "margin wider than half the box rejected");
         free(lx_);
         vg_sample_free(ms);
     }
@@ -114,8 +115,7 @@ int main(void)
     char line[512];
     int rows = 0, header_ok = 0;
     if (fp) {
-        if (fgets(line, sizeof line, fp))
-            header_ok = strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n") == 0;
+        if (fgets(line, sizeof line, fp)) header_ok = strcmp(line, "x,y,n,T,Tx,Ty,ux,uy\n") == 0;
         while (fgets(line, sizeof line, fp))
             rows++;
         fclose(fp);

@@ -16,7 +16,6 @@
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
 
-
 int main(void)
 {
     gsl_set_error_handler_off();

@@ -82,8 +82,7 @@ int vg_test_summary(const char *name)
 int vg_test_run(const char *cmd, char *buf, size_t cap)
 {
     FILE *p = popen(cmd, "r");
-    if (!p)
-        return -1;
+    if (!p) return -1;
     size_t used = 0;
     char tmp[4096];
     size_t got;
@@ -94,11 +93,9 @@ int vg_test_run(const char *cmd, char *buf, size_t cap)
             used += take;
         }
     }
-    if (buf && cap)
-        buf[used] = '\0';
+    if (buf && cap) buf[used] = '\0';
     int st = pclose(p);
-    if (st == -1 || !WIFEXITED(st))
-        return -1;
+    if (st == -1 || !WIFEXITED(st)) return -1;
     return WEXITSTATUS(st);
 }
 
@@ -108,18 +105,15 @@ const char *vg_test_tmpdir(const char *tag)
     snprintf(path, sizeof path, "%s/tmp-tests/%s.%ld", VG_BINARY_DIR, tag, (long)getpid());
     char cmd[2 * sizeof path + 64];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", path, path);
-    if (system(cmd) != 0)
-        return NULL;
+    if (system(cmd) != 0) return NULL;
     return path;
 }
 
 char *vg_test_slurp(const char *path, size_t *len)
 {
-    if (len)
-        *len = 0;
+    if (len) *len = 0;
     FILE *fp = fopen(path, "rb");
-    if (!fp)
-        return NULL;
+    if (!fp) return NULL;
     char *buf = NULL;
     size_t used = 0, cap = 0, got;
     do {
@@ -139,7 +133,6 @@ char *vg_test_slurp(const char *path, size_t *len)
     } while (got > 0);
     fclose(fp);
     buf[used] = '\0';
-    if (len)
-        *len = used;
+    if (len) *len = used;
     return buf;
 }

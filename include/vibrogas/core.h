@@ -18,7 +18,7 @@ extern "C" {
 #endif
 
 #if defined(__GNUC__)
-#define VG_API __attribute__((visibility("default")))
+#define VG_API          __attribute__((visibility("default")))
 #define VG_PRINTF(f, a) __attribute__((format(printf, f, a)))
 #else
 #define VG_API
@@ -30,16 +30,16 @@ extern "C" {
 
 /** Result codes of fallible library functions. */
 typedef enum vg_status {
-    VG_OK = 0,   /**< Success. */
-    VG_EINVAL,   /**< Invalid argument or parameter out of its domain. */
-    VG_ENOMEM,   /**< Allocation failed or size overflow. */
-    VG_EIO,      /**< File could not be opened, written, synced or renamed. */
-    VG_EFORMAT,  /**< Malformed input file (CSV, INI, checkpoint). */
-    VG_ENOCONV,  /**< Iterative method did not converge. */
-    VG_EGSL,     /**< A GSL routine reported an error. */
-    VG_EPHYS,    /**< A physical invariant failed (overlap, collapse, NaN). */
-    VG_ESTATE,   /**< Call not allowed in the object's current state. */
-    VG_EINTR     /**< Interrupted by a signal flag; state is consistent. */
+    VG_OK = 0,  /**< Success. */
+    VG_EINVAL,  /**< Invalid argument or parameter out of its domain. */
+    VG_ENOMEM,  /**< Allocation failed or size overflow. */
+    VG_EIO,     /**< File could not be opened, written, synced or renamed. */
+    VG_EFORMAT, /**< Malformed input file (CSV, INI, checkpoint). */
+    VG_ENOCONV, /**< Iterative method did not converge. */
+    VG_EGSL,    /**< A GSL routine reported an error. */
+    VG_EPHYS,   /**< A physical invariant failed (overlap, collapse, NaN). */
+    VG_ESTATE,  /**< Call not allowed in the object's current state. */
+    VG_EINTR    /**< Interrupted by a signal flag; state is consistent. */
 } vg_status;
 
 /** Static description of a status code; never NULL. */

@@ -21,13 +21,13 @@ extern "C" {
 
 /** Physical parameters of a box (any consistent units). */
 typedef struct vg_phys_params {
-    double alpha;   /**< Restitution, 0 < alpha <= 1. */
-    double n_part;  /**< Number of (real) particles N (may be non-integer in theory). */
-    double sigma;   /**< Disk diameter. */
-    double m;       /**< Particle mass. */
-    double lx, ly;  /**< Box lengths. */
-    double v_b;     /**< Sawtooth wall speed (sawtooth wall). */
-    double t_wall;  /**< Wall temperature (thermal wall). */
+    double alpha;  /**< Restitution, 0 < alpha <= 1. */
+    double n_part; /**< Number of (real) particles N (may be non-integer in theory). */
+    double sigma;  /**< Disk diameter. */
+    double m;      /**< Particle mass. */
+    double lx, ly; /**< Box lengths. */
+    double v_b;    /**< Sawtooth wall speed (sawtooth wall). */
+    double t_wall; /**< Wall temperature (thermal wall). */
     vg_wall_kind wall;
     vg_sonine sonine;
 } vg_phys_params;
@@ -35,10 +35,10 @@ typedef struct vg_phys_params {
 /** The paper's dimensionless set. */
 typedef struct vg_dimless_params {
     double alpha;
-    double xi_x;          /**< xi_x* = sqrt(a) L_x / lambda_bar (Eq. 2.18). */
-    double xi_y;          /**< xi_y* = sqrt(a) L_y / lambda_bar (Eq. 3.7a). */
-    double delta;         /**< L_y / L_x. */
-    double lx_over_lambda;/**< L_x / lambda_bar. */
+    double xi_x;           /**< xi_x* = sqrt(a) L_x / lambda_bar (Eq. 2.18). */
+    double xi_y;           /**< xi_y* = sqrt(a) L_y / lambda_bar (Eq. 3.7a). */
+    double delta;          /**< L_y / L_x. */
+    double lx_over_lambda; /**< L_x / lambda_bar. */
 } vg_dimless_params;
 
 /**
@@ -66,13 +66,13 @@ VG_API double vg_lx_over_lambda_md(double nu, double lx_over_sigma);
 
 /** The reference state for one box. */
 typedef struct vg_refstate {
-    double xi_star;  /**< xi_x*. */
-    double t0;       /**< T_0R, temperature at the wall x = 0. */
-    double p;        /**< p_R, uniform pressure. */
-    double n_bar;    /**< Mean density N/(L_x L_y). */
-    double lx;       /**< L_x. */
-    double sigma;    /**< sigma. */
-    double sqrt_a;   /**< sqrt(a(alpha)). */
+    double xi_star; /**< xi_x*. */
+    double t0;      /**< T_0R, temperature at the wall x = 0. */
+    double p;       /**< p_R, uniform pressure. */
+    double n_bar;   /**< Mean density N/(L_x L_y). */
+    double lx;      /**< L_x. */
+    double sigma;   /**< sigma. */
+    double sqrt_a;  /**< sqrt(a(alpha)). */
     vg_wall_kind wall;
 } vg_refstate;
 

@@ -22,11 +22,11 @@ extern "C" {
 
 /** One stream. Plain data: copy it, save it, compare it. */
 typedef struct vg_rng {
-    uint64_t seed;     /**< Philox key. */
-    uint64_t stream;   /**< Stream id (high 64 bits of the Philox counter). */
-    uint64_t counter;  /**< Block counter (low 64 bits); each block gives 4 x 32 bits. */
-    uint32_t buf[4];   /**< Current block. */
-    uint32_t used;     /**< Words of buf already consumed (4 = empty). */
+    uint64_t seed;    /**< Philox key. */
+    uint64_t stream;  /**< Stream id (high 64 bits of the Philox counter). */
+    uint64_t counter; /**< Block counter (low 64 bits); each block gives 4 x 32 bits. */
+    uint32_t buf[4];  /**< Current block. */
+    uint32_t used;    /**< Words of buf already consumed (4 = empty). */
 } vg_rng;
 
 /** Starts stream @p stream of @p seed at counter 0. */

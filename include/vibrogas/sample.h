@@ -53,13 +53,13 @@ VG_API uint64_t vg_sample_snapshots(const vg_sample *s);
 
 /** Per-bin time-averaged fields, arrays of mx*my values. Any pointer may be NULL. */
 typedef struct vg_fields {
-    double *n;    /**< n / n_bar with n_bar = N / (lx ly): bin count over the bin's reachable
-                       area (the part at least margin from every wall), relative to N / (lx ly).
-                       With margin = 0 the mean over bins is 1. */
-    double *T;    /**< Temperature (Tx + Ty)/2, m <|v-u|^2>/2 in 2D; NaN in empty bins. */
-    double *Tx;   /**< m <(vx-ux)^2>. */
-    double *Ty;   /**< m <(vy-uy)^2>. */
-    double *ux;   /**< Mean velocity components. */
+    double *n;  /**< n / n_bar with n_bar = N / (lx ly): bin count over the bin's reachable
+                     area (the part at least margin from every wall), relative to N / (lx ly).
+                     With margin = 0 the mean over bins is 1. */
+    double *T;  /**< Temperature (Tx + Ty)/2, m <|v-u|^2>/2 in 2D; NaN in empty bins. */
+    double *Tx; /**< m <(vx-ux)^2>. */
+    double *Ty; /**< m <(vy-uy)^2>. */
+    double *ux; /**< Mean velocity components. */
     double *uy;
 } vg_fields;
 
@@ -104,7 +104,7 @@ VG_API size_t vg_series_length(const vg_series *s);
 VG_API const vg_series_row *vg_series_at(const vg_series *s, size_t i);
 /** Drops all rows. */
 VG_API void vg_series_clear(vg_series *s);
-/** Writes timeseries.csv (header t,kinetic_energy,wall_power,dissipation,collisions), atomically. */
+/** Writes timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions), atomically. */
 VG_API vg_status vg_series_write_csv(const vg_series *s, const char *path);
 
 #ifdef __cplusplus

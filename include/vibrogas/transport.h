@@ -22,16 +22,17 @@ typedef enum vg_sonine {
 
 /** All reduced coefficients at one alpha. */
 typedef struct vg_transport {
-    double alpha;     /**< Normal restitution coefficient, 0 < alpha <= 1. */
-    double a2;        /**< HCS fourth cumulant (Sonine coefficient), a2 = <c^4>/2 - 1 with
-                           c = v/sqrt(2T/m); the value the coefficients use, so 0 for
-                           VG_SONINE_MAXWELL (vg_transport_a2() always gives the full one). */
-    double zeta_star; /**< Reduced cooling rate zeta* = zeta / (p/eta0). */
-    double kappa_star;/**< Reduced thermal conductivity kappa* = kappa / kappa0. */
-    double mu_star;   /**< Reduced coefficient mu* = mu n / (T kappa0). */
-    double eta_star;  /**< Reduced shear viscosity eta* = eta / eta0. */
-    double a;         /**< a(alpha) = pi zeta* / (16 (kappa* - mu*)), Eq. (2.17); 0 at alpha = 1. */
-    double e;         /**< e(alpha) = sqrt(2 a m / pi) v_b / zeta* for m = v_b = 1, Eq. (2.20); inf at alpha = 1. */
+    double alpha;      /**< Normal restitution coefficient, 0 < alpha <= 1. */
+    double a2;         /**< HCS fourth cumulant (Sonine coefficient), a2 = <c^4>/2 - 1 with
+                            c = v/sqrt(2T/m); the value the coefficients use, so 0 for
+                            VG_SONINE_MAXWELL (vg_transport_a2() always gives the full one). */
+    double zeta_star;  /**< Reduced cooling rate zeta* = zeta / (p/eta0). */
+    double kappa_star; /**< Reduced thermal conductivity kappa* = kappa / kappa0. */
+    double mu_star;    /**< Reduced coefficient mu* = mu n / (T kappa0). */
+    double eta_star;   /**< Reduced shear viscosity eta* = eta / eta0. */
+    double a; /**< a(alpha) = pi zeta* / (16 (kappa* - mu*)), Eq. (2.17); 0 at alpha = 1. */
+    double e; /**< e(alpha) = sqrt(2 a m / pi) v_b / zeta* for m = v_b = 1, Eq. (2.20); inf at alpha
+                 = 1. */
 } vg_transport;
 
 /**

@@ -15,20 +15,20 @@
 #ifndef VIBROGAS_H
 #define VIBROGAS_H
 
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/core.h"
-#include "vibrogas/io.h"
-#include "vibrogas/version.h"
-#include "vibrogas/rng.h"
-#include "vibrogas/transport.h"
-#include "vibrogas/refstate.h"
-#include "vibrogas/walls.h"
-#include "vibrogas/stability.h"
-#include "vibrogas/sample.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
+#include "vibrogas/io.h"
 #include "vibrogas/order.h"
-#include "vibrogas/sweep.h"
-#include "vibrogas/checkpoint.h"
+#include "vibrogas/refstate.h"
 #include "vibrogas/restart.h"
+#include "vibrogas/rng.h"
+#include "vibrogas/sample.h"
+#include "vibrogas/stability.h"
+#include "vibrogas/sweep.h"
+#include "vibrogas/transport.h"
+#include "vibrogas/version.h"
+#include "vibrogas/walls.h"
 
 #endif

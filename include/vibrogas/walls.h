@@ -27,7 +27,8 @@ typedef enum vg_wall_kind {
     VG_WALL_PERIODIC = 2  /**< No wall: fully periodic box (simulations only). */
 } vg_wall_kind;
 
-/** Name of a wall kind ("sawtooth", "thermal", "periodic"); "vibrating" is accepted by the parser as sawtooth. */
+/** Name of a wall kind ("sawtooth", "thermal", "periodic"); "vibrating" is accepted by the parser
+ * as sawtooth. */
 VG_API const char *vg_wall_kind_name(vg_wall_kind kind);
 
 /** The driving wall. */

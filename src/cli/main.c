@@ -63,8 +63,7 @@ int main(int argc, char **argv)
         return VG_EXIT_OK;
     }
     for (size_t i = 0; i < n_commands; ++i)
-        if (!strcmp(name, commands[i].name))
-            return commands[i].run(argc - 1, argv + 1);
+        if (!strcmp(name, commands[i].name)) return commands[i].run(argc - 1, argv + 1);
     if (name[0] == '-')
         cli_error("unknown option '%s' (see 'vibrogas --help')", name);
     else

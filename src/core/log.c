@@ -32,8 +32,7 @@ void vg_set_log_level(vg_log_level level)
 
 void vg_log(vg_log_level level, const char *fmt, ...)
 {
-    if (level < min_level)
-        return;
+    if (level < min_level) return;
     char msg[1024];
     va_list ap;
     va_start(ap, fmt);

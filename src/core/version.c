@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Runtime version, git hash and threading information. */
-#include "vibrogas/core.h"
 #include "vibrogas/version.h"
+#include "vibrogas/core.h"
 
 #ifdef _OPENMP
 #include <omp.h>

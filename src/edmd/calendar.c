@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Event calendar of the MD engine: binary heap for the current time bucket plus O(1) bucket lists. */
+/* Event calendar of the MD engine: a binary heap for the current time bucket, O(1) bucket lists. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -112,12 +112,9 @@ static void sift_down(vg_cal *c, uint32_t k)
     uint32_t n = c->n_heap;
     for (;;) {
         uint32_t l = k << 1;
-        if (l > n)
-            break;
-        if (l < n && c->heap[l + 1].t < c->heap[l].t)
-            ++l;
-        if (!(c->heap[l].t < x.t))
-            break;
+        if (l > n) break;
+        if (l < n && c->heap[l + 1].t < c->heap[l].t) ++l;
+        if (!(c->heap[l].t < x.t)) break;
         c->heap[k] = c->heap[l];
         c->e[c->heap[k].id].loc = k;
         k = l;
@@ -154,10 +151,8 @@ static void heap_remove(vg_cal *c, uint32_t k)
 static uint64_t bucket_of(const vg_cal *c, double t)
 {
     double b = floor((t - c->t0) / c->w);
-    if (!(b > 0))
-        return 0;
-    if (b > 1.8e19)
-        return UINT64_MAX;
+    if (!(b > 0)) return 0;
+    if (b > 1.8e19) return UINT64_MAX;
     return (uint64_t)b;
 }
 
@@ -166,13 +161,11 @@ static void list_push(vg_cal *c, uint32_t b, uint32_t id)
     uint32_t h = c->head[b];
     c->e[id].next = h;
     c->e[id].prev = CAL_NONE;
-    if (h != CAL_NONE)
-        c->e[h].prev = id;
+    if (h != CAL_NONE) c->e[h].prev = id;
     c->head[b] = id;
     c->e[id].bucket = b;
     c->e[id].loc = CAL_IN_LIST;
-    if (b != c->nb)
-        c->n_in_slots++;
+    if (b != c->nb) c->n_in_slots++;
 }
 
 static void list_remove(vg_cal *c, uint32_t id)
@@ -182,11 +175,9 @@ static void list_remove(vg_cal *c, uint32_t id)
         c->e[pv].next = nx;
     else
         c->head[b] = nx;
-    if (nx != CAL_NONE)
-        c->e[nx].prev = pv;
+    if (nx != CAL_NONE) c->e[nx].prev = pv;
     c->e[id].loc = CAL_NONE;
-    if (b != c->nb)
-        c->n_in_slots--;
+    if (b != c->nb) c->n_in_slots--;
 }
 
 /* Files id (absent) by its key: heap if in the current bucket or earlier, else its bucket. */
@@ -245,16 +236,13 @@ static void refill(vg_cal *c)
         if (c->n_in_slots == 0) {
             /* No bucket holds anything: jump straight to the earliest overflow key. */
             uint32_t h = c->head[c->nb];
-            if (h == CAL_NONE)
-                return; /* calendar empty */
+            if (h == CAL_NONE) return; /* calendar empty */
             double tmin = INFINITY;
             for (uint32_t i = h; i != CAL_NONE; i = c->e[i].next)
                 tmin = fmin(tmin, c->e[i].key);
-            if (!isfinite(tmin))
-                return; /* only never-happening events left */
+            if (!isfinite(tmin)) return; /* only never-happening events left */
             uint64_t b = bucket_of(c, tmin);
-            if (b > c->cur + 1)
-                c->cur = b - 1;
+            if (b > c->cur + 1) c->cur = b - 1;
             force = 1;
         }
         c->cur++;
@@ -278,8 +266,7 @@ static void refill(vg_cal *c)
 
 uint32_t vg_cal_top(vg_cal *c, double *t)
 {
-    if (c->n_heap == 0)
-        refill(c);
+    if (c->n_heap == 0) refill(c);
     if (c->n_heap == 0) {
         *t = INFINITY;
         return CAL_NONE;

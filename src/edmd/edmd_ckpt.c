@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Exact MD restarts: the engine's complete state (particles, calendar, clocks, counters, RNG) as checkpoint records. */
+/* Exact MD restarts: the engine's complete state (particles, calendar, clocks, counters, RNG) as
+ * checkpoint records. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,18 +30,30 @@ vg_status vg_edmd_save_to(const vg_edmd *s, vg_ckpt_writer *w)
     if (s->failed)
         return VG_FAIL(VG_ESTATE, "MD checkpoint: the simulation stopped after an error");
     const vg_edmd_config *c = &s->cfg;
-    const double cfgd[N_CFGD] = {c->nu, c->lx, c->ly, c->alpha, c->wall.v_b, c->wall.t_wall, c->t_init, c->tc};
+    const double cfgd[N_CFGD] = {c->nu,       c->lx,          c->ly,     c->alpha,
+                                 c->wall.v_b, c->wall.t_wall, c->t_init, c->tc};
     const double cfgd2[3] = {c->cell_size, c->collapse_dt, 0};
-    const uint64_t cfgu[N_CFGU] = {(uint64_t)c->n_particles, (uint64_t)c->wall.kind, c->collapse_count,
-                                   c->sync_events, (uint64_t)(c->reorder + 1), (uint64_t)c->debug, c->seed};
-    const uint64_t geom[N_GEOM] = {s->n, s->ncx, s->ncy, s->cal.nb, sizeof(edmd_particle), sizeof(edmd_cold),
+    const uint64_t cfgu[N_CFGU] = {(uint64_t)c->n_particles,
+                                   (uint64_t)c->wall.kind,
+                                   c->collapse_count,
+                                   c->sync_events,
+                                   (uint64_t)(c->reorder + 1),
+                                   (uint64_t)c->debug,
+                                   c->seed};
+    const uint64_t geom[N_GEOM] = {s->n,
+                                   s->ncx,
+                                   s->ncy,
+                                   s->cal.nb,
+                                   sizeof(edmd_particle),
+                                   sizeof(edmd_cold),
                                    sizeof(cal_entry)};
     const double clk[N_CLK] = {s->now, s->t_base, s->cal.w, s->cal.t0, s->view};
     const uint64_t cnt[N_CNT] = {s->next_sync, s->cal.cur, s->cal.n_heap, s->cal.n_in_slots};
     const vg_edmd_stats *t = &s->st;
-    const uint64_t stat[N_STAT] = {t->events, t->collisions, t->tc_collisions, t->wall_hits,
-                                   t->crossings, t->stale, t->drive.hits};
-    const double stad[N_STAD] = {t->dissipated, t->virial, t->drive.energy, t->drive.momentum, t->impulse_xl};
+    const uint64_t stat[N_STAT] = {t->events,    t->collisions, t->tc_collisions, t->wall_hits,
+                                   t->crossings, t->stale,      t->drive.hits};
+    const double stad[N_STAD] = {t->dissipated, t->virial, t->drive.energy, t->drive.momentum,
+                                 t->impulse_xl};
     vg_status rc;
     if ((rc = vg_ckpt_add_doubles(w, T_CFGD, cfgd, N_CFGD)) != VG_OK ||
         (rc = vg_ckpt_add_doubles(w, VG_CKPT_TAG('M', 'C', 'F', '2'), cfgd2, 3)) != VG_OK ||
@@ -52,10 +65,13 @@ vg_status vg_edmd_save_to(const vg_edmd *s, vg_ckpt_writer *w)
         (rc = vg_ckpt_add_doubles(w, T_STAD, stad, N_STAD)) != VG_OK ||
         (rc = vg_ckpt_add(w, T_PART, s->p, (size_t)s->n * sizeof *s->p)) != VG_OK ||
         (rc = vg_ckpt_add(w, T_COLD, s->c, (size_t)s->n * sizeof *s->c)) != VG_OK ||
-        (rc = vg_ckpt_add(w, T_HEAD, s->head, (size_t)s->ncx * s->ncy * sizeof *s->head)) != VG_OK ||
+        (rc = vg_ckpt_add(w, T_HEAD, s->head, (size_t)s->ncx * s->ncy * sizeof *s->head)) !=
+            VG_OK ||
         (rc = vg_ckpt_add(w, T_CENT, s->cal.e, (size_t)s->n * sizeof *s->cal.e)) != VG_OK ||
-        (rc = vg_ckpt_add(w, T_CHEP, s->cal.heap, ((size_t)s->cal.n_heap + 1) * sizeof *s->cal.heap)) != VG_OK ||
-        (rc = vg_ckpt_add(w, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) != VG_OK)
+        (rc = vg_ckpt_add(w, T_CHEP, s->cal.heap,
+                          ((size_t)s->cal.n_heap + 1) * sizeof *s->cal.heap)) != VG_OK ||
+        (rc = vg_ckpt_add(w, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) !=
+            VG_OK)
         return rc;
     return vg_ckpt_add_rngs(w, T_RNG, &s->rng_wall, 1);
 }
@@ -65,12 +81,12 @@ static vg_status get_exact(vg_ckpt_reader *r, uint32_t tag, void *dst, size_t si
     const void *data;
     size_t got;
     vg_status rc = vg_ckpt_find(r, tag, &data, &got);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     char name[5];
     vg_ckpt_tag_name(tag, name);
     if (got != size)
-        return VG_FAIL(VG_EFORMAT, "MD checkpoint: record %s has %zu bytes, expected %zu", name, got, size);
+        return VG_FAIL(VG_EFORMAT, "MD checkpoint: record %s has %zu bytes, expected %zu", name,
+                       got, size);
     memcpy(dst, data, size);
     return VG_OK;
 }
@@ -90,10 +106,11 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
         (rc = vg_ckpt_get_u64s(r, T_STAT, stat, N_STAT)) != VG_OK ||
         (rc = vg_ckpt_get_doubles(r, T_STAD, stad, N_STAD)) != VG_OK)
         return rc;
-    if (cfgu[1] > (uint64_t)VG_WALL_PERIODIC || cfgu[0] == 0 || cfgu[0] >= UINT32_MAX - 2 || cfgu[4] > 2 ||
-        cfgu[6] == 0 || cfgu[5] > 1)
+    if (cfgu[1] > (uint64_t)VG_WALL_PERIODIC || cfgu[0] == 0 || cfgu[0] >= UINT32_MAX - 2 ||
+        cfgu[4] > 2 || cfgu[6] == 0 || cfgu[5] > 1)
         return VG_FAIL(VG_EFORMAT, "MD checkpoint: invalid configuration record");
-    if (geom[4] != sizeof(edmd_particle) || geom[5] != sizeof(edmd_cold) || geom[6] != sizeof(cal_entry))
+    if (geom[4] != sizeof(edmd_particle) || geom[5] != sizeof(edmd_cold) ||
+        geom[6] != sizeof(cal_entry))
         return VG_FAIL(VG_EFORMAT, "MD checkpoint: record layout of another build");
     vg_edmd_config c = vg_edmd_config_default();
     c.nu = cfgd[0];
@@ -120,8 +137,9 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
     size_t rec_size = 0;
     if ((rc = vg_ckpt_find(r, T_PART, &rec, &rec_size)) != VG_OK) return rc;
     if (cfgu[0] != geom[0] || rec_size != geom[0] * sizeof(edmd_particle))
-        return VG_FAIL(VG_EFORMAT, "MD checkpoint: %llu disks configured, %llu saved, %zu bytes of "
-                                   "particle records",
+        return VG_FAIL(VG_EFORMAT,
+                       "MD checkpoint: %llu disks configured, %llu saved, %zu bytes of "
+                       "particle records",
                        (unsigned long long)cfgu[0], (unsigned long long)geom[0], rec_size);
     vg_edmd *s = NULL;
     if ((rc = vg_edmd_new(&c, &s)) != VG_OK)
@@ -157,15 +175,18 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
         (rc = get_exact(r, T_COLD, s->c, (size_t)s->n * sizeof *s->c)) != VG_OK ||
         (rc = get_exact(r, T_HEAD, s->head, (size_t)s->ncx * s->ncy * sizeof *s->head)) != VG_OK ||
         (rc = get_exact(r, T_CENT, s->cal.e, (size_t)s->n * sizeof *s->cal.e)) != VG_OK ||
-        (rc = get_exact(r, T_CHEP, s->cal.heap, ((size_t)s->cal.n_heap + 1) * sizeof *s->cal.heap)) != VG_OK ||
-        (rc = get_exact(r, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) != VG_OK ||
+        (rc = get_exact(r, T_CHEP, s->cal.heap,
+                        ((size_t)s->cal.n_heap + 1) * sizeof *s->cal.heap)) != VG_OK ||
+        (rc = get_exact(r, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) !=
+            VG_OK ||
         (rc = vg_ckpt_get_rngs(r, T_RNG, &s->rng_wall, 1)) != VG_OK) {
         vg_edmd_free(s);
         return rc == VG_EFORMAT ? rc : VG_FAIL(VG_EFORMAT, "MD checkpoint: %s", vg_errmsg());
     }
     if ((rc = vg_edmd_check(s)) != VG_OK) {
         vg_edmd_free(s);
-        return VG_FAIL(VG_EFORMAT, "MD checkpoint: restored state fails its checks: %s", vg_errmsg());
+        return VG_FAIL(VG_EFORMAT, "MD checkpoint: restored state fails its checks: %s",
+                       vg_errmsg());
     }
     *out = s;
     return VG_OK;
@@ -175,8 +196,7 @@ vg_status vg_edmd_save(const vg_edmd *s, const char *path)
 {
     vg_ckpt_writer *w = NULL;
     vg_status rc = vg_ckpt_writer_open(path, VG_CKPT_KIND_EDMD, &w);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     if ((rc = vg_edmd_save_to(s, w)) != VG_OK) {
         vg_ckpt_writer_abort(w);
         return rc;
@@ -189,8 +209,7 @@ vg_status vg_edmd_load(const char *path, vg_edmd **out)
     *out = NULL;
     vg_ckpt_reader *r = NULL;
     vg_status rc = vg_ckpt_reader_open(path, VG_CKPT_KIND_EDMD, &r);
-    if (rc)
-        return rc;
+    if (rc) return rc;
     rc = vg_edmd_load_from(r, out);
     vg_ckpt_reader_free(r);
     return rc;

@@ -27,27 +27,27 @@ typedef struct cal_node {
 
 /* Per-id record, one cache access per id: key, where it is, list links. */
 typedef struct cal_entry {
-    double key;        /* key */
-    uint32_t loc;      /* heap position, CAL_IN_LIST or CAL_NONE */
-    uint32_t next;     /* bucket list links */
+    double key;    /* key */
+    uint32_t loc;  /* heap position, CAL_IN_LIST or CAL_NONE */
+    uint32_t next; /* bucket list links */
     uint32_t prev;
-    uint32_t bucket;   /* bucket index of a listed id (nb = overflow) */
+    uint32_t bucket; /* bucket index of a listed id (nb = overflow) */
 } cal_entry;
 
 typedef struct vg_cal {
-    uint32_t n;        /* number of ids */
-    cal_entry *e;      /* per id */
-    cal_node *heap;    /* binary heap of the current window */
+    uint32_t n;     /* number of ids */
+    cal_entry *e;   /* per id */
+    cal_node *heap; /* binary heap of the current window */
     uint32_t n_heap;
-    uint32_t *head;    /* nb + 1 list heads (last one = overflow) */
-    uint32_t nb;       /* number of buckets (>= 1) */
+    uint32_t *head;      /* nb + 1 list heads (last one = overflow) */
+    uint32_t nb;         /* number of buckets (>= 1) */
     uint32_t n_in_slots; /* ids in the nb bucket lists (overflow not counted) */
-    double w;          /* bucket width */
-    double t0;         /* time origin of bucket 0 */
-    uint64_t cur;      /* absolute index of the current bucket: keys with index <= cur are in the heap */
+    double w;            /* bucket width */
+    double t0;           /* time origin of bucket 0 */
+    uint64_t cur; /* absolute index of the current bucket: keys with index <= cur are in the heap */
 } vg_cal;
 
-#define CAL_NONE UINT32_MAX
+#define CAL_NONE    UINT32_MAX
 #define CAL_IN_LIST (UINT32_MAX - 1)
 
 /* Allocates for n ids with nb buckets; all ids start absent. VG_ENOMEM. */
@@ -74,8 +74,14 @@ vg_status vg_cal_check(const vg_cal *c);
  * ------------------------------------------------------------------------------------------- */
 enum {
     EV_NONE = 0,
-    EV_CROSS_XM, EV_CROSS_XP, EV_CROSS_YM, EV_CROSS_YP, /* cell crossings (periodic wrap included) */
-    EV_WALL_X0, EV_WALL_XL, EV_WALL_Y0, EV_WALL_YL      /* wall contacts at sigma/2 from a wall */
+    EV_CROSS_XM,
+    EV_CROSS_XP,
+    EV_CROSS_YM,
+    EV_CROSS_YP, /* cell crossings (periodic wrap included) */
+    EV_WALL_X0,
+    EV_WALL_XL,
+    EV_WALL_Y0,
+    EV_WALL_YL /* wall contacts at sigma/2 from a wall */
 };
 
 typedef struct edmd_particle {
@@ -90,34 +96,34 @@ typedef struct edmd_particle {
 _Static_assert(sizeof(edmd_particle) == 64, "hot particle record is one cache line");
 
 typedef struct edmd_cold {
-    double t_cand;          /* candidate collision time (INFINITY if none) */
-    double t_own;           /* crossing or wall time */
-    double t_last;          /* time of the last pair collision (TC model, collapse watch) */
-    uint32_t cand;          /* candidate partner */
-    uint32_t cand_count;    /* partner's counter when predicted */
+    double t_cand;       /* candidate collision time (INFINITY if none) */
+    double t_own;        /* crossing or wall time */
+    double t_last;       /* time of the last pair collision (TC model, collapse watch) */
+    uint32_t cand;       /* candidate partner */
+    uint32_t cand_count; /* partner's counter when predicted */
 } edmd_cold;
 
 /* The simulation (src/edmd/edmd.c; edmd_ckpt.c saves and restores it). */
 struct vg_edmd {
     vg_edmd_config cfg;
     uint32_t n;
-    edmd_particle *p;      /* hot records (64-byte aligned) */
-    edmd_cold *c;          /* event records */
-    uint32_t *head;        /* first particle of each cell */
-    uint32_t ncx, ncy;     /* cells along x and y */
-    double cwx, cwy;       /* cell sides */
+    edmd_particle *p;  /* hot records (64-byte aligned) */
+    edmd_cold *c;      /* event records */
+    uint32_t *head;    /* first particle of each cell */
+    uint32_t ncx, ncy; /* cells along x and y */
+    double cwx, cwy;   /* cell sides */
     double lx, ly;
     double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
     int periodic;
-    int reorder;           /* renumber in cell order at each sync */
+    int reorder; /* renumber in cell order at each sync */
     vg_cal cal;
-    double now;            /* dynamics clock: time of the last event (local; absolute = t_base + now) */
-    double view;           /* time that state queries report (>= now; set by run_until) */
+    double now;  /* dynamics clock: time of the last event (local; absolute = t_base + now) */
+    double view; /* time that state queries report (>= now; set by run_until) */
     double t_base;
     uint64_t next_sync;
-    vg_rng rng_wall;       /* thermal wall draws (stream 1) */
+    vg_rng rng_wall; /* thermal wall draws (stream 1) */
     vg_edmd_stats st;
-    vg_status failed;      /* sticky error after collapse or overlap */
+    vg_status failed; /* sticky error after collapse or overlap */
 };
 
 #endif

@@ -18,8 +18,7 @@ struct vg_afile {
 vg_status vg_io_join(char *buf, size_t cap, const char *dir, const char *name)
 {
     int n = snprintf(buf, cap, "%s/%s", dir, name);
-    if (n < 0 || (size_t)n >= cap)
-        return VG_FAIL(VG_EINVAL, "path '%s/%s' is too long", dir, name);
+    if (n < 0 || (size_t)n >= cap) return VG_FAIL(VG_EINVAL, "path '%s/%s' is too long", dir, name);
     return VG_OK;
 }
 
@@ -27,8 +26,7 @@ vg_status vg_afile_open(const char *path, vg_afile **out)
 {
     *out = NULL;
     vg_afile *f = calloc(1, sizeof *f);
-    if (!f)
-        return VG_FAIL(VG_ENOMEM, "allocating a file handle");
+    if (!f) return VG_FAIL(VG_ENOMEM, "allocating a file handle");
     size_t len = strlen(path);
     f->path = malloc(len + 1);
     f->tmp = malloc(len + 32);
@@ -67,13 +65,10 @@ static void afile_release(vg_afile *f)
 vg_status vg_afile_commit(vg_afile *f)
 {
     int bad = ferror(f->fp);
-    if (fflush(f->fp) != 0)
-        bad = 1;
-    if (!bad && fsync(fileno(f->fp)) != 0)
-        bad = 1;
+    if (fflush(f->fp) != 0) bad = 1;
+    if (!bad && fsync(fileno(f->fp)) != 0) bad = 1;
     int e = errno;
-    if (fclose(f->fp) != 0)
-        bad = 1;
+    if (fclose(f->fp) != 0) bad = 1;
     if (bad) {
         remove(f->tmp);
         vg_status rc = VG_FAIL(VG_EIO, "writing '%s' failed: %s", f->path, strerror(e ? e : EIO));
@@ -93,8 +88,7 @@ vg_status vg_afile_commit(vg_afile *f)
 
 void vg_afile_abort(vg_afile *f)
 {
-    if (!f)
-        return;
+    if (!f) return;
     fclose(f->fp);
     remove(f->tmp);
     afile_release(f);
@@ -109,11 +103,9 @@ int vg_io_exists(const char *path)
 vg_status vg_io_mkdir_p(const char *dir)
 {
     size_t len = strlen(dir);
-    if (len == 0)
-        return VG_FAIL(VG_EINVAL, "empty directory name");
+    if (len == 0) return VG_FAIL(VG_EINVAL, "empty directory name");
     char *buf = malloc(len + 1);
-    if (!buf)
-        return VG_FAIL(VG_ENOMEM, "allocating a path");
+    if (!buf) return VG_FAIL(VG_ENOMEM, "allocating a path");
     memcpy(buf, dir, len + 1);
     for (size_t i = 1; i <= len; ++i) {
         if (buf[i] == '/' || buf[i] == '\0') {
@@ -121,7 +113,8 @@ vg_status vg_io_mkdir_p(const char *dir)
             buf[i] = '\0';
             if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
                 int e = errno;
-                vg_status rc = VG_FAIL(VG_EIO, "cannot create directory '%s': %s", buf, strerror(e));
+                vg_status rc =
+                    VG_FAIL(VG_EIO, "cannot create directory '%s': %s", buf, strerror(e));
                 free(buf);
                 return rc;
             }
@@ -138,13 +131,11 @@ vg_status vg_io_mkdir_p(const char *dir)
 vg_status vg_io_check_writable(const char *dir)
 {
     vg_status rc = vg_io_mkdir_p(dir);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     char probe[4096];
     char name[64];
     snprintf(name, sizeof name, ".vibrogas-probe.%ld", (long)getpid());
-    if ((rc = vg_io_join(probe, sizeof probe, dir, name)) != VG_OK)
-        return rc;
+    if ((rc = vg_io_join(probe, sizeof probe, dir, name)) != VG_OK) return rc;
     FILE *fp = fopen(probe, "wb");
     if (!fp) {
         int e = errno;

@@ -17,12 +17,10 @@ static void indent(vg_json *j)
 /* Comma, newline, indentation and key for the next item at the current depth. */
 static void item(vg_json *j, const char *key)
 {
-    if (j->n_items[j->depth]++ > 0)
-        fputc(',', j->fp);
+    if (j->n_items[j->depth]++ > 0) fputc(',', j->fp);
     fputc('\n', j->fp);
     indent(j);
-    if (key)
-        fprintf(j->fp, "\"%s\": ", key);
+    if (key) fprintf(j->fp, "\"%s\": ", key);
 }
 
 static void put_string(FILE *fp, const char *s)
@@ -73,8 +71,7 @@ static void open_nested(vg_json *j, const char *key, char open, char close)
 {
     item(j, key);
     fputc(open, j->fp);
-    if (j->depth + 1 < VG_JSON_MAX_DEPTH)
-        j->depth++;
+    if (j->depth + 1 < VG_JSON_MAX_DEPTH) j->depth++;
     j->n_items[j->depth] = 0;
     j->closer[j->depth] = close;
 }
@@ -91,8 +88,7 @@ void vg_json_array(vg_json *j, const char *key)
 
 void vg_json_close(vg_json *j)
 {
-    if (j->depth == 0)
-        return;
+    if (j->depth == 0) return;
     int had = j->n_items[j->depth];
     char c = j->closer[j->depth];
     j->depth--;
@@ -148,16 +144,14 @@ void vg_json_provenance(vg_json *j, int argc, char *const *argv)
     char stamp[32] = "";
     time_t now = time(NULL);
     struct tm tmv;
-    if (gmtime_r(&now, &tmv))
-        strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &tmv);
+    if (gmtime_r(&now, &tmv)) strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &tmv);
     vg_json_str(j, "created_utc", stamp);
     char line[4096];
     size_t used = 0;
     line[0] = '\0';
     for (int i = 0; i < argc && used + 1 < sizeof line; ++i) {
         int n = snprintf(line + used, sizeof line - used, "%s%s", i ? " " : "", argv[i]);
-        if (n < 0)
-            break;
+        if (n < 0) break;
         used += (size_t)n;
     }
     vg_json_str(j, "command_line", line);

@@ -60,14 +60,14 @@ uint64_t vg_rng_entropy_seed(void)
     uint64_t s = 0;
     FILE *fp = fopen("/dev/urandom", "rb");
     if (fp) {
-        if (fread(&s, sizeof s, 1, fp) != 1)
-            s = 0;
+        if (fread(&s, sizeof s, 1, fp) != 1) s = 0;
         fclose(fp);
     }
     if (s == 0) {
         struct timespec ts;
         clock_gettime(CLOCK_REALTIME, &ts);
-        s = ((uint64_t)ts.tv_sec * 1000000007ull) ^ (uint64_t)ts.tv_nsec ^ ((uint64_t)getpid() << 32);
+        s = ((uint64_t)ts.tv_sec * 1000000007ull) ^ (uint64_t)ts.tv_nsec ^
+            ((uint64_t)getpid() << 32);
     }
     return s ? s : 1;
 }

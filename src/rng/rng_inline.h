@@ -31,8 +31,7 @@ static inline void vg_rng_refill_(vg_rng *r)
 
 static inline uint32_t vg_rng_u32_i(vg_rng *r)
 {
-    if (r->used >= 4)
-        vg_rng_refill_(r);
+    if (r->used >= 4) vg_rng_refill_(r);
     return r->buf[r->used++];
 }
 

@@ -32,8 +32,7 @@ vg_status vg_sample_new(const vg_sample_config *cfg, vg_sample **out)
     if (!(cfg->margin >= 0 && 2 * cfg->margin < fmin(cfg->lx, cfg->ly)))
         return VG_FAIL(VG_EINVAL, "wall margin %g, need 0 <= margin < min(lx, ly)/2", cfg->margin);
     vg_sample *s = calloc(1, sizeof *s);
-    if (!s)
-        return VG_FAIL(VG_ENOMEM, "allocating a sampler");
+    if (!s) return VG_FAIL(VG_ENOMEM, "allocating a sampler");
     s->cfg = *cfg;
     s->nb = cfg->mx * cfg->my;
     s->sum = calloc(S_NSUM * s->nb, sizeof *s->sum);
@@ -50,8 +49,7 @@ vg_status vg_sample_new(const vg_sample_config *cfg, vg_sample **out)
 
 void vg_sample_free(vg_sample *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->sum);
     free(s);
 }
@@ -70,8 +68,7 @@ const vg_sample_config *vg_sample_config_get(const vg_sample *s)
 static size_t bin_index(double v, double inv, size_t m)
 {
     double f = v * inv;
-    if (!(f > 0.0))
-        return 0; /* also NaN */
+    if (!(f > 0.0)) return 0; /* also NaN */
     size_t i = (size_t)f;
     return i < m ? i : m - 1;
 }
@@ -107,8 +104,7 @@ static double reachable(size_t i, double h, double margin, double L)
 
 vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
 {
-    if (s->snapshots == 0)
-        return VG_FAIL(VG_ESTATE, "no snapshot sampled yet");
+    if (s->snapshots == 0) return VG_FAIL(VG_ESTATE, "no snapshot sampled yet");
     const size_t nb = s->nb;
     const double *c = s->sum + S_COUNT * nb, *sx = s->sum + S_VX * nb, *sy = s->sum + S_VY * nb;
     const double *sxx = s->sum + S_VXX * nb, *syy = s->sum + S_VYY * nb;
@@ -136,16 +132,11 @@ vg_status vg_sample_fields(const vg_sample *s, const vg_fields *f)
             else
                 f->n[b] = total > 0 ? c[b] * (double)nb / total : 0.0;
         }
-        if (f->ux)
-            f->ux[b] = ux;
-        if (f->uy)
-            f->uy[b] = uy;
-        if (f->Tx)
-            f->Tx[b] = tx;
-        if (f->Ty)
-            f->Ty[b] = ty;
-        if (f->T)
-            f->T[b] = 0.5 * (tx + ty);
+        if (f->ux) f->ux[b] = ux;
+        if (f->uy) f->uy[b] = uy;
+        if (f->Tx) f->Tx[b] = tx;
+        if (f->Ty) f->Ty[b] = ty;
+        if (f->T) f->T[b] = 0.5 * (tx + ty);
     }
     return VG_OK;
 }
@@ -160,8 +151,7 @@ vg_status vg_sample_write_csv(const vg_sample *s, const char *path, double lengt
 {
     const size_t nb = s->nb, mx = s->cfg.mx;
     double *buf = malloc(6 * nb * sizeof *buf);
-    if (!buf)
-        return VG_FAIL(VG_ENOMEM, "allocating field buffers");
+    if (!buf) return VG_FAIL(VG_ENOMEM, "allocating field buffers");
     vg_fields f = {buf, buf + nb, buf + 2 * nb, buf + 3 * nb, buf + 4 * nb, buf + 5 * nb};
     vg_status rc = vg_sample_fields(s, &f);
     if (rc != VG_OK) {
@@ -219,8 +209,7 @@ vg_status vg_series_new(vg_series **out)
 
 void vg_series_free(vg_series *s)
 {
-    if (!s)
-        return;
+    if (!s) return;
     free(s->rows);
     free(s);
 }
@@ -230,8 +219,7 @@ vg_status vg_series_append(vg_series *s, const vg_series_row *row)
     if (s->n_rows == s->cap_rows) {
         size_t cap = s->cap_rows ? 2 * s->cap_rows : 256;
         vg_series_row *r = realloc(s->rows, cap * sizeof *r);
-        if (!r)
-            return VG_FAIL(VG_ENOMEM, "growing a time series to %zu rows", cap);
+        if (!r) return VG_FAIL(VG_ENOMEM, "growing a time series to %zu rows", cap);
         s->rows = r;
         s->cap_rows = cap;
     }
@@ -258,8 +246,7 @@ vg_status vg_series_write_csv(const vg_series *s, const char *path)
 {
     vg_afile *af = NULL;
     vg_status rc = vg_afile_open(path, &af);
-    if (rc != VG_OK)
-        return rc;
+    if (rc != VG_OK) return rc;
     FILE *fp = vg_afile_stream(af);
     fputs("t,kinetic_energy,wall_power,dissipation,collisions\n", fp);
     for (size_t i = 0; i < s->n_rows; ++i) {
