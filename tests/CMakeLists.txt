@@ -35,6 +35,11 @@ vg_add_test(test_checkpoint LABELS unit restart)
 vg_add_test(test_refstate LABELS unit)
 vg_add_test(test_config LABELS unit cli SOURCES ../src/cli/opts.c ../src/cli/config.c ../src/cli/outdir.c ../src/cli/signals.c ../src/cli/runctl.c)
 vg_add_test(test_dsmc LABELS unit invariant threads TIMEOUT 60)
+# The same with OpenMP allowed one thread: each thread then runs several ranges of the
+# DSMC step in turn, a path the default run (as many threads as ranges) does not take.
+add_test(NAME test_dsmc_one_thread COMMAND test_dsmc)
+set_tests_properties(test_dsmc_one_thread PROPERTIES LABELS "unit;threads" TIMEOUT 60
+  ENVIRONMENT "OMP_THREAD_LIMIT=1")
 vg_add_test(test_cli_theory LABELS cli)
 vg_add_test(test_sweep_dc LABELS unit)
 vg_add_test(test_stability LABELS unit)
