@@ -11,6 +11,19 @@
 #include "../rng/rng_inline.h"
 #include "dsmc_impl.h"
 
+/*
+ * The two per-range passes are kept out of the OpenMP region's body: inlined, the region is
+ * one function with the live values of both, and GCC then reloaded the array pointers of the
+ * scatter loop from the stack on every particle (641 stack accesses in the region against
+ * 86 + 142 in the two functions). Out of line: 8 % more particle-steps per second on one
+ * thread at N = 1e4 (alternated runs, docs/validation-dsmc.md).
+ */
+#if defined(__GNUC__)
+#define VG_NOINLINE __attribute__((noinline))
+#else
+#define VG_NOINLINE
+#endif
+
 /* Monotonic wall time in seconds, for the load balance only (never for results). */
 static inline double clock_now(void)
 {
@@ -250,7 +263,7 @@ static inline void file_particle(range_ctx *rc, uint32_t *restrict cell, uint32_
 
 /* Collisions in the cells of block b, then streaming of their particles; files each particle
  * under its new cell (file_particle). */
-static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
+VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
 {
     uint32_t ne = rc->ne;
     block_acc acc;
@@ -407,7 +420,7 @@ static inline void put_emig(const step_view *w, const vg_dsmc_emig *e, uint32_t 
  * cost as much as the whole scatter at N = 1e4. Returns the end of v's particles in order
  * k + 1 (start2[clo + span]).
  */
-static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
+VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
 {
     const size_t nc = s->nc, nv = (size_t)s->n_threads;
     uint32_t clo, span;
