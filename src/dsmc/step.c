@@ -12,11 +12,12 @@
 #include "dsmc_impl.h"
 
 /*
- * The two per-range passes are kept out of the OpenMP region's body: inlined, the region is
- * one function with the live values of both, and GCC then reloaded the array pointers of the
- * scatter loop from the stack on every particle (641 stack accesses in the region against
- * 86 + 142 in the two functions). Out of line: 8 % more particle-steps per second on one
- * thread at N = 1e4 (alternated runs, docs/validation-dsmc.md).
+ * The per-range passes and the streaming loop are kept out of the OpenMP region's body:
+ * inlined, the region is one function with the live values of all of them, and GCC then
+ * reloaded the array pointers of the scatter loop from the stack on every particle (641
+ * stack accesses in the region; 91 + 86 + 21 + 115 now in the region, sort_range,
+ * block_collide_move and stream_cell). Out of line: 8-11 % more particle-steps per second
+ * at N = 1e4 on one and two threads (alternated runs, docs/validation-dsmc.md).
  */
 #if defined(__GNUC__)
 #define VG_NOINLINE __attribute__((noinline))
@@ -241,43 +242,30 @@ typedef struct range_ctx {
 } range_ctx;
 
 /* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
- * the range's count of that cell, an emigrant is copied to the range's list. */
-static inline void file_particle(range_ctx *rc, uint32_t *restrict cell, uint32_t *restrict rank,
-                                 size_t i, uint32_t cn, double xn, double yn, double vx, double vy,
-                                 uint32_t *ne)
+ * the range's count of that cell (h), an emigrant is appended to the range's list (emig,
+ * ne records so far). Returns the new list length. */
+static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict rank,
+                                     uint32_t *restrict h, vg_dsmc_emig *restrict emig, uint32_t ne,
+                                     uint32_t clo, uint32_t span, size_t i, uint32_t cn, double xn,
+                                     double yn, double vx, double vy)
 {
-    if (cn - rc->clo < rc->span) {
+    if (cn - clo < span) {
         cell[i] = cn;
-        rank[i] = rc->h[cn]++;
-    } else {
-        cell[i] = UINT32_MAX; /* skipped by the owner's scatter */
-        vg_dsmc_emig *e = rc->emig + (*ne)++;
-        e->x = xn;
-        e->y = yn;
-        e->vx = vx;
-        e->vy = vy;
-        e->cell = cn;
-        e->pad = 0;
+        rank[i] = h[cn]++;
+        return ne;
     }
+    cell[i] = UINT32_MAX; /* skipped by the owner's scatter */
+    vg_dsmc_emig *e = emig + ne;
+    e->x = xn;
+    e->y = yn;
+    e->vx = vx;
+    e->vy = vy;
+    e->cell = cn;
+    e->pad = 0;
+    return ne + 1;
 }
 
-/* Collisions in the cells of block b, then streaming of their particles; files each particle
- * under its new cell (file_particle). */
-VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
-{
-    uint32_t ne = rc->ne;
-    block_acc acc;
-    memset(&acc, 0, sizeof acc);
-    const size_t c0 = b * VG_DSMC_BLOCK;
-    const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
-    const uint32_t *start = w->start;
-    const size_t chi = (size_t)rc->clo + rc->span;
-    /* No restrict here: move_walls and collide_cell reach the same arrays through w. */
-    double *X = w->x, *Y = w->y;
-    const double *VX = w->vx, *VY = w->vy;
-    uint32_t *cell = w->cell, *rank = w->rank;
-    const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
-    const size_t ncx = s->ncx, ncy = s->ncy;
+/* The cell of a position inside the box. */
 #define CELL_OF(px, py)                                                                            \
     do {                                                                                           \
         /* signed conversion: one instruction (unsigned needs a branchy sequence on x86-64) */     \
@@ -286,37 +274,67 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
         iy_ = iy_ < ncy ? iy_ : ncy - 1;                                                           \
         cn = (uint32_t)(iy_ * ncx + ix_);                                                          \
     } while (0)
+
+/*
+ * Streams the particles [p0, p1) of one cell (just collided) and files each under its new
+ * cell. A function of its own, with the range's state in locals, so that the loop keeps
+ * its pointers and constants in registers (see VG_NOINLINE).
+ */
+VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_ctx *rc, size_t p0,
+                                    size_t p1, block_acc *acc)
+{
+    /* No restrict on the particle arrays: move_walls reaches them through w. */
+    double *X = w->x, *Y = w->y;
+    const double *VX = w->vx, *VY = w->vy;
+    uint32_t *restrict cell = w->cell, *restrict rank = w->rank, *restrict h = rc->h;
+    vg_dsmc_emig *restrict emig = rc->emig;
+    const uint32_t clo = rc->clo, span = rc->span;
+    uint32_t ne = rc->ne;
+    const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
+    const size_t ncx = s->ncx, ncy = s->ncy;
+    if (s->periodic) {
+        for (size_t i = p0; i < p1; ++i) {
+            double xn = wrap(X[i] + VX[i] * dt, lx), yn = wrap(Y[i] + VY[i] * dt, ly);
+            uint32_t cn;
+            X[i] = xn;
+            Y[i] = yn;
+            CELL_OF(xn, yn);
+            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i]);
+        }
+    } else {
+        for (size_t i = p0; i < p1; ++i) {
+            double xn = X[i] + VX[i] * dt, yn = Y[i] + VY[i] * dt;
+            uint32_t cn;
+            if (xn >= 0.0 && xn <= lx && yn >= 0.0 && yn <= ly) {
+                X[i] = xn;
+                Y[i] = yn;
+            } else {
+                move_walls(s, w, i, acc);
+                xn = X[i];
+                yn = Y[i];
+            }
+            CELL_OF(xn, yn);
+            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i]);
+        }
+    }
+    rc->ne = ne;
+}
+#undef CELL_OF
+
+/* Collisions in the cells of block b, then streaming of their particles (stream_cell). */
+VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
+{
+    block_acc acc;
+    memset(&acc, 0, sizeof acc);
+    const size_t c0 = b * VG_DSMC_BLOCK;
+    const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
+    const uint32_t *start = w->start;
+    const size_t chi = (size_t)rc->clo + rc->span;
     for (size_t c = c0; c < c1; ++c) {
         const size_t p0 = start[c], p1 = c + 1 < chi ? start[c + 1] : rc->end;
         collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), &acc);
-        if (s->periodic) {
-            for (size_t i = p0; i < p1; ++i) {
-                double xn = wrap(X[i] + VX[i] * dt, lx), yn = wrap(Y[i] + VY[i] * dt, ly);
-                uint32_t cn;
-                X[i] = xn;
-                Y[i] = yn;
-                CELL_OF(xn, yn);
-                file_particle(rc, cell, rank, i, cn, xn, yn, VX[i], VY[i], &ne);
-            }
-        } else {
-            for (size_t i = p0; i < p1; ++i) {
-                double xn = X[i] + VX[i] * dt, yn = Y[i] + VY[i] * dt;
-                uint32_t cn;
-                if (xn >= 0.0 && xn <= lx && yn >= 0.0 && yn <= ly) {
-                    X[i] = xn;
-                    Y[i] = yn;
-                } else {
-                    move_walls(s, w, i, &acc);
-                    xn = X[i];
-                    yn = Y[i];
-                }
-                CELL_OF(xn, yn);
-                file_particle(rc, cell, rank, i, cn, xn, yn, VX[i], VY[i], &ne);
-            }
-        }
+        stream_cell(s, w, rc, p0, p1, &acc);
     }
-#undef CELL_OF
-    rc->ne = ne;
     s->blk_diss[w->blk + b] = acc.diss;
     s->blk_coll[w->blk + b] = acc.coll;
     s->blk_cand[w->blk + b] = acc.cand;
