@@ -92,5 +92,19 @@ int main(void)
     vg_test(js && strstr(js, "\"xi_x\": 1.0149999999999999") != NULL,
             "xi_x* = 1.015 round trip through L_x = xi/sqrt(a)");
     free(js);
+
+    /* A row interval longer than the run gives the rows at t = 0 and at the end only (it
+     * once overflowed the conversion to steps and wrote a row every step). */
+    snprintf(args, sizeof args,
+             "--alpha 0.9 --lx 3 --ly 3 --particles 500 --steps 30 --series-every 1e300 --quiet "
+             "-o '%s' --force",
+             d2);
+    vg_test_int(run(args, out, sizeof out), 0, "--series-every 1e300 accepted");
+    ts = slurp(d2, "timeseries.csv", &len);
+    lines = 0;
+    for (size_t i = 0; ts && i < len; ++i)
+        lines += ts[i] == '\n';
+    vg_test_int((long long)lines, 3, "--series-every 1e300: header, t = 0 and the last step");
+    free(ts);
     return vg_test_summary("test_dsmc_cli");
 }

@@ -501,8 +501,12 @@ int cmd_dsmc(int argc, char **argv)
     if (!opts[O_SEVERY].seen) sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
     if (sample_every < 1) sample_every = 1;
     if (!opts[O_SERIES].seen) series_every = t_run / 200.0;
-    uint64_t series_steps = (uint64_t)floor(series_every / in.dt + 0.5);
-    if (series_steps < 1) series_steps = 1;
+    /* An interval longer than any run (2^32 steps) gives only the last row; the clamp also
+     * keeps the conversion defined for a huge --series-every. */
+    const double q_series = floor(series_every / in.dt + 0.5);
+    uint64_t series_steps = q_series < 1.0            ? 1
+                            : q_series > 4294967296.0 ? (uint64_t)1 << 32
+                                                      : (uint64_t)q_series;
     series_every = (double)series_steps * in.dt;
 
     vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0, 0.0}; /* point particles: no margin */
