@@ -48,6 +48,11 @@ int main(void)
                 "--time with --steps is a usage error");
     vg_test_int(run("--alpha 1 --xi 1 --delta 1 -o x", out, sizeof out), 2,
                 "--xi at alpha = 1 is a usage error");
+    vg_test_int(run("--alpha 0.9 --lx 4 --ly 2 --time 1e12 -o x", out, sizeof out), 2,
+                "a run of more than 2^32 - 1 steps is a usage error");
+    vg_test(strstr(out, "at most 2^32 - 1 are possible") != NULL && strchr(out, '\n') &&
+                strchr(out, '\n')[1] == '\0',
+            "one-line error for too many steps: %s", out);
 
     /* vg_test_tmpdir returns a static buffer: copy each path before the next call. */
     char d1c[1024], d2[1024];

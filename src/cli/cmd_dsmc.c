@@ -485,7 +485,14 @@ int cmd_dsmc(int argc, char **argv)
     }
     vg_dsmc_info in = vg_dsmc_info_get(sim);
     if (opts[O_STEPS].seen) t_run = (double)steps * in.dt;
-    uint64_t n_steps = (uint64_t)floor(t_run / in.dt + 0.5);
+    const double q_steps = floor(t_run / in.dt + 0.5);
+    if (!(q_steps <= 4294967295.0)) {
+        cli_error("the run needs %.4g steps of dt = %g; at most 2^32 - 1 are possible", q_steps,
+                  in.dt);
+        vg_dsmc_free(sim);
+        return VG_EXIT_USAGE;
+    }
+    uint64_t n_steps = (uint64_t)q_steps;
     if (n_steps < 1) n_steps = 1;
     t_run = (double)n_steps * in.dt;
     if (transient < 0) transient = 0.25 * t_run;
