@@ -3,7 +3,7 @@
 # turn, REPEAT rounds, and prints for each the median of the 4th CSV field (the rate of
 # bench_dsmc / bench_edmd) and its ratio to the first command's median. Rounds alternate,
 # so a slow phase of the machine hits every command alike.
-# Usage: REPEAT=10 bench/sets/alternate.sh "cmd A" "cmd B" ...
+# Usage: REPEAT=10 bench/alternate.sh "cmd A" "cmd B" ...
 set -euo pipefail
 REPEAT=${REPEAT:-10}
 if [[ $# -lt 1 ]]; then
