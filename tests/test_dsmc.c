@@ -5,6 +5,10 @@
 #include <string.h>
 
 #include "dsmc/dsmc_impl.h"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "vg_test.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/refstate.h"
@@ -255,6 +259,46 @@ done:
         vg_dsmc_free(sim[k]);
 }
 
+/* The automatic thread count: one thread below 5000 particles, OpenMP's default (capped
+ * at one per 5000) above, and one thread when called inside a parallel region whose nested
+ * regions get one thread (the sweep), where several ranges would run in turn for nothing. */
+static void test_auto_threads(void)
+{
+#ifdef _OPENMP
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.wall.kind = VG_WALL_PERIODIC;
+    cfg.lx = cfg.ly = 6.0;
+    cfg.seed = 5;
+    cfg.n_particles = 4999;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "auto threads, N = 4999");
+    if (sim) vg_test_int(vg_dsmc_info_get(sim).n_threads, 1, "N = 4999: one thread");
+    vg_dsmc_free(sim);
+    cfg.n_particles = 20000;
+    int want = omp_get_max_threads() < 5 ? omp_get_max_threads() : 5;
+    if (want > omp_get_thread_limit()) want = omp_get_thread_limit();
+    sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "auto threads, N = 20000");
+    if (sim)
+        vg_test_int(vg_dsmc_info_get(sim).n_threads, want,
+                    "N = 20000: min(OpenMP's %d, limit %d, 5)", omp_get_max_threads(),
+                    omp_get_thread_limit());
+    vg_dsmc_free(sim);
+    omp_set_max_active_levels(1);
+    int inner = -1;
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp single
+        {
+            vg_dsmc *si = NULL;
+            if (vg_dsmc_new(&cfg, &si) == VG_OK) inner = vg_dsmc_info_get(si).n_threads;
+            vg_dsmc_free(si);
+        }
+    }
+    vg_test_int(inner, 1, "N = 20000 inside a parallel region without nesting: one thread");
+#endif
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -266,5 +310,6 @@ int main(void)
     test_threads(VG_WALL_SAWTOOTH);
     test_threads(VG_WALL_THERMAL);
     test_threads(VG_WALL_PERIODIC);
+    test_auto_threads();
     return vg_test_summary("test_dsmc");
 }

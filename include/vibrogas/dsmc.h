@@ -55,9 +55,10 @@ typedef struct vg_dsmc_config {
                               state otherwise (its density-weighted mean temperature). Default 0. */
     uint64_t seed;       /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
                               Default: 0. */
-    int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default, at most one
-                              thread per 20000 particles. Results do not depend on it.
-                              Default: 0. */
+    int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
+                              limit), at most one thread per 5000 particles, one inside a
+                              parallel region whose nested regions get one thread. Results do
+                              not depend on it. Default: 0. */
 } vg_dsmc_config;
 
 /** The defaults documented above. */

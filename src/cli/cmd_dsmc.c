@@ -357,7 +357,7 @@ int cmd_dsmc(int argc, char **argv)
         {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
          0, 0, NULL, 0},
         {"threads", 'j', CLI_SIZE, &threads, "T",
-         "OpenMP threads (default: OpenMP's, at most 1 per 20000 particles); results do not "
+         "OpenMP threads (default: OpenMP's, at most 1 per 5000 particles); results do not "
          "depend on it",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 0.0, 1024.0, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,

@@ -198,13 +198,18 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out)
     info.fn_sigma = cfg->lx * cfg->ly / ((double)info.n_particles * 2.0 * sqrt(2.0));
     info.seed = cfg->seed ? cfg->seed : vg_rng_entropy_seed();
 #ifdef _OPENMP
-    /* Automatic: OpenMP's default, but no more than one thread per 20000 particles (smaller
-     * ranges spend more time in barriers than they gain). */
+    /* Automatic: OpenMP's default, but no more than one thread per 5000 particles (two
+     * threads gave 1.54x at N = 5000 and only 1.18x at N = 2000, docs/validation-dsmc.md),
+     * and one thread where a parallel region here would get one thread anyway (inside an
+     * enclosing region with nesting off, as in the sweep, which runs its cases in
+     * parallel, or under OMP_THREAD_LIMIT): two ranges run in turn by one thread cost 4.4 %
+     * against one range. */
     if (cfg->n_threads > 0) {
         info.n_threads = cfg->n_threads;
     } else {
-        size_t cap = 1 + info.n_particles / 20000;
-        int m = omp_get_max_threads();
+        size_t cap = 1 + info.n_particles / 5000;
+        int m = omp_get_active_level() >= omp_get_max_active_levels() ? 1 : omp_get_max_threads();
+        if (m > omp_get_thread_limit()) m = omp_get_thread_limit();
         info.n_threads = (size_t)m < cap ? m : (int)cap;
         if (info.n_threads > 1024) info.n_threads = 1024;
     }
