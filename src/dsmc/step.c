@@ -352,10 +352,10 @@ static inline uint32_t range_first(const vg_dsmc *s, const uint32_t *start, int 
 /*
  * Splits the blocks among nt ranges, contiguous and ordered, range t getting about the
  * fraction ranges[t].share of the particles (the split only affects speed, never results).
- * The shares follow the measured speed of each range in the previous step: a range that
- * took longer per particle gets fewer particles. This balances cores of unequal speed (a
- * shared or virtualised machine, a core busy with interrupts) and unequal work per
- * particle (dense regions collide more), which a split by particle count alone cannot.
+ * The shares follow the measured speed of each range over the previous run_chunk (up to
+ * VG_DSMC_CHUNK steps): a range that took longer per particle gets fewer particles. This balances
+ * cores of unequal speed (a shared or virtualised machine, a core busy with interrupts) and unequal
+ * work per particle (dense regions collide more), which a split by particle count alone cannot.
  */
 static void partition(vg_dsmc *s, int nt)
 {
@@ -373,7 +373,7 @@ static void partition(vg_dsmc *s, int nt)
         for (int t = 0; t < nt; ++t) {
             double f = known && sum > 0.0 ? rate[t] / sum : 1.0 / nt;
             if (!(s->ranges[t].share > 0.0)) s->ranges[t].share = 1.0 / nt;
-            /* Damped update: one step's timing is noisy; never below a tenth of even. */
+            /* Damped update: the timing is noisy; never below a tenth of even. */
             s->ranges[t].share = 0.75 * s->ranges[t].share + 0.25 * f;
             if (s->ranges[t].share < 0.1 / nt) s->ranges[t].share = 0.1 / nt;
         }
