@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "vg_test.h"
 
@@ -19,6 +20,12 @@ static char *slurp(const char *dir, const char *name, size_t *len)
     char path[2048];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     return vg_test_slurp(path, len);
+}
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
 }
 
 static int same_file(const char *d1, const char *d2, const char *name)
@@ -48,11 +55,28 @@ int main(void)
                 "--time with --steps is a usage error");
     vg_test_int(run("--alpha 1 --xi 1 --delta 1 -o x", out, sizeof out), 2,
                 "--xi at alpha = 1 is a usage error");
-    vg_test_int(run("--alpha 0.9 --lx 4 --ly 2 --time 1e12 -o x", out, sizeof out), 2,
+    /* These two errors need the resolved time step, so they are found after the output
+     * directory was created and proved writable: it must not be left behind, empty. */
+    char gone_top[1024], gone[1100];
+    snprintf(gone_top, sizeof gone_top, "%.1000s/new", vg_test_tmpdir("dsmc_cli_gone"));
+    snprintf(gone, sizeof gone, "%.1020s/run", gone_top);
+    snprintf(args, sizeof args, "--alpha 0.9 --lx 4 --ly 2 --time 1e12 -o %s", gone);
+    vg_test_int(run(args, out, sizeof out), 2,
                 "a run of more than 2^32 - 1 steps is a usage error");
     vg_test(strstr(out, "at most 2^32 - 1 are possible") != NULL && strchr(out, '\n') &&
                 strchr(out, '\n')[1] == '\0',
             "one-line error for too many steps: %s", out);
+    vg_test(!exists(gone) && !exists(gone_top),
+            "the usage error leaves no directory it created (%s)", gone_top);
+    snprintf(args, sizeof args, "--alpha 0.9 --lx 4 --ly 2 --time 2 --transient 3 -o %s", gone);
+    vg_test_int(run(args, out, sizeof out), 2, "--transient longer than the run exits 2");
+    vg_test(!exists(gone_top), "nor does the transient error");
+    /* A directory that existed before is kept, even empty. */
+    char kept[1024];
+    snprintf(kept, sizeof kept, "%s", vg_test_tmpdir("dsmc_cli_kept"));
+    snprintf(args, sizeof args, "--alpha 0.9 --lx 4 --ly 2 --time 1e12 -o %s", kept);
+    vg_test_int(run(args, out, sizeof out), 2, "usage error into an existing directory");
+    vg_test(exists(kept), "an existing output directory is not removed");
 
     /* vg_test_tmpdir returns a static buffer: copy each path before the next call. */
     char d1c[1024], d2[1024];

@@ -27,6 +27,14 @@ int main(void)
              VG_CLI, dir);
     vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "grid too large for memory: exit 2");
     vg_test(strstr(buf, "vibrogas: error: --grid") != NULL, "one-line error names --grid");
+    /* Found after the output directory was created: the empty directory is removed. */
+    snprintf(cmd, sizeof cmd,
+             "%s md --alpha 0.9 --nu 0.01 --lx 50 --delta 2 --time 100 --transient 200 "
+             "-o %s/t/u 2>&1",
+             VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, buf, sizeof buf), 2, "--transient longer than the run: exit 2");
+    snprintf(cmd, sizeof cmd, "test ! -e '%s/t'", dir);
+    vg_test_int(system(cmd), 0, "the usage error leaves no empty output directory");
 
     /* A short thermal-wall run (N = 64, 50 x 100 sigma) twice with the same seed. */
     char d1[4096], d2[4096], p[4200];

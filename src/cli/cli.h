@@ -114,6 +114,13 @@ int cli_keep(void *block);
  * one-line error.
  */
 int cli_prepare_outdir(const char *dir, int force);
+/*
+ * Removes the directories the last cli_prepare_outdir() created, innermost
+ * first, as long as they are empty; main() calls it when a command fails, so
+ * that an error found after the directory check (one that needs the resolved
+ * engine) leaves no empty directory behind. Results and checkpoints stay.
+ */
+void cli_outdir_abandon(void);
 /* For --resume DIR: the directory must exist and be writable (exit status 1 otherwise). */
 int cli_prepare_resume(const char *dir);
 

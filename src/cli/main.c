@@ -63,7 +63,11 @@ int main(int argc, char **argv)
         return VG_EXIT_OK;
     }
     for (size_t i = 0; i < n_commands; ++i)
-        if (!strcmp(name, commands[i].name)) return commands[i].run(argc - 1, argv + 1);
+        if (!strcmp(name, commands[i].name)) {
+            int rc = commands[i].run(argc - 1, argv + 1);
+            if (rc != VG_EXIT_OK) cli_outdir_abandon();
+            return rc;
+        }
     if (name[0] == '-')
         cli_error("unknown option '%s' (see 'vibrogas --help')", name);
     else
