@@ -5,6 +5,14 @@
  * dt = 0.25 mean free time, so about 0.125 collisions per particle per step).
  * Prints CSV: particles,threads,steps,particle_steps_per_s,collisions_per_s (median of
  * --repeat timed segments of --steps steps, after --warmup steps).
+ *
+ * --independent free|barrier: the ceiling of a T-thread run instead. T boxes of N/T
+ * particles, one per thread (each run by one engine thread), in one OpenMP region; with
+ * `barrier` the threads meet after every step, as the engine's ranges do, with `free`
+ * they do not. The rate is that of all boxes together: with `free` the sum of each box's
+ * own rate (what T threads would give at N if splitting the box cost nothing, on cores of
+ * any speed), with `barrier` all particles over the common time (the slowest box sets the
+ * pace, so compare it with T times the slowest `free` box: the cost of the meeting).
  */
 #include <getopt.h>
 #include <math.h>
@@ -53,17 +61,121 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Square periodic box of n_c x n_c cells of side lambda_bar/3 holding about @p n particles. */
+static vg_dsmc *make_box(double n, double ppc, int threads, uint64_t seed, vg_dsmc_config *cfg)
+{
+    double ncd = floor(sqrt(n / ppc) + 0.5);
+    *cfg = vg_dsmc_config_default();
+    cfg->alpha = 1.0;
+    cfg->wall.kind = VG_WALL_PERIODIC;
+    cfg->lx = cfg->ly = ncd / 3.0;
+    cfg->cell_frac = (1.0 / 3.0) * (1.0 + 1e-12);
+    cfg->dt_frac = 0.25;
+    cfg->n_particles = (size_t)n;
+    cfg->seed = seed;
+    cfg->n_threads = threads;
+    vg_dsmc *sim = NULL;
+    if (vg_dsmc_new(cfg, &sim) != VG_OK) {
+        fprintf(stderr, "bench_dsmc: %s\n", vg_errmsg());
+        return NULL;
+    }
+    return sim;
+}
+
+/* --independent: T boxes of N/T particles, one per thread; see the file comment. */
+static int run_independent(double n_req, double ppc, long threads, long steps, long warmup,
+                           long repeat, long chunk, int barrier, int header)
+{
+#ifndef _OPENMP
+    (void)n_req, (void)ppc, (void)threads, (void)steps, (void)warmup, (void)repeat, (void)chunk,
+        (void)barrier, (void)header;
+    fprintf(stderr, "bench_dsmc: --independent needs a build with OpenMP\n");
+    return 2;
+#else
+    vg_dsmc *sims[256] = {0};
+    vg_dsmc_config cfg;
+    size_t n_tot = 0;
+    int ok = 1;
+    for (long t = 0; t < threads && ok; ++t) {
+        sims[t] = make_box(n_req / (double)threads, ppc, 1, 20260101 + (uint64_t)t, &cfg);
+        ok = sims[t] != NULL;
+        if (ok) n_tot += cfg.n_particles;
+    }
+    double ps[100], cs[100], mine[256];
+    for (long r = 0; ok && r < repeat; ++r) {
+        uint64_t c0 = 0, c1 = 0;
+        for (long t = 0; t < threads; ++t)
+            c0 += vg_dsmc_collisions(sims[t]);
+        double t0 = 0.0;
+#pragma omp parallel num_threads((int)threads)
+        {
+            vg_dsmc *sim = sims[omp_get_thread_num()];
+            if (r == 0)
+                for (long k = 0; k < warmup; ++k)
+                    vg_dsmc_step(sim);
+#pragma omp barrier
+#pragma omp master
+            t0 = now();
+#pragma omp barrier
+            if (barrier) {
+                for (long k = 0; k < steps; ++k) {
+                    vg_dsmc_step(sim);
+#pragma omp barrier
+                }
+            } else {
+                for (long k = 0; k < steps; k += chunk)
+                    vg_dsmc_advance(sim, (uint64_t)(steps - k < chunk ? steps - k : chunk));
+            }
+            /* Each thread's own time (free: the threads do not wait for each other). */
+            mine[omp_get_thread_num()] = now() - t0;
+        }
+        double el = now() - t0, rate = 0.0;
+        if (use_cpu) el /= (double)threads;
+        for (long t = 0; t < threads; ++t) {
+            c1 += vg_dsmc_collisions(sims[t]);
+            rate += (double)vg_dsmc_n_particles(sims[t]) * (double)steps / mine[t];
+        }
+        /* free: the sum of the boxes' own rates (no thread waits for a slower one);
+         * barrier: all particles over the common time. */
+        ps[r] = barrier || use_cpu ? (double)n_tot * (double)steps / el : rate;
+        if (getenv("VG_BENCH_VERBOSE") && !barrier)
+            for (long t = 0; t < threads; ++t)
+                fprintf(stderr, "box %ld: %.4g particle-steps/s\n", t,
+                        (double)vg_dsmc_n_particles(sims[t]) * (double)steps / mine[t]);
+        cs[r] = (double)(c1 - c0) / el;
+    }
+    for (long t = 0; t < threads; ++t) {
+        if (sims[t] && vg_dsmc_check(sims[t]) != VG_OK) {
+            fprintf(stderr, "bench_dsmc: invariant check failed: %s\n", vg_errmsg());
+            ok = 0;
+        }
+        vg_dsmc_free(sims[t]);
+    }
+    if (!ok) return 1;
+    gsl_sort(ps, 1, (size_t)repeat);
+    gsl_sort(cs, 1, (size_t)repeat);
+    if (header) printf("particles,threads,steps,particle_steps_per_s,collisions_per_s\n");
+    printf("%zu,%ld,%ld,%.4g,%.4g\n", n_tot, threads, steps,
+           gsl_stats_median_from_sorted_data(ps, 1, (size_t)repeat),
+           gsl_stats_median_from_sorted_data(cs, 1, (size_t)repeat));
+    return 0;
+#endif
+}
+
 static void usage(void)
 {
     fprintf(stderr,
             "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
             "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--chunk K]\n"
-            "                  [--header]\n"
+            "                  [--independent free|barrier] [--header]\n"
             "--chunk K: steps per vg_dsmc_advance call (default 4: the interval at which\n"
             "`vibrogas dsmc` samples at dt = 0.25 mean free time; 1 = vg_dsmc_step).\n"
             "--clock thread: the largest CPU time of any thread (run with\n"
             "OMP_WAIT_POLICY=passive so that waiting threads sleep): the work on the\n"
-            "critical path, excluding time lost to descheduling on a loaded machine.\n");
+            "critical path, excluding time lost to descheduling on a loaded machine.\n"
+            "--independent free|barrier: T boxes of N/T particles, one per thread, meeting\n"
+            "after every step (barrier) or not (free, --chunk steps per call): the\n"
+            "ceiling of a T-thread run.\n");
 }
 
 int main(int argc, char **argv)
@@ -71,7 +183,7 @@ int main(int argc, char **argv)
     gsl_set_error_handler_off();
     double n_req = 1e5, ppc = 20.0;
     long steps = 100, warmup = 10, repeat = 3, threads = 1, chunk = 4;
-    int header = 0;
+    int header = 0, independent = -1;
     static struct option lo[] = {{"particles", required_argument, 0, 'n'},
                                  {"ppc", required_argument, 0, 'p'},
                                  {"steps", required_argument, 0, 's'},
@@ -81,6 +193,7 @@ int main(int argc, char **argv)
                                  {"header", no_argument, 0, 'H'},
                                  {"clock", required_argument, 0, 'c'},
                                  {"chunk", required_argument, 0, 'k'},
+                                 {"independent", required_argument, 0, 'i'},
                                  {"help", no_argument, 0, 'h'},
                                  {0, 0, 0, 0}};
     int c;
@@ -118,6 +231,13 @@ int main(int argc, char **argv)
         case 'k':
             chunk = atol(optarg);
             break;
+        case 'i':
+            if (strcmp(optarg, "free") && strcmp(optarg, "barrier")) {
+                usage();
+                return 2;
+            }
+            independent = !strcmp(optarg, "barrier");
+            break;
         default:
             usage();
             return c == 'h' ? 0 : 2;
@@ -128,22 +248,17 @@ int main(int argc, char **argv)
         usage();
         return 2;
     }
-    /* Square box of n_c x n_c cells of side lambda_bar/3 holding about N particles. */
-    double ncd = floor(sqrt(n_req / ppc) + 0.5);
-    vg_dsmc_config cfg = vg_dsmc_config_default();
-    cfg.alpha = 1.0;
-    cfg.wall.kind = VG_WALL_PERIODIC;
-    cfg.lx = cfg.ly = ncd / 3.0;
-    cfg.cell_frac = (1.0 / 3.0) * (1.0 + 1e-12);
-    cfg.dt_frac = 0.25;
-    cfg.n_particles = (size_t)n_req;
-    cfg.seed = 20260101;
-    cfg.n_threads = (int)threads;
-    vg_dsmc *sim = NULL;
-    if (vg_dsmc_new(&cfg, &sim) != VG_OK) {
-        fprintf(stderr, "bench_dsmc: %s\n", vg_errmsg());
-        return 1;
+    if (independent >= 0) {
+        if (use_thread || n_req / (double)threads < 100) {
+            usage();
+            return 2;
+        }
+        return run_independent(n_req, ppc, threads, steps, warmup, repeat, chunk, independent,
+                               header);
     }
+    vg_dsmc_config cfg;
+    vg_dsmc *sim = make_box(n_req, ppc, (int)threads, 20260101, &cfg);
+    if (!sim) return 1;
     for (long k = 0; k < warmup; ++k)
         vg_dsmc_step(sim);
     double ps[100], cs[100];
