@@ -45,6 +45,10 @@ target_compile_definitions(vg_flags INTERFACE _POSIX_C_SOURCE=200809L)
 if(VG_WERROR)
   target_compile_options(vg_flags INTERFACE -Werror)
 endif()
+if(NOT VG_OPENMP)
+  # Without OpenMP the parallel loops run serially; their pragmas are expected to be ignored.
+  target_compile_options(vg_flags INTERFACE -Wno-unknown-pragmas)
+endif()
 if(VG_SANITIZE)
   target_compile_options(vg_flags INTERFACE -fsanitize=address,undefined
     -fno-sanitize-recover=all -fno-omit-frame-pointer)

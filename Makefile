@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 OUT       ?= out
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test check asan tsan fuzz memcheck bench validate symbols install clean format format-check
+.PHONY: all deps configure build run test check asan tsan serial fuzz memcheck bench validate symbols install clean format format-check
 
 all: build
 
@@ -38,6 +38,14 @@ asan: deps
 # ThreadSanitizer (clang, LLVM OpenMP + Archer) over the tests labelled threads or restart.
 tsan: deps
 	scripts/tsan.sh build-tsan
+
+# The build without OpenMP (VG_OPENMP=OFF: every parallel loop serial) and its suite,
+# which must give the same results (the engines are thread-count independent).
+SERIAL_BUILD ?= build-serial
+serial: deps
+	cmake -S . -B $(SERIAL_BUILD) -DCMAKE_BUILD_TYPE=Release -DVG_OPENMP=OFF -DVG_WERROR=ON -DVG_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(SERIAL_BUILD) -j $(JOBS)
+	cd $(SERIAL_BUILD) && ctest --output-on-failure -j $(JOBS) -LE slow
 
 # libFuzzer harnesses (clang, ASan + UBSan) for the option/config parser and the
 # checkpoint reader, FUZZ_SECONDS each; fails on any crash, leak or sanitizer report.
@@ -78,4 +86,4 @@ format-check:
 	clang-format --dry-run --Werror $$(git ls-files '*.c' '*.h')
 
 clean:
-	rm -rf $(BUILD) $(ASAN_BUILD) $(MEMCHECK_BUILD) build-fuzz build-shared
+	rm -rf $(BUILD) $(ASAN_BUILD) $(MEMCHECK_BUILD) $(SERIAL_BUILD) build-fuzz build-shared
