@@ -9,35 +9,46 @@
 #include "cli.h"
 #include "vibrogas/io.h"
 
-/* The directories cli_prepare_outdir created, outermost first, for cli_outdir_abandon(). */
-#define MAX_CREATED 32
-static char created[MAX_CREATED][4096];
-static size_t n_created;
+/* What the last cli_prepare_outdir created, for cli_outdir_abandon(): its directory, and
+ * the length of the prefix of that path that ends with the first component that did not
+ * exist (0: nothing was created). */
+static char made[4096];
+static size_t made_top;
 
-/* Records the components of @p dir that do not exist yet (before they are created). */
 static void note_missing(const char *dir)
 {
-    n_created = 0;
-    char buf[4096];
+    made_top = 0;
     size_t len = strlen(dir);
-    if (len >= sizeof buf) return;
-    memcpy(buf, dir, len + 1);
-    for (size_t i = 1; i <= len && n_created < MAX_CREATED; ++i) {
-        if (buf[i] != '/' && buf[i] != '\0') continue;
-        if (buf[i - 1] == '/') continue; /* "a//b" */
-        char c = buf[i];
-        buf[i] = '\0';
-        if (!vg_io_exists(buf)) memcpy(created[n_created++], buf, i + 1);
-        buf[i] = c;
+    if (len >= sizeof made) return;
+    memcpy(made, dir, len + 1);
+    for (size_t i = 1; i <= len; ++i) {
+        if (made[i] != '/' && made[i] != '\0') continue;
+        char c = made[i];
+        made[i] = '\0';
+        int missing = !vg_io_exists(made);
+        made[i] = c;
+        if (missing) {
+            made_top = i;
+            return;
+        }
     }
 }
 
 void cli_outdir_abandon(void)
 {
-    /* rmdir removes only empty directories: whatever a run wrote stays. */
-    while (n_created > 0 && rmdir(created[n_created - 1]) == 0)
-        n_created--;
-    n_created = 0;
+    /* Innermost first; rmdir removes only empty directories, so whatever a run wrote stays. */
+    size_t len = strlen(made);
+    while (len > 1 && made[len - 1] == '/')
+        --len;
+    while (made_top > 0 && len >= made_top) {
+        made[len] = '\0';
+        if (rmdir(made) != 0) break;
+        while (len > 0 && made[len - 1] != '/')
+            --len;
+        while (len > 0 && made[len - 1] == '/')
+            --len;
+    }
+    made_top = 0;
 }
 
 int cli_prepare_outdir(const char *dir, int force)
