@@ -40,6 +40,12 @@ vg_add_test(test_dsmc LABELS unit invariant threads TIMEOUT 60)
 add_test(NAME test_dsmc_one_thread COMMAND test_dsmc)
 set_tests_properties(test_dsmc_one_thread PROPERTIES LABELS "unit;threads" TIMEOUT 60
   ENVIRONMENT "OMP_THREAD_LIMIT=1")
+# And with waiting threads asked to sleep: the step then meets at OpenMP's barrier instead of
+# its own spin barrier (which it also leaves to OpenMP with more threads than processors, as
+# in the 5-thread runs of test_dsmc on a 2-core machine).
+add_test(NAME test_dsmc_passive_wait COMMAND test_dsmc)
+set_tests_properties(test_dsmc_passive_wait PROPERTIES LABELS "unit;threads" TIMEOUT 60
+  ENVIRONMENT "OMP_WAIT_POLICY=passive")
 vg_add_test(test_cli_theory LABELS cli)
 vg_add_test(test_sweep_dc LABELS unit)
 vg_add_test(test_stability LABELS unit)

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* DSMC engine set-up: config validation, resolved parameters, initial state, queries, checks. */
+#include <ctype.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -107,6 +109,42 @@ static vg_status validate(const vg_dsmc_config *c)
     return VG_OK;
 }
 
+#ifdef _OPENMP
+/* Whether OMP_WAIT_POLICY says "passive" (any case, surrounding blanks allowed). */
+static int wait_policy_passive(void)
+{
+    const char *e = getenv("OMP_WAIT_POLICY"), *want = "passive";
+    if (!e) return 0;
+    while (isspace((unsigned char)*e))
+        ++e;
+    for (; *want; ++e, ++want)
+        if (tolower((unsigned char)*e) != *want) return 0;
+    while (isspace((unsigned char)*e))
+        ++e;
+    return *e == '\0';
+}
+#endif
+
+/*
+ * A zeroed (@p zero) or uninitialised block of at least @p bytes, page-aligned and rounded up to
+ * whole pages. The ranges of cells and particles of different threads then share no cache line
+ * across arrays (malloc packs small arrays back to back, so the last cells of one array and the
+ * first of the next, used by the last and the first range, shared lines), and the hardware
+ * prefetcher of a core reaching the end of one array does not fetch the first lines of the
+ * next, which another core is writing (prefetchers stay within a page). Worth 4 % at N = 1e4 on
+ * two threads (docs/validation-dsmc.md). NULL if out of memory or @p bytes overflows.
+ */
+static void *alloc_pages(size_t bytes, int zero)
+{
+    const size_t page = 4096;
+    if (bytes == 0) bytes = 1;
+    if (bytes > SIZE_MAX - page) return NULL;
+    const size_t sz = (bytes + page - 1) / page * page;
+    void *p = aligned_alloc(page, sz);
+    if (p && zero) memset(p, 0, sz);
+    return p;
+}
+
 void vg_dsmc_free(vg_dsmc *s)
 {
     if (!s) return;
@@ -118,14 +156,16 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->y2);
     free(s->vx2);
     free(s->vy2);
-    free(s->cell);
-    free(s->rank);
+    for (int k = 0; k < 2; ++k) {
+        free(s->cell[k]);
+        free(s->rank[k]);
+        free(s->emig[k]);
+    }
     free(s->start);
     free(s->start2);
     free(s->hist);
     free(s->off);
     free(s->thr_block);
-    free(s->emig);
     free(s->ranges);
     free(s->gmax);
     free(s->rem);
@@ -142,12 +182,12 @@ void vg_dsmc_sort_serial_(vg_dsmc *s)
     uint32_t *cnt = s->start2;
     memset(cnt, 0, (nc + 1) * sizeof *cnt);
     for (size_t i = 0; i < n; ++i)
-        cnt[s->cell[i] + 1]++;
+        cnt[s->cell[0][i] + 1]++;
     for (size_t c = 0; c < nc; ++c)
         cnt[c + 1] += cnt[c];
     memcpy(s->start, cnt, (nc + 1) * sizeof *cnt);
     for (size_t i = 0; i < n; ++i) {
-        uint32_t d = cnt[s->cell[i]]++;
+        uint32_t d = cnt[s->cell[0][i]]++;
         s->x2[d] = s->x[i];
         s->y2[d] = s->y[i];
         s->vx2[d] = s->vx[i];
@@ -229,8 +269,10 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     if (rc != VG_OK) return rc;
     const size_t nc = info.n_cx * info.n_cy;
 
-    vg_dsmc *s = calloc(1, sizeof *s);
+    vg_dsmc *s = alloc_pages(sizeof *s, 1);
     if (!s) return VG_FAIL(VG_ENOMEM, "allocating a DSMC simulation");
+    atomic_init(&s->bar_count, 0u);
+    atomic_init(&s->bar_gen, 0u);
     s->cfg = *cfg;
     s->info = info;
     s->wall = cfg->wall;
@@ -241,6 +283,11 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->nc = nc;
     s->n_blocks = (nc + VG_DSMC_BLOCK - 1) / VG_DSMC_BLOCK;
     s->n_threads = info.n_threads;
+#ifdef _OPENMP
+    /* The step barrier spins with at most one thread per processor, unless waiting threads
+     * were asked to sleep (OMP_WAIT_POLICY=passive, as OpenMP's own barriers then do). */
+    s->spin_barrier = info.n_threads <= omp_get_num_procs() && !wait_policy_passive();
+#endif
     s->lx = cfg->lx;
     s->ly = cfg->ly;
     s->inv_dx = 1.0 / info.cell_dx;
@@ -252,33 +299,38 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->seed = info.seed;
 
     const size_t n = s->n, nt = (size_t)s->n_threads;
-    s->x = malloc(n * sizeof(double));
-    s->y = malloc(n * sizeof(double));
-    s->vx = malloc(n * sizeof(double));
-    s->vy = malloc(n * sizeof(double));
-    s->x2 = malloc(n * sizeof(double));
-    s->y2 = malloc(n * sizeof(double));
-    s->vx2 = malloc(n * sizeof(double));
-    s->vy2 = malloc(n * sizeof(double));
-    s->cell = malloc(2 * n * sizeof(uint32_t));
-    s->rank = malloc(2 * n * sizeof(uint32_t));
-    s->start = calloc(nc + 1, sizeof(uint32_t));
-    s->start2 = calloc(nc + 1, sizeof(uint32_t));
-    s->hist = calloc(nt * nc, sizeof(uint32_t));
-    s->off = calloc(nt * nc, sizeof(uint32_t));
-    s->thr_block = calloc(nt + 1, sizeof(size_t));
-    /* Virtual memory for 2 n records; only the pages of the few emigrants are ever touched. */
-    s->emig = malloc(2 * n * sizeof(vg_dsmc_emig));
-    s->ranges = aligned_alloc(_Alignof(vg_dsmc_range), nt * sizeof(vg_dsmc_range));
-    if (s->ranges) memset(s->ranges, 0, nt * sizeof(vg_dsmc_range));
-    s->gmax = malloc(nc * sizeof(double));
-    s->rem = calloc(nc, sizeof(double));
-    s->blk_diss = calloc(2 * s->n_blocks, sizeof(double));
-    s->blk_wall = calloc(2 * s->n_blocks, sizeof(vg_wall_ledger));
-    s->blk_coll = calloc(2 * s->n_blocks, sizeof(uint64_t));
-    s->blk_cand = calloc(2 * s->n_blocks, sizeof(uint64_t));
-    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 || !s->cell ||
-        !s->rank || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block || !s->emig ||
+    /* Whole cache lines per range in hist and off (a range starts at a block of 16 cells). */
+    s->nc_pad = (nc + 15) / 16 * 16;
+    s->x = alloc_pages(n * sizeof(double), 0);
+    s->y = alloc_pages(n * sizeof(double), 0);
+    s->vx = alloc_pages(n * sizeof(double), 0);
+    s->vy = alloc_pages(n * sizeof(double), 0);
+    s->x2 = alloc_pages(n * sizeof(double), 0);
+    s->y2 = alloc_pages(n * sizeof(double), 0);
+    s->vx2 = alloc_pages(n * sizeof(double), 0);
+    s->vy2 = alloc_pages(n * sizeof(double), 0);
+    int scratch_ok = 1;
+    for (int k = 0; k < 2; ++k) {
+        s->cell[k] = alloc_pages(n * sizeof(uint32_t), 0);
+        s->rank[k] = alloc_pages(n * sizeof(uint32_t), 0);
+        /* Virtual memory for n records; only the pages of the few emigrants are touched. */
+        s->emig[k] = alloc_pages(n * sizeof(vg_dsmc_emig), 0);
+        scratch_ok = scratch_ok && s->cell[k] && s->rank[k] && s->emig[k];
+    }
+    s->start = alloc_pages((nc + 1) * sizeof(uint32_t), 1);
+    s->start2 = alloc_pages((nc + 1) * sizeof(uint32_t), 1);
+    s->hist = alloc_pages(nt * s->nc_pad * sizeof(uint32_t), 1);
+    s->off = alloc_pages(nt * s->nc_pad * sizeof(uint32_t), 1);
+    s->thr_block = alloc_pages((nt + 1) * sizeof(size_t), 1);
+    s->ranges = alloc_pages(nt * sizeof(vg_dsmc_range), 1);
+    s->gmax = alloc_pages(nc * sizeof(double), 0);
+    s->rem = alloc_pages(nc * sizeof(double), 1);
+    s->blk_diss = alloc_pages(2 * s->n_blocks * sizeof(double), 1);
+    s->blk_wall = alloc_pages(2 * s->n_blocks * sizeof(vg_wall_ledger), 1);
+    s->blk_coll = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
+    s->blk_cand = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
+    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
+        !scratch_ok || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
         !s->ranges || !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll ||
         !s->blk_cand) {
         vg_dsmc_free(s);
@@ -291,7 +343,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     const uint64_t seed = s->seed;
     double *X = s->x, *Y = s->y, *VX = s->vx, *VY = s->vy, *X2 = s->x2, *Y2 = s->y2;
     double *VX2 = s->vx2, *VY2 = s->vy2;
-    uint32_t *CELL = s->cell;
+    uint32_t *CELL = s->cell[0];
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(s->n_threads)
 #endif

@@ -3,6 +3,7 @@
 #ifndef VIBROGAS_DSMC_IMPL_H
 #define VIBROGAS_DSMC_IMPL_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -47,7 +48,9 @@ struct vg_dsmc {
     int periodic;
     vg_wall_config wall;
     size_t n, nc, ncx, ncy, n_blocks;
+    size_t nc_pad; /* stride of the per-range rows of hist and off (whole cache lines) */
     int n_threads;
+    int spin_barrier; /* at most one thread per processor: run_chunk may spin (step.c) */
     double lx, ly, inv_dx, inv_dy, dt;
     double coef;    /* F_N sigma dt / A_c: candidates = coef N_c (N_c - 1) g_max + remainder */
     double half1pa; /* (1 + alpha) / 2 */
@@ -57,14 +60,15 @@ struct vg_dsmc {
     /* Particles in cell order (structure of arrays) and the scatter target. */
     double *x, *y, *vx, *vy;
     double *x2, *y2, *vx2, *vy2;
-    uint32_t *cell;        /* cell of each particle after the move (scratch) */
-    uint32_t *rank;        /* its rank among the particles of its range staying in that range */
+    /* Per step parity (scratch of step k is [k & 1]): */
+    uint32_t *cell[2];     /* cell of each particle after the move */
+    uint32_t *rank[2];     /* its rank among the particles of its range staying in that range */
+    vg_dsmc_emig *emig[2]; /* n: emigrant records, range t's list at its first particle */
     uint32_t *start;       /* nc + 1 first indices of the cells, current order */
     uint32_t *start2;      /* the same for the order being built */
-    uint32_t *hist;        /* n_threads x nc: particles of each range staying in each own cell */
-    uint32_t *off;         /* n_threads x nc: immigrant counts, then scatter cursors, per range */
-    vg_dsmc_emig *emig;    /* n: emigrant records, range t's list at its first particle */
-    size_t *thr_block;     /* n_threads + 1 block boundaries of the current partition */
+    uint32_t *hist;    /* n_threads x nc_pad: particles of each range staying in each own cell */
+    uint32_t *off;     /* n_threads x nc_pad: immigrant counts, then scatter cursors */
+    size_t *thr_block; /* n_threads + 1 block boundaries of the current partition */
     vg_dsmc_range *ranges; /* n_threads per-range slots */
 
     /* Per-cell collision state (part of the exact state of a run). */
@@ -76,10 +80,15 @@ struct vg_dsmc {
     vg_wall_ledger *blk_wall;
     uint64_t *blk_coll, *blk_cand;
 
-    /* Cumulative totals. */
-    uint64_t step, collisions, candidates;
+    /* Cumulative totals (written by thread 0 every step: a cache line of their own). */
+    _Alignas(64) uint64_t step;
+    uint64_t collisions, candidates;
     double dissipated;
     vg_wall_ledger ledger;
+
+    /* The spin barrier of run_chunk (step.c), one cache line each. */
+    _Alignas(64) atomic_uint bar_count; /* threads arrived */
+    _Alignas(64) atomic_uint bar_gen;   /* barriers completed */
 };
 
 /* Validates @p cfg and resolves it (particle count, cells, dt, threads) without allocating:

@@ -1,6 +1,8 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* The DSMC time step: NTC collisions per cell, free streaming with walls, stable counting sort. */
 #include <math.h>
+#include <sched.h>
+#include <stdatomic.h>
 #include <string.h>
 #include <time.h>
 
@@ -24,6 +26,16 @@
 #else
 #define VG_NOINLINE
 #endif
+
+/* A hint to the processor that this is a spin-wait loop. */
+static inline void spin_pause(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    __asm__ volatile("yield");
+#endif
+}
 
 /* Monotonic wall time in seconds, for the load balance only (never for results). */
 static inline double clock_now(void)
@@ -440,12 +452,12 @@ static inline void put_emig(const step_view *w, const vg_dsmc_emig *e, uint32_t 
  */
 VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
 {
-    const size_t nc = s->nc, nv = (size_t)s->n_threads;
+    const size_t nv = (size_t)s->n_threads;
     uint32_t clo, span;
     range_cells(s, v, &clo, &span);
     const uint32_t chi = clo + span;
-    uint32_t *restrict cur = s->off + (size_t)v * nc;
-    const uint32_t *restrict h = s->hist + (size_t)v * nc;
+    uint32_t *restrict cur = s->off + (size_t)v * s->nc_pad;
+    const uint32_t *restrict h = s->hist + (size_t)v * s->nc_pad;
     uint32_t base = 0;
     for (size_t c = clo; c < chi; ++c)
         cur[c] = 0;
@@ -513,13 +525,47 @@ static step_view view_of(const vg_dsmc *s, uint64_t k)
     w.vy2 = odd ? s->vy : s->vy2;
     w.start = odd ? s->start2 : s->start;
     w.start2 = odd ? s->start : s->start2;
-    w.cell = s->cell + (odd ? s->n : 0);
-    w.rank = s->rank + (odd ? s->n : 0);
-    w.emig = s->emig + (odd ? s->n : 0);
+    w.cell = s->cell[odd];
+    w.rank = s->rank[odd];
+    w.emig = s->emig[odd];
     w.par = odd;
     w.blk = odd ? s->n_blocks : 0;
     w.step = s->step + k;
     return w;
+}
+
+/*
+ * The meeting of the threads between the two phases of a step. OpenMP's barrier (libgomp) makes a
+ * futex system call at every barrier, sleeper or not (the last thread to arrive wakes the
+ * others); in a virtual machine a system call costs about 1.1 us, 1.4 % of a two-thread step at
+ * N = 1e4, and a one-thread region pays it too. So: no barrier for one thread; for at most one
+ * thread per processor, a counting spin barrier (C11 atomics; the last to arrive resets the count
+ * and publishes the next generation, with release ordering, so that the others see every write
+ * of phase 1) whose waiters give the processor up after about 4096 spins, for a machine busier
+ * than the thread count says; with more threads than processors, where a spinning waiter would
+ * keep the thread it waits for off the processor, OpenMP's barrier.
+ */
+static void step_barrier(vg_dsmc *s, int nt, int spin)
+{
+    if (nt <= 1) return;
+    if (!spin) {
+#ifdef _OPENMP
+#pragma omp barrier
+#endif
+        return;
+    }
+    const unsigned gen = atomic_load_explicit(&s->bar_gen, memory_order_relaxed);
+    if (atomic_fetch_add_explicit(&s->bar_count, 1u, memory_order_acq_rel) + 1u == (unsigned)nt) {
+        atomic_store_explicit(&s->bar_count, 0u, memory_order_relaxed);
+        atomic_store_explicit(&s->bar_gen, gen + 1u, memory_order_release);
+        return;
+    }
+    for (unsigned k = 0; atomic_load_explicit(&s->bar_gen, memory_order_acquire) == gen; ++k) {
+        if (k < 4096u)
+            spin_pause();
+        else
+            sched_yield();
+    }
 }
 
 /* Adds the block sums of one step to the totals, in block order: thread-count independent. */
@@ -560,6 +606,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
         s->ranges[v].end = s->start[clo + span];
         s->ranges[v].busy = 0.0;
     }
+    const int spin = s->spin_barrier;
 #ifdef _OPENMP
 #pragma omp parallel num_threads(nv)
 #endif
@@ -578,7 +625,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 range_ctx rc;
                 range_cells(s, v, &rc.clo, &rc.span);
                 rc.end = rg->end;
-                rc.h = s->hist + (size_t)v * nc;
+                rc.h = s->hist + (size_t)v * s->nc_pad;
                 memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
                 rc.emig = w.emig + range_first(s, w.start, v);
                 rc.ne = 0;
@@ -587,9 +634,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 rg->ne[w.par] = rc.ne;
                 rg->busy += clock_now() - t0;
             }
-#ifdef _OPENMP
-#pragma omp barrier
-#endif
+            step_barrier(s, nt, spin);
             /* Phase 2: sort each range (the same ranges as in phase 1). */
             for (int v = t; v < nv; v += nt) {
                 vg_dsmc_range *rg = s->ranges + v;
