@@ -301,20 +301,27 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     const size_t n = s->n, nt = (size_t)s->n_threads;
     /* Whole cache lines per range in hist and off (a range starts at a block of 16 cells). */
     s->nc_pad = (nc + 15) / 16 * 16;
-    s->x = alloc_pages(n * sizeof(double), 0);
-    s->y = alloc_pages(n * sizeof(double), 0);
-    s->vx = alloc_pages(n * sizeof(double), 0);
-    s->vy = alloc_pages(n * sizeof(double), 0);
-    s->x2 = alloc_pages(n * sizeof(double), 0);
-    s->y2 = alloc_pages(n * sizeof(double), 0);
-    s->vx2 = alloc_pages(n * sizeof(double), 0);
-    s->vy2 = alloc_pages(n * sizeof(double), 0);
+    /* Gaps between the ranges inside vg_dsmc_advance where they cost at most one slot per
+     * particle (and the slot numbers stay 32-bit). */
+    s->gap =
+        nt > 1 && (nt - 1) * VG_DSMC_GAP <= n && n + (nt - 1) * VG_DSMC_GAP <= VG_DSMC_MAX_PARTICLES
+            ? VG_DSMC_GAP
+            : 0;
+    const size_t slots = n + (nt - 1) * s->gap;
+    s->x = alloc_pages(slots * sizeof(double), 0);
+    s->y = alloc_pages(slots * sizeof(double), 0);
+    s->vx = alloc_pages(slots * sizeof(double), 0);
+    s->vy = alloc_pages(slots * sizeof(double), 0);
+    s->x2 = alloc_pages(slots * sizeof(double), 0);
+    s->y2 = alloc_pages(slots * sizeof(double), 0);
+    s->vx2 = alloc_pages(slots * sizeof(double), 0);
+    s->vy2 = alloc_pages(slots * sizeof(double), 0);
     int scratch_ok = 1;
     for (int k = 0; k < 2; ++k) {
-        s->cell[k] = alloc_pages(n * sizeof(uint32_t), 0);
-        s->rank[k] = alloc_pages(n * sizeof(uint32_t), 0);
-        /* Virtual memory for n records; only the pages of the few emigrants are touched. */
-        s->emig[k] = alloc_pages(n * sizeof(vg_dsmc_emig), 0);
+        s->cell[k] = alloc_pages(slots * sizeof(uint32_t), 0);
+        s->rank[k] = alloc_pages(slots * sizeof(uint32_t), 0);
+        /* Virtual memory for all slots; only the pages of the few emigrants are touched. */
+        s->emig[k] = alloc_pages(slots * sizeof(vg_dsmc_emig), 0);
         scratch_ok = scratch_ok && s->cell[k] && s->rank[k] && s->emig[k];
     }
     s->start = alloc_pages((nc + 1) * sizeof(uint32_t), 1);

@@ -23,6 +23,11 @@
 #define VG_DSMC_TAG_COLL ((uint64_t)2 << 56)
 #define VG_DSMC_TAG_WALL ((uint64_t)3 << 56)
 
+/* Free particle slots left between the ranges of two threads inside vg_dsmc_advance (4 KiB of
+ * doubles, one page: no cache line and no prefetched page then holds particles of two threads;
+ * step.c, run_chunk). */
+#define VG_DSMC_GAP ((size_t)512)
+
 /* Largest particle count (indices and cell counts are 32-bit). */
 #define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - 1)
 
@@ -49,6 +54,7 @@ struct vg_dsmc {
     vg_wall_config wall;
     size_t n, nc, ncx, ncy, n_blocks;
     size_t nc_pad; /* stride of the per-range rows of hist and off (whole cache lines) */
+    size_t gap;    /* VG_DSMC_GAP, or 0 where the slots would cost too much memory */
     int n_threads;
     int spin_barrier; /* at most one thread per processor: run_chunk may spin (step.c) */
     double lx, ly, inv_dx, inv_dy, dt;
@@ -57,7 +63,8 @@ struct vg_dsmc {
     double diss_k;  /* (1 - alpha^2) / 4 */
     uint64_t seed;
 
-    /* Particles in cell order (structure of arrays) and the scatter target. */
+    /* Particles in cell order (structure of arrays) and the scatter target; n + (n_threads - 1)
+     * gap slots each, of which the first n hold the particles between calls. */
     double *x, *y, *vx, *vy;
     double *x2, *y2, *vx2, *vy2;
     /* Per step parity (scratch of step k is [k & 1]): */

@@ -74,6 +74,8 @@ typedef struct step_view {
     uint32_t *cell, *rank;       /* per particle of order k: new cell (or UINT32_MAX), rank */
     vg_dsmc_emig *emig;          /* emigrant lists, range u's at its first particle */
     int par;                     /* parity of the step within the call: ranges[].ne[par] */
+    uint32_t gin, gout;          /* gap slots before each range's particles, per range index,
+                                    in order k and in order k + 1 (run_chunk) */
     size_t blk;                  /* offset of this step's block sums */
     uint64_t step;               /* step number k (the random streams' counter) */
 } step_view;
@@ -174,9 +176,11 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
  * Streams particle i for one dt in the walled box when its straight path leaves the box
  * (physics.md 5.4): find the first wall crossing, apply the wall rule there, continue with
  * the time left; corners can give several events. Walls at x = L_x, y = 0, y = L_y are
- * specular, the wall at x = 0 is the driving wall (vg_wall_drive).
+ * specular, the wall at x = 0 is the driving wall (vg_wall_drive). @p id is the particle's
+ * position in the order of the cells (its slot less the gaps before its range): the thermal
+ * wall's random stream, the same for any thread count.
  */
-static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, block_acc *acc)
+static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, uint64_t id, block_acc *acc)
 {
     double x = w->x[i], y = w->y[i], vx = w->vx[i], vy = w->vy[i];
     const double lx = s->lx, ly = s->ly;
@@ -208,7 +212,7 @@ static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, block_acc
             if (xn < 0.0) {
                 x = 0.0;
                 if (!have_rng && s->wall.kind == VG_WALL_THERMAL) {
-                    r = stream_at(s->seed, VG_DSMC_TAG_WALL | (uint64_t)i, w->step);
+                    r = stream_at(s->seed, VG_DSMC_TAG_WALL | id, w->step);
                     have_rng = 1;
                 }
                 vg_wall_drive(&s->wall, 1.0, &vx, &vy, have_rng ? &r : NULL, &acc->wall);
@@ -251,6 +255,7 @@ typedef struct range_ctx {
     uint32_t clo, span, end;
     vg_dsmc_emig *emig;
     uint32_t ne;
+    uint32_t shift; /* gap slots before the range's particles (slot - shift = position) */
 } range_ctx;
 
 /* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
@@ -321,7 +326,7 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
                 X[i] = xn;
                 Y[i] = yn;
             } else {
-                move_walls(s, w, i, acc);
+                move_walls(s, w, i, (uint64_t)(i - rc->shift), acc);
                 xn = X[i];
                 yn = Y[i];
             }
@@ -359,6 +364,20 @@ static inline uint32_t range_first(const vg_dsmc *s, const uint32_t *start, int 
 {
     const size_t c = s->thr_block[t] * VG_DSMC_BLOCK;
     return start[c < s->nc ? c : s->nc];
+}
+
+/* Position in the order of the cells (slot less the gaps before it) of the first particle of
+ * range u in order k of @p w; n for u = n_threads. */
+static inline uint32_t range_pos(const vg_dsmc *s, const step_view *w, int u)
+{
+    if (u >= s->n_threads) return (uint32_t)s->n;
+    return range_first(s, w->start, u) - (uint32_t)u * w->gin;
+}
+
+/* Number of particles of range u in order k of @p w. */
+static inline uint32_t range_count(const vg_dsmc *s, const step_view *w, int u)
+{
+    return range_pos(s, w, u + 1) - range_pos(s, w, u);
 }
 
 /*
@@ -464,7 +483,7 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
     for (size_t u = 0; u < nv; ++u) {
         const uint32_t f0 = range_first(s, w->start, (int)u), ne = s->ranges[u].ne[w->par];
         const vg_dsmc_emig *restrict em = w->emig + f0;
-        if (u < (size_t)v) base += range_first(s, w->start, (int)u + 1) - f0 - ne;
+        if (u < (size_t)v) base += range_count(s, w, (int)u) - ne;
         for (uint32_t k = 0; k < ne; ++k) {
             const uint32_t c = em[k].cell;
             if (c < clo)
@@ -474,6 +493,7 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
         }
     }
     uint32_t *restrict start2 = w->start2;
+    base += (uint32_t)v * w->gout; /* positions to slots of order k + 1 */
     for (size_t c = clo; c < chi; ++c) {
         start2[c] = base;
         base += cur[c] + h[c];
@@ -484,7 +504,7 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
         for (uint32_t k = 0, ne = s->ranges[u].ne[w->par]; k < ne; ++k)
             if (em[k].cell - clo < span) put_emig(w, em + k, cur[em[k].cell]++);
     }
-    const size_t i0 = range_first(s, w->start, v), i1 = range_first(s, w->start, v + 1);
+    const size_t i0 = range_first(s, w->start, v), i1 = i0 + range_count(s, w, v);
     const uint32_t *restrict cell = w->cell, *restrict rank = w->rank;
     const double *restrict X = w->x, *restrict Y = w->y, *restrict VX = w->vx, *restrict VY = w->vy;
     double *restrict X2 = w->x2, *restrict Y2 = w->y2, *restrict VX2 = w->vx2,
@@ -510,8 +530,9 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
     return base;
 }
 
-/* The arrays of step @p k of a call (k = 0: the current order in s). */
-static step_view view_of(const vg_dsmc *s, uint64_t k)
+/* The arrays of step @p k of a call of @p nsteps steps (k = 0: the current order in s), with
+ * @p gap slots per range index in the orders inside the call. */
+static step_view view_of(const vg_dsmc *s, uint64_t k, uint64_t nsteps, uint32_t gap)
 {
     const int odd = (int)(k & 1);
     step_view w;
@@ -529,6 +550,8 @@ static step_view view_of(const vg_dsmc *s, uint64_t k)
     w.rank = s->rank[odd];
     w.emig = s->emig[odd];
     w.par = odd;
+    w.gin = k > 0 ? gap : 0;
+    w.gout = k + 1 < nsteps ? gap : 0;
     w.blk = odd ? s->n_blocks : 0;
     w.step = s->step + k;
     return w;
@@ -593,6 +616,14 @@ static void add_block_sums(vg_dsmc *s, const step_view *w)
  * block sums) alternates between two copies; a range can get two steps ahead of another
  * only through a barrier, which it cannot pass alone. Thread 0 adds each step's block sums
  * to the totals in phase 2 (the next writer of those sums is behind the next barrier).
+ *
+ * The orders between the first and the last of the chunk leave s->gap free slots before the
+ * particles of each range after the first (range v's slots are its positions plus v gaps):
+ * the last lines of one range and the first of the next then lie a page apart, so that the
+ * two cores neither share a cache line there nor prefetch each other's lines (1.02-1.03x at
+ * N = 1e4 on two threads, docs/validation-dsmc.md). The chunk's first order is the packed
+ * one of the call before, and its last step writes a packed order again, so between calls
+ * the particles are the first n slots, in cell order. No gaps if a range has no cells.
  */
 static void run_chunk(vg_dsmc *s, uint64_t nsteps)
 {
@@ -600,11 +631,13 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
     const int nv = s->n_threads; /* work is split into nv ordered ranges ("virtual threads") */
     partition(s, nv);
     s->start[nc] = s->start2[nc] = (uint32_t)s->n;
+    uint32_t gap = (uint32_t)s->gap;
     for (int v = 0; v < nv; ++v) {
         uint32_t clo, span;
         range_cells(s, v, &clo, &span);
         s->ranges[v].end = s->start[clo + span];
         s->ranges[v].busy = 0.0;
+        if (span == 0) gap = 0;
     }
     const int spin = s->spin_barrier;
 #ifdef _OPENMP
@@ -617,7 +650,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
         const int t = 0, nt = 1;
 #endif
         for (uint64_t k = 0; k < nsteps; ++k) {
-            const step_view w = view_of(s, k);
+            const step_view w = view_of(s, k, nsteps, gap);
             /* Phase 1: collide and stream the blocks of each range, listing its emigrants. */
             for (int v = t; v < nv; v += nt) {
                 vg_dsmc_range *rg = s->ranges + v;
@@ -629,6 +662,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
                 rc.emig = w.emig + range_first(s, w.start, v);
                 rc.ne = 0;
+                rc.shift = (uint32_t)v * w.gin;
                 for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
                     block_collide_move(s, &w, b, &rc);
                 rg->ne[w.par] = rc.ne;
