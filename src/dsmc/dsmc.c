@@ -131,8 +131,8 @@ static int wait_policy_passive(void)
  * across arrays (malloc packs small arrays back to back, so the last cells of one array and the
  * first of the next, used by the last and the first range, shared lines), and the hardware
  * prefetcher of a core reaching the end of one array does not fetch the first lines of the
- * next, which another core is writing (prefetchers stay within a page). Worth 4 % at N = 1e4 on
- * two threads (docs/validation-dsmc.md). NULL if out of memory or @p bytes overflows.
+ * next, which another core is writing (prefetchers stay within a page). Worth 4-5 % at N = 1e4
+ * on two threads (docs/validation-dsmc.md). NULL if out of memory or @p bytes overflows.
  */
 static void *alloc_pages(size_t bytes, int zero)
 {

@@ -70,7 +70,7 @@ struct vg_dsmc {
     /* Per step parity (scratch of step k is [k & 1]): */
     uint32_t *cell[2];     /* cell of each particle after the move */
     uint32_t *rank[2];     /* its rank among the particles of its range staying in that range */
-    vg_dsmc_emig *emig[2]; /* n: emigrant records, range t's list at its first particle */
+    vg_dsmc_emig *emig[2]; /* emigrant records, range t's list at its first particle's slot */
     uint32_t *start;       /* nc + 1 first indices of the cells, current order */
     uint32_t *start2;      /* the same for the order being built */
     uint32_t *hist;    /* n_threads x nc_pad: particles of each range staying in each own cell */

@@ -358,8 +358,8 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
     s->blk_wall[w->blk + b] = acc.wall;
 }
 
-/* First particle, in the order of @p start, of the range that starts at block thr_block[t]
- * (n if none is left). */
+/* Slot of the first particle, in the order of @p start, of the range that starts at block
+ * thr_block[t] (start[nc] = n if none is left). */
 static inline uint32_t range_first(const vg_dsmc *s, const uint32_t *start, int t)
 {
     const size_t c = s->thr_block[t] * VG_DSMC_BLOCK;
