@@ -246,10 +246,10 @@ static inline double wrap(double x, double l)
 }
 
 /* What phase 1 of one range needs besides the block: the range's counts of particles
- * staying in its own cells, its span of cells [clo, clo + span) and the end of its
- * particles in order k (start[clo + span], which the next range writes), and its list of
- * emigrants (particles whose new cell lies outside that span, which the range owning the
- * cell will scatter). */
+ * staying in its own cells, its span of cells [clo, clo + span) and the slot after its last
+ * particle in order k (what its sort returned; start[clo + span] only where no gap follows),
+ * and its list of emigrants (particles whose new cell lies outside that span, which the range
+ * owning the cell will scatter). */
 typedef struct range_ctx {
     uint32_t *h;
     uint32_t clo, span, end;
@@ -466,8 +466,8 @@ static inline void put_emig(const step_view *w, const vg_dsmc_emig *e, uint32_t 
  * ranges after v. Each line of the target arrays is so written by one thread only, and no
  * thread touches another's particle arrays: reading the particles that crossed a range
  * boundary in place made those lines travel between the cores' caches twice a step, which
- * cost as much as the whole scatter at N = 1e4. Returns the end of v's particles in order
- * k + 1 (start2[clo + span]).
+ * cost as much as the whole scatter at N = 1e4. Returns the slot after v's last particle in
+ * order k + 1 (start2[clo + span] where no gap follows).
  */
 VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
 {
