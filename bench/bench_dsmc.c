@@ -13,6 +13,11 @@
  * own rate (what T threads would give at N if splitting the box cost nothing, on cores of
  * any speed), with `barrier` all particles over the common time (the slowest box sets the
  * pace, so compare it with T times the slowest `free` box: the cost of the meeting).
+ *
+ * --profile FILE: also writes the phase times of every timed step (vg_dsmc_profile) as CSV,
+ * box,step,range,thread,particles,emigrants,collide_start,collide_end,sort_start,sort_end,
+ * times in microseconds from the first recorded start (one clock for all boxes and
+ * threads); box is 0 without --independent. bench/sets/dsmc_profile.sh summarises it.
  */
 #include <getopt.h>
 #include <math.h>
@@ -32,6 +37,61 @@
 #include "vibrogas/dsmc.h"
 
 static int use_cpu = 0, use_thread = 0;
+
+/* Phase-time records of up to 256 boxes (--profile), written by write_profile. */
+typedef struct profile {
+    const char *path;
+    vg_dsmc_phase_times *buf[256];
+    size_t cap;
+} profile;
+
+/* Starts recording the phase times of @p sim as box @p box (no-op without --profile). */
+static int profile_start(profile *pf, int box, vg_dsmc *sim)
+{
+    if (!pf->path) return 1;
+    if (!pf->buf[box]) pf->buf[box] = aligned_alloc(64, pf->cap * sizeof(vg_dsmc_phase_times));
+    return pf->buf[box] && vg_dsmc_profile(sim, pf->buf[box], pf->cap) == VG_OK;
+}
+
+/* Writes the records of boxes 0 .. nbox - 1 (counts in @p count) to pf->path, through a
+ * temporary file renamed at the end; returns 0 and prints a one-line error on failure. */
+static int write_profile(profile *pf, int nbox, const size_t *count)
+{
+    if (!pf->path) return 1;
+    double t0 = INFINITY;
+    for (int b = 0; b < nbox; ++b)
+        for (size_t r = 0; r < count[b]; ++r)
+            t0 = fmin(t0, pf->buf[b][r].collide_start);
+    char tmp[4096];
+    if (snprintf(tmp, sizeof tmp, "%s.tmp", pf->path) >= (int)sizeof tmp) {
+        fprintf(stderr, "bench_dsmc: --profile path too long\n");
+        return 0;
+    }
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "bench_dsmc: cannot write %s\n", tmp);
+        return 0;
+    }
+    fprintf(f, "box,step,range,thread,particles,emigrants,collide_start,collide_end,sort_start,"
+               "sort_end\n");
+    for (int b = 0; b < nbox; ++b)
+        for (size_t r = 0; r < count[b]; ++r) {
+            const vg_dsmc_phase_times *p = pf->buf[b] + r;
+            fprintf(f, "%d,%llu,%u,%u,%llu,%llu,%.3f,%.3f,%.3f,%.3f\n", b,
+                    (unsigned long long)p->step, p->range, p->thread,
+                    (unsigned long long)p->particles, (unsigned long long)p->emigrants,
+                    1e6 * (p->collide_start - t0), 1e6 * (p->collide_end - t0),
+                    1e6 * (p->sort_start - t0), 1e6 * (p->sort_end - t0));
+        }
+    int bad = ferror(f);
+    bad |= fclose(f) != 0;
+    if (bad || rename(tmp, pf->path) != 0) {
+        fprintf(stderr, "bench_dsmc: cannot write %s\n", pf->path);
+        remove(tmp);
+        return 0;
+    }
+    return 1;
+}
 
 /* CPU time of every OpenMP thread of a team of @p nt (the pool the engine's parallel
  * regions reuse); t[k] for thread k. */
@@ -84,11 +144,11 @@ static vg_dsmc *make_box(double n, double ppc, int threads, uint64_t seed, vg_ds
 
 /* --independent: T boxes of N/T particles, one per thread; see the file comment. */
 static int run_independent(double n_req, double ppc, long threads, long steps, long warmup,
-                           long repeat, long chunk, int barrier, int header)
+                           long repeat, long chunk, int barrier, int header, profile *pf)
 {
 #ifndef _OPENMP
     (void)n_req, (void)ppc, (void)threads, (void)steps, (void)warmup, (void)repeat, (void)chunk,
-        (void)barrier, (void)header;
+        (void)barrier, (void)header, (void)pf;
     fprintf(stderr, "bench_dsmc: --independent needs a build with OpenMP\n");
     return 2;
 #else
@@ -102,6 +162,7 @@ static int run_independent(double n_req, double ppc, long threads, long steps, l
         if (ok) n_tot += cfg.n_particles;
     }
     double ps[100], cs[100], mine[256];
+    int prof_ok = 1;
     for (long r = 0; ok && r < repeat; ++r) {
         uint64_t c0 = 0, c1 = 0;
         for (long t = 0; t < threads; ++t)
@@ -110,9 +171,11 @@ static int run_independent(double n_req, double ppc, long threads, long steps, l
 #pragma omp parallel num_threads((int)threads)
         {
             vg_dsmc *sim = sims[omp_get_thread_num()];
-            if (r == 0)
+            if (r == 0) {
                 for (long k = 0; k < warmup; ++k)
                     vg_dsmc_step(sim);
+                if (!profile_start(pf, omp_get_thread_num(), sim)) prof_ok = 0;
+            }
 #pragma omp barrier
 #pragma omp master
             t0 = now();
@@ -144,7 +207,16 @@ static int run_independent(double n_req, double ppc, long threads, long steps, l
                         (double)vg_dsmc_n_particles(sims[t]) * (double)steps / mine[t]);
         cs[r] = (double)(c1 - c0) / el;
     }
+    size_t count[256] = {0};
+    for (long t = 0; t < threads; ++t)
+        if (sims[t]) count[t] = vg_dsmc_profile_count(sims[t]);
+    if (ok && !prof_ok) {
+        fprintf(stderr, "bench_dsmc: no memory for the --profile records\n");
+        ok = 0;
+    }
+    if (ok && !write_profile(pf, (int)threads, count)) ok = 0;
     for (long t = 0; t < threads; ++t) {
+        free(pf->buf[t]);
         if (sims[t] && vg_dsmc_check(sims[t]) != VG_OK) {
             fprintf(stderr, "bench_dsmc: invariant check failed: %s\n", vg_errmsg());
             ok = 0;
@@ -167,7 +239,7 @@ static void usage(void)
     fprintf(stderr,
             "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
             "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--chunk K]\n"
-            "                  [--independent free|barrier] [--header]\n"
+            "                  [--independent free|barrier] [--profile FILE] [--header]\n"
             "--chunk K: steps per vg_dsmc_advance call (default 4: the interval at which\n"
             "`vibrogas dsmc` samples at dt = 0.25 mean free time; 1 = vg_dsmc_step).\n"
             "--clock thread: the largest CPU time of any thread (run with\n"
@@ -175,7 +247,9 @@ static void usage(void)
             "critical path, excluding time lost to descheduling on a loaded machine.\n"
             "--independent free|barrier: T boxes of N/T particles, one per thread, meeting\n"
             "after every step (barrier) or not (free, --chunk steps per call): the\n"
-            "ceiling of a T-thread run.\n");
+            "ceiling of a T-thread run.\n"
+            "--profile FILE: phase times of every timed step as CSV (microseconds;\n"
+            "bench/sets/dsmc_profile.sh summarises them).\n");
 }
 
 int main(int argc, char **argv)
@@ -184,6 +258,7 @@ int main(int argc, char **argv)
     double n_req = 1e5, ppc = 20.0;
     long steps = 100, warmup = 10, repeat = 3, threads = 1, chunk = 4;
     int header = 0, independent = -1;
+    profile pf = {0};
     static struct option lo[] = {{"particles", required_argument, 0, 'n'},
                                  {"ppc", required_argument, 0, 'p'},
                                  {"steps", required_argument, 0, 's'},
@@ -194,6 +269,7 @@ int main(int argc, char **argv)
                                  {"clock", required_argument, 0, 'c'},
                                  {"chunk", required_argument, 0, 'k'},
                                  {"independent", required_argument, 0, 'i'},
+                                 {"profile", required_argument, 0, 'P'},
                                  {"help", no_argument, 0, 'h'},
                                  {0, 0, 0, 0}};
     int c;
@@ -238,6 +314,9 @@ int main(int argc, char **argv)
             }
             independent = !strcmp(optarg, "barrier");
             break;
+        case 'P':
+            pf.path = optarg;
+            break;
         default:
             usage();
             return c == 'h' ? 0 : 2;
@@ -253,14 +332,21 @@ int main(int argc, char **argv)
             usage();
             return 2;
         }
+        pf.cap = (size_t)steps * (size_t)repeat;
         return run_independent(n_req, ppc, threads, steps, warmup, repeat, chunk, independent,
-                               header);
+                               header, &pf);
     }
     vg_dsmc_config cfg;
     vg_dsmc *sim = make_box(n_req, ppc, (int)threads, 20260101, &cfg);
     if (!sim) return 1;
     for (long k = 0; k < warmup; ++k)
         vg_dsmc_step(sim);
+    pf.cap = (size_t)steps * (size_t)repeat * (size_t)vg_dsmc_info_get(sim).n_threads;
+    if (!profile_start(&pf, 0, sim)) {
+        fprintf(stderr, "bench_dsmc: no memory for the --profile records\n");
+        vg_dsmc_free(sim);
+        return 1;
+    }
     double ps[100], cs[100];
     for (long r = 0; r < repeat; ++r) {
         uint64_t c0 = vg_dsmc_collisions(sim);
@@ -282,6 +368,13 @@ int main(int argc, char **argv)
     }
     if (vg_dsmc_check(sim) != VG_OK) {
         fprintf(stderr, "bench_dsmc: invariant check failed: %s\n", vg_errmsg());
+        return 1;
+    }
+    const size_t count = vg_dsmc_profile_count(sim);
+    const int prof_ok = write_profile(&pf, 1, &count);
+    free(pf.buf[0]);
+    if (!prof_ok) {
+        vg_dsmc_free(sim);
         return 1;
     }
     if (getenv("VG_BENCH_VERBOSE"))

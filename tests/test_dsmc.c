@@ -259,6 +259,100 @@ done:
         vg_dsmc_free(sim[k]);
 }
 
+/* Phase-time recording (vg_dsmc_profile) with 1, 2 and 5 threads: one record per range
+ * and step, up to the capacity and not beyond; each range's phases in order; no range's
+ * sort starting before every range has finished its collisions and streaming (the step's
+ * barrier, seen through CLOCK_MONOTONIC, which Linux keeps monotonic across processors);
+ * a range's next step after its sort; the ranges' particle counts adding up to N; no
+ * emigrants with one range; and the same particles as an unrecorded twin run. */
+static void test_profile(void)
+{
+    const int nthr[3] = {1, 2, 5};
+    for (int q = 0; q < 3; ++q) {
+        vg_dsmc *sim = NULL, *twin = NULL;
+        vg_dsmc_config cfg = vg_dsmc_config_default();
+        cfg.alpha = 0.8;
+        cfg.wall.kind = VG_WALL_THERMAL;
+        cfg.lx = 6.1;
+        cfg.ly = 3.7;
+        cfg.seed = 77;
+        cfg.n_threads = nthr[q];
+        vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "profile: %d thread(s)", nthr[q]);
+        vg_test_int(vg_dsmc_new(&cfg, &twin), VG_OK, "profile: twin (%d)", nthr[q]);
+        if (!sim || !twin) {
+            vg_dsmc_free(sim);
+            vg_dsmc_free(twin);
+            return;
+        }
+        const size_t nt = (size_t)vg_dsmc_info_get(sim).n_threads, n = vg_dsmc_n_particles(sim);
+        vg_test_int(vg_dsmc_profile(sim, NULL, 5), VG_EINVAL, "profile: no buffer rejected");
+        vg_dsmc_advance(sim, 3);
+        vg_dsmc_advance(twin, 3);
+        /* 40 steps, room for 30 and one more record, and a sentinel after it. */
+        const size_t cap = 30 * nt + 1;
+        vg_dsmc_phase_times *buf = aligned_alloc(64, (cap + 1) * sizeof *buf);
+        if (!buf) return;
+        memset(buf, 0xab, (cap + 1) * sizeof *buf);
+        vg_dsmc_phase_times sentinel = buf[cap];
+        vg_test_int(vg_dsmc_profile(sim, buf, cap), VG_OK, "profile: start (%zu ranges)", nt);
+        static const uint64_t calls[] = {7, 16, 17};
+        for (size_t c = 0; c < 3; ++c) {
+            vg_dsmc_advance(sim, calls[c]);
+            vg_dsmc_advance(twin, calls[c]);
+        }
+        vg_test_int((long long)vg_dsmc_profile_count(sim), (long long)cap,
+                    "profile (%zu): count = capacity", nt);
+        vg_test(memcmp(&buf[cap], &sentinel, sizeof sentinel) == 0,
+                "profile (%zu): nothing written past the capacity", nt);
+        int ids = 1, order = 1, barrier = 1, next = 1, total = 1, emig = 1;
+        uint64_t emigrants = 0;
+        for (size_t r = 0; r < cap; ++r) {
+            const vg_dsmc_phase_times *p = buf + r;
+            ids &= p->step == 3 + r / nt && p->range == r % nt && p->thread < nt;
+            order &= p->collide_start <= p->collide_end && p->collide_end <= p->sort_start &&
+                     p->sort_start <= p->sort_end;
+            emig &= p->emigrants <= p->particles && (nt > 1 || p->emigrants == 0);
+            emigrants += p->emigrants;
+            if (r + nt < cap) next &= buf[r + nt].collide_start >= p->sort_end;
+        }
+        for (size_t k = 0; (k + 1) * nt <= cap; ++k) {
+            const vg_dsmc_phase_times *p = buf + k * nt;
+            uint64_t sum = 0;
+            double last_end = -INFINITY, first_sort = INFINITY;
+            for (size_t v = 0; v < nt; ++v) {
+                sum += p[v].particles;
+                last_end = fmax(last_end, p[v].collide_end);
+                first_sort = fmin(first_sort, p[v].sort_start);
+            }
+            total &= sum == n;
+            barrier &= first_sort >= last_end;
+        }
+        vg_test(ids, "profile (%zu): record r is range r %% n of step 3 + r / n", nt);
+        vg_test(order, "profile (%zu): collide_start <= collide_end <= sort_start <= sort_end", nt);
+        vg_test(barrier, "profile (%zu): every sort starts after every range's streaming", nt);
+        vg_test(next, "profile (%zu): a range's next step starts after its sort", nt);
+        vg_test(total, "profile (%zu): the ranges hold N = %zu particles in every step", nt, n);
+        vg_test(emig, "profile (%zu): 0 <= emigrants <= particles, none with one range", nt);
+        if (nt > 1)
+            vg_test(emigrants > 0, "profile (%zu): particles crossed range boundaries (%llu)", nt,
+                    (unsigned long long)emigrants);
+        const double *a[4], *b[4];
+        vg_dsmc_particles(sim, &a[0], &a[1], &a[2], &a[3]);
+        vg_dsmc_particles(twin, &b[0], &b[1], &b[2], &b[3]);
+        int same = 1;
+        for (int k = 0; k < 4; ++k)
+            same &= memcmp(a[k], b[k], n * sizeof(double)) == 0;
+        vg_test(same && vg_dsmc_collisions(sim) == vg_dsmc_collisions(twin),
+                "profile (%zu): same particles and collisions as without recording", nt);
+        vg_test_int(vg_dsmc_profile(sim, NULL, 0), VG_OK, "profile (%zu): stop", nt);
+        vg_dsmc_advance(sim, 2);
+        vg_test_int((long long)vg_dsmc_profile_count(sim), 0, "profile (%zu): stopped", nt);
+        vg_dsmc_free(sim);
+        vg_dsmc_free(twin);
+        free(buf);
+    }
+}
+
 /* The automatic thread count: one thread below 5000 particles, OpenMP's default (capped
  * at one per 5000) above, and one thread when called inside a parallel region whose nested
  * regions get one thread (the sweep), where several ranges would run in turn for nothing. */
@@ -311,5 +405,6 @@ int main(void)
     test_threads(VG_WALL_THERMAL);
     test_threads(VG_WALL_PERIODIC);
     test_auto_threads();
+    test_profile();
     return vg_test_summary("test_dsmc");
 }

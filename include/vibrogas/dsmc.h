@@ -167,6 +167,40 @@ VG_API vg_status vg_dsmc_check(const vg_dsmc *sim);
  */
 VG_API vg_status vg_dsmc_inject_fault(vg_dsmc *sim, size_t i);
 
+/**
+ * Wall-clock times of one range of cells in one step, for performance diagnostics
+ * (bench/bench_dsmc --profile, docs/validation-dsmc.md); never part of the results.
+ * Times are CLOCK_MONOTONIC seconds, the clock the engine's load balance reads around
+ * each phase anyway (recording adds no clock reads). A step has two phases: collisions
+ * and streaming of each range (phase 1), then, after all ranges have finished phase 1,
+ * the counting sort of each range into the next cell order (phase 2). 64 bytes.
+ */
+typedef struct vg_dsmc_phase_times {
+    uint64_t step;        /**< step number (vg_dsmc_steps() before the step) */
+    uint32_t range;       /**< range of cells, 0 .. n_threads - 1, in cell order */
+    uint32_t thread;      /**< OpenMP thread that ran the range in this step */
+    uint64_t particles;   /**< particles in the range at the start of the step */
+    uint64_t emigrants;   /**< of them, those whose new cell belongs to another range */
+    double collide_start; /**< phase 1: start of the range's collisions and streaming */
+    double collide_end;   /**< phase 1: its end (then the range's thread waits for the others) */
+    double sort_start;    /**< phase 2: start of the range's sort (after the barrier) */
+    double sort_end;      /**< phase 2: its end */
+} vg_dsmc_phase_times;
+
+/**
+ * Records the phase times of the steps that follow into @p buf: record
+ * (k - k0) n_threads + r for range r of step k, where k0 = vg_dsmc_steps() now, as long
+ * as that index is below @p cap (later steps are not recorded). Each range's thread
+ * writes its own records; a buffer aligned to 64 bytes keeps two threads off each other's
+ * cache lines. Calling again restarts recording (@p buf NULL and @p cap 0 stop it); the
+ * caller owns the buffer and must keep it until recording stops or the simulation is
+ * freed. VG_EINVAL if @p buf is NULL and @p cap is not 0.
+ */
+VG_API vg_status vg_dsmc_profile(vg_dsmc *sim, vg_dsmc_phase_times *buf, size_t cap);
+
+/** Records written since the last vg_dsmc_profile call: min(cap, steps since x n_threads). */
+VG_API size_t vg_dsmc_profile_count(const vg_dsmc *sim);
+
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
  *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (physics.md 0). */
 VG_API double vg_dsmc_tau(double t, double n_rel);

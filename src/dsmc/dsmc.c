@@ -502,6 +502,24 @@ vg_status vg_dsmc_inject_fault(vg_dsmc *s, size_t i)
     return VG_OK;
 }
 
+vg_status vg_dsmc_profile(vg_dsmc *s, vg_dsmc_phase_times *buf, size_t cap)
+{
+    if (!buf && cap > 0)
+        return VG_FAIL(VG_EINVAL, "phase-time recording: no buffer for %zu records", cap);
+    s->prof = cap > 0 ? buf : NULL;
+    s->prof_cap = s->prof ? cap : 0;
+    s->prof_step0 = s->step;
+    return VG_OK;
+}
+
+size_t vg_dsmc_profile_count(const vg_dsmc *s)
+{
+    if (!s->prof) return 0;
+    /* steps < 2^32 and n_threads <= 1024: no overflow */
+    const uint64_t r = (s->step - s->prof_step0) * (uint64_t)s->n_threads;
+    return r < s->prof_cap ? (size_t)r : s->prof_cap;
+}
+
 vg_status vg_dsmc_check(const vg_dsmc *s)
 {
     if (s->start[0] != 0 || s->start[s->nc] != s->n)

@@ -87,6 +87,11 @@ struct vg_dsmc {
     vg_wall_ledger *blk_wall;
     uint64_t *blk_coll, *blk_cand;
 
+    /* Phase-time recording (vg_dsmc_profile): buffer, capacity, first recorded step. */
+    vg_dsmc_phase_times *prof;
+    size_t prof_cap;
+    uint64_t prof_step0;
+
     /* Cumulative totals (written by thread 0 every step: a cache line of their own). */
     _Alignas(64) uint64_t step;
     uint64_t collisions, candidates;

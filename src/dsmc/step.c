@@ -591,6 +591,15 @@ static void step_barrier(vg_dsmc *s, int nt, int spin)
     }
 }
 
+/* The phase-time record of range @p v in step @p step, or NULL if none is being kept
+ * (vg_dsmc_profile). Only the range's own thread writes it. */
+static inline vg_dsmc_phase_times *profile_record(const vg_dsmc *s, uint64_t step, int v)
+{
+    if (!s->prof) return NULL;
+    const uint64_t r = (step - s->prof_step0) * (uint64_t)s->n_threads + (uint64_t)v;
+    return r < s->prof_cap ? s->prof + r : NULL;
+}
+
 /* Adds the block sums of one step to the totals, in block order: thread-count independent. */
 static void add_block_sums(vg_dsmc *s, const step_view *w)
 {
@@ -655,6 +664,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
             for (int v = t; v < nv; v += nt) {
                 vg_dsmc_range *rg = s->ranges + v;
                 const double t0 = clock_now();
+                vg_dsmc_phase_times *pr = profile_record(s, w.step, v);
                 range_ctx rc;
                 range_cells(s, v, &rc.clo, &rc.span);
                 rc.end = rg->end;
@@ -666,7 +676,19 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
                     block_collide_move(s, &w, b, &rc);
                 rg->ne[w.par] = rc.ne;
-                rg->busy += clock_now() - t0;
+                const double t1 = clock_now();
+                rg->busy += t1 - t0;
+                if (pr) {
+                    pr->step = w.step;
+                    pr->range = (uint32_t)v;
+                    pr->thread = (uint32_t)t;
+                    /* from the range's own entries: the next range's first slot may not be
+                     * written yet (no barrier after phase 2) */
+                    pr->particles = rc.end - range_first(s, w.start, v);
+                    pr->emigrants = rc.ne;
+                    pr->collide_start = t0;
+                    pr->collide_end = t1;
+                }
             }
             step_barrier(s, nt, spin);
             /* Phase 2: sort each range (the same ranges as in phase 1). */
@@ -674,7 +696,13 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 vg_dsmc_range *rg = s->ranges + v;
                 const double t0 = clock_now();
                 rg->end = sort_range(s, &w, v);
-                rg->busy += clock_now() - t0;
+                const double t1 = clock_now();
+                rg->busy += t1 - t0;
+                vg_dsmc_phase_times *pr = profile_record(s, w.step, v);
+                if (pr) {
+                    pr->sort_start = t0;
+                    pr->sort_end = t1;
+                }
             }
             if (t == 0) add_block_sums(s, &w);
         }
