@@ -37,6 +37,63 @@ static inline void spin_pause(void)
 #endif
 }
 
+/*
+ * Stores that bypass the cache (SSE2 MOVNTI on x86-64), for the emigrant records: the thread
+ * owning the records' new cells read the list's lines two steps before, so ordinary stores
+ * would first have to take each line back from that core's cache (a round trip between the
+ * two vCPUs costs about 480 ns in this VM); streamed lines go to memory, from where the
+ * reader fetches them in sequence. They are weakly ordered: stream_fence() after the
+ * writing phase, before the barrier that publishes them. Plain stores under the sanitizers,
+ * which do not see streaming stores, and on other processors.
+ */
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define VG_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||                         \
+    __has_feature(memory_sanitizer)
+#define VG_SANITIZED 1
+#endif
+#endif
+#if defined(__x86_64__) && !defined(VG_SANITIZED)
+#include <immintrin.h>
+static inline void stream_f64(double *p, double v)
+{
+    long long q;
+    memcpy(&q, &v, sizeof q);
+    _mm_stream_si64((long long *)p, q);
+}
+/* Writes one emigrant record with streaming stores (out of line: inlined, its moves from
+ * vector to integer registers cost the streaming loop registers that one thread, which never
+ * writes a record, paid for). */
+VG_NOINLINE static void put_record(vg_dsmc_emig *e, double x, double y, double vx, double vy,
+                                   uint32_t cell)
+{
+    stream_f64(&e->x, x);
+    stream_f64(&e->y, y);
+    stream_f64(&e->vx, vx);
+    stream_f64(&e->vy, vy);
+    _mm_stream_si64((long long *)(void *)&e->cell, (long long)cell); /* cell, pad = 0 */
+}
+static inline void stream_fence(void)
+{
+    _mm_sfence();
+}
+#else
+static inline void put_record(vg_dsmc_emig *e, double x, double y, double vx, double vy,
+                              uint32_t cell)
+{
+    e->x = x;
+    e->y = y;
+    e->vx = vx;
+    e->vy = vy;
+    e->cell = cell;
+    e->pad = 0;
+}
+static inline void stream_fence(void)
+{
+}
+#endif
+
 /* Monotonic wall time in seconds, for the load balance only (never for results). */
 static inline double clock_now(void)
 {
@@ -272,13 +329,7 @@ static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict
         return ne;
     }
     cell[i] = UINT32_MAX; /* skipped by the owner's scatter */
-    vg_dsmc_emig *e = emig + ne;
-    e->x = xn;
-    e->y = yn;
-    e->vx = vx;
-    e->vy = vy;
-    e->cell = cn;
-    e->pad = 0;
+    put_record(emig + ne, xn, yn, vx, vy, cn);
     return ne + 1;
 }
 
@@ -690,6 +741,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                     pr->collide_end = t1;
                 }
             }
+            stream_fence(); /* the emigrant records, before the barrier publishes them */
             step_barrier(s, nt, spin);
             /* Phase 2: sort each range (the same ranges as in phase 1). */
             for (int v = t; v < nv; v += nt) {
