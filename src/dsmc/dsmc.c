@@ -299,8 +299,9 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->seed = info.seed;
 
     const size_t n = s->n, nt = (size_t)s->n_threads;
-    /* Whole cache lines per range in hist and off (a range starts at a block of 16 cells). */
-    s->nc_pad = (nc + 15) / 16 * 16;
+    /* Whole cache lines per range in hist and off (a range starts at a block of 16 cells), and
+     * one entry past the last cell: the emigrants' sink (step.c, sort_range). */
+    s->nc_pad = (nc + 16) / 16 * 16;
     /* Gaps between the ranges inside vg_dsmc_advance where they cost at most one slot per
      * particle (and the slot numbers stay 32-bit). */
     s->gap =
@@ -308,14 +309,17 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
             ? VG_DSMC_GAP
             : 0;
     const size_t slots = n + (nt - 1) * s->gap;
-    s->x = alloc_pages(slots * sizeof(double), 0);
-    s->y = alloc_pages(slots * sizeof(double), 0);
-    s->vx = alloc_pages(slots * sizeof(double), 0);
-    s->vy = alloc_pages(slots * sizeof(double), 0);
-    s->x2 = alloc_pages(slots * sizeof(double), 0);
-    s->y2 = alloc_pages(slots * sizeof(double), 0);
-    s->vx2 = alloc_pages(slots * sizeof(double), 0);
-    s->vy2 = alloc_pages(slots * sizeof(double), 0);
+    /* After the particle slots, a page-aligned page per range for its sink slot. */
+    s->sink = (slots + VG_DSMC_GAP - 1) / VG_DSMC_GAP * VG_DSMC_GAP;
+    const size_t dslots = s->sink + nt * VG_DSMC_GAP;
+    s->x = alloc_pages(dslots * sizeof(double), 0);
+    s->y = alloc_pages(dslots * sizeof(double), 0);
+    s->vx = alloc_pages(dslots * sizeof(double), 0);
+    s->vy = alloc_pages(dslots * sizeof(double), 0);
+    s->x2 = alloc_pages(dslots * sizeof(double), 0);
+    s->y2 = alloc_pages(dslots * sizeof(double), 0);
+    s->vx2 = alloc_pages(dslots * sizeof(double), 0);
+    s->vy2 = alloc_pages(dslots * sizeof(double), 0);
     int scratch_ok = 1;
     for (int k = 0; k < 2; ++k) {
         s->cell[k] = alloc_pages(slots * sizeof(uint32_t), 0);

@@ -28,8 +28,9 @@
  * step.c, run_chunk). */
 #define VG_DSMC_GAP ((size_t)512)
 
-/* Largest particle count (indices and cell counts are 32-bit). */
-#define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - 1)
+/* Largest particle count (slot indices and cell counts are 32-bit; the gaps and the sink
+ * pages of up to 1024 ranges after the particles need fewer than 2^20 more slots). */
+#define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - ((size_t)1 << 20))
 
 /* A particle that leaves the cell range of its thread in a step, copied out by that thread
  * so that the thread owning its new cell reads one packed record instead of six arrays
@@ -55,6 +56,7 @@ struct vg_dsmc {
     size_t n, nc, ncx, ncy, n_blocks;
     size_t nc_pad; /* stride of the per-range rows of hist and off (whole cache lines) */
     size_t gap;    /* VG_DSMC_GAP, or 0 where the slots would cost too much memory */
+    size_t sink;   /* first sink slot of the particle arrays: range v's is sink + v VG_DSMC_GAP */
     int n_threads;
     int spin_barrier; /* at most one thread per processor: run_chunk may spin (step.c) */
     double lx, ly, inv_dx, inv_dy, dt;
@@ -64,7 +66,8 @@ struct vg_dsmc {
     uint64_t seed;
 
     /* Particles in cell order (structure of arrays) and the scatter target; n + (n_threads - 1)
-     * gap slots each, of which the first n hold the particles between calls. */
+     * gap slots each, of which the first n hold the particles between calls, then a page per
+     * range from slot sink on, where its scatter sends its emigrants' stale copies. */
     double *x, *y, *vx, *vy;
     double *x2, *y2, *vx2, *vy2;
     /* Per step parity (scratch of step k is [k & 1]): */

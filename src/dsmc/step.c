@@ -128,13 +128,14 @@ typedef struct step_view {
     double *x2, *y2, *vx2, *vy2; /* order k + 1 */
     const uint32_t *start;       /* nc + 1 first indices of the cells, order k */
     uint32_t *start2;            /* the same, order k + 1 */
-    uint32_t *cell, *rank;       /* per particle of order k: new cell (or UINT32_MAX), rank */
-    vg_dsmc_emig *emig;          /* emigrant lists, range u's at its first particle */
-    int par;                     /* parity of the step within the call: ranges[].ne[par] */
-    uint32_t gin, gout;          /* gap slots before each range's particles, per range index,
-                                    in order k and in order k + 1 (run_chunk) */
-    size_t blk;                  /* offset of this step's block sums */
-    uint64_t step;               /* step number k (the random streams' counter) */
+    uint32_t *cell, *rank; /* per particle of order k: new cell (an emigrant: its range's sink,
+                              one past the range's cells), rank among its range's stayers there */
+    vg_dsmc_emig *emig;    /* emigrant lists, range u's at its first particle */
+    int par;               /* parity of the step within the call: ranges[].ne[par] */
+    uint32_t gin, gout;    /* gap slots before each range's particles, per range index,
+                              in order k and in order k + 1 (run_chunk) */
+    size_t blk;            /* offset of this step's block sums */
+    uint64_t step;         /* step number k (the random streams' counter) */
 } step_view;
 
 /* Candidates per batch of pre-generated words (two words each). */
@@ -328,7 +329,8 @@ static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict
         rank[i] = h[cn]++;
         return ne;
     }
-    cell[i] = UINT32_MAX; /* skipped by the owner's scatter */
+    cell[i] = clo + span; /* the range's sink (sort_range): no test in its scatter */
+    rank[i] = 0;
     put_record(emig + ne, xn, yn, vx, vy, cn);
     return ne + 1;
 }
@@ -555,14 +557,18 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
         for (uint32_t k = 0, ne = s->ranges[u].ne[w->par]; k < ne; ++k)
             if (em[k].cell - clo < span) put_emig(w, em + k, cur[em[k].cell]++);
     }
+    /* Emigrants are filed under the sink entry chi, one past the range's cells, whose cursor
+     * points into a page of the range's own beyond all particle slots: the loop copies them
+     * there instead of branching over them (one misprediction per emigrant: 2.6 us a step of
+     * 9.6 per range at N = 1e4; the comparison cost one thread 2 % too). */
+    cur[chi] = (uint32_t)(s->sink + (size_t)v * VG_DSMC_GAP);
     const size_t i0 = range_first(s, w->start, v), i1 = i0 + range_count(s, w, v);
     const uint32_t *restrict cell = w->cell, *restrict rank = w->rank;
     const double *restrict X = w->x, *restrict Y = w->y, *restrict VX = w->vx, *restrict VY = w->vy;
     double *restrict X2 = w->x2, *restrict Y2 = w->y2, *restrict VX2 = w->vx2,
                      *restrict VY2 = w->vy2;
     for (size_t i = i0; i < i1; ++i) {
-        const uint32_t c = cell[i];
-        if (c - clo >= span) continue; /* emigrant (cell UINT32_MAX) */
+        const uint32_t c = cell[i];    /* an own cell, or the sink */
         uint32_t d = cur[c] + rank[i]; /* no store-to-load chain through cur */
         X2[d] = X[i];
         Y2[d] = Y[i];
