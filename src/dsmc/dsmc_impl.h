@@ -45,6 +45,7 @@ typedef struct vg_dsmc_range {
     _Alignas(64) double share; /* fraction of the particles the range gets (sum 1) */
     double busy;               /* seconds the range took in the last call's steps (0: unknown) */
     uint32_t ne[2];            /* length of its emigrant list, per step parity */
+    uint32_t nlow[2];          /* how many of those go to cells before the range's */
     uint32_t end;              /* end of its particles in the current order */
 } vg_dsmc_range;
 

@@ -312,8 +312,8 @@ typedef struct range_ctx {
     uint32_t *h;
     uint32_t clo, span, end;
     vg_dsmc_emig *emig;
-    uint32_t ne;
-    uint32_t shift; /* gap slots before the range's particles (slot - shift = position) */
+    uint32_t ne, nlow; /* emigrants so far, and how many of them go to cells before clo */
+    uint32_t shift;    /* gap slots before the range's particles (slot - shift = position) */
 } range_ctx;
 
 /* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
@@ -322,7 +322,7 @@ typedef struct range_ctx {
 static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict rank,
                                      uint32_t *restrict h, vg_dsmc_emig *restrict emig, uint32_t ne,
                                      uint32_t clo, uint32_t span, size_t i, uint32_t cn, double xn,
-                                     double yn, double vx, double vy)
+                                     double yn, double vx, double vy, uint32_t *nlow)
 {
     if (cn - clo < span) {
         cell[i] = cn;
@@ -331,6 +331,7 @@ static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict
     }
     cell[i] = clo + span; /* the range's sink (sort_range): no test in its scatter */
     rank[i] = 0;
+    *nlow += cn < clo;
     put_record(emig + ne, xn, yn, vx, vy, cn);
     return ne + 1;
 }
@@ -359,7 +360,7 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
     uint32_t *restrict cell = w->cell, *restrict rank = w->rank, *restrict h = rc->h;
     vg_dsmc_emig *restrict emig = rc->emig;
     const uint32_t clo = rc->clo, span = rc->span;
-    uint32_t ne = rc->ne;
+    uint32_t ne = rc->ne, nlow = rc->nlow;
     const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
     const size_t ncx = s->ncx, ncy = s->ncy;
     if (s->periodic) {
@@ -369,7 +370,8 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
             X[i] = xn;
             Y[i] = yn;
             CELL_OF(xn, yn);
-            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i]);
+            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i],
+                               &nlow);
         }
     } else {
         for (size_t i = p0; i < p1; ++i) {
@@ -384,10 +386,12 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
                 yn = Y[i];
             }
             CELL_OF(xn, yn);
-            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i]);
+            ne = file_particle(cell, rank, h, emig, ne, clo, span, i, cn, xn, yn, VX[i], VY[i],
+                               &nlow);
         }
     }
     rc->ne = ne;
+    rc->nlow = nlow;
 }
 #undef CELL_OF
 
@@ -534,6 +538,12 @@ VG_NOINLINE static uint32_t sort_range(vg_dsmc *s, const step_view *w, int v)
     for (size_t c = clo; c < chi; ++c)
         cur[c] = 0;
     for (size_t u = 0; u < nv; ++u) {
+        if (u == (size_t)v) {
+            /* Own emigrants never stay in the own span: only their count below it matters,
+             * kept during streaming (the list itself went to memory, stream_f64). */
+            base += s->ranges[v].nlow[w->par];
+            continue;
+        }
         const uint32_t f0 = range_first(s, w->start, (int)u), ne = s->ranges[u].ne[w->par];
         const vg_dsmc_emig *restrict em = w->emig + f0;
         if (u < (size_t)v) base += range_count(s, w, (int)u) - ne;
@@ -728,11 +738,12 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 rc.h = s->hist + (size_t)v * s->nc_pad;
                 memset(rc.h + rc.clo, 0, rc.span * sizeof *rc.h);
                 rc.emig = w.emig + range_first(s, w.start, v);
-                rc.ne = 0;
+                rc.ne = rc.nlow = 0;
                 rc.shift = (uint32_t)v * w.gin;
                 for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
                     block_collide_move(s, &w, b, &rc);
                 rg->ne[w.par] = rc.ne;
+                rg->nlow[w.par] = rc.nlow;
                 const double t1 = clock_now();
                 rg->busy += t1 - t0;
                 if (pr) {
