@@ -202,6 +202,19 @@ static void test_ledger(vg_wall_kind kind)
     vg_dsmc_free(sim);
 }
 
+/* The 6.1 x 3.7 box of the thread tests. */
+static vg_dsmc_config thread_box(vg_wall_kind kind, double alpha, uint64_t seed, int threads)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = alpha;
+    cfg.wall.kind = kind;
+    cfg.lx = 6.1;
+    cfg.ly = 3.7;
+    cfg.seed = seed;
+    cfg.n_threads = threads;
+    return cfg;
+}
+
 /* The same run with 1, 2 and 5 threads gives bit-identical particles and totals. The work
  * split follows measured timings (load balance), so it differs from step to step and run to
  * run; 5 ranges on fewer cores also exercises ranges that share a core. Runs 3 and 4 make
@@ -214,13 +227,7 @@ static void test_threads(vg_wall_kind kind)
     static const uint64_t calls[] = {1, 37, 2, 16, 17, 47};
     vg_dsmc *sim[K] = {NULL, NULL, NULL, NULL, NULL};
     for (int k = 0; k < K; ++k) {
-        vg_dsmc_config cfg = vg_dsmc_config_default();
-        cfg.alpha = 0.77;
-        cfg.wall.kind = kind;
-        cfg.lx = 6.1;
-        cfg.ly = 3.7;
-        cfg.seed = 2024;
-        cfg.n_threads = nthr[k];
+        vg_dsmc_config cfg = thread_box(kind, 0.77, 2024, nthr[k]);
         vg_test_int(vg_dsmc_new(&cfg, &sim[k]), VG_OK, "%d thread(s)", nthr[k]);
         if (!sim[k]) goto done;
         if (k < 3) {
@@ -270,13 +277,7 @@ static void test_profile(void)
     const int nthr[3] = {1, 2, 5};
     for (int q = 0; q < 3; ++q) {
         vg_dsmc *sim = NULL, *twin = NULL;
-        vg_dsmc_config cfg = vg_dsmc_config_default();
-        cfg.alpha = 0.8;
-        cfg.wall.kind = VG_WALL_THERMAL;
-        cfg.lx = 6.1;
-        cfg.ly = 3.7;
-        cfg.seed = 77;
-        cfg.n_threads = nthr[q];
+        vg_dsmc_config cfg = thread_box(VG_WALL_THERMAL, 0.8, 77, nthr[q]);
         vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "profile: %d thread(s)", nthr[q]);
         vg_test_int(vg_dsmc_new(&cfg, &twin), VG_OK, "profile: twin (%d)", nthr[q]);
         if (!sim || !twin) {
@@ -291,7 +292,12 @@ static void test_profile(void)
         /* 40 steps, room for 30 and one more record, and a sentinel after it. */
         const size_t cap = 30 * nt + 1;
         vg_dsmc_phase_times *buf = aligned_alloc(64, (cap + 1) * sizeof *buf);
-        if (!buf) return;
+        vg_test(buf != NULL, "profile: buffer of %zu records", cap + 1);
+        if (!buf) {
+            vg_dsmc_free(sim);
+            vg_dsmc_free(twin);
+            return;
+        }
         memset(buf, 0xab, (cap + 1) * sizeof *buf);
         vg_dsmc_phase_times sentinel = buf[cap];
         vg_test_int(vg_dsmc_profile(sim, buf, cap), VG_OK, "profile: start (%zu ranges)", nt);
