@@ -45,10 +45,19 @@ typedef struct profile {
     size_t cap;
 } profile;
 
+/* Records for @p steps x @p repeat steps of @p ranges ranges; 0 if that overflows. */
+static size_t profile_cap(long steps, long repeat, int ranges)
+{
+    const size_t a = (size_t)steps, b = (size_t)repeat, c = (size_t)ranges;
+    if (a > SIZE_MAX / b || a * b > SIZE_MAX / c) return 0;
+    return a * b * c;
+}
+
 /* Starts recording the phase times of @p sim as box @p box (no-op without --profile). */
 static int profile_start(profile *pf, int box, vg_dsmc *sim)
 {
     if (!pf->path) return 1;
+    if (pf->cap == 0 || pf->cap > SIZE_MAX / sizeof(vg_dsmc_phase_times)) return 0;
     if (!pf->buf[box]) pf->buf[box] = aligned_alloc(64, pf->cap * sizeof(vg_dsmc_phase_times));
     return pf->buf[box] && vg_dsmc_profile(sim, pf->buf[box], pf->cap) == VG_OK;
 }
@@ -332,7 +341,7 @@ int main(int argc, char **argv)
             usage();
             return 2;
         }
-        pf.cap = (size_t)steps * (size_t)repeat;
+        pf.cap = profile_cap(steps, repeat, 1);
         return run_independent(n_req, ppc, threads, steps, warmup, repeat, chunk, independent,
                                header, &pf);
     }
@@ -341,7 +350,7 @@ int main(int argc, char **argv)
     if (!sim) return 1;
     for (long k = 0; k < warmup; ++k)
         vg_dsmc_step(sim);
-    pf.cap = (size_t)steps * (size_t)repeat * (size_t)vg_dsmc_info_get(sim).n_threads;
+    pf.cap = profile_cap(steps, repeat, vg_dsmc_info_get(sim).n_threads);
     if (!profile_start(&pf, 0, sim)) {
         fprintf(stderr, "bench_dsmc: no memory for the --profile records\n");
         vg_dsmc_free(sim);
