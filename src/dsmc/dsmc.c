@@ -506,6 +506,10 @@ vg_status vg_dsmc_inject_fault(vg_dsmc *s, size_t i)
     return VG_OK;
 }
 
+/* dsmc.h documents the record as 64 bytes: one cache line, so that records of two ranges
+ * in a 64-byte aligned buffer never share one. */
+_Static_assert(sizeof(vg_dsmc_phase_times) == 64, "vg_dsmc_phase_times is one cache line");
+
 vg_status vg_dsmc_profile(vg_dsmc *s, vg_dsmc_phase_times *buf, size_t cap)
 {
     if (!buf && cap > 0)
