@@ -1,9 +1,10 @@
 # Benchmarks: built as build/bench_<name>, run on demand (`make bench`), never by ctest.
 # vg_add_bench(NAME [SOURCES extra.c ...])
+find_package(Threads REQUIRED)
 function(vg_add_bench name)
   cmake_parse_arguments(B "" "" "SOURCES" ${ARGN})
   add_executable(${name} ${name}.c ${B_SOURCES})
-  target_link_libraries(${name} PRIVATE vibrogas vg_flags GSL::gsl m)
+  target_link_libraries(${name} PRIVATE vibrogas vg_flags GSL::gsl m Threads::Threads)
   if(VG_OPENMP)
     target_link_libraries(${name} PRIVATE OpenMP::OpenMP_C)
   endif()

@@ -8,7 +8,8 @@
 # per thread, at the same time (`bench_dsmc --independent free`: what two busy cores give
 # when splitting the box costs nothing; below core 0 + core 1 where the host slows a vCPU
 # whose sibling is busy), and 2-thread / ceiling, the efficiency of the split itself.
-# Needs taskset (util-linux) and two online CPUs 0 and 1.
+# Needs taskset (util-linux) and two online CPUs 0 and 1. Before and after, bench_hiccups
+# prints to stderr what the machine takes of each CPU (docs/validation-dsmc.md).
 set -euo pipefail
 BUILD=${1:-build}
 REPEAT=${REPEAT:-5}
@@ -18,6 +19,14 @@ if [[ ! -x "$bin" ]]; then
   exit 1
 fi
 echo "# uptime: $(uptime)" >&2
+# How much of each CPU the machine itself takes now (timer interrupts and the like; the
+# "alone" part is what a barrier between the two threads pays): bench_hiccups, one second.
+hiccups() {
+  if [[ -x "$BUILD/bench_hiccups" ]] && taskset -c 1 true 2>/dev/null; then
+    "$BUILD/bench_hiccups" --cpus 0,1 --seconds 1 --header | sed "s/^/# hiccups $1: /" >&2
+  fi
+}
+hiccups before
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 echo "particles,core0,core1,two_threads,speedup_vs_fastest,efficiency_vs_sum,ceiling,efficiency_vs_ceiling"
 for n in 10000 100000 1000000; do
@@ -41,3 +50,4 @@ for n in 10000 100000 1000000; do
   awk -v n="$n" -v a="$m0" -v b="$m1" -v c="$m2" -v d="$mc" \
     'BEGIN { f = a > b ? a : b; printf "%d,%.3g,%.3g,%.3g,%.2f,%.2f,%.3g,%.2f\n", n, a, b, c, c / f, c / (a + b), d, c / d }'
 done
+hiccups after
