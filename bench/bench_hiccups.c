@@ -26,7 +26,6 @@ typedef struct {
     int cpu;
     double seconds, threshold;
     pthread_barrier_t *start;
-    double t0;         /* first read after the start barrier */
     double *beg, *end; /* the gaps, in time order */
     size_t n;          /* gaps recorded */
     size_t dropped;    /* gaps past MAX_GAPS (counted in lost, not listed) */
@@ -51,7 +50,6 @@ static void *run_probe(void *arg)
     pthread_barrier_wait(p->start);
     if (!p->pinned) return NULL;
     double last = now();
-    p->t0 = last;
     const double stop = last + p->seconds;
     while (last < stop) {
         const double t = now();
@@ -76,12 +74,25 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The q-quantile (0..1) of v[0..n), n > 0, sorted in place. */
-static double quantile(double *v, size_t n, double q)
+/* The q-quantile (0..1) of the sorted v[0..n), n > 0. */
+static double quantile(const double *v, size_t n, double q)
 {
-    qsort(v, n, sizeof *v, cmp_double);
     size_t k = (size_t)(q * (double)(n - 1) + 0.5);
     return v[k < n ? k : n - 1];
+}
+
+/* Parses a number in (0, max] for option --@p name; 0 (and a one-line error) if it is not. */
+static int parse_positive(const char *arg, double max, const char *name, const char *unit,
+                          double *out)
+{
+    char *e;
+    *out = strtod(arg, &e);
+    if (e == arg || *e || !(*out > 0.0 && *out <= max)) {
+        fprintf(stderr, "bench_hiccups: --%s must be in (0, %g]%s, got '%s'\n", name, max, unit,
+                arg);
+        return 0;
+    }
+    return 1;
 }
 
 /* Seconds of probe i's gaps during which no other probe had one (the part of each gap not
@@ -168,7 +179,6 @@ int main(int argc, char **argv)
                                        {"help", 0, 0, 'h'},      {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", lo, NULL)) != -1) {
-        char *e;
         switch (o) {
         case 'c':
             if (!parse_cpus(optarg, cpu, &ncpu)) {
@@ -180,20 +190,10 @@ int main(int argc, char **argv)
             }
             break;
         case 's':
-            seconds = strtod(optarg, &e);
-            if (*e || !(seconds > 0.0 && seconds <= 3600.0)) {
-                fprintf(stderr, "bench_hiccups: --seconds must be in (0, 3600], got '%s'\n",
-                        optarg);
-                return 2;
-            }
+            if (!parse_positive(optarg, 3600.0, "seconds", "", &seconds)) return 2;
             break;
         case 't':
-            threshold_us = strtod(optarg, &e);
-            if (*e || !(threshold_us > 0.0 && threshold_us <= 1e6)) {
-                fprintf(stderr, "bench_hiccups: --threshold must be in (0, 1e6] us, got '%s'\n",
-                        optarg);
-                return 2;
-            }
+            if (!parse_positive(optarg, 1e6, "threshold", " us", &threshold_us)) return 2;
             break;
         case 'H':
             header = 1;
@@ -269,12 +269,14 @@ int main(int argc, char **argv)
             }
             for (size_t g = 0; g < p->n; ++g)
                 len[g] = p->end[g] - p->beg[g];
+            qsort(len, p->n, sizeof *len, cmp_double);
             mx = quantile(len, p->n, 1.0);
             p99 = quantile(len, p->n, 0.99);
             med = quantile(len, p->n, 0.5);
             if (p->n > 1) {
                 for (size_t g = 1; g < p->n; ++g)
                     len[g - 1] = p->beg[g] - p->beg[g - 1];
+                qsort(len, p->n - 1, sizeof *len, cmp_double);
                 period = quantile(len, p->n - 1, 0.5);
             }
             free(len);
