@@ -11,9 +11,11 @@
 # step: "barrier" (the engine as it is: every range waits for the slowest phase 1), "split"
 # (a split-phase barrier: a range sorts F = 0.8 of its particles before it waits),
 # "steal" (phase 1 balanced within every step, as stealing blocks from a slower range
-# would at best give) and "uncoupled" (no waiting at all), and prints the step time each
-# gives and its gain over "barrier". Usage: dsmc_profile.sh [BUILD] (N, T, STEPS, REPEAT,
-# F from the environment).
+# would at best give), "uncoupled" (no waiting at all) and "edge" (a range streams its edge
+# blocks first, a fraction E = 0.55 of its phase 1, and publishes their emigrants; another
+# range sorts once every range's edges are done and starts its next step once every range's
+# phase 1 is done), and prints the step time each gives and its gain over "barrier".
+# Usage: dsmc_profile.sh [BUILD] (N, T, STEPS, REPEAT, F, E from the environment).
 set -euo pipefail
 BUILD=${1:-build}
 N=${N:-10000}
@@ -21,6 +23,7 @@ T=${T:-2}
 STEPS=${STEPS:-3000}
 REPEAT=${REPEAT:-3}
 F=${F:-0.8}
+E=${E:-0.55}
 bin="$BUILD/bench_dsmc"
 if [[ ! -x "$bin" ]]; then
   echo "dsmc_profile.sh: $bin not built" >&2
@@ -40,7 +43,7 @@ hiccups before
 
 # Summary of one profile CSV; $2 = engine or ceiling.
 summarise() {
-  awk -F, -v what="$2" -v F="$F" '
+  awk -F, -v what="$2" -v F="$F" -v E="$E" '
     function qs(a, lo, hi,   i, last, t) {
       if (lo >= hi) return
       last = lo
@@ -77,7 +80,7 @@ summarise() {
           swt[u] / n, median("so" u, n), sso[u] / n, ngap[u] ? sgap[u] / ngap[u] : 0, sem[u] / n
       }
       if (what != "engine" || nu < 2) exit
-      for (j = 1; j <= nu; ++j) { Tb[j] = 0; Ts[j] = 0; Tt[j] = 0; busy[j] = 0 }
+      for (j = 1; j <= nu; ++j) { Tb[j] = 0; Ts[j] = 0; Tt[j] = 0; Te[j] = 0; busy[j] = 0 }
       for (i = 1; i <= ns; ++i) {
         st = steps[i]; eb = -1e300; es = -1e300; et = -1e300; msum = 0
         for (j = 1; j <= nu; ++j) {
@@ -85,6 +88,7 @@ summarise() {
           ab[j] = Tb[j] + P[st, u]; if (ab[j] > eb) eb = ab[j]
           as[j] = Ts[j] + P[st, u]; if (as[j] > es) es = as[j]
           at[j] = Tt[j] + P[st, u]; if (at[j] > et) et = at[j]; msum += at[j]
+          ae[j] = Te[j] + P[st, u]; ee[j] = Te[j] + E * P[st, u]
           busy[j] += P[st, u] + S[st, u]
         }
         if (msum / nu < et) et = msum / nu
@@ -94,14 +98,20 @@ summarise() {
           x = as[j] + F * S[st, u]; Ts[j] = (x > es ? x : es) + (1 - F) * S[st, u]
           Tt[j] = et + S[st, u]
         }
+        for (j = 1; j <= nu; ++j) {
+          u = units[j]; x = ae[j]; y = 0
+          for (q = 1; q <= nu; ++q) if (q != j) { if (ee[q] > x) x = ee[q]; if (ae[q] > y) y = ae[q] }
+          x += S[st, u]; nTe[j] = x > y ? x : y
+        }
+        for (j = 1; j <= nu; ++j) Te[j] = nTe[j]
       }
-      mb = ms = mt = mu = 0
+      mb = ms = mt = mu = me = 0
       for (j = 1; j <= nu; ++j) {
         if (Tb[j] > mb) mb = Tb[j]; if (Ts[j] > ms) ms = Ts[j]
-        if (Tt[j] > mt) mt = Tt[j]; if (busy[j] > mu) mu = busy[j]
+        if (Tt[j] > mt) mt = Tt[j]; if (busy[j] > mu) mu = busy[j]; if (Te[j] > me) me = Te[j]
       }
-      printf "engine: %.1f us per step (wall); models, us per step (gain over barrier): barrier %.1f, split %.1f (%.3f), steal %.1f (%.3f), uncoupled %.1f (%.3f)\n",
-        (last - first) / ns, mb / ns, ms / ns, mb / ms, mt / ns, mb / mt, mu / ns, mb / mu
+      printf "engine: %.1f us per step (wall); models, us per step (gain over barrier): barrier %.1f, split %.1f (%.3f), steal %.1f (%.3f), uncoupled %.1f (%.3f), edge %.1f (%.3f)\n",
+        (last - first) / ns, mb / ns, ms / ns, mb / ms, mt / ns, mb / mt, mu / ns, mb / mu, me / ns, mb / me
     }' "$1"
 }
 
