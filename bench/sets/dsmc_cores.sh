@@ -19,13 +19,8 @@ if [[ ! -x "$bin" ]]; then
   exit 1
 fi
 echo "# uptime: $(uptime)" >&2
-# How much of each CPU the machine itself takes now (timer interrupts and the like; the
-# "alone" part is what a barrier between the two threads pays): bench_hiccups, one second.
-hiccups() {
-  if [[ -x "$BUILD/bench_hiccups" ]] && taskset -c 1 true 2>/dev/null; then
-    "$BUILD/bench_hiccups" --cpus 0,1 --seconds 1 --header | sed "s/^/# hiccups $1: /" >&2
-  fi
-}
+# shellcheck source=SCRIPTDIR/../hiccups.sh
+source "$(dirname "$0")/../hiccups.sh"
 hiccups before
 median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 echo "particles,core0,core1,two_threads,speedup_vs_fastest,efficiency_vs_sum,ceiling,efficiency_vs_ceiling"

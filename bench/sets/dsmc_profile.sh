@@ -32,13 +32,8 @@ fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "# uptime: $(uptime)" >&2
-# How much of each CPU the machine itself takes now (timer interrupts and the like; the
-# "alone" part is what a barrier between the two threads pays): bench_hiccups, one second.
-hiccups() {
-  if [[ -x "$BUILD/bench_hiccups" ]] && taskset -c 1 true 2>/dev/null; then
-    "$BUILD/bench_hiccups" --cpus 0,1 --seconds 1 --header | sed "s/^/# hiccups $1: /" >&2
-  fi
-}
+# shellcheck source=SCRIPTDIR/../hiccups.sh
+source "$(dirname "$0")/../hiccups.sh"
 hiccups before
 
 # Summary of one profile CSV; $2 = engine or ceiling.
