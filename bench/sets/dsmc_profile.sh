@@ -7,7 +7,7 @@
 # microseconds per step: phase 1 (collide and stream; median and mean), the wait at the
 # barrier (mean), phase 2 (the sort; median and mean), the time between a range's sort and
 # its next step (mean: call and parallel-region boundaries), and the emigrants per step.
-# For the engine it also replays the measured phase durations through three models of the
+# For the engine it also replays the measured phase durations through five models of the
 # step: "barrier" (the engine as it is: every range waits for the slowest phase 1), "split"
 # (a split-phase barrier: a range sorts F = 0.8 of its particles before it waits),
 # "steal" (phase 1 balanced within every step, as stealing blocks from a slower range
