@@ -171,17 +171,18 @@ typedef struct cli_run {
     int signals;             /* set once cli_signals_install() was called */
 } cli_run;
 
-/* Table entries for --checkpoint-every, --resume and --force. */
+/*
+ * Table entries for --force (-f), --checkpoint-every and --resume, in that order;
+ * @p resume_help is the help line of --resume (which options may change, say).
+ */
 /* clang-format off */
-#define CLI_RUN_OPTS(r)                                                                           \
-    {"checkpoint-every", 0, CLI_DOUBLE, &(r)->checkpoint_every, "T",                              \
-     "write DIR/checkpoint.vgck every T of simulated time and on SIGINT/SIGTERM (0: signals only)", \
-     CLI_LO_CLOSED, 0, 0, NULL, 0},                                                               \
-    {"resume", 0, CLI_STRING, &(r)->resume, "DIR",                                                \
-     "continue the run in DIR from DIR/checkpoint.vgck (its options are reused)",                 \
+#define CLI_RUN_OPTS(r, resume_help)                                                              \
+    {"force", 'f', CLI_FLAG, &(r)->force, NULL, "overwrite the results of a previous run in DIR", \
      CLI_ANY, 0, 0, NULL, 0},                                                                     \
-    {"force", 0, CLI_FLAG, &(r)->force, NULL,                                                     \
-     "overwrite the results of a previous run in the output directory", CLI_ANY, 0, 0, NULL, 0}
+    {"checkpoint-every", 0, CLI_DOUBLE, &(r)->checkpoint_every, "T",                              \
+     "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",   \
+     CLI_LO_CLOSED, 0, 0, NULL, 0},                                                               \
+    {"resume", 0, CLI_STRING, &(r)->resume, "DIR", (resume_help), CLI_ANY, 0, 0, NULL, 0}
 /* clang-format on */
 
 /*
@@ -239,6 +240,53 @@ int cli_run_save(const cli_run *run, const char *dir, uint32_t kind, const char 
  * and --config. One malloc'd block (free it); *n strings.
  */
 char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n);
+
+/*
+ * What the two simulation commands (dsmc, md) share besides run control (src/cli/runout.c).
+ */
+#include "vibrogas/sample.h"
+#include "vibrogas/walls.h"
+
+/* Monotonic wall-clock seconds, for progress lines only. */
+double cli_wall_clock(void);
+
+/* Names of --wall (index 3, "vibrating", is the sawtooth wall) and the wall kind of an index. */
+extern const char *const cli_wall_names[];
+vg_wall_kind cli_wall_kind(int choice);
+
+/* The velocity unit of a run's code units: "v_b", "sqrt(T_w/m)" or "initial sqrt(T/m)". */
+const char *cli_velocity_unit(vg_wall_kind kind);
+
+/*
+ * The state of a run command's loop kept beside the engine's records in a checkpoint:
+ * sampler sums, series rows, and @p n doubles of loop variables. cli_ckpt_add_run adds them
+ * (errors are sticky in the writer); cli_ckpt_get_run reads them back and returns VG_EXIT_OK,
+ * or VG_EXIT_RUNTIME after the line "cannot resume: ...".
+ */
+vg_status cli_ckpt_add_run(vg_ckpt_writer *w, const vg_sample *smp, const vg_series *ser,
+                           const double *loop, size_t n);
+int cli_ckpt_get_run(vg_ckpt_reader *r, vg_sample *smp, vg_series *ser, double *loop, size_t n);
+
+/*
+ * Appends the timeseries.csv row for time @p t: kinetic energy @p ke, wall power and
+ * dissipation averaged since the previous row (time *prev_t, cumulative wall energy *prev_w
+ * and dissipation *prev_d, updated here) from the cumulative @p wall_energy and
+ * @p dissipated, and the cumulative @p collisions. Nothing if t is not after *prev_t.
+ */
+void cli_series_row(vg_series *ser, double t, double ke, double wall_energy, double dissipated,
+                    uint64_t collisions, double *prev_t, double *prev_w, double *prev_d);
+
+/* Writes run.json at @p path (atomically), or returns an exit status after a one-line error. */
+typedef int (*cli_json_fn)(const char *path, void *ctx);
+
+/*
+ * Writes a run's results into @p dir: fields.csv (positions scaled by @p x_scale) if the
+ * sampler took a snapshot (a warning otherwise), timeseries.csv, then run.json through
+ * @p json. Stops at the first failure. Returns VG_EXIT_OK or VG_EXIT_RUNTIME after a
+ * one-line error.
+ */
+int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, const vg_series *ser,
+                      cli_json_fn json, void *ctx);
 
 /* Commands: each returns an exit status. argv[0] is the command name. */
 int cmd_transport(int argc, char **argv);

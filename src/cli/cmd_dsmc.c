@@ -4,7 +4,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -14,15 +13,7 @@
 #include "vibrogas/sample.h"
 #include "vibrogas/transport.h"
 
-static const char *const wall_names[] = {"sawtooth", "thermal", "periodic", "vibrating", NULL};
 static const char *const sonine_names[] = {"full", "maxwell", NULL};
-
-static double wall_clock(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef struct run_totals {
     double ke0, ke1, wall_energy, wall_momentum, dissipated, t_end;
@@ -41,10 +32,6 @@ typedef struct dsmc_loop {
     double prev_t, prev_w, prev_d;   /* previous series row: time, wall energy, dissipation */
 } dsmc_loop;
 
-/* Checkpoint records of the command, beside the engine's (restart.h). */
-#define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
-#define TAG_SERS VG_CKPT_TAG('S', 'E', 'R', 'S')
-#define TAG_LOOP VG_CKPT_TAG('L', 'O', 'O', 'P')
 enum { N_LOOP = sizeof(dsmc_loop) / sizeof(double) };
 _Static_assert(sizeof(dsmc_loop) == N_LOOP * sizeof(double), "dsmc_loop holds only doubles");
 
@@ -61,27 +48,16 @@ static vg_status dsmc_fill(vg_ckpt_writer *w, void *ctx)
     const dsmc_ckpt *c = ctx;
     double v[N_LOOP];
     memcpy(v, c->lp, sizeof v);
-    vg_dsmc_save_to(c->sim, w);
-    vg_ckpt_add_sample(w, TAG_SAMP, c->smp);
-    vg_ckpt_add_series(w, TAG_SERS, c->ser);
-    return vg_ckpt_add_doubles(w, TAG_LOOP, v, N_LOOP);
+    vg_dsmc_save_to(c->sim, w); /* errors are sticky in the writer */
+    return cli_ckpt_add_run(w, c->smp, c->ser, v, N_LOOP);
 }
 
 /* Appends the timeseries.csv row for time t (averages since the previous row). */
 static void series_row(const vg_dsmc *sim, vg_series *ser, dsmc_loop *lp, double t)
 {
-    vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-    double d = vg_dsmc_dissipated(sim);
-    vg_series_row row;
-    row.t = t;
-    row.kinetic_energy = vg_dsmc_kinetic_energy(sim);
-    row.wall_power = (l.energy - lp->prev_w) / (t - lp->prev_t);
-    row.dissipation = (d - lp->prev_d) / (t - lp->prev_t);
-    row.collisions = vg_dsmc_collisions(sim);
-    vg_series_append(ser, &row);
-    lp->prev_w = l.energy;
-    lp->prev_d = d;
-    lp->prev_t = t;
+    cli_series_row(ser, t, vg_dsmc_kinetic_energy(sim), vg_dsmc_wall_ledger(sim).energy,
+                   vg_dsmc_dissipated(sim), vg_dsmc_collisions(sim), &lp->prev_t, &lp->prev_w,
+                   &lp->prev_d);
 }
 
 /* Steps between the cheap runtime invariant checks (vg_dsmc_check, O(N)). */
@@ -126,7 +102,7 @@ static uint64_t next_event(uint64_t k, uint64_t n_steps, uint64_t first_sample,
 static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
                      size_t n)
 {
-    double el = wall_clock() - t_start_wall, frac = t_end > 0 ? t / t_end : 1.0;
+    double el = cli_wall_clock() - t_start_wall, frac = t_end > 0 ? t / t_end : 1.0;
     double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
     char bar[21];
     int filled = (int)(20.0 * (frac < 1.0 ? frac : 1.0));
@@ -173,11 +149,23 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_close(j);
 }
 
-static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_config *cfg,
-                          const run_totals *rt, double t_run, double transient, size_t mx,
-                          size_t my, size_t sample_every, double series_every, double xi_in,
-                          double delta_in, int sonine)
+/* What run.json reports besides the engine's own state. */
+typedef struct dsmc_report {
+    const vg_dsmc *sim;
+    const vg_dsmc_config *cfg;
+    const run_totals *rt;
+    double t_run, transient, series_every;
+    size_t mx, my, sample_every;
+    double xi_in, delta_in; /* --xi and --delta as given (xi_in = 0: the box in lambda_bar) */
+    int sonine;
+} dsmc_report;
+
+static int write_run_json(const char *path, void *ctx)
 {
+    const dsmc_report *rp = ctx;
+    const vg_dsmc *sim = rp->sim;
+    const vg_dsmc_config *cfg = rp->cfg;
+    const run_totals *rt = rp->rt;
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -191,9 +179,7 @@ static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_co
     vg_json_u64(&j, "seed", in.seed);
     vg_json_int(&j, "threads", in.n_threads);
     vg_json_bool(&j, "interrupted", rt->interrupted);
-    const char *vu = cfg->wall.kind == VG_WALL_SAWTOOTH  ? "v_b"
-                     : cfg->wall.kind == VG_WALL_THERMAL ? "sqrt(T_w/m)"
-                                                         : "initial sqrt(T/m)";
+    const char *vu = cli_velocity_unit(cfg->wall.kind);
     vg_json_object(&j, "parameters");
     vg_json_num(&j, "alpha", cfg->alpha);
     vg_json_str(&j, "wall", vg_wall_kind_name(cfg->wall.kind));
@@ -203,10 +189,10 @@ static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_co
     vg_json_num(&j, "lx_over_lambda", cfg->lx);
     vg_json_num(&j, "xi_x", in.xi_star);
     if (cfg->wall.kind != VG_WALL_PERIODIC) vg_json_num(&j, "xi_y", in.xi_star * cfg->ly / cfg->lx);
-    if (xi_in > 0) {
-        vg_json_num(&j, "xi_given", xi_in);
-        vg_json_num(&j, "delta_given", delta_in);
-        vg_json_str(&j, "sonine", sonine_names[sonine]);
+    if (rp->xi_in > 0) {
+        vg_json_num(&j, "xi_given", rp->xi_in);
+        vg_json_num(&j, "delta_given", rp->delta_in);
+        vg_json_str(&j, "sonine", sonine_names[rp->sonine]);
     }
     vg_json_u64(&j, "particles", in.n_particles);
     vg_json_int(&j, "cells_x", (long long)in.n_cx);
@@ -222,12 +208,12 @@ static int write_run_json(const char *path, const vg_dsmc *sim, const vg_dsmc_co
     vg_json_num(&j, "t_min", in.t_min);
     vg_json_num(&j, "t_init", in.t_init);
     vg_json_num(&j, "fn_sigma", in.fn_sigma);
-    vg_json_num(&j, "time", t_run);
-    vg_json_num(&j, "transient", transient);
-    vg_json_int(&j, "grid_x", (long long)mx);
-    vg_json_int(&j, "grid_y", (long long)my);
-    vg_json_int(&j, "sample_every", (long long)sample_every);
-    vg_json_num(&j, "series_every", series_every);
+    vg_json_num(&j, "time", rp->t_run);
+    vg_json_num(&j, "transient", rp->transient);
+    vg_json_int(&j, "grid_x", (long long)rp->mx);
+    vg_json_int(&j, "grid_y", (long long)rp->my);
+    vg_json_int(&j, "sample_every", (long long)rp->sample_every);
+    vg_json_num(&j, "series_every", rp->series_every);
     vg_json_close(&j);
     vg_json_object(&j, "results");
     vg_json_num(&j, "t_end", rt->t_end);
@@ -304,7 +290,7 @@ int cmd_dsmc(int argc, char **argv)
     size_t particles = 0, steps = 0, grid[2] = {0, 0}, sample_every = 0;
     uint64_t seed = 0;
     size_t threads = 0;
-    int wall = 0, sonine = 0, quiet = 0, force = 0;
+    int wall = 0, sonine = 0, quiet = 0;
     const char *out = NULL;
     cli_run run;
     memset(&run, 0, sizeof run);
@@ -321,7 +307,7 @@ int cmd_dsmc(int argc, char **argv)
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
         {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
          "wall at x = 0 (default sawtooth, v_b = 1; thermal: T_w = 1; periodic: no walls)", CLI_ANY,
-         0, 0, wall_names, 0},
+         0, 0, cli_wall_names, 0},
         {"particles", 'N', CLI_SIZE, &particles, "N",
          "simulated particles (default: --ppc per cell)", CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0, 4e9,
          NULL, 0},
@@ -362,16 +348,9 @@ int cmd_dsmc(int argc, char **argv)
          CLI_LO_CLOSED | CLI_HI_CLOSED, 0.0, 1024.0, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
-        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
-         CLI_ANY, 0, 0, NULL, 0},
         {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress bar", CLI_ANY, 0, 0, NULL, 0},
-        {"checkpoint-every", 0, CLI_DOUBLE, &run.checkpoint_every, "T",
-         "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",
-         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"resume", 0, CLI_STRING, &run.resume, "DIR",
-         "continue the run in DIR from DIR/checkpoint.vgck with its options (--threads, "
-         "--quiet and --checkpoint-every may change)",
-         CLI_ANY, 0, 0, NULL, 0},
+        CLI_RUN_OPTS(&run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
+                           "(--threads, --quiet and --checkpoint-every may change)"),
     };
     enum {
         O_ALPHA,
@@ -416,7 +395,6 @@ int cmd_dsmc(int argc, char **argv)
     if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
     vg_ckpt_reader *ck = NULL;
-    run.force = force;
     if (run.resume) {
         static const char *const may_change[] = {"threads", "quiet", NULL};
         rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
@@ -443,7 +421,6 @@ int cmd_dsmc(int argc, char **argv)
         cli_error("give --time or --steps, not both");
         return VG_EXIT_USAGE;
     }
-    if (wall == 3) wall = 0; /* "vibrating" is the sawtooth wall */
     if (dimless) {
         if (alpha == 1.0) {
             cli_error("--xi with alpha = 1: a(1) = 0, so no box has xi_x* > 0; use --lx --ly");
@@ -461,7 +438,7 @@ int cmd_dsmc(int argc, char **argv)
     cfg.alpha = alpha;
     cfg.lx = lx;
     cfg.ly = ly;
-    cfg.wall.kind = wall == 1 ? VG_WALL_THERMAL : wall == 2 ? VG_WALL_PERIODIC : VG_WALL_SAWTOOTH;
+    cfg.wall.kind = cli_wall_kind(wall);
     cfg.n_particles = particles;
     cfg.ppc = ppc;
     cfg.cell_frac = cell;
@@ -538,10 +515,7 @@ int cmd_dsmc(int argc, char **argv)
     if (ck) {
         /* Resumed: sampler, series and loop state as they were at the checkpoint. */
         double v[N_LOOP];
-        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK ||
-            vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
-            vg_ckpt_get_doubles(ck, TAG_LOOP, v, N_LOOP) != VG_OK) {
-            cli_error("cannot resume: %s", vg_errmsg());
+        if (cli_ckpt_get_run(ck, smp, ser, v, N_LOOP) != VG_EXIT_OK) {
             vg_ckpt_reader_free(ck);
             vg_series_free(ser);
             vg_sample_free(smp);
@@ -558,7 +532,7 @@ int cmd_dsmc(int argc, char **argv)
         vg_series_append(ser, &row0);
     }
     dsmc_ckpt ckc = {sim, smp, ser, &lp};
-    double t0_wall = wall_clock(), last_show = -1;
+    double t0_wall = cli_wall_clock(), last_show = -1;
     size_t n = vg_dsmc_n_particles(sim);
     int status = VG_EXIT_OK;
     for (uint64_t k = vg_dsmc_steps(sim) + 1; k <= n_steps; ++k) {
@@ -608,7 +582,7 @@ int cmd_dsmc(int argc, char **argv)
         }
         if (interrupted && !regular) series_row(sim, ser, &lp, t);
         if (show) {
-            double now = wall_clock();
+            double now = cli_wall_clock();
             if (now - last_show >= 1.0 || k == n_steps) {
                 last_show = now;
                 progress(t, t_run, t0_wall, vg_dsmc_collisions(sim), vg_dsmc_kinetic_energy(sim),
@@ -654,31 +628,10 @@ int cmd_dsmc(int argc, char **argv)
                  "smaller --dt",
                  rt.max_dt_over_tau);
     if (status == VG_EXIT_OK) {
-        char p[4096];
-        if (rt.snapshots > 0) {
-            if (vg_io_join(p, sizeof p, out, "fields.csv") != VG_OK ||
-                vg_sample_write_csv(smp, p, 1.0, 1.0) != VG_OK) {
-                cli_error("%s", vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-            }
-        } else {
-            cli_warn("no field snapshot was taken (run ended in the transient): no fields.csv");
-        }
-        if (status == VG_EXIT_OK && (vg_io_join(p, sizeof p, out, "timeseries.csv") != VG_OK ||
-                                     vg_series_write_csv(ser, p) != VG_OK)) {
-            cli_error("%s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-        }
-        if (status == VG_EXIT_OK) {
-            if (vg_io_join(p, sizeof p, out, "run.json") != VG_OK) {
-                cli_error("%s", vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-            } else {
-                status =
-                    write_run_json(p, sim, &cfg, &rt, t_run, transient, grid[0], grid[1],
-                                   sample_every, series_every, dimless ? xi : 0.0, delta, sonine);
-            }
-        }
+        dsmc_report rp = {sim,          &cfg,    &rt,     t_run,        transient,
+                          series_every, grid[0], grid[1], sample_every, dimless ? xi : 0.0,
+                          delta,        sonine};
+        status = cli_write_results(out, smp, 1.0, ser, write_run_json, &rp);
     }
     vg_series_free(ser);
     vg_sample_free(smp);

@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -15,15 +14,6 @@
 #include "vibrogas/restart.h"
 #include "vibrogas/sample.h"
 
-static const char *const wall_names[] = {"sawtooth", "thermal", "periodic", "vibrating", NULL};
-
-static double wall_clock(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* Loop state, all doubles so that a checkpoint stores it as one record. */
 typedef struct md_loop {
     double ke0, avg_t0, w_at, d_at, m_at, started;
@@ -32,9 +22,6 @@ typedef struct md_loop {
 } md_loop;
 enum { N_LOOP = sizeof(md_loop) / sizeof(double) };
 _Static_assert(sizeof(md_loop) == N_LOOP * sizeof(double), "md_loop holds only doubles");
-#define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
-#define TAG_SERS VG_CKPT_TAG('S', 'E', 'R', 'S')
-#define TAG_LOOP VG_CKPT_TAG('L', 'O', 'O', 'P')
 
 typedef struct md_ckpt {
     const vg_edmd *sim;
@@ -51,9 +38,7 @@ static vg_status md_fill(vg_ckpt_writer *w, void *ctx)
     memcpy(v, c->lp, sizeof v);
     vg_status rc = vg_edmd_save_to(c->sim, w);
     if (rc) return rc;
-    vg_ckpt_add_sample(w, TAG_SAMP, c->smp);
-    vg_ckpt_add_series(w, TAG_SERS, c->ser);
-    return vg_ckpt_add_doubles(w, TAG_LOOP, v, N_LOOP);
+    return cli_ckpt_add_run(w, c->smp, c->ser, v, N_LOOP);
 }
 
 typedef struct md_totals {
@@ -145,9 +130,19 @@ static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x,
     return VG_EXIT_OK;
 }
 
-static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *su,
-                          const md_totals *rt)
+/* What run.json reports besides the engine's own state. */
+typedef struct md_report {
+    const vg_edmd *sim;
+    const md_setup *su;
+    const md_totals *rt;
+} md_report;
+
+static int write_run_json(const char *path, void *ctx)
 {
+    const md_report *rp = ctx;
+    const vg_edmd *sim = rp->sim;
+    const md_setup *su = rp->su;
+    const md_totals *rt = rp->rt;
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -161,9 +156,7 @@ static int write_run_json(const char *path, const vg_edmd *sim, const md_setup *
     vg_json_str(&j, "command", "md");
     vg_json_u64(&j, "seed", c->seed);
     vg_json_bool(&j, "interrupted", rt->interrupted);
-    const char *vu = c->wall.kind == VG_WALL_SAWTOOTH  ? "v_b"
-                     : c->wall.kind == VG_WALL_THERMAL ? "sqrt(T_w/m)"
-                                                       : "initial sqrt(T/m)";
+    const char *vu = cli_velocity_unit(c->wall.kind);
     vg_json_object(&j, "parameters");
     vg_json_num(&j, "alpha", c->alpha);
     vg_json_str(&j, "wall", vg_wall_kind_name(c->wall.kind));
@@ -234,7 +227,7 @@ int cmd_md(int argc, char **argv)
     double tc = 0, cell = 0, sample_every = 0, series_every = 0, dump_every = 0;
     size_t particles = 0, grid[2] = {0, 0};
     uint64_t seed = 0;
-    int wall = 0, quiet = 0, force = 0, debug = 0;
+    int wall = 0, quiet = 0, debug = 0;
     const char *out = NULL;
     cli_run run;
     memset(&run, 0, sizeof run);
@@ -251,7 +244,7 @@ int cmd_md(int argc, char **argv)
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
         {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
          "wall at x = 0 (default sawtooth; thermal: T_w = 1; periodic: no walls)", CLI_ANY, 0, 0,
-         wall_names, 0},
+         cli_wall_names, 0},
         {"vb", 0, CLI_DOUBLE, &vb, "V",
          "sawtooth wall speed in code units (default 1: the velocity unit)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
@@ -284,15 +277,9 @@ int cmd_md(int argc, char **argv)
          0, 0, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
-        {"force", 'f', CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
-         CLI_ANY, 0, 0, NULL, 0},
-        {"checkpoint-every", 0, CLI_DOUBLE, &run.checkpoint_every, "T",
-         "write DIR/checkpoint.vgck every T of simulated time (default 0: only on SIGINT/SIGTERM)",
-         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"resume", 0, CLI_STRING, &run.resume, "DIR",
-         "continue the run in DIR from DIR/checkpoint.vgck with its options (--quiet and "
-         "--checkpoint-every may change); the result is bit-identical to an uninterrupted run",
-         CLI_ANY, 0, 0, NULL, 0},
+        CLI_RUN_OPTS(&run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
+                           "(--quiet and --checkpoint-every may change); the result is "
+                           "bit-identical to an uninterrupted run"),
         {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line", CLI_ANY, 0, 0, NULL, 0},
     };
     enum { O_ALPHA, O_NU, O_PART, O_LX, O_DELTA, O_WALL, O_VB, O_TIME, O_TRANS, O_GRID, O_SEVERY };
@@ -322,7 +309,6 @@ int cmd_md(int argc, char **argv)
     }
     if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
     vg_ckpt_reader *ck = NULL;
-    run.force = force;
     if (run.resume) {
         static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
         rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
@@ -341,11 +327,10 @@ int cmd_md(int argc, char **argv)
         cli_error("--cell must be 0 (automatic) or >= 1, got %g", cell);
         return VG_EXIT_USAGE;
     }
-    if (wall == 3) wall = 0;
     cfg.alpha = alpha;
     cfg.lx = lx;
     cfg.ly = delta * lx;
-    cfg.wall.kind = wall == 1 ? VG_WALL_THERMAL : wall == 2 ? VG_WALL_PERIODIC : VG_WALL_SAWTOOTH;
+    cfg.wall.kind = cli_wall_kind(wall);
     cfg.wall.v_b = vb;
     cfg.n_particles = particles;
     cfg.nu = nu;
@@ -429,7 +414,6 @@ int cmd_md(int argc, char **argv)
         return src == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     double *x = buf, *y = buf + n, *vx = buf + 2 * n, *vy = buf + 3 * n;
-    char path[4096];
     int status = VG_EXIT_OK;
     const int show = !quiet && isatty(2);
     md_totals rt;
@@ -440,13 +424,8 @@ int cmd_md(int argc, char **argv)
      */
     if (ck) {
         double v[N_LOOP];
-        if (vg_ckpt_get_sample(ck, TAG_SAMP, smp) != VG_OK ||
-            vg_ckpt_get_series(ck, TAG_SERS, ser) != VG_OK ||
-            vg_ckpt_get_doubles(ck, TAG_LOOP, v, N_LOOP) != VG_OK) {
-            cli_error("cannot resume: %s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-        }
-        memcpy(&lp, v, sizeof lp);
+        status = cli_ckpt_get_run(ck, smp, ser, v, N_LOOP);
+        if (status == VG_EXIT_OK) memcpy(&lp, v, sizeof lp);
         vg_ckpt_reader_free(ck);
         ck = NULL;
         run.next_checkpoint = INFINITY; /* next multiple of --checkpoint-every after now */
@@ -463,7 +442,7 @@ int cmd_md(int argc, char **argv)
         }
     }
     md_ckpt ckc = {sim, smp, ser, &lp};
-    double t0_wall = wall_clock(), last_show = -1;
+    double t0_wall = cli_wall_clock(), last_show = -1;
     while (status == VG_EXIT_OK) {
         double t_s = su.transient + lp.k_sample * su.sample_every;
         double t_r = lp.k_series * su.series_every;
@@ -498,18 +477,8 @@ int cmd_md(int argc, char **argv)
         int interrupted = cli_interrupted() != 0;
         int last = t_next >= t_run || interrupted;
         if (t_next == t_r || last) {
-            if (t_next > lp.prev_t) {
-                vg_series_row row;
-                row.t = t_next;
-                row.kinetic_energy = vg_edmd_kinetic_energy(sim);
-                row.wall_power = (es.drive.energy - lp.prev_w) / (t_next - lp.prev_t);
-                row.dissipation = (es.dissipated - lp.prev_d) / (t_next - lp.prev_t);
-                row.collisions = es.collisions;
-                vg_series_append(ser, &row);
-                lp.prev_w = es.drive.energy;
-                lp.prev_d = es.dissipated;
-                lp.prev_t = t_next;
-            }
+            cli_series_row(ser, t_next, vg_edmd_kinetic_energy(sim), es.drive.energy, es.dissipated,
+                           es.collisions, &lp.prev_t, &lp.prev_w, &lp.prev_d);
             if (t_next == t_r) lp.k_series++;
         }
         /* Invariant check at every time-series row and before every checkpoint; checkpoint at
@@ -533,7 +502,7 @@ int cmd_md(int argc, char **argv)
             }
         }
         if (show) {
-            double now = wall_clock();
+            double now = cli_wall_clock();
             if (now - last_show >= 1.0 || last) {
                 double el = now - t0_wall;
                 last_show = now;
@@ -563,29 +532,8 @@ int cmd_md(int argc, char **argv)
         cli_warn("TC model made %.3g%% of the collisions elastic",
                  100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
     if (status == VG_EXIT_OK) {
-        if (rt.snapshots > 0) {
-            if (vg_io_join(path, sizeof path, out, "fields.csv") != VG_OK ||
-                vg_sample_write_csv(smp, path, 1.0 / su.lambda_bar, 1.0) != VG_OK) {
-                cli_error("%s", vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-            }
-        } else {
-            cli_warn("no field snapshot was taken (run ended in the transient): no fields.csv");
-        }
-        if (status == VG_EXIT_OK &&
-            (vg_io_join(path, sizeof path, out, "timeseries.csv") != VG_OK ||
-             vg_series_write_csv(ser, path) != VG_OK)) {
-            cli_error("%s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-        }
-        if (status == VG_EXIT_OK) {
-            if (vg_io_join(path, sizeof path, out, "run.json") != VG_OK) {
-                cli_error("%s", vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-            } else {
-                status = write_run_json(path, sim, &su, &rt);
-            }
-        }
+        md_report rp = {sim, &su, &rt};
+        status = cli_write_results(out, smp, 1.0 / su.lambda_bar, ser, write_run_json, &rp);
     }
     free(buf);
     vg_series_free(ser);
