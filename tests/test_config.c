@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Option layer: INI config files (--config), command line precedence, output-directory policy. */
+/* Option layer: INI config files (--config), command line precedence, output-directory policy;
+ * the run commands' shared pieces (series rows, loop records in checkpoints, results). */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,6 +49,21 @@ static void reset(void)
     checkpoint_every = 0;
     for (size_t i = 0; i < N_OPTS; ++i)
         opts[i].seen = 0;
+}
+
+/* A run.json writer for cli_write_results: an empty object. */
+static int json_stub(const char *path, void *ctx)
+{
+    (void)ctx;
+    FILE *fp = fopen(path, "w");
+    if (!fp) return VG_EXIT_RUNTIME;
+    fputs("{}\n", fp);
+    return fclose(fp) == 0 ? VG_EXIT_OK : VG_EXIT_RUNTIME;
+}
+
+static int mkdir_p_ok(const char *dir)
+{
+    return cli_prepare_outdir(dir, 0) == VG_EXIT_OK;
 }
 
 static char errbuf[4096];
@@ -311,7 +327,7 @@ int main(void)
             {"alpha", 0, CLI_DOUBLE, &alpha, "A", "", CLI_LO_OPEN | CLI_HI_CLOSED, 0, 1, NULL, 0},
             {"t-end", 0, CLI_DOUBLE, &checkpoint_every, "T", "", CLI_LO_OPEN, 0, 0, NULL, 0},
             {"out", 0, CLI_STRING, &outd, "DIR", "", 0, 0, 0, NULL, 0},
-            CLI_RUN_OPTS(&run),
+            CLI_RUN_OPTS(&run, "continue the run in DIR"),
         };
         const size_t nr = sizeof ropts / sizeof ropts[0];
         const char *const may_change[] = {"t-end", NULL};
@@ -378,6 +394,89 @@ int main(void)
         if (fp) fclose(fp);
         vg_test(rd == NULL && nb > 64 && na == nb && !memcmp(before, after, nb),
                 "corrupted checkpoint left as it was");
+    }
+
+    /* What the run commands share (runout.c): series rows, loop records, results. */
+    {
+        vg_series *ser = NULL, *ser2 = NULL;
+        vg_sample *smp = NULL, *smp2 = NULL;
+        const vg_sample_config sc = {2, 1, 2.0, 1.0, 1.0, 0.0};
+        vg_test(vg_series_new(&ser) == VG_OK && vg_series_new(&ser2) == VG_OK &&
+                    vg_sample_new(&sc, &smp) == VG_OK && vg_sample_new(&sc, &smp2) == VG_OK,
+                "series and samplers made");
+        /* Cumulative wall energy 6, 9, 15 and dissipation 4, 9, 10 at t = 2, 2, 5: the rows
+         * hold the averages since the row before (exact in binary), none for a repeated t. */
+        double pt = 0.0, pw = 0.0, pd = 0.0;
+        cli_series_row(ser, 2.0, 10.0, 6.0, 4.0, 7, &pt, &pw, &pd);
+        cli_series_row(ser, 2.0, 11.0, 9.0, 9.0, 8, &pt, &pw, &pd);
+        cli_series_row(ser, 5.0, 12.0, 15.0, 10.0, 9, &pt, &pw, &pd);
+        const vg_series_row *r0 = vg_series_at(ser, 0), *r1 = vg_series_at(ser, 1);
+        vg_test(vg_series_length(ser) == 2 && r0->wall_power == 3.0 && r0->dissipation == 2.0 &&
+                    r0->kinetic_energy == 10.0 && r0->collisions == 7 && r1->t == 5.0 &&
+                    r1->wall_power == 3.0 && r1->dissipation == 2.0 && r1->collisions == 9 &&
+                    pt == 5.0 && pw == 15.0 && pd == 10.0,
+                "series rows: interval averages of the cumulative sums, none at a repeated time");
+        /* Loop records through a checkpoint: sampler sums, rows and doubles come back exactly. */
+        const double x[3] = {0.25, 1.5, 1.75}, y[3] = {0.5, 0.5, 0.25};
+        const double vx[3] = {1.0, -2.0, 0.5}, vy[3] = {0.0, 3.0, -1.0};
+        vg_sample_add(smp, 3, x, y, vx, vy);
+        const double loop[3] = {1.0 / 3.0, -0.0, 1e300};
+        double back[3] = {0, 0, 0};
+        const uint32_t kind = VG_CKPT_TAG('T', 'E', 'S', 'T');
+        vg_ckpt_writer *w = NULL;
+        vg_test(vg_ckpt_writer_open("loop.vgck", kind, &w) == VG_OK &&
+                    cli_ckpt_add_run(w, smp, ser, loop, 3) == VG_OK &&
+                    vg_ckpt_writer_commit(w) == VG_OK,
+                "loop records written");
+        vg_ckpt_reader *rd = NULL;
+        vg_test(vg_ckpt_reader_open("loop.vgck", kind, &rd) == VG_OK &&
+                    cli_ckpt_get_run(rd, smp2, ser2, back, 3) == VG_EXIT_OK,
+                "loop records read back");
+        vg_ckpt_reader_free(rd);
+        double c1[2], c2[2];
+        vg_sample_counts(smp, c1);
+        vg_sample_counts(smp2, c2);
+        vg_test(!memcmp(loop, back, sizeof loop) && vg_sample_snapshots(smp2) == 1 &&
+                    c2[0] == c1[0] && c2[1] == c1[1] && c2[0] == 1.0 && c2[1] == 2.0 &&
+                    vg_series_length(ser2) == 2 && vg_series_at(ser2, 1)->wall_power == 3.0,
+                "resumed loop state equals the saved one (counts 1 and 2 per bin)");
+        /* Asking for more loop doubles than were saved: a one-line "cannot resume" error. */
+        double more[4];
+        vg_test(vg_ckpt_reader_open("loop.vgck", kind, &rd) == VG_OK, "reopened");
+        fflush(stderr);
+        int saved = dup(2);
+        FILE *ef = fopen("loop.err", "w");
+        if (ef) {
+            dup2(fileno(ef), 2);
+            fclose(ef);
+        }
+        int got = cli_ckpt_get_run(rd, smp2, ser2, more, 4);
+        fflush(stderr);
+        dup2(saved, 2);
+        close(saved);
+        vg_ckpt_reader_free(rd);
+        char msg[512] = "";
+        ef = fopen("loop.err", "r");
+        if (ef) {
+            if (!fgets(msg, sizeof msg, ef)) msg[0] = '\0';
+            fclose(ef);
+        }
+        vg_test(got == VG_EXIT_RUNTIME && !strncmp(msg, "vibrogas: error: cannot resume: ", 32),
+                "a short loop record refuses to resume: %s", msg);
+        /* Results: fields.csv, timeseries.csv, then run.json through the callback. */
+        vg_test(mkdir_p_ok("res"), "results directory");
+        vg_test_int(cli_write_results("res", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,
+                    "results written");
+        vg_test(vg_io_exists("res/fields.csv") && vg_io_exists("res/timeseries.csv") &&
+                    vg_io_exists("res/run.json"),
+                "fields.csv, timeseries.csv and run.json in the directory");
+        vg_test_int(cli_write_results("no/such/dir", smp, 1.0, ser, json_stub, NULL),
+                    VG_EXIT_RUNTIME, "an unwritable directory: exit status 1");
+        vg_test(!vg_io_exists("no"), "nothing made for an unwritable directory");
+        vg_series_free(ser);
+        vg_series_free(ser2);
+        vg_sample_free(smp);
+        vg_sample_free(smp2);
     }
 
     /* Sizes that cannot fit memory are refused before any allocation. */
