@@ -148,7 +148,7 @@ extern char **cli_argv;
 /*
  * Checkpoint, resume and interruption for long runs (src/cli/runctl.c).
  *
- * A command puts CLI_RUN_OPTS(&run) in its option table, then:
+ * A command puts CLI_RUN_OPTS(&run, "--resume help") in its option table, then:
  *   rc = cli_run_start(&run, "dsmc", opts, n, argc, argv, &out_dir, VG_CKPT_KIND_DSMC,
  *                      may_change, &reader);     (after cli_parse; returns an exit status)
  *   fresh run (reader == NULL): build the engine from the options;
