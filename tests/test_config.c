@@ -61,13 +61,30 @@ static int json_stub(const char *path, void *ctx)
     return fclose(fp) == 0 ? VG_EXIT_OK : VG_EXIT_RUNTIME;
 }
 
-static int mkdir_p_ok(const char *dir)
-{
-    return cli_prepare_outdir(dir, 0) == VG_EXIT_OK;
-}
-
 static char errbuf[4096];
 static char errpath[4096];
+
+/* Sends stderr to errpath until capture_end(); returns the saved descriptor. */
+static int capture_begin(FILE **cap)
+{
+    fflush(stderr);
+    int saved = dup(STDERR_FILENO);
+    *cap = fopen(errpath, "w+");
+    dup2(fileno(*cap), STDERR_FILENO);
+    return saved;
+}
+
+/* Restores stderr and puts what was written to it into errbuf. */
+static void capture_end(FILE *cap, int saved)
+{
+    fflush(stderr);
+    dup2(saved, STDERR_FILENO);
+    close(saved);
+    rewind(cap);
+    size_t k = fread(errbuf, 1, sizeof errbuf - 1, cap);
+    errbuf[k] = '\0';
+    fclose(cap);
+}
 
 /*
  * Runs cli_parse on a space-separated command line with stderr captured in
@@ -86,18 +103,10 @@ static int parse(const char *line)
         argv[argc++] = tok;
     argv[argc] = NULL;
     reset();
-    fflush(stderr);
-    int saved = dup(STDERR_FILENO);
-    FILE *cap = fopen(errpath, "w+");
-    dup2(fileno(cap), STDERR_FILENO);
+    FILE *cap = NULL;
+    int saved = capture_begin(&cap);
     int rc = cli_parse("dsmc", opts, N_OPTS, argc, argv);
-    fflush(stderr);
-    dup2(saved, STDERR_FILENO);
-    close(saved);
-    rewind(cap);
-    size_t k = fread(errbuf, 1, sizeof errbuf - 1, cap);
-    errbuf[k] = '\0';
-    fclose(cap);
+    capture_end(cap, saved);
     /* One line at most. */
     char *nl = strchr(errbuf, '\n');
     int lines = 0;
@@ -404,17 +413,18 @@ int main(void)
         vg_test(vg_series_new(&ser) == VG_OK && vg_series_new(&ser2) == VG_OK &&
                     vg_sample_new(&sc, &smp) == VG_OK && vg_sample_new(&sc, &smp2) == VG_OK,
                 "series and samplers made");
-        /* Cumulative wall energy 6, 9, 15 and dissipation 4, 9, 10 at t = 2, 2, 5: the rows
-         * hold the averages since the row before (exact in binary), none for a repeated t. */
+        /* Cumulative wall energy 6, 9, 18 and dissipation 4, 9, 16 at t = 2, 2, 5: the rows
+         * hold the averages since the row before, 4 and 4 (since t = 0 they would be 3.6 and 3.2;
+         * exact in binary), and there is none for a repeated t. */
         double pt = 0.0, pw = 0.0, pd = 0.0;
         cli_series_row(ser, 2.0, 10.0, 6.0, 4.0, 7, &pt, &pw, &pd);
         cli_series_row(ser, 2.0, 11.0, 9.0, 9.0, 8, &pt, &pw, &pd);
-        cli_series_row(ser, 5.0, 12.0, 15.0, 10.0, 9, &pt, &pw, &pd);
+        cli_series_row(ser, 5.0, 12.0, 18.0, 16.0, 9, &pt, &pw, &pd);
         const vg_series_row *r0 = vg_series_at(ser, 0), *r1 = vg_series_at(ser, 1);
         vg_test(vg_series_length(ser) == 2 && r0->wall_power == 3.0 && r0->dissipation == 2.0 &&
                     r0->kinetic_energy == 10.0 && r0->collisions == 7 && r1->t == 5.0 &&
-                    r1->wall_power == 3.0 && r1->dissipation == 2.0 && r1->collisions == 9 &&
-                    pt == 5.0 && pw == 15.0 && pd == 10.0,
+                    r1->wall_power == 4.0 && r1->dissipation == 4.0 && r1->collisions == 9 &&
+                    pt == 5.0 && pw == 18.0 && pd == 16.0,
                 "series rows: interval averages of the cumulative sums, none at a repeated time");
         /* Loop records through a checkpoint: sampler sums, rows and doubles come back exactly. */
         const double x[3] = {0.25, 1.5, 1.75}, y[3] = {0.5, 0.5, 0.25};
@@ -438,33 +448,22 @@ int main(void)
         vg_sample_counts(smp2, c2);
         vg_test(!memcmp(loop, back, sizeof loop) && vg_sample_snapshots(smp2) == 1 &&
                     c2[0] == c1[0] && c2[1] == c1[1] && c2[0] == 1.0 && c2[1] == 2.0 &&
-                    vg_series_length(ser2) == 2 && vg_series_at(ser2, 1)->wall_power == 3.0,
+                    vg_series_length(ser2) == 2 && vg_series_at(ser2, 1)->wall_power == 4.0,
                 "resumed loop state equals the saved one (counts 1 and 2 per bin)");
         /* Asking for more loop doubles than were saved: a one-line "cannot resume" error. */
         double more[4];
         vg_test(vg_ckpt_reader_open("loop.vgck", kind, &rd) == VG_OK, "reopened");
-        fflush(stderr);
-        int saved = dup(2);
-        FILE *ef = fopen("loop.err", "w");
-        if (ef) {
-            dup2(fileno(ef), 2);
-            fclose(ef);
-        }
+        FILE *cap = NULL;
+        int saved = capture_begin(&cap);
         int got = cli_ckpt_get_run(rd, smp2, ser2, more, 4);
-        fflush(stderr);
-        dup2(saved, 2);
-        close(saved);
+        capture_end(cap, saved);
         vg_ckpt_reader_free(rd);
-        char msg[512] = "";
-        ef = fopen("loop.err", "r");
-        if (ef) {
-            if (!fgets(msg, sizeof msg, ef)) msg[0] = '\0';
-            fclose(ef);
-        }
-        vg_test(got == VG_EXIT_RUNTIME && !strncmp(msg, "vibrogas: error: cannot resume: ", 32),
-                "a short loop record refuses to resume: %s", msg);
+        vg_test(got == VG_EXIT_RUNTIME &&
+                    !strncmp(errbuf, "vibrogas: error: cannot resume: ", 32) &&
+                    strchr(errbuf, '\n') == errbuf + strlen(errbuf) - 1,
+                "a short loop record refuses to resume, in one line: %s", errbuf);
         /* Results: fields.csv, timeseries.csv, then run.json through the callback. */
-        vg_test(mkdir_p_ok("res"), "results directory");
+        vg_test(cli_prepare_outdir("res", 0) == VG_EXIT_OK, "results directory");
         vg_test_int(cli_write_results("res", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,
                     "results written");
         vg_test(vg_io_exists("res/fields.csv") && vg_io_exists("res/timeseries.csv") &&
@@ -473,6 +472,14 @@ int main(void)
         vg_test_int(cli_write_results("no/such/dir", smp, 1.0, ser, json_stub, NULL),
                     VG_EXIT_RUNTIME, "an unwritable directory: exit status 1");
         vg_test(!vg_io_exists("no"), "nothing made for an unwritable directory");
+        /* A run that ended in the transient: no snapshot, so no fields.csv (and a warning). */
+        vg_sample_reset(smp);
+        vg_test(cli_prepare_outdir("res0", 0) == VG_EXIT_OK, "second results directory");
+        vg_test_int(cli_write_results("res0", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,
+                    "results without a snapshot written");
+        vg_test(!vg_io_exists("res0/fields.csv") && vg_io_exists("res0/timeseries.csv") &&
+                    vg_io_exists("res0/run.json"),
+                "no snapshot: timeseries.csv and run.json, no fields.csv");
         vg_series_free(ser);
         vg_series_free(ser2);
         vg_sample_free(smp);
