@@ -23,6 +23,10 @@ find_package(PkgConfig REQUIRED)
 find_package(GSL REQUIRED)
 find_package(ZLIB REQUIRED)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+# LAPACK's dgeev (through LAPACKE) for the dense nonsymmetric eigenproblems of the linearized
+# hydrodynamics; Debian's lapacke.pc pulls in the LAPACK/BLAS that the alternatives select
+# (OpenBLAS when installed).
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
 if(VG_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS C)
@@ -71,13 +75,15 @@ target_include_directories(vibrogas
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_compile_definitions(vibrogas PRIVATE VG_GITHASH="${VG_GITHASH}")
-target_link_libraries(vibrogas PRIVATE vg_flags GSL::gsl ZLIB::ZLIB PkgConfig::INIH m)
+target_link_libraries(vibrogas PRIVATE vg_flags GSL::gsl ZLIB::ZLIB PkgConfig::INIH
+  PkgConfig::LAPACKE m)
 if(VG_OPENMP)
   target_link_libraries(vibrogas PRIVATE OpenMP::OpenMP_C)
 endif()
 # A static library must carry its private dependencies to whoever links it.
 if(NOT VG_SHARED)
-  target_link_libraries(vibrogas INTERFACE GSL::gsl ZLIB::ZLIB PkgConfig::INIH m)
+  target_link_libraries(vibrogas INTERFACE GSL::gsl ZLIB::ZLIB PkgConfig::INIH
+    PkgConfig::LAPACKE m)
   if(VG_OPENMP)
     target_link_libraries(vibrogas INTERFACE OpenMP::OpenMP_C)
   endif()

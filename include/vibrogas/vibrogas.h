@@ -20,6 +20,7 @@
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
+#include "vibrogas/linear.h"
 #include "vibrogas/order.h"
 #include "vibrogas/refstate.h"
 #include "vibrogas/restart.h"

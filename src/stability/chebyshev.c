@@ -28,6 +28,28 @@ static size_t cheb_order(double xs)
     return n > 160.0 ? 160 : (size_t)n;
 }
 
+void stab_cheb_diff(size_t N, double len, double *D)
+{
+    const double pi = 3.14159265358979323846;
+    const size_t np = N + 1;
+    const double scale = 2.0 / len;
+    for (size_t i = 0; i < np; ++i) {
+        double ci = (i == 0 || i == N) ? 2.0 : 1.0, rs = 0.0;
+        for (size_t j = 0; j < np; ++j) {
+            if (i == j) continue;
+            double cj = (j == 0 || j == N) ? 2.0 : 1.0;
+            double sg = ((i + j) % 2) ? -1.0 : 1.0;
+            /* x_i - x_j = -2 sin((i+j) pi / 2N) sin((i-j) pi / 2N), accurate near the ends */
+            double dx = -2.0 * sin(pi * (double)(i + j) / (2.0 * (double)N)) *
+                        sin(pi * ((double)i - (double)j) / (2.0 * (double)N));
+            double v = ci / cj * sg / dx * scale;
+            D[i * np + j] = v;
+            rs += v;
+        }
+        D[i * np + i] = -rs;
+    }
+}
+
 vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point *out)
 {
     /* Domain u in [0, lu], lu = min(xi*, STAB_U_TRUNC) (see stability_impl.h). */
@@ -47,24 +69,7 @@ vg_status stab_cheb_point(vg_stability_wall wall, double xs, vg_stability_point 
     /* Nodes x_j = cos(pi j / N) on [-1, 1]; u = lu (1 - x) / 2, so j = 0 is u = 0 (xi = xi*). */
     for (size_t j = 0; j < np; ++j)
         x[j] = cos(pi * (double)j / (double)N);
-    /* Differentiation matrix (Trefethen, Spectral Methods in MATLAB, cheb.m), scaled to xi,
-     * with the diagonal from the negative row sums. */
-    double scale = 2.0 / lu;
-    for (size_t i = 0; i < np; ++i) {
-        double ci = (i == 0 || i == N) ? 2.0 : 1.0, rs = 0.0;
-        for (size_t j = 0; j < np; ++j) {
-            if (i == j) continue;
-            double cj = (j == 0 || j == N) ? 2.0 : 1.0;
-            double sg = ((i + j) % 2) ? -1.0 : 1.0;
-            /* x_i - x_j = -2 sin((i+j) pi / 2N) sin((i-j) pi / 2N), accurate near the ends */
-            double dx = -2.0 * sin(pi * (double)(i + j) / (2.0 * (double)N)) *
-                        sin(pi * ((double)i - (double)j) / (2.0 * (double)N));
-            double v = ci / cj * sg / dx * scale;
-            D[i * np + j] = v;
-            rs += v;
-        }
-        D[i * np + i] = -rs;
-    }
+    stab_cheb_diff(N, lu, D); /* d/dxi */
     for (size_t i = 0; i < np; ++i)
         for (size_t j = 0; j < np; ++j) {
             double a = 0.0;

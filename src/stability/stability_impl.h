@@ -53,6 +53,13 @@ static inline double stab_f(const stab_prm *p, double u)
     return 2.0 / ch2 - p->kc2 * ch2 * ch2;
 }
 
+/*
+ * Chebyshev differentiation matrix (Trefethen, Spectral Methods in MATLAB, cheb.m) on the N + 1
+ * Gauss-Lobatto nodes s_j = len (1 + cos(pi j / N)) / 2 of [0, len] (j = 0 is s = len), as
+ * d/ds, row-major (N + 1)^2 in @p D; the diagonal is the negative row sum.
+ */
+void stab_cheb_diff(size_t N, double len, double *D);
+
 /* Solvers, one per file (wkb.c, exact.c, chebyshev.c). xs is validated by the caller. */
 vg_status stab_wkb_point(vg_stability_wall wall, double xs, vg_stability_point *out);
 vg_status stab_exact_point(vg_stability_wall wall, double xs, vg_stability_point *out);
