@@ -51,6 +51,7 @@ vg_add_test(test_sweep_dc LABELS unit)
 vg_add_test(test_stability LABELS unit)
 vg_add_test(test_stability_cli LABELS cli)
 vg_add_test(test_linear LABELS unit)
+vg_add_test(test_spectrum_cli LABELS cli)
 vg_add_test(test_restart LABELS restart TIMEOUT 300)
 vg_add_test(test_dsmc_physics LABELS invariant slow TIMEOUT 300)
 vg_add_test(test_calendar LABELS unit)
@@ -63,6 +64,14 @@ vg_add_test(test_edmd_driven LABELS slow TIMEOUT 300)
 vg_add_test(test_sweep LABELS regression threads cli TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
+
+# Programs of examples/, built and run by the suite; each prints values the docs state.
+add_executable(example_spectrum ${CMAKE_SOURCE_DIR}/examples/spectrum.c)
+target_link_libraries(example_spectrum PRIVATE vibrogas vg_flags m)
+add_test(NAME example_spectrum COMMAND example_spectrum)
+# Delta_lin equals the exact marginal point (2.916043, docs/stability.md) at alpha = 0.95.
+set_tests_properties(example_spectrum PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "Delta_lin = 2\\.916043 \\(exact marginal 2\\.916043\\)")
 
 # The installed library, headers, vibrogas.pc and executable work from a fresh prefix
 # (not under sanitizers: the example links the instrumented static library without them).

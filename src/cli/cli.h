@@ -292,6 +292,7 @@ int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, con
 int cmd_transport(int argc, char **argv);
 int cmd_refstate(int argc, char **argv);
 int cmd_marginal(int argc, char **argv);
+int cmd_spectrum(int argc, char **argv);
 int cmd_dsmc(int argc, char **argv);
 int cmd_md(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);

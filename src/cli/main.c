@@ -21,6 +21,7 @@ static const command commands[] = {
     {"transport", cmd_transport, "transport coefficients kappa*, mu*, zeta*, a2, a, e"},
     {"refstate", cmd_refstate, "closed-form 1D reference state profiles"},
     {"marginal", cmd_marginal, "marginal stability curve Delta_c(xi_x*) (WKB, exact)"},
+    {"spectrum", cmd_spectrum, "growth rates of the linearized hydrodynamics"},
     {"dsmc", cmd_dsmc, "DSMC of the inelastic Boltzmann equation in the box"},
     {"md", cmd_md, "event-driven MD of inelastic hard disks in the box"},
     {"sweep", cmd_sweep, "sweep Delta, measure |f1| and locate Delta_c"},
