@@ -51,6 +51,9 @@ vg_add_test(test_sweep_dc LABELS unit)
 vg_add_test(test_stability LABELS unit)
 vg_add_test(test_stability_cli LABELS cli)
 vg_add_test(test_linear LABELS unit)
+# One BLAS thread, as the tool sets it (src/cli/main.c): OpenBLAS threads on these small
+# matrices only add CPU time while ctest runs tests side by side.
+set_tests_properties(test_linear PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 vg_add_test(test_spectrum_cli LABELS cli)
 vg_add_test(test_restart LABELS restart TIMEOUT 300)
 vg_add_test(test_dsmc_physics LABELS invariant slow TIMEOUT 300)

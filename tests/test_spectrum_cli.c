@@ -69,8 +69,10 @@ int main(void)
     char args[2048], f1[900], f2[900];
     snprintf(f1, sizeof f1, "%s/s.csv", dir);
     snprintf(f2, sizeof f2, "%s/e.csv", dir);
-    snprintf(args, sizeof args, "--lx 10 --delta-range 2:3:2 --modes 2 --points 40 -o '%s' "
-                                "--eigenfunctions '%s'", f1, f2);
+    snprintf(args, sizeof args,
+             "--lx 10 --delta-range 2:3:2 --modes 2 --points 40 -o '%s' "
+             "--eigenfunctions '%s'",
+             f1, f2);
     vg_test_int(run(args, out, sizeof out), 0, "eigenfunctions exit 0");
     char *s1 = vg_test_slurp(f1, NULL), *s2 = vg_test_slurp(f2, NULL);
     vg_test(s1 && count_lines(s1) == 5, "spectrum file: header + 4 rows");
@@ -80,9 +82,13 @@ int main(void)
     free(s2);
 
     /* usage errors: exit 2, one line */
-    static const char *bad[] = {"--xi 1 --lx 10 --delta 1", "--xi 1", "--xi 1 --delta 0",
-                                "--xi 1 --delta 1 --q 3:2", "--xi 1 --delta 1 --points 8",
-                                "--xi 1 --threshold --delta 1", "--lx 100 --delta 1",
+    static const char *bad[] = {"--xi 1 --lx 10 --delta 1",
+                                "--xi 1",
+                                "--xi 1 --delta 0",
+                                "--xi 1 --delta 1 --q 3:2",
+                                "--xi 1 --delta 1 --points 8",
+                                "--xi 1 --threshold --delta 1",
+                                "--lx 100 --delta 1",
                                 "--alpha 1 --xi 1 --delta 1"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
         vg_test_int(run(bad[i], out, sizeof out), 2, "'%s' exits 2", bad[i]);

@@ -174,8 +174,8 @@ int cmd_spectrum(int argc, char **argv)
     cli_opt opts[] = {
         {"alpha", 0, CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.95)",
          CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 1.0, NULL, 0},
-        {"xi", 0, CLI_DOUBLE, &xi, "X", "xi_x* of the box, in (0, 5]",
-         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 5.0, NULL, 0},
+        {"xi", 0, CLI_DOUBLE, &xi, "X", "xi_x* of the box, in (0, 5]", CLI_LO_OPEN | CLI_HI_CLOSED,
+         0.0, 5.0, NULL, 0},
         {"lx", 0, CLI_DOUBLE, &lx, "LX", "or L_x in lambda_bar (xi_x* = sqrt(a) L_x)", CLI_LO_OPEN,
          0.0, 0.0, NULL, 0},
         {"delta", 0, CLI_DOUBLE, &delta, "D", "one aspect ratio L_y/L_x in (0, 1e4]",
@@ -184,11 +184,10 @@ int cmd_spectrum(int argc, char **argv)
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e4, NULL, 0},
         {"q", 0, CLI_STRING, &qs, "Q|Q1:Q2",
          "transverse mode(s) q in 1..1000, k = q pi / L_y (default 1)", 0, 0, 0, NULL, 0},
-        {"wall", 0, CLI_CHOICE, &wall, "vibrating|thermal", "driving wall (default vibrating)",
-         0, 0, 0, wall_names, 0},
+        {"wall", 0, CLI_CHOICE, &wall, "vibrating|thermal", "driving wall (default vibrating)", 0,
+         0, 0, wall_names, 0},
         {"power", 0, CLI_CHOICE, &power, "p|pxx",
-         "sawtooth wall's perturbed power v_b dp (default) or v_b dP_xx", 0, 0, 0, power_names,
-         0},
+         "sawtooth wall's perturbed power v_b dp (default) or v_b dP_xx", 0, 0, 0, power_names, 0},
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "transport coefficients with a2 (default) or a2 = 0", 0, 0, 0, sonine_names, 0},
         {"modes", 0, CLI_SIZE, &modes, "K", "entries per (Delta, q), 1..64 (default 4)",
@@ -260,8 +259,8 @@ int cmd_spectrum(int argc, char **argv)
         range.min = range.max = delta;
         range.n = 1;
     }
-    vg_linear_params p = {alpha, (vg_sonine)sonine, xi, (vg_stability_wall)wall,
-                          (vg_linear_power)power, points};
+    vg_linear_params p = {
+        alpha, (vg_sonine)sonine, xi, (vg_stability_wall)wall, (vg_linear_power)power, points};
     spec_job jb = {NULL, xi, &range, q[0], q[1], modes, (vg_stability_wall)wall};
     if (vg_linear_new(&p, &jb.w) != VG_OK) {
         cli_error("%s", vg_errmsg());

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Entry point of the vibrogas tool: global options and command dispatch. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
@@ -10,6 +11,20 @@
 
 int cli_argc;
 char **cli_argv;
+
+/*
+ * OpenBLAS (Debian's LAPACK/BLAS when installed) starts a thread per core for every call; the
+ * tool's matrices are small (the linearized hydrodynamics: a few hundred rows) and its own
+ * parallelism is OpenMP over particles or cases, so those threads only cost CPU time (2.5x
+ * for a 200-point spectrum, and slower in wall time). The tool asks for one BLAS thread unless
+ * OPENBLAS_NUM_THREADS is set; other BLAS libraries lack the symbol and are left alone.
+ */
+extern void openblas_set_num_threads(int n) __attribute__((weak));
+
+static void blas_one_thread(void)
+{
+    if (openblas_set_num_threads && !getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
+}
 
 typedef struct command {
     const char *name;
@@ -42,6 +57,7 @@ static void usage(FILE *fp)
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
+    blas_one_thread();
     cli_argc = argc;
     cli_argv = argv;
     if (argc < 2) {
