@@ -22,7 +22,10 @@ static int cmp(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-static double cpu(void) { return (double)clock() / CLOCKS_PER_SEC; }
+static double cpu(void)
+{
+    return (double)clock() / CLOCKS_PER_SEC;
+}
 
 static void die(void)
 {
@@ -33,7 +36,7 @@ static void die(void)
 static vg_linear *mk(size_t points)
 {
     double xs = 10.0 * sqrt(vg_transport_a(0.95, VG_SONINE_FULL));
-    vg_linear_params p = {0.95, VG_SONINE_FULL, xs, VG_STABILITY_VIBRATING, VG_LINEAR_POWER_P,
+    vg_linear_params p = {0.95,  VG_SONINE_FULL, xs, VG_STABILITY_VIBRATING, VG_LINEAR_POWER_P,
                           points};
     vg_linear *w;
     if (vg_linear_new(&p, &w) != VG_OK) die();

@@ -399,11 +399,62 @@ static void test_auto_threads(void)
 #endif
 }
 
+/* The reference-state start: the fraction of particles left of x is xi(x)/xi* (Eq. 2.18),
+ * and the temperature at x is T_R(x) (Eq. 2.14); the uniform start is unchanged. */
+static void test_init_refstate(void)
+{
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.alpha = 0.9;
+    cfg.lx = 8.0;
+    cfg.ly = 4.0;
+    cfg.seed = 5;
+    cfg.n_particles = 200000;
+    cfg.init = VG_DSMC_INIT_REFSTATE;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "reference-state start accepted");
+    if (!sim) return;
+    vg_dsmc_info in = vg_dsmc_info_get(sim);
+    const double xs = in.xi_star, t0 = in.t_min * cosh(xs) * cosh(xs);
+    vg_test_rel(t0, pow(vg_transport_e(0.9, VG_SONINE_FULL, 1.0, 1.0) / tanh(xs), 2), 1e-12,
+                "T_0R = (e / tanh xi*)^2");
+    const double *x, *vx, *vy;
+    vg_dsmc_particles(sim, &x, NULL, &vx, &vy);
+    size_t n = vg_dsmc_n_particles(sim);
+    /* 8 slabs of equal xi: each holds 1/8 of the particles, at mean T_R over the slab */
+    double cnt[8] = {0}, e[8] = {0};
+    for (size_t i = 0; i < n; ++i) {
+        double xi = vg_ref_xi_of_x(xs, x[i] / cfg.lx);
+        int b = (int)(8.0 * xi / xs);
+        if (b > 7) b = 7;
+        cnt[b] += 1.0;
+        e[b] += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
+    }
+    double worst = 0.0, worst_t = 0.0;
+    for (int b = 0; b < 8; ++b) {
+        worst = fmax(worst, fabs(cnt[b] / (double)n - 0.125) / sqrt(0.125 / (double)n));
+        /* mean of T_R over the slab: T_min <cosh^2 u> = T_min (1/2 + sinh(2u)/(4u) over it) */
+        double u0 = xs * (1.0 - (b + 1) / 8.0), u1 = xs * (1.0 - b / 8.0);
+        double tm = in.t_min * (0.5 + (sinh(2.0 * u1) - sinh(2.0 * u0)) / (4.0 * (u1 - u0)));
+        worst_t = fmax(worst_t, fabs(e[b] / cnt[b] / tm - 1.0));
+    }
+    vg_test(worst < 4.0, "particles per xi slab = N/8 within 4 sigma (worst %.2f)", worst);
+    vg_test(worst_t < 0.02, "slab temperatures = mean T_R within 2 %% (worst %.4f)", worst_t);
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants hold");
+    vg_dsmc_free(sim);
+    cfg.init = VG_DSMC_INIT_REFSTATE;
+    cfg.wall.kind = VG_WALL_PERIODIC;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "reference-state start needs a wall");
+    cfg.wall.kind = VG_WALL_SAWTOOTH;
+    cfg.t_init = 2.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "reference-state start takes no t_init");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     test_validation();
     test_resolved();
+    test_init_refstate();
     test_elastic_conservation();
     test_ledger(VG_WALL_SAWTOOTH);
     test_ledger(VG_WALL_THERMAL);

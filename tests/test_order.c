@@ -270,6 +270,55 @@ static void test_steady(gsl_rng *r)
     free(x);
 }
 
+/* Growth: |f1| = A exp(s t) with 2 % multiplicative noise, below and through f_hi. */
+static void test_growth_rate(gsl_rng *r)
+{
+    enum { NB = 200 };
+    double t[NB], f[NB], z[NB];
+    const double s = 0.0137, A = 0.004;
+    for (size_t i = 0; i < NB; ++i) {
+        t[i] = 5.0 * (double)(i + 1);
+        f[i] = -A * exp(s * t[i]) * (1.0 + 0.02 * gsl_ran_gaussian(r, 1.0));
+        z[i] = 0.003;
+    }
+    vg_order_rate q;
+    vg_test_int(vg_order_growth_rate(t, f, z, NB, 0.1, 3.0, &q), VG_OK, "growth rate runs");
+    vg_test(q.kind == VG_RATE_GROWTH, "growth rate found");
+    /* window: from |f1| >= 9e-3 (3 x noise) to the block before |f1| >= 0.1 */
+    vg_test(A * exp(s * q.t0) >= 0.0085 && A * exp(s * q.t0) < 0.012, "window starts at 3 noise");
+    vg_test(A * exp(s * q.t1) < 0.1 && A * exp(s * (q.t1 + 10.0)) >= 0.1 * 0.98,
+            "window ends below f_hi");
+    vg_test(fabs(q.s - s) < 4.0 * q.s_err && q.s_err < 0.02 * s,
+            "growth rate %.5f +- %.5f recovers %.5f", q.s, q.s_err, s);
+    /* never reaching f_hi: no estimate */
+    vg_test_int(vg_order_growth_rate(t, f, z, 50, 0.5, 3.0, &q), VG_OK, "f_hi not reached");
+    vg_test(q.kind == VG_RATE_NONE && isnan(q.s), "no growth estimate without reaching f_hi");
+    vg_test_int(vg_order_growth_rate(t, f, z, NB, 0.0, 3.0, &q), VG_EINVAL, "f_hi = 0 refused");
+}
+
+/* Damping: an AR(1) series x' = phi x + noise has C(k) = phi^k, s = ln(phi)/dt exactly. */
+static void test_damping_rate(gsl_rng *r)
+{
+    enum { N = 40000 };
+    double *x = malloc(N * sizeof *x);
+    const double dt = 4.0, s = -0.025, phi = exp(s * dt);
+    x[0] = 0.0;
+    for (size_t i = 1; i < N; ++i)
+        x[i] = phi * x[i - 1] + 0.01 * gsl_ran_gaussian(r, 1.0);
+    vg_order_rate q;
+    vg_test_int(vg_order_damping_rate(x, N, dt, 0.15, &q), VG_OK, "damping rate runs");
+    vg_test(q.kind == VG_RATE_DAMPING && q.n_used >= 3, "damping rate found (%zu lags)", q.n_used);
+    vg_test(fabs(q.s - s) < 4.0 * q.s_err && q.s_err < 0.1 * fabs(s),
+            "damping rate %.5f +- %.5f recovers %.5f", q.s, q.s_err, s);
+    /* lag window: C >= 0.15 means k dt <= ln(0.15)/s */
+    vg_test(q.t1 <= log(0.15) / s + 2.0 * dt && q.t1 >= log(0.15) / s - 3.0 * dt,
+            "lag window ends where C = 0.15");
+    vg_test_int(vg_order_damping_rate(x, 30, dt, 0.15, &q), VG_OK, "short series");
+    vg_test(q.kind == VG_RATE_NONE, "no damping estimate from 30 values");
+    vg_test_int(vg_order_damping_rate(x, N, 0.0, 0.15, &q), VG_EINVAL, "dt = 0 refused");
+    free(x);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -280,6 +329,8 @@ int main(void)
     test_blocks(r);
     test_correlated_blocks(r);
     test_steady(r);
+    test_growth_rate(r);
+    test_damping_rate(r);
     gsl_rng_free(r);
     return vg_test_summary("test_order");
 }

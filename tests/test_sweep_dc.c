@@ -94,6 +94,42 @@ static void test_pitchfork(gsl_rng *r)
     vg_test(vg_sweep_dc_pitchfork(p, n, 3.0, 1, &f) == VG_EINVAL, "max_points 1 rejected");
 }
 
+/* Zero of a rate: points on s = c (D - D0) + b (D - D0)^2 with Gaussian errors. */
+static void test_rate_zero(gsl_rng *r)
+{
+    const double D0 = 2.62, c = 0.015, b = -0.003;
+    double d[8], s[8], e[8];
+    for (int i = 0; i < 8; ++i) {
+        d[i] = 1.6 + 0.3 * i;
+        e[i] = 4e-4;
+        double x = d[i] - D0;
+        s[i] = c * x + b * x * x + e[i] * gsl_ran_gaussian(r, 1.0);
+    }
+    vg_sweep_dc z;
+    vg_test_int(vg_sweep_dc_rate_zero(d, s, e, 8, &z), VG_OK, "rate zero runs");
+    vg_test(z.found && z.n_used == 8, "rate zero found with 8 points");
+    vg_test(fabs(z.value - D0) < 4.0 * z.err && z.err < 0.05,
+            "rate zero %.4f +- %.4f recovers %.2f", z.value, z.err, D0);
+    vg_test_rel(z.slope, c, 0.2, "slope at the zero");
+    /* all rates negative: the zero would be outside the data, so none is reported */
+    double neg[8];
+    for (int i = 0; i < 8; ++i)
+        neg[i] = -0.02 - 0.001 * i * i;
+    vg_test_int(vg_sweep_dc_rate_zero(d, neg, e, 8, &z), VG_OK, "all negative runs");
+    vg_test(!z.found && isnan(z.value), "no zero outside the data");
+    /* points without an error are left out; fewer than 3 usable: none */
+    double bad[8] = {NAN, 0.0, -1.0, NAN, NAN, NAN, 4e-4, 4e-4};
+    vg_test_int(vg_sweep_dc_rate_zero(d, s, bad, 8, &z), VG_OK, "two usable points");
+    vg_test(!z.found && z.n_used == 0, "fewer than 3 usable points: none");
+    /* three points: a straight line through an exact linear rate */
+    double l[3] = {2.0, 2.5, 3.0}, ls[3], le[3] = {1e-4, 1e-4, 1e-4};
+    for (int i = 0; i < 3; ++i)
+        ls[i] = 0.01 * (l[i] - 2.7);
+    vg_sweep_dc_rate_zero(l, ls, le, 3, &z);
+    vg_test(z.found, "three points: linear fit");
+    vg_test_rel(z.value, 2.7, 1e-12, "three points: exact zero of a linear rate");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -101,6 +137,7 @@ int main(void)
     gsl_rng_set(r, 777);
     test_threshold();
     test_pitchfork(r);
+    test_rate_zero(r);
     gsl_rng_free(r);
     return vg_test_summary("test_sweep_dc");
 }

@@ -32,6 +32,15 @@ extern "C" {
 /** A DSMC simulation (opaque). */
 typedef struct vg_dsmc vg_dsmc;
 
+/** Initial state of a run. */
+typedef enum vg_dsmc_init {
+    VG_DSMC_INIT_UNIFORM = 0, /**< Uniform positions, Gaussian velocities at t_init (default). */
+    VG_DSMC_INIT_REFSTATE = 1 /**< The NS reference state (Eqs. 2.14, 2.19, 2.20; homogeneous
+                                   in y): x drawn from n_R(x) (xi_x / xi_x* is the fraction of
+                                   the particles left of x), Gaussian velocities at T_R(x). Needs
+                                   a sawtooth or thermal wall and alpha < 1. */
+} vg_dsmc_init;
+
 /** Parameters of a run. Lengths in lambda_bar, velocities in the unit above. */
 typedef struct vg_dsmc_config {
     double alpha;        /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
@@ -53,6 +62,8 @@ typedef struct vg_dsmc_config {
     double t_init;       /**< Initial temperature (Gaussian velocities, uniform positions).
                               0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
                               state otherwise (its density-weighted mean temperature). Default 0. */
+    vg_dsmc_init init;   /**< Initial state. Default: VG_DSMC_INIT_UNIFORM. Only the initial
+                              state depends on it (it is not part of a checkpoint). */
     uint64_t seed;       /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
                               Default: 0. */
     int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread

@@ -123,6 +123,9 @@ VG_API size_t vg_order_n_blocks(const vg_order *o);
 VG_API double vg_order_block_t(const vg_order *o, size_t i);
 VG_API double vg_order_block_f1(const vg_order *o, size_t i);
 VG_API double vg_order_block_monitor(const vg_order *o, size_t i);
+/** Harmonics noise floor of block @p i alone (as noise_harm, for one block); NaN out of range.
+ *  Uses the accumulator's work buffer, hence not const. */
+VG_API double vg_order_block_noise(vg_order *o, size_t i);
 
 /** Order parameter of the blocks first..n_blocks-1 summed together. */
 typedef struct vg_order_result {
@@ -170,6 +173,49 @@ typedef struct vg_order_steady_result {
  * between the halves of the retained part.
  */
 VG_API vg_status vg_order_steady(const double *x, size_t n, vg_order_steady_result *r);
+
+/*
+ * Growth and damping rates of the q = 1 mode from a block series of f_1 (docs/stability.md,
+ * "Rates measured in DSMC and MD"; src/order/rates.c).
+ */
+
+/** How a rate was measured. */
+typedef enum vg_order_rate_kind {
+    VG_RATE_NONE = 0,   /**< No estimate (see the functions for why). */
+    VG_RATE_GROWTH = 1, /**< Exponential growth of |f_1| through a window of amplitudes. */
+    VG_RATE_DAMPING = 2 /**< Decay of the autocorrelation of f_1 in a steady state. */
+} vg_order_rate_kind;
+
+/** A measured rate s (f_1 ~ exp(s t)). */
+typedef struct vg_order_rate {
+    vg_order_rate_kind kind;
+    double s;      /**< Rate, 1/time unit of @p t. */
+    double s_err;  /**< Standard error (NaN if it cannot be estimated). */
+    double t0, t1; /**< Growth: times of the first and last block fitted; damping: the lag
+                        window fitted. */
+    size_t n_used; /**< Blocks (growth) or lags (damping) in the fit. */
+} vg_order_rate;
+
+/**
+ * Growth: the first block with |f_1| >= @p f_hi ends the window; going back from the block
+ * before it, the window takes every block with |f_1| >= @p k_noise x its noise (@p noise,
+ * e.g. vg_order_block_noise) and the sign of f_1 at the end. ln|f_1| = a + s t is fitted by
+ * least squares (GSL gsl_fit_linear; s_err from the residual scatter). kind NONE if |f_1|
+ * never reaches f_hi or fewer than 4 blocks qualify. VG_EINVAL for bad arguments.
+ */
+VG_API vg_status vg_order_growth_rate(const double *t, const double *f1, const double *noise,
+                                      size_t n, double f_hi, double k_noise, vg_order_rate *out);
+
+/**
+ * Damping: the normalised autocorrelation C(k) of the mean-free series @p f1 (n values
+ * spaced by @p dt) is fitted as ln C = a + s k dt (s < 0) over the lags k = 1, 2, ... up to
+ * the last before C first drops below @p c_min (0.15 is a good choice: the noise of C from
+ * n values is about 1/sqrt(n)). s_err is the scatter of the same fit on the four quarters of
+ * the series divided by 2 (NaN if a quarter has no estimate). kind NONE with fewer than 3
+ * lags above c_min or n < 40. VG_EINVAL for bad arguments.
+ */
+VG_API vg_status vg_order_damping_rate(const double *f1, size_t n, double dt, double c_min,
+                                       vg_order_rate *out);
 
 #ifdef __cplusplus
 }

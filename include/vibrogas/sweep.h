@@ -65,6 +65,16 @@ typedef struct vg_sweep_case {
     size_t min_blocks; /**< Blocks required after the transient. Default 20. */
     double target_err; /**< Absolute target for f1_err (until_steady). Default 1e-3. */
     uint64_t seed;     /**< Seed of the case (derive one per case). Default 1. */
+    int init_refstate; /**< DSMC: start from the NS reference state (VG_DSMC_INIT_REFSTATE)
+                            instead of a uniform gas. Default 0. */
+    double stop_f1;    /**< > 0: stop once |f_1| of three consecutive blocks reaches it (a
+                            growth run then ends before the cluster forms). Default 0. */
+    int rates;         /**< Measure the q = 1 rate (vg_sweep_result.rate): growth of |f_1|
+                            through [3 x block noise, f_hi] if |f_1| reaches f_hi = stop_f1
+                            (0.1 if stop_f1 = 0), else the damping of the autocorrelation of the
+                            post-transient f_1 (c_min 0.15). Default 0. */
+    int series;        /**< Keep the block series (t, f_1, block noise) in the result. Default
+                            0. */
     int resume;        /**< With a case directory: 1 = read back a finished case
                             (dir/result.vgck) and continue an interrupted one (dir/case.vgck,
                             written every 4 blocks) when the file holds this very case; 0 = start
@@ -92,6 +102,10 @@ typedef struct vg_sweep_result {
     uint64_t samples;      /**< Snapshots after the transient. */
     double ke_mean;        /**< Mean kinetic energy per particle after the transient (m v_b^2). */
     double cpu_seconds;    /**< Thread CPU time of the case. */
+    vg_order_rate rate;    /**< With vg_sweep_case.rates: the q = 1 rate in v_b/lambda_bar. */
+    size_t n_series;       /**< With vg_sweep_case.series: blocks in the series below. */
+    double *series;        /**< 3 x n_series values: block end times (lambda_bar/v_b), f_1,
+                                block noise; malloc'd (free it, or vg_sweep_summary_free). */
 } vg_sweep_result;
 
 /**
@@ -153,6 +167,17 @@ VG_API vg_status vg_sweep_dc_threshold(const vg_sweep_point *p, size_t n, double
 VG_API vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ratio,
                                        size_t max_points, vg_sweep_dc *out);
 
+/**
+ * Zero crossing of a measured rate s(Delta): weighted least squares (GSL gsl_multifit_wlinear,
+ * weights 1/err^2; points without a finite positive error are left out) of a quadratic in
+ * Delta with 4 or more points, a straight line with 3; the root where the fit rises through
+ * zero inside [min, max] of the points used. err = sqrt(g^T C g) / s'(root), g = (1, D, D^2),
+ * C the covariance (scaled by chi^2/dof when that exceeds 1). found = 0 with fewer than 3
+ * points or no such root inside the data (no extrapolation). slope = s'(root).
+ */
+VG_API vg_status vg_sweep_dc_rate_zero(const double *delta, const double *s, const double *err,
+                                       size_t n, vg_sweep_dc *out);
+
 /** A whole sweep: a Delta grid, seeds per point, optional refinement of Delta_c. */
 typedef struct vg_sweep_plan {
     vg_sweep_case base;                      /**< Every case copies it and sets delta and seed. */
@@ -186,8 +211,15 @@ typedef struct vg_sweep_summary {
     double xi_star;           /**< xi_x* of the series (full first Sonine). */
     double ref_floor;   /**< Reference floor of the threshold criterion (see vg_sweep_plan_run). */
     vg_sweep_dc thr[3]; /**< Threshold estimates at 5x, 10x, 20x the reference floor. */
-    vg_sweep_dc pitchfork; /**< Pitchfork fit (points above 3x floor, at most 5). */
-    double wkb, exact;     /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
+    vg_sweep_dc pitchfork;   /**< Pitchfork fit (points above 3x floor, at most 5). */
+    double *rate, *rate_err; /**< With rates: per point, mean rate over the seeds that gave one
+                                  and its error: the larger of scatter / sqrt(n) (n >= 2) and
+                                  sqrt(sum of the cases' squared errors) / n; NaN where none. */
+    int *n_rate;             /**< Seeds that gave a rate. */
+    vg_sweep_dc lin;         /**< With rates: zero crossing Delta_lin of a weighted quadratic
+                                  (linear with 3 points) fit of rate(Delta); found = 0 if it lies
+                                  outside the points or fewer than 3 points have a rate. */
+    double wkb, exact;       /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
 } vg_sweep_summary;
 
 /**

@@ -11,6 +11,7 @@
 #include "vibrogas/transport.h"
 
 static const char *const engine_names[] = {"dsmc", "md", NULL};
+static const char *const init_names[] = {"uniform", "refstate", NULL};
 
 double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu)
 {
@@ -49,6 +50,22 @@ void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
                 s->pitchfork.value, s->pitchfork.err);
     else
         fprintf(fp, "Delta_c (pitchfork fit): fewer than 2 points above 3x floor\n");
+    if (!s->rate) return;
+    int any = 0;
+    for (size_t i = 0; i < s->n_points; ++i)
+        any |= s->n_rate[i] > 0;
+    if (!any) return;
+    fprintf(fp, "%8s %12s %12s %6s   (q = 1 rate, v_b/lambda_bar)\n", "Delta", "rate", "err",
+            "seeds");
+    for (size_t i = 0; i < s->n_points; ++i)
+        fprintf(fp, "%8.4f %12.4e %12.4e %6d\n", s->points[i].delta, s->rate[i], s->rate_err[i],
+                s->n_rate[i]);
+    if (s->lin.found)
+        fprintf(fp, "Delta_lin (zero of the fitted rate, %zu points) = %.4f +- %.4f\n",
+                s->lin.n_used, s->lin.value, s->lin.err);
+    else
+        fprintf(fp, "Delta_lin: the fitted rate has no zero inside the Delta range (or fewer "
+                    "than 3 points with a rate)\n");
 }
 
 vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi)
@@ -89,6 +106,10 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     vg_json_bool(&j, "until_steady", c->until_steady);
     vg_json_int(&j, "min_blocks", (long long)c->min_blocks);
     vg_json_num(&j, "target_err", c->target_err);
+    vg_json_str(&j, "init", c->init_refstate ? "refstate" : "uniform");
+    vg_json_num(&j, "stop_f1", c->stop_f1);
+    vg_json_bool(&j, "rates", c->rates);
+    vg_json_bool(&j, "series", c->series);
     vg_json_int(&j, "threads", vg_max_threads());
     vg_json_close(&j);
     vg_json_object(&j, "units");
@@ -101,6 +122,11 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     vg_json_str(&j, "steady_time", "lambda_bar/v_b");
     vg_json_str(&j, "samples", "snapshots after the transient, summed over seeds");
     vg_json_str(&j, "fields.csv", "x, y in lambda_bar; n in n_bar; T in m v_b^2");
+    if (c->rates) vg_json_str(&j, "rate", "v_b/lambda_bar (f1 ~ exp(rate t))");
+    if (c->series)
+        vg_json_str(&j, "series.csv",
+                    "t in lambda_bar/v_b (block end); f1, noise "
+                    "dimensionless (noise: block harmonics)");
     vg_json_close(&j);
     vg_json_end(&j);
     return vg_afile_commit(af);
@@ -172,6 +198,18 @@ int cmd_sweep(int argc, char **argv)
          0},
         {"bisect-points", 0, CLI_SIZE, &p.bisect_points, "P",
          "new Delta values per refinement round (default 2)", CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
+        {"init", 0, CLI_CHOICE, &c->init_refstate, "uniform|refstate",
+         "DSMC initial state: uniform gas (default) or the NS reference state", CLI_ANY, 0, 0,
+         init_names, 0},
+        {"stop-f1", 0, CLI_DOUBLE, &c->stop_f1, "F",
+         "stop a case once |f1| of 3 consecutive blocks reaches F (default 0: never)",
+         CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 1.0, NULL, 0},
+        {"rates", 0, CLI_FLAG, &c->rates, NULL,
+         "measure the q = 1 rate per case (growth through [3 noise, --stop-f1 or 0.1], else "
+         "autocorrelation damping) and its zero Delta_lin; writes DIR/rates.csv",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"series", 0, CLI_FLAG, &c->series, NULL,
+         "write the f1 block series of every case to DIR/series.csv", CLI_ANY, 0, 0, NULL, 0},
         {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
         {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
@@ -211,6 +249,10 @@ int cmd_sweep(int argc, char **argv)
         return VG_EXIT_USAGE;
     }
     c->engine = (vg_sweep_engine)engine;
+    if (engine == VG_SWEEP_MD && c->init_refstate) {
+        cli_error("--init refstate is a DSMC option");
+        return VG_EXIT_USAGE;
+    }
     if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen) c->lx = 100.0;
     if (xi_seen) {
         c->lx = cli_sweep_lx_for_xi(engine, c->alpha, xi, c->nu);

@@ -12,6 +12,7 @@
 
 #include "../rng/rng_inline.h"
 #include "dsmc_impl.h"
+#include "vibrogas/refstate.h"
 #include "vibrogas/transport.h"
 
 vg_dsmc_config vg_dsmc_config_default(void)
@@ -27,6 +28,7 @@ vg_dsmc_config vg_dsmc_config_default(void)
     c.cell_frac = 1.0 / 3.0;
     c.dt_frac = 0.2;
     c.t_init = 0.0;
+    c.init = VG_DSMC_INIT_UNIFORM;
     c.seed = 0;
     c.n_threads = 0;
     return c;
@@ -104,6 +106,12 @@ static vg_status validate(const vg_dsmc_config *c)
         return VG_FAIL(VG_EINVAL, "dt_frac = %g, need 0 < dt_frac <= 100", c->dt_frac);
     if (!(c->t_init >= 0.0 && isfinite(c->t_init)))
         return VG_FAIL(VG_EINVAL, "t_init = %g, need t_init >= 0 (0 = automatic)", c->t_init);
+    if (c->init != VG_DSMC_INIT_UNIFORM && c->init != VG_DSMC_INIT_REFSTATE)
+        return VG_FAIL(VG_EINVAL, "init = %d, need uniform (0) or refstate (1)", (int)c->init);
+    if (c->init == VG_DSMC_INIT_REFSTATE &&
+        (c->wall.kind == VG_WALL_PERIODIC || !(c->alpha < 1.0) || c->t_init > 0.0))
+        return VG_FAIL(VG_EINVAL, "the reference-state start needs a sawtooth or thermal wall, "
+                                  "alpha < 1 and no t_init (it sets T_R(x) itself)");
     if (c->n_threads < 0 || c->n_threads > 1024)
         return VG_FAIL(VG_EINVAL, "n_threads = %d, need 0 <= n_threads <= 1024", c->n_threads);
     return VG_OK;
@@ -352,6 +360,9 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
      * the thread count; touching the arrays in parallel places pages near their users. */
     const double sd = sqrt(info.t_init), lx = s->lx, ly = s->ly;
     const uint64_t seed = s->seed;
+    /* reference state: xi = u xi*, x = L_x x(xi)/L_x, T_R = T_min cosh^2(xi* - xi) */
+    const int ref = cfg->init == VG_DSMC_INIT_REFSTATE;
+    const double xs = info.xi_star, tmin = info.t_min;
     double *X = s->x, *Y = s->y, *VX = s->vx, *VY = s->vy, *X2 = s->x2, *Y2 = s->y2;
     double *VX2 = s->vx2, *VY2 = s->vy2;
     uint32_t *CELL = s->cell[0];
@@ -360,11 +371,16 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
 #endif
     for (size_t i = 0; i < n; ++i) {
         vg_rng r = {seed, VG_DSMC_TAG_INIT | (uint64_t)i, 0, {0, 0, 0, 0}, 4};
-        double px = lx * vg_rng_uniform_i(&r), py = ly * vg_rng_uniform_i(&r);
+        double px = lx * vg_rng_uniform_i(&r), py = ly * vg_rng_uniform_i(&r), sdi = sd;
+        if (ref) {
+            double xi = xs * px / lx, ch = cosh(xs - xi);
+            px = lx * vg_ref_x_over_lx(xs, xi);
+            sdi = sqrt(tmin) * ch;
+        }
         X[i] = px < lx ? px : 0.0;
         Y[i] = py < ly ? py : 0.0;
-        VX[i] = sd * vg_rng_normal_i(&r);
-        VY[i] = sd * vg_rng_normal_i(&r);
+        VX[i] = sdi * vg_rng_normal_i(&r);
+        VY[i] = sdi * vg_rng_normal_i(&r);
         X2[i] = Y2[i] = VX2[i] = VY2[i] = 0.0;
         CELL[i] = 0;
     }
@@ -381,7 +397,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         CELL[i] = vg_dsmc_cell_of_(s, X[i], Y[i]);
     }
     vg_dsmc_sort_serial_(s);
-    const double g0 = 5.0 * sqrt(info.t_init);
+    const double g0 = 5.0 * (ref ? sqrt(tmin) * cosh(xs) : sqrt(info.t_init)); /* hottest */
     for (size_t c = 0; c < nc; ++c)
         s->gmax[c] = g0;
 

@@ -186,6 +186,17 @@ double vg_order_block_f1(const vg_order *o, size_t i)
     return (o && i < o->n_blocks) ? o->f1[i] : NAN;
 }
 
+double vg_order_block_noise(vg_order *o, size_t i)
+{
+    if (!o || i >= o->n_blocks) return NAN;
+    const vg_order_config *c = &o->cfg;
+    const double *cnt = o->counts + i * c->mx * c->my;
+    if (vg_order_rho_bar(cnt, c->mx, c->my, c->strip_lo, c->strip_hi, o->work, NULL) != VG_OK)
+        return NAN;
+    return vg_order_noise_harmonics(o->work, c->my,
+                                    c->q_noise_lo > c->my / 2 ? c->q_noise_lo : c->my / 2);
+}
+
 double vg_order_block_monitor(const vg_order *o, size_t i)
 {
     return (o && i < o->n_blocks) ? o->monitor[i] : NAN;

@@ -6,6 +6,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_fit.h>
+#include <gsl/gsl_multifit.h>
 
 #include "vibrogas/sweep.h"
 
@@ -129,5 +130,84 @@ vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ra
     free(x);
     free(y);
     free(w);
+    return st;
+}
+
+vg_status vg_sweep_dc_rate_zero(const double *delta, const double *s, const double *err, size_t n,
+                                vg_sweep_dc *out)
+{
+    if (!out || (n && (!delta || !s || !err)))
+        return VG_FAIL(VG_EINVAL, "rate zero: NULL argument");
+    memset(out, 0, sizeof *out);
+    out->value = out->err = out->slope = out->chi2_dof = out->lo = out->hi = NAN;
+    size_t m = 0;
+    for (size_t i = 0; i < n; ++i)
+        m += isfinite(delta[i]) && isfinite(s[i]) && err[i] > 0.0 && isfinite(err[i]);
+    if (m < 3) return VG_OK;
+    size_t np = m >= 4 ? 3 : 2;
+    gsl_matrix *X = gsl_matrix_alloc(m, np), *C = gsl_matrix_alloc(np, np);
+    gsl_vector *y = gsl_vector_alloc(m), *w = gsl_vector_alloc(m), *c = gsl_vector_alloc(np);
+    gsl_multifit_linear_workspace *ws = gsl_multifit_linear_alloc(m, np);
+    vg_status st = VG_OK;
+    if (!X || !C || !y || !w || !c || !ws) {
+        st = VG_FAIL(VG_ENOMEM, "rate zero: allocation");
+        goto done;
+    }
+    double lo = INFINITY, hi = -INFINITY;
+    size_t k = 0;
+    for (size_t i = 0; i < n; ++i) {
+        if (!(isfinite(delta[i]) && isfinite(s[i]) && err[i] > 0.0 && isfinite(err[i]))) continue;
+        for (size_t j = 0; j < np; ++j)
+            gsl_matrix_set(X, k, j, pow(delta[i], (double)j));
+        gsl_vector_set(y, k, s[i]);
+        gsl_vector_set(w, k, 1.0 / (err[i] * err[i]));
+        lo = fmin(lo, delta[i]);
+        hi = fmax(hi, delta[i]);
+        ++k;
+    }
+    double chi2;
+    if (gsl_multifit_wlinear(X, w, y, c, C, &chi2, ws) != GSL_SUCCESS) {
+        st = VG_FAIL(VG_EGSL, "rate zero: weighted fit failed");
+        goto done;
+    }
+    double dof = (double)(m - np), scale = dof > 0.0 && chi2 / dof > 1.0 ? chi2 / dof : 1.0;
+    double a0 = gsl_vector_get(c, 0), a1 = gsl_vector_get(c, 1);
+    double a2 = np == 3 ? gsl_vector_get(c, 2) : 0.0;
+    /* roots of a0 + a1 D + a2 D^2 with a rising fit, inside [lo, hi] */
+    double roots[2] = {NAN, NAN};
+    if (np == 2 || fabs(a2) < 1e-300) {
+        roots[0] = -a0 / a1;
+    } else {
+        double disc = a1 * a1 - 4.0 * a2 * a0;
+        if (disc >= 0.0) {
+            double q = -0.5 * (a1 + (a1 >= 0.0 ? 1.0 : -1.0) * sqrt(disc));
+            roots[0] = q / a2;
+            roots[1] = a0 / q;
+        }
+    }
+    out->lo = lo;
+    out->hi = hi;
+    out->n_used = m;
+    out->chi2_dof = dof > 0.0 ? chi2 / dof : NAN;
+    for (int r = 0; r < 2; ++r) {
+        double d = roots[r], sl = a1 + 2.0 * a2 * d;
+        if (!(d >= lo && d <= hi && sl > 0.0)) continue;
+        double g[3] = {1.0, d, d * d}, v = 0.0;
+        for (size_t i = 0; i < np; ++i)
+            for (size_t j = 0; j < np; ++j)
+                v += g[i] * gsl_matrix_get(C, i, j) * g[j];
+        out->found = 1;
+        out->value = d;
+        out->slope = sl;
+        out->err = sqrt(v * scale) / sl;
+        break;
+    }
+done:
+    gsl_multifit_linear_free(ws);
+    gsl_vector_free(c);
+    gsl_vector_free(w);
+    gsl_vector_free(y);
+    gsl_matrix_free(C);
+    gsl_matrix_free(X);
     return st;
 }

@@ -43,6 +43,10 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out)
     e->lx = c->lx;
     e->ly = c->delta * c->lx;
     vg_status st;
+    if (c->engine == VG_SWEEP_MD && c->init_refstate) {
+        free(e);
+        return VG_FAIL(VG_EINVAL, "sweep case: the reference-state start is a DSMC option");
+    }
     if (c->engine == VG_SWEEP_MD) {
         vg_edmd_config mc = vg_edmd_config_default();
         mc.lx = e->lx;
@@ -70,6 +74,7 @@ vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out)
         if (c->dt_frac > 0.0) dc.dt_frac = c->dt_frac;
         if (c->cell_frac > 0.0) dc.cell_frac = c->cell_frac;
         dc.seed = c->seed;
+        dc.init = c->init_refstate ? VG_DSMC_INIT_REFSTATE : VG_DSMC_INIT_UNIFORM;
         st = vg_dsmc_new(&dc, &e->dsmc);
         if (st != VG_OK) {
             free(e);

@@ -116,19 +116,25 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
     free(s->samples);
     free(s->n_ok);
     free(s->n_steady);
+    free(s->rate);
+    free(s->n_rate);
+    s->rate = calloc(2 * (m ? m : 1), sizeof *s->rate);
+    s->rate_err = s->rate ? s->rate + (m ? m : 1) : NULL;
+    s->n_rate = calloc(m ? m : 1, sizeof *s->n_rate);
     s->points = calloc(m ? m : 1, sizeof *s->points);
     s->steady_time = calloc(m ? m : 1, sizeof *s->steady_time);
     s->samples = calloc(m ? m : 1, sizeof *s->samples);
     s->n_ok = calloc(m ? m : 1, sizeof *s->n_ok);
     s->n_steady = calloc(m ? m : 1, sizeof *s->n_steady);
-    if (!s->points || !s->steady_time || !s->samples || !s->n_ok || !s->n_steady) {
+    if (!s->points || !s->steady_time || !s->samples || !s->n_ok || !s->n_steady || !s->rate ||
+        !s->n_rate) {
         free(d);
         return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     }
     size_t out = 0;
     for (size_t j = 0; j < m; ++j) {
-        double sf = 0.0, sf2 = 0.0, se2 = 0.0, sfl = 0.0, st = 0.0;
-        int k = 0, ks = 0;
+        double sf = 0.0, sf2 = 0.0, se2 = 0.0, sfl = 0.0, st = 0.0, sr = 0.0, sr2 = 0.0, re2 = 0.0;
+        int k = 0, ks = 0, kr = 0;
         uint64_t ns = 0;
         for (size_t i = 0; i < ps->n; ++i) {
             const vg_sweep_result *r = &ps->res[i];
@@ -142,8 +148,23 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
             ns += r->samples;
             ++k;
             ks += r->steady;
+            if (r->rate.kind != VG_RATE_NONE && isfinite(r->rate.s)) {
+                sr += r->rate.s;
+                sr2 += r->rate.s * r->rate.s;
+                re2 += r->rate.s_err * r->rate.s_err; /* NaN if one case has no error */
+                ++kr;
+            }
         }
         if (k == 0) continue;
+        s->n_rate[out] = kr;
+        s->rate[out] = kr ? sr / kr : NAN;
+        /* the larger of the seeds' scatter and the cases' own errors (as for f1) */
+        s->rate_err[out] = kr ? sqrt(re2) / kr : NAN;
+        if (kr >= 2) {
+            double var = (sr2 - kr * s->rate[out] * s->rate[out]) / (kr - 1);
+            double sc = var > 0.0 ? sqrt(var / kr) : 0.0;
+            s->rate_err[out] = isfinite(s->rate_err[out]) ? fmax(s->rate_err[out], sc) : sc;
+        }
         vg_sweep_point *p = &s->points[out];
         p->delta = d[j];
         p->f1 = sf / k;
@@ -208,7 +229,15 @@ static vg_status estimate(vg_sweep_summary *s)
             return st;
         }
     free(q);
-    return vg_sweep_dc_pitchfork(s->points, s->n_points, 3.0, 5, &s->pitchfork);
+    if ((st = vg_sweep_dc_pitchfork(s->points, s->n_points, 3.0, 5, &s->pitchfork)) != VG_OK)
+        return st;
+    double *d = malloc((s->n_points ? s->n_points : 1) * sizeof *d);
+    if (!d) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    for (size_t i = 0; i < s->n_points; ++i)
+        d[i] = s->points[i].delta;
+    st = vg_sweep_dc_rate_zero(d, s->rate, s->rate_err, s->n_points, &s->lin);
+    free(d);
+    return st;
 }
 
 static void json_dc(vg_json *j, const char *key, const vg_sweep_dc *d, double factor)
@@ -226,6 +255,50 @@ static void json_dc(vg_json *j, const char *key, const vg_sweep_dc *d, double fa
         vg_json_num(j, "chi2_dof", d->chi2_dof);
     }
     vg_json_close(j);
+}
+
+static const char *rate_kind_name(vg_order_rate_kind k)
+{
+    return k == VG_RATE_GROWTH ? "growth" : k == VG_RATE_DAMPING ? "damping" : "none";
+}
+
+/* rates.csv: the seed-averaged rate per Delta. */
+static vg_status write_rates(const vg_sweep_plan *p, const vg_sweep_summary *s)
+{
+    char path[4096];
+    vg_afile *af = NULL;
+    vg_status st;
+    if ((st = vg_io_join(path, sizeof path, p->dir, "rates.csv")) != VG_OK ||
+        (st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    FILE *fp = vg_afile_stream(af);
+    fprintf(fp, "delta,rate,rate_err,n_rate,n_seeds\n");
+    for (size_t i = 0; i < s->n_points; ++i)
+        fprintf(fp, "%.17g,%.17g,%.17g,%d,%zu\n", s->points[i].delta, s->rate[i], s->rate_err[i],
+                s->n_rate[i], p->n_seeds);
+    return vg_afile_commit(af);
+}
+
+/* series.csv: every block of every case. */
+static vg_status write_series(const vg_sweep_plan *p, const vg_sweep_summary *s)
+{
+    char path[4096];
+    vg_afile *af = NULL;
+    vg_status st;
+    if ((st = vg_io_join(path, sizeof path, p->dir, "series.csv")) != VG_OK ||
+        (st = vg_afile_open(path, &af)) != VG_OK)
+        return st;
+    FILE *fp = vg_afile_stream(af);
+    fprintf(fp, "delta,seed,t,f1,noise\n");
+    for (size_t i = 0; i < s->n_cases; ++i) {
+        const vg_sweep_result *r = &s->results[i];
+        size_t nb = r->n_series;
+        for (size_t b = 0; b < nb; ++b)
+            fprintf(fp, "%.17g,%llu,%.17g,%.17g,%.17g\n", s->cases[i].delta,
+                    (unsigned long long)s->cases[i].seed, r->series[b], r->series[nb + b],
+                    r->series[2 * nb + b]);
+    }
+    return vg_afile_commit(af);
 }
 
 static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
@@ -247,21 +320,31 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
         (st = vg_afile_open(path, &af)) != VG_OK)
         return st;
     fp = vg_afile_stream(af);
+    const int rates = p->base.rates;
     fprintf(fp,
             "delta,seed,status,n_particles,f1,f1_err,f2,f3,noise_floor,noise_block,"
-            "noise_poisson,f1_block_abs,steady,steady_time,t_end,samples,ke_mean,cpu_seconds\n");
+            "noise_poisson,f1_block_abs,steady,steady_time,t_end,samples,ke_mean,cpu_seconds%s\n",
+            rates ? ",rate_kind,rate,rate_err,rate_t0,rate_t1,rate_n" : "");
     for (size_t i = 0; i < s->n_cases; ++i) {
         const vg_sweep_result *r = &s->results[i];
         const vg_order_result *o = &r->order;
         fprintf(fp,
                 "%.17g,%llu,%d,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%.17g,"
-                "%llu,%.17g,%.17g\n",
+                "%llu,%.17g,%.17g",
                 s->cases[i].delta, (unsigned long long)s->cases[i].seed, (int)r->status,
                 r->n_particles, o->f1, o->f1_err, o->f2, o->f3, o->noise_floor, o->noise_block,
                 o->noise_poisson, o->f1_block_abs, r->steady, r->steady_time, r->t_end,
                 (unsigned long long)r->samples, r->ke_mean, r->cpu_seconds);
+        if (rates) {
+            const vg_order_rate *q = &r->rate;
+            fprintf(fp, ",%s,%.17g,%.17g,%.17g,%.17g,%zu", rate_kind_name(q->kind), q->s, q->s_err,
+                    q->t0, q->t1, q->n_used);
+        }
+        fputc('\n', fp);
     }
     if ((st = vg_afile_commit(af)) != VG_OK) return st;
+    if (rates && (st = write_rates(p, s)) != VG_OK) return st;
+    if (p->base.series && (st = write_series(p, s)) != VG_OK) return st;
     if ((st = vg_io_join(path, sizeof path, p->dir, "delta_c.json")) != VG_OK ||
         (st = vg_afile_open(path, &af)) != VG_OK)
         return st;
@@ -287,6 +370,14 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
         "per-point floors if none); last Delta with |f1| < factor*floor and the next one; "
         "ln(|f1|/floor) linear in "
         "between; err = crossings of |f1|+-f1_err (half range) (+) bracket/sqrt(12)");
+    if (rates) {
+        json_dc(&j, "rate_zero", &s->lin, 0.0);
+        vg_json_str(&j, "rate_zero_method",
+                    "measured q = 1 rates (growth of |f1| through [3 x block noise, f_hi], or "
+                    "damping of the f1 autocorrelation), seed-averaged; weighted quadratic fit "
+                    "in Delta (linear with 3 points), root inside the data; err from the "
+                    "covariance");
+    }
     vg_json_str(&j, "pitchfork_method",
                 "weighted LSQ |f1|^2 - (pi/2) floor^2 = A (Delta - Delta_c) on the first <= 5 "
                 "points above 3*floor; err from the covariance, scaled by chi2/dof if > 1");
@@ -384,6 +475,10 @@ void vg_sweep_summary_free(vg_sweep_summary *s)
     free(s->samples);
     free(s->n_ok);
     free(s->n_steady);
+    free(s->rate);
+    free(s->n_rate);
+    for (size_t i = 0; s->results && i < s->n_cases; ++i)
+        free(s->results[i].series);
     free(s->cases);
     free(s->results);
     free(s);

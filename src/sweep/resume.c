@@ -20,6 +20,11 @@
 #define T_BLTS    VG_CKPT_TAG('B', 'L', 'T', 'S') /* block end times */
 #define T_BLKE    VG_CKPT_TAG('B', 'L', 'K', 'E') /* block monitors (kinetic energy) */
 #define T_BLKR    VG_CKPT_TAG('B', 'L', 'K', 'R') /* raw sums of every block */
+/* Optional records, present only when the case uses the options they hold, so that the files
+ * of every other case are what they were before these options existed. */
+#define T_CASX VG_CKPT_TAG('C', 'A', 'S', 'X') /* init_refstate, stop_f1, rates, series */
+#define T_RATE VG_CKPT_TAG('R', 'A', 'T', 'E') /* kind, s, s_err, t0, t1, n_used */
+#define T_SERS VG_CKPT_TAG('S', 'E', 'R', 'S') /* block series t, f1, noise */
 
 enum { N_CASD = 13, N_CASU = 6, N_RESD = 18, N_RESU = 5 };
 
@@ -36,6 +41,19 @@ static void case_pack(const vg_sweep_case *c, double *d, uint64_t *u)
     memcpy(u, uu, sizeof uu);
 }
 
+static int case_has_extra(const vg_sweep_case *c)
+{
+    return c->init_refstate || c->stop_f1 != 0.0 || c->rates || c->series;
+}
+
+static void case_extra(const vg_sweep_case *c, double x[4])
+{
+    x[0] = c->init_refstate;
+    x[1] = c->stop_f1;
+    x[2] = c->rates;
+    x[3] = c->series;
+}
+
 static void case_add(vg_ckpt_writer *w, const vg_sweep_case *c)
 {
     double d[N_CASD];
@@ -43,6 +61,11 @@ static void case_add(vg_ckpt_writer *w, const vg_sweep_case *c)
     case_pack(c, d, u);
     vg_ckpt_add_doubles(w, T_CASD, d, N_CASD);
     vg_ckpt_add_u64s(w, T_CASU, u, N_CASU);
+    if (case_has_extra(c)) {
+        double x[4];
+        case_extra(c, x);
+        vg_ckpt_add_doubles(w, T_CASX, x, 4);
+    }
 }
 
 static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const char *path)
@@ -54,11 +77,48 @@ static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const cha
         (st = vg_ckpt_get_u64s(r, T_CASU, u2, N_CASU)) != VG_OK)
         return st;
     case_pack(c, d, u);
-    if (memcmp(d, d2, sizeof d) != 0 || memcmp(u, u2, sizeof u) != 0)
+    double x[4], x2[4] = {0.0, 0.0, 0.0, 0.0};
+    case_extra(c, x);
+    if (vg_ckpt_has(r, T_CASX) && (st = vg_ckpt_get_doubles(r, T_CASX, x2, 4)) != VG_OK) return st;
+    if (memcmp(d, d2, sizeof d) != 0 || memcmp(u, u2, sizeof u) != 0 ||
+        memcmp(x, x2, sizeof x) != 0)
         return VG_FAIL(VG_EINVAL,
                        "'%s' belongs to a case with other parameters (Delta = %g, seed %llu); "
                        "use another output directory",
                        path, d2[2], (unsigned long long)u2[5]);
+    return VG_OK;
+}
+
+/* The rate and series records of a finished case (written when the case asks for them). */
+static void extras_add(vg_ckpt_writer *w, const vg_sweep_case *c, const vg_sweep_result *res)
+{
+    if (c->rates) {
+        const vg_order_rate *q = &res->rate;
+        const double d[6] = {(double)q->kind, q->s, q->s_err, q->t0, q->t1, (double)q->n_used};
+        vg_ckpt_add_doubles(w, T_RATE, d, 6);
+    }
+    if (c->series && res->n_series) vg_ckpt_add_doubles(w, T_SERS, res->series, 3 * res->n_series);
+}
+
+static vg_status extras_get(vg_ckpt_reader *r, const vg_sweep_case *c, vg_sweep_result *res)
+{
+    vg_status st;
+    if (c->rates) {
+        double d[6];
+        if ((st = vg_ckpt_get_doubles(r, T_RATE, d, 6)) != VG_OK) return st;
+        res->rate = (vg_order_rate){(vg_order_rate_kind)d[0], d[1], d[2], d[3], d[4], (size_t)d[5]};
+    }
+    if (c->series && vg_ckpt_has(r, T_SERS)) {
+        const void *data;
+        size_t size;
+        if ((st = vg_ckpt_find(r, T_SERS, &data, &size)) != VG_OK) return st;
+        size_t nv = size / sizeof(double);
+        if (nv % 3 != 0) return VG_FAIL(VG_EFORMAT, "sweep result: series of %zu values", nv);
+        res->series = malloc((nv ? nv : 1) * sizeof *res->series);
+        if (!res->series) return VG_FAIL(VG_ENOMEM, "sweep result: series");
+        if ((st = vg_ckpt_get_doubles(r, T_SERS, res->series, nv)) != VG_OK) return st;
+        res->n_series = nv / 3;
+    }
     return VG_OK;
 }
 
@@ -73,12 +133,21 @@ vg_status sweep_result_load(const char *dir, const vg_sweep_case *c, vg_sweep_re
     if ((st = vg_ckpt_reader_open(path, KIND_RES, &r)) != VG_OK) return st;
     double d[N_RESD];
     uint64_t u[N_RESU];
+    vg_sweep_result ex;
+    memset(&ex, 0, sizeof ex);
     if ((st = case_check(r, c, path)) == VG_OK &&
-        (st = vg_ckpt_get_doubles(r, T_RESD, d, N_RESD)) == VG_OK)
-        st = vg_ckpt_get_u64s(r, T_RESU, u, N_RESU);
+        (st = vg_ckpt_get_doubles(r, T_RESD, d, N_RESD)) == VG_OK &&
+        (st = vg_ckpt_get_u64s(r, T_RESU, u, N_RESU)) == VG_OK)
+        st = extras_get(r, c, &ex);
     vg_ckpt_reader_free(r);
-    if (st != VG_OK) return st;
+    if (st != VG_OK) {
+        free(ex.series);
+        return st;
+    }
     memset(res, 0, sizeof *res);
+    res->rate = ex.rate;
+    res->series = ex.series;
+    res->n_series = ex.n_series;
     res->status = (vg_status)u[0];
     res->n_particles = (size_t)u[1];
     res->order.n_blocks = (size_t)u[2];
@@ -127,6 +196,7 @@ vg_status sweep_result_save(const char *dir, const vg_sweep_case *c, const vg_sw
     case_add(w, c);
     vg_ckpt_add_doubles(w, T_RESD, d, N_RESD);
     vg_ckpt_add_u64s(w, T_RESU, u, N_RESU);
+    extras_add(w, c, res);
     if ((st = vg_ckpt_writer_commit(w)) != VG_OK) return st;
     /* The result is safe; the case's checkpoint is not needed any more. */
     if (remove(ck) != 0 && errno != ENOENT)

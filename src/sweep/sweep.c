@@ -35,7 +35,11 @@ vg_sweep_case vg_sweep_case_default(void)
                        .until_steady = 0,
                        .min_blocks = 20,
                        .target_err = 1e-3,
-                       .seed = 1};
+                       .seed = 1,
+                       .init_refstate = 0,
+                       .stop_f1 = 0.0,
+                       .rates = 0,
+                       .series = 0};
     return c;
 }
 
@@ -76,6 +80,8 @@ static vg_status check_case(const vg_sweep_case *c)
         return VG_FAIL(VG_EINVAL, "sweep case: mx = %zu, need >= 4 (the strip needs a column)",
                        c->mx);
     if (!(c->delta > 0.0)) return VG_FAIL(VG_EINVAL, "sweep case: delta = %g, need > 0", c->delta);
+    if (!(c->stop_f1 >= 0.0 && c->stop_f1 < 1.0))
+        return VG_FAIL(VG_EINVAL, "sweep case: stop_f1 = %g, need 0 <= stop_f1 < 1", c->stop_f1);
     return VG_OK;
 }
 
@@ -156,6 +162,53 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
     free(cnt);
     free(rho);
     free(rb);
+    return st;
+}
+
+/* Stop rule of growth runs: the last three blocks have |f_1| >= stop_f1. */
+static int grown(const vg_sweep_case *c, const vg_order *o)
+{
+    size_t nb = vg_order_n_blocks(o);
+    if (!(c->stop_f1 > 0.0) || nb < 3) return 0;
+    for (size_t i = nb - 3; i < nb; ++i)
+        if (!(fabs(vg_order_block_f1(o, i)) >= c->stop_f1)) return 0;
+    return 1;
+}
+
+/* The block series (t, f_1, noise) and, with c->rates, the rate of the q = 1 mode: growth if
+ * |f_1| reached f_hi, else damping of the post-transient series (from block @p first). */
+static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
+                             vg_sweep_result *res)
+{
+    size_t nb = vg_order_n_blocks(o);
+    double *sr = malloc(3 * (nb ? nb : 1) * sizeof *sr);
+    if (!sr) return VG_FAIL(VG_ENOMEM, "sweep: series allocation");
+    double *t = sr, *f = sr + nb, *z = sr + 2 * nb;
+    for (size_t i = 0; i < nb; ++i) {
+        t[i] = vg_order_block_t(o, i);
+        f[i] = vg_order_block_f1(o, i);
+        z[i] = vg_order_block_noise(o, i);
+    }
+    vg_status st = VG_OK;
+    res->rate = (vg_order_rate){VG_RATE_NONE, NAN, NAN, NAN, NAN, 0};
+    if (c->rates) {
+        double f_hi = c->stop_f1 > 0.0 ? c->stop_f1 : 0.1;
+        st = vg_order_growth_rate(t, f, z, nb, f_hi, 3.0, &res->rate);
+        if (st == VG_OK && res->rate.kind == VG_RATE_NONE && first < nb) {
+            int reached = 0;
+            for (size_t i = 0; i < nb; ++i)
+                reached |= fabs(f[i]) >= f_hi;
+            if (!reached)
+                st = vg_order_damping_rate(f + first, nb - first, c->t_block, 0.15, &res->rate);
+        }
+    }
+    if (st == VG_OK && c->series) {
+        /* stored as three consecutive arrays of n_series */
+        res->series = sr;
+        res->n_series = nb;
+    } else {
+        free(sr);
+    }
     return st;
 }
 
@@ -265,6 +318,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         }
         memcpy(raw[n_raw++], r, len * sizeof *r);
         raw_len = len;
+        if (grown(c, ord)) break;
         if (c->until_steady && nb >= 20 && nb % 4 == 0) {
             size_t d = transient_blocks(ord, &steady);
             vg_order_result orr;
@@ -306,6 +360,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     for (size_t i = first; i < nb; ++i)
         kes += vg_order_block_monitor(ord, i);
     res->ke_mean = kes / (double)(nb - first);
+    if ((c->rates || c->series) && (st = case_series(c, ord, first, res)) != VG_OK) goto done;
     if (dir) {
         double *sum = calloc(raw_len, sizeof *sum);
         if (!sum) {
