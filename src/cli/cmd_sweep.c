@@ -2,6 +2,7 @@
 /* vibrogas sweep: |f1| vs Delta with DSMC or MD, cases in parallel, and Delta_c estimates. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -89,6 +90,12 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     vg_json_num(&j, "delta_min", p->delta_min);
     vg_json_num(&j, "delta_max", p->delta_max);
     vg_json_num(&j, "delta_step", p->delta_step);
+    if (p->deltas) {
+        vg_json_array(&j, "deltas");
+        for (size_t i = 0; i < p->n_deltas; ++i)
+            vg_json_num(&j, NULL, p->deltas[i]);
+        vg_json_close(&j);
+    }
     vg_json_int(&j, "seeds", (long long)p->n_seeds);
     vg_json_u64(&j, "seed", p->seed);
     vg_json_int(&j, "bisect_rounds", (long long)p->bisect_rounds);
@@ -139,7 +146,8 @@ int cmd_sweep(int argc, char **argv)
     int engine = VG_SWEEP_DSMC;
     double xi = 0.0;
     cli_range delta = {0};
-    const char *out = NULL;
+    const char *out = NULL, *deltas = NULL;
+    double list[256];
     int force = 0;
     cli_opt opts[] = {
         {"engine", 'e', CLI_CHOICE, &engine, "dsmc|md", "particle method (default dsmc)", CLI_ANY,
@@ -155,6 +163,8 @@ int cmd_sweep(int argc, char **argv)
          CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.9, NULL, 0},
         {"delta", 'd', CLI_STEPS, &delta, "MIN:MAX:STEP", "aspect ratios Ly/Lx (required)",
          CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"deltas", 0, CLI_STRING, &deltas, "D1,D2,...",
+         "explicit aspect ratios instead of --delta (at most 256)", CLI_ANY, 0, 0, NULL, 0},
         {"seeds", 0, CLI_SIZE, &p.n_seeds, "K", "independent runs per Delta (default 1)",
          CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
         {"seed", 0, CLI_U64, &p.seed, "S", "base seed; case seeds derive from it (default 1)",
@@ -239,9 +249,29 @@ int cmd_sweep(int argc, char **argv)
         return VG_EXIT_OK;
     }
     if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    if (!cli_find(opts, n_opts, "delta")->seen || !out) {
-        cli_error("--delta and -o DIR are required (see 'vibrogas sweep --help')");
+    if (cli_find(opts, n_opts, "delta")->seen == (deltas != NULL) || !out) {
+        cli_error("one of --delta and --deltas, and -o DIR, are required (see 'vibrogas sweep "
+                  "--help')");
         return VG_EXIT_USAGE;
+    }
+    if (deltas) {
+        size_t n = 0;
+        const char *q = deltas;
+        for (;;) {
+            char *end;
+            double v = strtod(q, &end);
+            if (end == q || !(v > 0.0 && isfinite(v)) || n == 256 || (*end && *end != ',')) {
+                cli_error("--deltas expects up to 256 positive numbers separated by commas, got "
+                          "'%s'",
+                          deltas);
+                return VG_EXIT_USAGE;
+            }
+            list[n++] = v;
+            if (!*end) break;
+            q = end + 1;
+        }
+        p.deltas = list;
+        p.n_deltas = n;
     }
     int xi_seen = cli_find(opts, n_opts, "xi")->seen, lx_seen = cli_find(opts, n_opts, "lx")->seen;
     if (xi_seen && lx_seen) {

@@ -14,8 +14,8 @@ static void rate_none(vg_order_rate *out)
     out->n_used = 0;
 }
 
-vg_status vg_order_growth_rate(const double *t, const double *f1, const double *noise,
-                               size_t n, double f_hi, double k_noise, vg_order_rate *out)
+vg_status vg_order_growth_rate(const double *t, const double *f1, const double *noise, size_t n,
+                               double f_hi, double k_noise, vg_order_rate *out)
 {
     if (!t || !f1 || !noise || !out || !(f_hi > 0.0) || !(k_noise >= 0.0))
         return VG_FAIL(VG_EINVAL, "growth rate: bad arguments");

@@ -24,7 +24,7 @@
  * of every other case are what they were before these options existed. */
 #define T_CASX VG_CKPT_TAG('C', 'A', 'S', 'X') /* init_refstate, stop_f1, rates, series */
 #define T_RATE VG_CKPT_TAG('R', 'A', 'T', 'E') /* kind, s, s_err, t0, t1, n_used */
-#define T_SERS VG_CKPT_TAG('S', 'E', 'R', 'S') /* block series t, f1, noise */
+#define T_BSER VG_CKPT_TAG('B', 'S', 'E', 'R') /* block series t, f1, noise */
 
 enum { N_CASD = 13, N_CASU = 6, N_RESD = 18, N_RESU = 5 };
 
@@ -97,7 +97,7 @@ static void extras_add(vg_ckpt_writer *w, const vg_sweep_case *c, const vg_sweep
         const double d[6] = {(double)q->kind, q->s, q->s_err, q->t0, q->t1, (double)q->n_used};
         vg_ckpt_add_doubles(w, T_RATE, d, 6);
     }
-    if (c->series && res->n_series) vg_ckpt_add_doubles(w, T_SERS, res->series, 3 * res->n_series);
+    if (c->series && res->n_series) vg_ckpt_add_doubles(w, T_BSER, res->series, 3 * res->n_series);
 }
 
 static vg_status extras_get(vg_ckpt_reader *r, const vg_sweep_case *c, vg_sweep_result *res)
@@ -108,15 +108,15 @@ static vg_status extras_get(vg_ckpt_reader *r, const vg_sweep_case *c, vg_sweep_
         if ((st = vg_ckpt_get_doubles(r, T_RATE, d, 6)) != VG_OK) return st;
         res->rate = (vg_order_rate){(vg_order_rate_kind)d[0], d[1], d[2], d[3], d[4], (size_t)d[5]};
     }
-    if (c->series && vg_ckpt_has(r, T_SERS)) {
+    if (c->series && vg_ckpt_has(r, T_BSER)) {
         const void *data;
         size_t size;
-        if ((st = vg_ckpt_find(r, T_SERS, &data, &size)) != VG_OK) return st;
+        if ((st = vg_ckpt_find(r, T_BSER, &data, &size)) != VG_OK) return st;
         size_t nv = size / sizeof(double);
         if (nv % 3 != 0) return VG_FAIL(VG_EFORMAT, "sweep result: series of %zu values", nv);
         res->series = malloc((nv ? nv : 1) * sizeof *res->series);
         if (!res->series) return VG_FAIL(VG_ENOMEM, "sweep result: series");
-        if ((st = vg_ckpt_get_doubles(r, T_SERS, res->series, nv)) != VG_OK) return st;
+        if ((st = vg_ckpt_get_doubles(r, T_BSER, res->series, nv)) != VG_OK) return st;
         res->n_series = nv / 3;
     }
     return VG_OK;
