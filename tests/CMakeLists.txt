@@ -65,6 +65,7 @@ vg_add_test(test_edmd_cli LABELS cli)
 vg_add_test(test_dsmc_cli LABELS cli threads TIMEOUT 60)
 vg_add_test(test_edmd_driven LABELS slow TIMEOUT 300)
 vg_add_test(test_sweep LABELS regression threads cli TIMEOUT 300)
+vg_add_test(test_sweep_rates LABELS regression TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
 

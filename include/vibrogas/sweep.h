@@ -67,17 +67,20 @@ typedef struct vg_sweep_case {
     uint64_t seed;     /**< Seed of the case (derive one per case). Default 1. */
     int init_refstate; /**< DSMC: start from the NS reference state (VG_DSMC_INIT_REFSTATE)
                             instead of a uniform gas. Default 0. */
-    double stop_f1;    /**< > 0: stop once |f_1| of three consecutive blocks reaches it (a
-                            growth run then ends before the cluster forms). Default 0. */
-    int rates;         /**< Measure the q = 1 rate (vg_sweep_result.rate): growth of |f_1|
-                            through [3 x block noise, f_hi] if |f_1| reaches f_hi = stop_f1
-                            (0.1 if stop_f1 = 0), else the damping of the autocorrelation of the
-                            post-transient f_1 (c_min 0.15). Default 0. */
+    double stop_f1;    /**< > 0: stop once three consecutive blocks have |f_1| >= stop_f1 and
+                            >= 5 x their noise (the growth criterion; a growth run then ends
+                            before the cluster forms). Default 0. */
+    int rates;         /**< Measure the q = 1 rate (vg_sweep_result.rate): where the growth
+                            criterion holds at f_hi = stop_f1 (0.1 if stop_f1 = 0), the growth
+                            of |f_1| through [3 x block noise, f_hi] (vg_order_growth_rate on
+                            the blocks up to there); else the damping of the autocorrelation
+                            of the post-transient f_1 (c_min 0.15). Default 0. */
     int series;        /**< Keep the block series (t, f_1, block noise) in the result. Default
                             0. */
     int resume;        /**< With a case directory: 1 = read back a finished case
                             (dir/result.vgck) and continue an interrupted one (dir/case.vgck,
-                            written every 4 blocks) when the file holds this very case; 0 = start
+                            written every 4 blocks, at least 100 lambda_bar/v_b apart) when the
+                            file holds this very case; 0 = start
                             afresh. Default 0. Not a physical parameter. */
     const volatile sig_atomic_t *stop; /**< Not NULL: polled after every block; once *stop is
                             non-zero the case writes dir/case.vgck (with a directory), stops

@@ -14,6 +14,7 @@
 #include "vibrogas/transport.h"
 
 static const char *const sonine_names[] = {"full", "maxwell", NULL};
+static const char *const init_names[] = {"uniform", "refstate", NULL};
 
 typedef struct run_totals {
     double ke0, ke1, wall_energy, wall_momentum, dissipated, t_end;
@@ -207,6 +208,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "tau_min", in.tau_min);
     vg_json_num(&j, "t_min", in.t_min);
     vg_json_num(&j, "t_init", in.t_init);
+    vg_json_str(&j, "init", cfg->init == VG_DSMC_INIT_REFSTATE ? "refstate" : "uniform");
     vg_json_num(&j, "fn_sigma", in.fn_sigma);
     vg_json_num(&j, "time", rp->t_run);
     vg_json_num(&j, "transient", rp->transient);
@@ -290,7 +292,7 @@ int cmd_dsmc(int argc, char **argv)
     size_t particles = 0, steps = 0, grid[2] = {0, 0}, sample_every = 0;
     uint64_t seed = 0;
     size_t threads = 0;
-    int wall = 0, sonine = 0, quiet = 0;
+    int wall = 0, sonine = 0, quiet = 0, init = 0;
     const char *out = NULL;
     cli_run run;
     memset(&run, 0, sizeof run);
@@ -338,6 +340,9 @@ int cmd_dsmc(int argc, char **argv)
         {"t-init", 0, CLI_DOUBLE, &t_init, "T",
          "initial temperature (default: 1 periodic, else the reference state's mean)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
+        {"init", 0, CLI_CHOICE, &init, "uniform|refstate",
+         "initial state: uniform gas (default) or the NS reference state (walls, alpha < 1)",
+         CLI_ANY, 0, 0, init_names, 0},
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "a(alpha) for --xi: with a2 (full, default) or a2 = 0", CLI_ANY, 0, 0, sonine_names, 0},
         {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
@@ -444,6 +449,7 @@ int cmd_dsmc(int argc, char **argv)
     cfg.cell_frac = cell;
     cfg.dt_frac = dtf;
     cfg.t_init = t_init;
+    cfg.init = (vg_dsmc_init)init;
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 

@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "cli_sweep.h"
 #include "vibrogas/io.h"
+#include "vibrogas/linear.h"
 #include "vibrogas/refstate.h"
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
@@ -28,8 +29,8 @@ typedef struct series {
     size_t n_deltas; /* 0: grid from the theory, 0.8 WKB .. 1.05 exact */
     size_t grid_points;
     size_t bisect;
-    int role; /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other
-               */
+    int role; /* 0 Fig. 1 point, 1 main DSMC series (Figs. 2-7), 2 MD nu = 0.01 (8-10), 3 MD other,
+                 4 measured q = 1 rates (extra figure 13; from the reference state, t_block 2) */
     size_t seeds; /* seeds per Delta; 0: the profile's */
     double t_max; /* run cap per case; 0: the profile's */
 } series;
@@ -88,140 +89,166 @@ static const series quick_series[] = {
      3,
      0,
      0},
+    {"dsmc_rates",
+     "DSMC rates alpha=0.95 Lx=10",
+     VG_SWEEP_DSMC,
+     0.95,
+     10.0,
+     0,
+     0,
+     {3.4, 4.2, 5.0},
+     3,
+     0,
+     0,
+     4,
+     2,
+     1500.0},
 };
 
 /* --full: Fig. 1 DSMC points at 6 xi values between 0.5 and 1.6, incl. three (alpha, Lx)
  * pairs at xi = 1.022 (the paper's scaling claim), the main series with two seeds and a
  * refinement round, both MD densities with two seeds. About 1 hour on 2 cores
  * (docs/reproduction.md gives the measured wall-clock). */
-static const series full_series[] = {
-    {"dsmc_a0.95_lx10",
-     "DSMC alpha=0.95 Lx=10",
-     VG_SWEEP_DSMC,
-     0.95,
-     10.0,
-     0,
-     0,
-     {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.65, 2.7, 2.8, 2.9, 3.0, 3.2},
-     12,
-     0,
-     1,
-     1,
-     2,
-     0},
-    {"dsmc_a0.90_xi1.022",
-     "DSMC alpha=0.90 (same xi)",
-     VG_SWEEP_DSMC,
-     0.90,
-     0,
-     0,
-     1.0221,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"dsmc_a0.97_xi1.022",
-     "DSMC alpha=0.97 (same xi)",
-     VG_SWEEP_DSMC,
-     0.97,
-     0,
-     0,
-     1.0221,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"dsmc_a0.95_xi0.5",
-     "DSMC alpha=0.95 xi=0.5",
-     VG_SWEEP_DSMC,
-     0.95,
-     0,
-     0,
-     0.5,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"dsmc_a0.95_xi0.75",
-     "DSMC alpha=0.95 xi=0.75",
-     VG_SWEEP_DSMC,
-     0.95,
-     0,
-     0,
-     0.75,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"dsmc_a0.95_xi1.3",
-     "DSMC alpha=0.95 xi=1.3",
-     VG_SWEEP_DSMC,
-     0.95,
-     0,
-     0,
-     1.3,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"dsmc_a0.95_xi1.6",
-     "DSMC alpha=0.95 xi=1.6",
-     VG_SWEEP_DSMC,
-     0.95,
-     0,
-     0,
-     1.6,
-     {0},
-     0,
-     7,
-     1,
-     0,
-     1,
-     2000.0},
-    {"md_nu0.01",
-     "MD alpha=0.925 nu=0.01 Lx=100",
-     VG_SWEEP_MD,
-     0.925,
-     100.0,
-     0.01,
-     0,
-     {4.0, 5.0, 5.5, 6.0, 6.4, 7.0, 7.5, 8.0, 9.0},
-     9,
-     0,
-     0,
-     2,
-     2,
-     0},
-    {"md_nu0.00617",
-     "MD alpha=0.925 nu=0.00617 Lx=100",
-     VG_SWEEP_MD,
-     0.925,
-     100.0,
-     0.00617,
-     0,
-     {4.0, 5.0, 6.0, 6.4, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0},
-     10,
-     0,
-     0,
-     3,
-     2,
-     0},
-};
+static const series full_series[] = {{"dsmc_a0.95_lx10",
+                                      "DSMC alpha=0.95 Lx=10",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      10.0,
+                                      0,
+                                      0,
+                                      {2.0, 2.2, 2.3, 2.4, 2.5, 2.6, 2.65, 2.7, 2.8, 2.9, 3.0, 3.2},
+                                      12,
+                                      0,
+                                      1,
+                                      1,
+                                      2,
+                                      0},
+                                     {"dsmc_a0.90_xi1.022",
+                                      "DSMC alpha=0.90 (same xi)",
+                                      VG_SWEEP_DSMC,
+                                      0.90,
+                                      0,
+                                      0,
+                                      1.0221,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"dsmc_a0.97_xi1.022",
+                                      "DSMC alpha=0.97 (same xi)",
+                                      VG_SWEEP_DSMC,
+                                      0.97,
+                                      0,
+                                      0,
+                                      1.0221,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"dsmc_a0.95_xi0.5",
+                                      "DSMC alpha=0.95 xi=0.5",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      0,
+                                      0,
+                                      0.5,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"dsmc_a0.95_xi0.75",
+                                      "DSMC alpha=0.95 xi=0.75",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      0,
+                                      0,
+                                      0.75,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"dsmc_a0.95_xi1.3",
+                                      "DSMC alpha=0.95 xi=1.3",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      0,
+                                      0,
+                                      1.3,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"dsmc_a0.95_xi1.6",
+                                      "DSMC alpha=0.95 xi=1.6",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      0,
+                                      0,
+                                      1.6,
+                                      {0},
+                                      0,
+                                      7,
+                                      1,
+                                      0,
+                                      1,
+                                      2000.0},
+                                     {"md_nu0.01",
+                                      "MD alpha=0.925 nu=0.01 Lx=100",
+                                      VG_SWEEP_MD,
+                                      0.925,
+                                      100.0,
+                                      0.01,
+                                      0,
+                                      {4.0, 5.0, 5.5, 6.0, 6.4, 7.0, 7.5, 8.0, 9.0},
+                                      9,
+                                      0,
+                                      0,
+                                      2,
+                                      2,
+                                      0},
+                                     {"md_nu0.00617",
+                                      "MD alpha=0.925 nu=0.00617 Lx=100",
+                                      VG_SWEEP_MD,
+                                      0.925,
+                                      100.0,
+                                      0.00617,
+                                      0,
+                                      {4.0, 5.0, 6.0, 6.4, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0},
+                                      10,
+                                      0,
+                                      0,
+                                      3,
+                                      2,
+                                      0},
+                                     {"dsmc_rates",
+                                      "DSMC rates alpha=0.95 Lx=10",
+                                      VG_SWEEP_DSMC,
+                                      0.95,
+                                      10.0,
+                                      0,
+                                      0,
+                                      {1.6, 2.0, 2.4, 3.0, 3.4, 3.8, 4.2, 5.0},
+                                      8,
+                                      0,
+                                      0,
+                                      4,
+                                      3,
+                                      10000.0}};
 
 static const profile profiles[] = {
     {"quick", 1, 5.0, 1500.0, 20.0, 0.5, 3e-3, 2000.0, 20.0, 0.5, 5e-3, 30, quick_series,
@@ -408,7 +435,8 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
     static const char *const scripts[] = {
         "fig01_marginal.gp", "fig02_surface.gp", "fig03_profiles.gp", "fig04_surface.gp",
         "fig05_profiles.gp", "fig06_rhox.gp",    "fig07_f1.gp",       "fig08_surface.gp",
-        "fig09_surface.gp",  "fig10_rhobar.gp",  "fig11_md_f1.gp",    "fig12_mode_shape.gp"};
+        "fig09_surface.gp",  "fig10_rhobar.gp",  "fig11_md_f1.gp",    "fig12_mode_shape.gp",
+        "fig13_rates.gp"};
     *have_gnuplot = system("gnuplot --version >/dev/null 2>&1") == 0;
     if (!*have_gnuplot) {
         cli_warn("gnuplot not found: data written to %s/data, no PNGs", dir);
@@ -436,6 +464,64 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
                 remove(logp); /* keep only logs with messages */
         }
     }
+    return bad;
+}
+
+/* Extra figure 13: the q = 1 rate of the linearized hydrodynamics (both wall-power closures)
+ * and the measured DSMC rates of series @p s (per Delta and per case). 0 on success. */
+static int write_rates_figure(const char *data, const vg_sweep_case *c, const vg_sweep_summary *s)
+{
+    char path[4200];
+    vg_afile *af = NULL;
+    vg_linear *w[2] = {NULL, NULL};
+    int bad = 0;
+    for (int k = 0; k < 2; ++k) {
+        vg_linear_params lp = {c->alpha,
+                               VG_SONINE_FULL,
+                               s->xi_star,
+                               VG_STABILITY_VIBRATING,
+                               k ? VG_LINEAR_POWER_PXX : VG_LINEAR_POWER_P,
+                               0};
+        bad |= vg_linear_new(&lp, &w[k]) != VG_OK;
+    }
+    snprintf(path, sizeof path, "%s/fig13_rates_theory.csv", data);
+    if (!bad && vg_afile_open(path, &af) == VG_OK) {
+        FILE *fp = vg_afile_stream(af);
+        fprintf(fp, "delta,s_p,s_pxx\n");
+        for (int i = 0; i <= 210 && !bad; ++i) {
+            double d = 1.0 + 0.02 * i, v[2];
+            for (int k = 0; k < 2; ++k) {
+                vg_linear_mode m;
+                size_t n = 0;
+                bad |= vg_linear_spectrum(w[k], d, 1, 1, &m, &n) != VG_OK || n == 0;
+                v[k] = n ? m.re_s : NAN;
+            }
+            fprintf(fp, "%.17g,%.17g,%.17g\n", d, v[0], v[1]);
+        }
+        bad |= bad ? (vg_afile_abort(af), 1) : vg_afile_commit(af) != VG_OK;
+    }
+    vg_linear_free(w[0]);
+    vg_linear_free(w[1]);
+    snprintf(path, sizeof path, "%s/fig13_rates_dsmc.csv", data);
+    if (vg_afile_open(path, &af) != VG_OK) return -1;
+    fprintf(vg_afile_stream(af), "delta,rate,rate_err,n_rate\n");
+    for (size_t i = 0; i < s->n_points; ++i)
+        fprintf(vg_afile_stream(af), "%.17g,%.17g,%.17g,%d\n", s->points[i].delta, s->rate[i],
+                s->rate_err[i], s->n_rate[i]);
+    bad |= vg_afile_commit(af) != VG_OK;
+    snprintf(path, sizeof path, "%s/fig13_rates_cases.csv", data);
+    if (vg_afile_open(path, &af) != VG_OK) return -1;
+    fprintf(vg_afile_stream(af), "delta,kind,rate,rate_err\n");
+    for (size_t i = 0; i < s->n_cases; ++i) {
+        const vg_order_rate *q = &s->results[i].rate;
+        fprintf(vg_afile_stream(af), "%.17g,%s,%.17g,%.17g\n", s->cases[i].delta,
+                q->kind == VG_RATE_GROWTH    ? "growth"
+                : q->kind == VG_RATE_DAMPING ? "damping"
+                                             : "none",
+                q->s, q->s_err);
+    }
+    bad |= vg_afile_commit(af) != VG_OK;
+    if (bad) cli_warn("figure 13 data incomplete: %s", vg_errmsg());
     return bad;
 }
 
@@ -511,6 +597,7 @@ int cmd_paper(int argc, char **argv)
     if (write_theory(data)) return VG_EXIT_RUNTIME;
     row rows[16];
     size_t n_rows = 0;
+    vg_sweep_dc lin = {0};
     int failed = 0, missing = 0;
     vg_afile *pts = NULL;
     if (path_in(path, sizeof path, data, "fig01_points.csv") ||
@@ -541,6 +628,15 @@ int cmd_paper(int argc, char **argv)
         c->resume = resume;
         c->min_blocks = pr->min_blocks;
         if (tfac < 1.0) c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
+        if (se->role == 4) {
+            /* growth from the reference state until |f1| = 0.1, else autocorrelation damping
+             * over the whole (fixed-length) run */
+            c->init_refstate = 1;
+            c->stop_f1 = 0.1;
+            c->rates = 1;
+            c->t_block = 2.0;
+            c->until_steady = 0;
+        }
         p.n_seeds = se->seeds ? se->seeds : pr->seeds;
         p.seed = seed + si;
         p.bisect_rounds = se->bisect;
@@ -591,6 +687,12 @@ int cmd_paper(int argc, char **argv)
             continue;
         }
         cli_sweep_print(stderr, s);
+        if (se->role == 4) {
+            missing += write_rates_figure(data, c, s) != 0;
+            lin = s->lin;
+            vg_sweep_summary_free(s);
+            continue;
+        }
         row *r = &rows[n_rows++];
         r->label = se->label;
         r->xi = s->xi_star;
@@ -725,8 +827,14 @@ int cmd_paper(int argc, char **argv)
         printf("%-34s %7.4f %7.3f %7.3f %17s %17s %17s %17s\n", r->label, r->xi, r->wkb, r->exact,
                b[0], b[1], b[2], b[3]);
     }
-    printf("paper references: xi_x* = 1.015: DSMC 2.5 +- 0.1, WKB 2.54, exact 2.94 (physics.md "
-           "4.7)\n");
+    if (lin.found)
+        printf("zero of the measured DSMC q = 1 rate (alpha = 0.95, Lx = 10): Delta_lin = %.3f +- "
+               "%.3f\n",
+               lin.value, lin.err);
+    else if (lin.n_used)
+        printf("zero of the measured DSMC q = 1 rate: not inside the Delta values measured\n");
+    printf("paper references: xi_x* = 1.015: DSMC 2.5 +- 0.1, WKB 2.54, exact 2.94 "
+           "(docs/stability.md)\n");
     double wall = now() - t0;
     printf("wall-clock %.0f s (--%s, %d threads)%s\n", wall, pr->name, vg_max_threads(),
            have_gp ? "" : "; gnuplot missing: no PNGs");

@@ -165,14 +165,27 @@ static vg_status write_outputs(const char *dir, const vg_sweep_case *c, const vg
     return st;
 }
 
-/* Stop rule of growth runs: the last three blocks have |f_1| >= stop_f1. */
-static int grown(const vg_sweep_case *c, const vg_order *o)
+/* Growth criterion: blocks i-2..i all have |f_1| >= f_hi and >= 5 x their noise (so that
+ * counting noise in a small box cannot fake it). */
+static int grown_at(const double *f, const double *z, size_t i, double f_hi)
+{
+    if (i < 2) return 0;
+    for (size_t k = i - 2; k <= i; ++k)
+        if (!(fabs(f[k]) >= f_hi && fabs(f[k]) >= 5.0 * z[k])) return 0;
+    return 1;
+}
+
+/* Stop rule of growth runs: the last three blocks meet the growth criterion at stop_f1. */
+static int grown(const vg_sweep_case *c, vg_order *o)
 {
     size_t nb = vg_order_n_blocks(o);
     if (!(c->stop_f1 > 0.0) || nb < 3) return 0;
-    for (size_t i = nb - 3; i < nb; ++i)
-        if (!(fabs(vg_order_block_f1(o, i)) >= c->stop_f1)) return 0;
-    return 1;
+    double f[3], z[3];
+    for (size_t k = 0; k < 3; ++k) {
+        f[k] = vg_order_block_f1(o, nb - 3 + k);
+        z[k] = vg_order_block_noise(o, nb - 3 + k);
+    }
+    return grown_at(f, z, 2, c->stop_f1);
 }
 
 /* The block series (t, f_1, noise) and, with c->rates, the rate of the q = 1 mode: growth if
@@ -192,15 +205,15 @@ static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
     vg_status st = VG_OK;
     res->rate = (vg_order_rate){VG_RATE_NONE, NAN, NAN, NAN, NAN, 0};
     if (c->rates) {
+        /* growth if the growth criterion holds somewhere (fit up to there), else damping */
         double f_hi = c->stop_f1 > 0.0 ? c->stop_f1 : 0.1;
-        st = vg_order_growth_rate(t, f, z, nb, f_hi, 3.0, &res->rate);
-        if (st == VG_OK && res->rate.kind == VG_RATE_NONE && first < nb) {
-            int reached = 0;
-            for (size_t i = 0; i < nb; ++i)
-                reached |= fabs(f[i]) >= f_hi;
-            if (!reached)
-                st = vg_order_damping_rate(f + first, nb - first, c->t_block, 0.15, &res->rate);
-        }
+        size_t g = 2;
+        while (g < nb && !grown_at(f, z, g, f_hi))
+            ++g;
+        if (g < nb)
+            st = vg_order_growth_rate(t, f, z, g + 1, f_hi, 3.0, &res->rate);
+        else if (first < nb)
+            st = vg_order_damping_rate(f + first, nb - first, c->t_block, 0.15, &res->rate);
     }
     if (st == VG_OK && c->series) {
         /* stored as three consecutive arrays of n_series */
@@ -212,8 +225,11 @@ static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
     return st;
 }
 
-/* A case in a directory checkpoints every this many blocks (src/sweep/resume.c). */
+/* A case in a directory checkpoints every SWEEP_CKPT_BLOCKS blocks, and at least
+ * SWEEP_CKPT_TIME lambda_bar/v_b apart (src/sweep/resume.c): a checkpoint holds every block
+ * so far, so short blocks (rate measurements) would otherwise write O(n^2) bytes. */
 #define SWEEP_CKPT_BLOCKS 4
+#define SWEEP_CKPT_TIME   100.0
 
 vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_result *res)
 {
@@ -264,6 +280,8 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     if ((st = vg_sample_new(&sc, &blk)) != VG_OK || (st = vg_sample_new(&sc, &acc)) != VG_OK ||
         (st = vg_order_new(&oc, &ord)) != VG_OK)
         goto done;
+    size_t every = (size_t)ceil(SWEEP_CKPT_TIME / c->t_block - 1e-9);
+    if (every < SWEEP_CKPT_BLOCKS) every = SWEEP_CKPT_BLOCKS;
     size_t ns = (size_t)floor(c->t_block / c->t_sample + 0.5);
     if (ns < 1) ns = 1;
     double t = 0.0;
@@ -329,12 +347,12 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         /* Checkpoint every few blocks and when asked to stop, after a passing invariant check
          * (a failing one ends the case and keeps the last good checkpoint). */
         const int stop = c->stop && *c->stop;
-        if ((nb % SWEEP_CKPT_BLOCKS == 0 || stop) && (st = sweep_engine_check(e)) != VG_OK) {
+        if ((nb % every == 0 || stop) && (st = sweep_engine_check(e)) != VG_OK) {
             st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
                          t, vg_errmsg());
             goto done;
         }
-        if (dir && (nb % SWEEP_CKPT_BLOCKS == 0 || stop)) {
+        if (dir && (nb % every == 0 || stop)) {
             sweep_blocks b = {t, raw, n_raw, cap_raw, raw_len, per_block};
             if ((st = sweep_case_save(dir, c, e, ord, &b)) != VG_OK) goto done;
         }

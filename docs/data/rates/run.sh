@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # DSMC growth and damping rates of the q = 1 mode at alpha = 0.95, L_x = 10 lambda_bar
 # (xi* = 1.0221; exact NS threshold 2.916), docs/stability.md "Rates measured in DSMC".
-# Each series keeps its case directories, so a killed run continues with --resume.
+# The growth series keep their case directories (a killed run continues with --resume); the
+# damping series are one sweep per Delta (see below).
 #   bash docs/data/rates/run.sh BUILD OUTDIR [growth|damping|...]
 set -euo pipefail
 BUILD=${1:-build}
@@ -18,12 +19,31 @@ run() { # name, options...
   fi
 }
 what=${3:-all}
-C="--engine dsmc --alpha 0.95 --lx 10 --ppc 10 --rates --series --init refstate --stop-f1 0.1 \
-   --t-block 2"
-# One sweep for both sides of the NS threshold (2.916): below it the cases run 2e4 lambda_bar/v_b
-# and give the damping rate of the autocorrelation of f1; above it (or wherever |f1| reaches
-# 0.1) the growth rate from the reference state.
-if [[ $what == all || $what == a095 ]]; then
-  run a095 $C --t-max 20000 --seeds 4 --seed 303 \
-    --deltas 1.2,1.6,2.0,2.4,2.6,3.0,3.4,3.8,4.2,4.6,5.0
+# Damping below the NS threshold (2.916): long steady runs, autocorrelation of f1. One sweep per
+# Delta and no case directories: a sweep case's checkpoint holds every block so far, which for
+# 1e4 blocks of 2 lambda_bar/v_b is hundreds of MB per write; a finished Delta is kept, so a
+# killed series continues at the next Delta.
+plain() { # name, options...
+  local name=$1
+  shift
+  [[ -f "$OUT/$name/delta_c.json" ]] || "$V" sweep "$@" --force -o "$OUT/$name"
+}
+if [[ $what == all || $what == damping ]]; then
+  for d in 1.6 2.0 2.4 2.6; do
+    plain "damp_d$d" --engine dsmc --alpha 0.95 --lx 10 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max 20000 --seeds 4 --seed 303 --deltas "$d"
+  done
+fi
+# Growth above it, from the NS reference state until |f1| = 0.1 (the series in growth/).
+if [[ $what == all || $what == growth ]]; then
+  run growth --engine dsmc --alpha 0.95 --lx 10 --ppc 10 --rates --series --init refstate \
+    --stop-f1 0.1 --t-block 2 --t-max 3000 --seeds 8 --seed 101 --delta 2.6:5.0:0.4
+fi
+# Convergence of the growth measurement in the particle number (ppc 5..40), with the series kept
+# up to |f1| = 0.2 so that the fit window can be varied afterwards (refit.py).
+if [[ $what == all || $what == conv ]]; then
+  for ppc in 5 10 20 40; do
+    run "conv_ppc$ppc" --engine dsmc --alpha 0.95 --lx 10 --ppc "$ppc" --rates --series \
+      --init refstate --stop-f1 0.2 --t-block 2 --t-max 3000 --seeds 8 --seed 404 --deltas 3.4,4.2
+  done
 fi
