@@ -69,12 +69,19 @@ vg_add_test(test_sweep_rates LABELS regression TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
 
-# Programs of examples/, built and run by the suite; each prints values the docs state.
-add_executable(example_spectrum ${CMAKE_SOURCE_DIR}/examples/spectrum.c)
-target_link_libraries(example_spectrum PRIVATE vibrogas vg_flags m)
-add_test(NAME example_spectrum COMMAND example_spectrum)
+# Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
+# status) or prints values the docs state.
+foreach(ex spectrum dsmc_run md_run sweep_rates)
+  add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
+  target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
+  if(VG_OPENMP)
+    target_link_libraries(example_${ex} PRIVATE OpenMP::OpenMP_C)
+  endif()
+  add_test(NAME example_${ex} COMMAND example_${ex})
+  set_tests_properties(example_${ex} PROPERTIES LABELS unit TIMEOUT 120)
+endforeach()
 # Delta_lin equals the exact marginal point (2.916043, docs/stability.md) at alpha = 0.95.
-set_tests_properties(example_spectrum PROPERTIES LABELS unit
+set_tests_properties(example_spectrum PROPERTIES
   PASS_REGULAR_EXPRESSION "Delta_lin = 2\\.916043 \\(exact marginal 2\\.916043\\)")
 
 # The installed library, headers, vibrogas.pc and executable work from a fresh prefix
