@@ -3,7 +3,7 @@
  * @file dsmc.h
  * Direct simulation Monte Carlo of the inelastic Boltzmann equation for smooth
  * hard disks with constant restitution alpha in an L_x x L_y box
- * (physics.md 5; docs/dsmc.md).
+ * (docs/dsmc.md).
  *
  * One step of length dt: collisions in every cell (Bird's no-time-counter
  * selection with the hard-disk kernel, inelastic rule), free streaming with the
@@ -85,7 +85,7 @@ typedef struct vg_dsmc_info {
     double t_min;            /**< Temperature expected where lambda is smallest (x = L_x). */
     double tau_min;  /**< Smallest expected mean free time lambda_min / sqrt(pi T_min / 2). */
     double t_init;   /**< Initial temperature used. */
-    double fn_sigma; /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (physics.md 5.1). */
+    double fn_sigma; /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (docs/dsmc.md). */
     double xi_star;  /**< xi_x* = sqrt(a(alpha)) L_x (0 for the periodic box). */
     uint64_t seed;   /**< Seed actually used. */
     int n_threads;   /**< Threads used. */
@@ -213,7 +213,7 @@ VG_API vg_status vg_dsmc_profile(vg_dsmc *sim, vg_dsmc_phase_times *buf, size_t 
 VG_API size_t vg_dsmc_profile_count(const vg_dsmc *sim);
 
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
- *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (physics.md 0). */
+ *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (docs/dsmc.md). */
 VG_API double vg_dsmc_tau(double t, double n_rel);
 
 #ifdef __cplusplus

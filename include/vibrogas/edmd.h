@@ -2,7 +2,7 @@
 /**
  * @file edmd.h
  * Event-driven molecular dynamics of smooth inelastic hard disks in a box
- * (physics.md section 6).
+ * (docs/md.md).
  *
  * Code units: sigma = 1 (disk diameter), m = 1. The velocity unit is fixed
  * by the caller through the wall (v_b = 1 for the sawtooth wall, T_w = 1 for

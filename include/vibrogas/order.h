@@ -2,9 +2,9 @@
 /**
  * @file order.h
  * Order parameter of the transversal instability and steady-state detection
- * (physics.md 7; paper Sec. IV).
+ * (docs/reproduction.md; paper Sec. IV).
  *
- * Definitions (physics.md 7.1, 7.2). On an M_x x M_y grid of bin densities
+ * Definitions (docs/reproduction.md, "Method"). On an M_x x M_y grid of bin densities
  * n(ix, iy) (any positive scale: raw counts or n/n_bar; bins row-major,
  * b = iy*mx + ix as in sample.h):
  *
@@ -21,7 +21,7 @@
  * (Gaussian mean absolute value). The block accumulator uses the upper half
  * of the spectrum, q >= max(q_noise_lo, M_y/2), which keeps the low
  * harmonics of a saturated, strongly peaked profile out of the estimate. The Poisson
- * value sqrt(2/pi) sqrt(2/N) = 1.128/sqrt(N) for N strip counts (physics.md
+ * value sqrt(2/pi) sqrt(2/N) = 1.128/sqrt(N) for N strip counts (docs/reproduction.md
  * 7.3) and a block estimate sqrt(2/pi) * (standard error of f_1 over blocks)
  * are reported beside it; the block estimate includes slow, long-wavelength
  * fluctuations that the harmonics miss.
@@ -86,7 +86,7 @@ VG_API double vg_order_fq(const double *rho_bar, size_t my, size_t q);
  */
 VG_API double vg_order_noise_harmonics(const double *rho_bar, size_t my, size_t q_lo);
 
-/** Poisson noise floor 1.128/sqrt(n_counts) (physics.md 7.3); NaN for n_counts <= 0. */
+/** Poisson noise floor 1.128/sqrt(n_counts) (docs/reproduction.md); NaN for n_counts <= 0. */
 VG_API double vg_order_noise_poisson(double n_counts);
 
 /** Configuration of a block accumulator. */

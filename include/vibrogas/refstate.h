@@ -59,7 +59,7 @@ VG_API vg_status vg_params_to_dimless(const vg_phys_params *p, vg_dimless_params
 VG_API vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p);
 
 /**
- * L_x / lambda_bar for MD variables: (8 sqrt 2 / pi) nu L_x / sigma (physics.md 2.1), with the
+ * L_x / lambda_bar for MD variables: (8 sqrt 2 / pi) nu L_x / sigma (docs/theory.md), with the
  * area fraction nu = N pi sigma^2/(4 L_x L_y). NaN unless both arguments are > 0.
  */
 VG_API double vg_lx_over_lambda_md(double nu, double lx_over_sigma);
@@ -91,7 +91,7 @@ VG_API double vg_refstate_T(const vg_refstate *r, double xi);
 VG_API double vg_refstate_n(const vg_refstate *r, double xi);
 /** lambda_R(xi) = T_R / (2 sqrt 2 sigma p_R). */
 VG_API double vg_refstate_lambda(const vg_refstate *r, double xi);
-/** x(xi) in physical length units (closed form, physics.md 3.4). */
+/** x(xi) in physical length units (closed form, docs/theory.md). */
 VG_API double vg_refstate_x(const vg_refstate *r, double xi);
 /**
  * xi(x), inverse of vg_refstate_x for 0 <= x <= L_x (GSL Newton from xi* x/L_x, Brent on
@@ -104,7 +104,7 @@ VG_API double vg_refstate_xi(const vg_refstate *r, double x);
  * Shape functions that depend on xi* only (no physical scales). Each returns NaN unless
  * 0 < xi_star <= 300 and its other argument is finite (x_over_lx in [0, 1]).
  */
-/** x/L_x = [2 xi + sinh 2xi* - sinh 2(xi* - xi)] / (2 xi* + sinh 2xi*) (physics.md 3.4). */
+/** x/L_x = [2 xi + sinh 2xi* - sinh 2(xi* - xi)] / (2 xi* + sinh 2xi*) (docs/theory.md). */
 VG_API double vg_ref_x_over_lx(double xi_star, double xi);
 /** Inverse of vg_ref_x_over_lx. */
 VG_API double vg_ref_xi_of_x(double xi_star, double x_over_lx);

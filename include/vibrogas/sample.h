@@ -2,7 +2,7 @@
 /**
  * @file sample.h
  * Engine-agnostic sampling: time-averaged fields on an M_x x M_y grid and
- * energy time series (physics.md 5.6, 6.5). Both engines feed snapshots of
+ * energy time series (docs/dsmc.md, docs/md.md). Both engines feed snapshots of
  * particle positions and velocities; nothing here knows how they were made.
  *
  * Bins are row-major, index b = iy * mx + ix, bin (ix, iy) covering

@@ -3,7 +3,7 @@
  * @file sweep.h
  * Sweeps of the aspect ratio Delta = Ly/Lx with DSMC or MD, the order
  * parameter |f_1| per case and the critical aspect ratio Delta_c
- * (physics.md 7.4; paper Sec. IV).
+ * (docs/reproduction.md; paper Sec. IV).
  *
  * Units. Lengths of a DSMC case are in lambda_bar, of an MD case in sigma;
  * times of both are in lambda_bar/v_b (about two collisions per particle at

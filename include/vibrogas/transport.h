@@ -42,7 +42,7 @@ typedef struct vg_transport {
 VG_API vg_status vg_transport_eval(double alpha, vg_sonine sonine, vg_transport *out);
 
 /**
- * Same as vg_transport_eval() in @p d = 2 or 3 dimensions (physics.md 1.4; d = 3 is the
+ * Same as vg_transport_eval() in @p d = 2 or 3 dimensions (docs/theory.md; d = 3 is the
  * BDKS gas, for checks). a and e (Eqs. 2.17, 2.20) are d = 2 results and are NaN for
  * d = 3. VG_EINVAL for a bad alpha, d or @p sonine.
  */

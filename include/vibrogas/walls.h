@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /**
  * @file walls.h
- * Wall rules shared by the DSMC and MD engines (physics.md 3.5, 5.4, 6.2).
+ * Wall rules shared by the DSMC and MD engines (docs/theory.md, docs/dsmc.md, docs/md.md).
  *
  * The driving wall sits at x = 0: a zero-amplitude sawtooth wall of speed v_b
  * (v_x' = 2 v_b - v_x, v_y unchanged) or a thermal wall at T_w (outgoing

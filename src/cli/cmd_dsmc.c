@@ -257,7 +257,7 @@ static int write_run_json(const char *path, void *ctx)
 }
 
 /* Local accuracy from the sampled fields: cell side over the local mean free path
- * lambda = lambda_bar n_bar / n and dt over the local mean free time (physics.md 5.3). */
+ * lambda = lambda_bar n_bar / n and dt over the local mean free time (docs/dsmc.md). */
 static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *rt)
 {
     const vg_sample_config *sc = vg_sample_config_get(smp);
@@ -379,8 +379,8 @@ int cmd_dsmc(int argc, char **argv)
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
-        "DSMC of the inelastic Boltzmann equation for smooth hard disks (physics.md 5,\n"
-        "docs/dsmc.md) in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
+        "DSMC of the inelastic Boltzmann equation for smooth hard disks (docs/dsmc.md)\n"
+        "in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
         "a sawtooth (v_b = 1) or thermal (T_w = 1) wall at x = 0 and specular walls elsewhere,\n"
         "or a fully periodic box. Give the box as the paper's dimensionless set\n"
         "(--xi, --delta; L_x = xi/sqrt(a(alpha))) or in mean free paths (--lx, --ly).\n"

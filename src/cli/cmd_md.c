@@ -285,7 +285,7 @@ int cmd_md(int argc, char **argv)
     enum { O_ALPHA, O_NU, O_PART, O_LX, O_DELTA, O_WALL, O_VB, O_TIME, O_TRANS, O_GRID, O_SEVERY };
     const size_t n_opts = sizeof opts / sizeof opts[0];
     const char *about =
-        "Event-driven MD of smooth inelastic hard disks (physics.md 6, docs/md.md): exact\n"
+        "Event-driven MD of smooth inelastic hard disks (docs/md.md): exact\n"
         "collisions with constant restitution alpha (or the TC model), a sawtooth (v_b = 1) or\n"
         "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
         "or a periodic box. The box is L_x x (Delta L_x) sigma, wall to wall, with N = round(4 nu\n"

@@ -121,7 +121,7 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     vg_json_close(&j);
     vg_json_object(&j, "units");
     vg_json_str(&j, "delta", "L_y/L_x");
-    vg_json_str(&j, "f1", "dimensionless (DCT-II amplitude of rho_bar, physics.md 7.2)");
+    vg_json_str(&j, "f1", "dimensionless (DCT-II amplitude of rho_bar, docs/reproduction.md)");
     vg_json_str(&j, "f1_err", "standard error of f1 from time blocks (and seeds)");
     vg_json_str(
         &j, "noise_floor",
@@ -212,7 +212,8 @@ int cmd_sweep(int argc, char **argv)
          "DSMC initial state: uniform gas (default) or the NS reference state", CLI_ANY, 0, 0,
          init_names, 0},
         {"stop-f1", 0, CLI_DOUBLE, &c->stop_f1, "F",
-         "stop a case once |f1| of 3 consecutive blocks reaches F (default 0: never)",
+         "stop a case once 3 consecutive blocks have |f1| >= F and >= 5x their noise (default 0: "
+         "never)",
          CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 1.0, NULL, 0},
         {"rates", 0, CLI_FLAG, &c->rates, NULL,
          "measure the q = 1 rate per case (growth through [3 noise, --stop-f1 or 0.1], else "

@@ -46,9 +46,9 @@ static int finite_pos(double v)
 }
 
 /* Expected smallest mean free path, the temperature there and the wall-side temperature,
- * from the NS reference state (physics.md 3.3, 5.3), with X = xi_x*: lambda(L_x)/lambda_bar =
- * 4 X / (2 X + sinh 2X), T(L_x) = T_0R / cosh^2 X, p_R / n_bar = T_0R (2X + sinh 2X) /
- * (4 X cosh^2 X), T_0R = (e / tanh X)^2 (sawtooth, Eq. 2.20) or T_w (thermal). */
+ * from the NS reference state (docs/theory.md, docs/dsmc.md), with X = xi_x*:
+ * lambda(L_x)/lambda_bar = 4 X / (2 X + sinh 2X), T(L_x) = T_0R / cosh^2 X, p_R / n_bar = T_0R (2X
+ * + sinh 2X) / (4 X cosh^2 X), T_0R = (e / tanh X)^2 (sawtooth, Eq. 2.20) or T_w (thermal). */
 static vg_status resolve_reference(const vg_dsmc_config *c, vg_dsmc_info *info, double *p_over_n)
 {
     if (c->wall.kind == VG_WALL_PERIODIC) {

@@ -165,7 +165,7 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
 }
 
 /*
- * NTC collisions in the cell holding particles [s0, s0 + nc) (physics.md 5.3):
+ * NTC collisions in the cell holding particles [s0, s0 + nc) (docs/dsmc.md):
  * candidates = F_N sigma dt / A_c * N_c (N_c - 1) g_max + remainder; a candidate pair
  * (i, j) is accepted with probability |g| / g_max, compared as u^2 g_max^2 < g^2 (no sqrt);
  * the impact parameter b = sin(theta) is uniform in (-1, 1), which gives the hard-disk
@@ -232,7 +232,7 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
 
 /*
  * Streams particle i for one dt in the walled box when its straight path leaves the box
- * (physics.md 5.4): find the first wall crossing, apply the wall rule there, continue with
+ * (docs/dsmc.md): find the first wall crossing, apply the wall rule there, continue with
  * the time left; corners can give several events. Walls at x = L_x, y = 0, y = L_y are
  * specular, the wall at x = 0 is the driving wall (vg_wall_drive). @p id is the particle's
  * position in the order of the cells (its slot less the gaps before its range): the thermal

@@ -131,7 +131,7 @@ static void predict_own(vg_edmd *s, uint32_t i)
 
 /*
  * Contact time of p (at the current time) with j, whose image is shifted by (sx, sy); INFINITY
- * if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation (physics.md 6.1).
+ * if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation (docs/md.md).
  */
 static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
                                double sx, double sy)
@@ -260,7 +260,7 @@ static vg_status collide(vg_edmd *s, uint32_t i, uint32_t j)
         s->st.collisions++;
         p->count++;
         q->count++;
-        /* Collapse watch (physics.md 6.4): collisions piling up in vanishing time. */
+        /* Collapse watch (docs/md.md): collisions piling up in vanishing time. */
         edmd_particle *pp[2] = {p, q};
         edmd_cold *cc[2] = {pc, qc};
         for (int k = 0; k < 2; ++k) {

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Closed-form 1D reference state (physics.md 3.3-3.4: Eqs. 2.14, 2.19, 2.20), the x <-> xi
+/* Closed-form 1D reference state (docs/theory.md: Eqs. 2.14, 2.19, 2.20), the x <-> xi
  * mapping and the conversions between physical and dimensionless box parameters. */
 #include <float.h>
 #include <math.h>
@@ -196,7 +196,7 @@ vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p)
     if (!pos_finite(p->n_part) || !pos_finite(p->sigma))
         return VG_FAIL(VG_EINVAL, "need N > 0 and sigma > 0 (got %g, %g)", p->n_part, p->sigma);
     const double lx_over_lambda = d->xi_x / sqrt(a);
-    /* L_x / lambda_bar = 2 sqrt2 sigma N / L_y (physics.md 2.1) fixes L_y; Delta fixes L_x. */
+    /* L_x / lambda_bar = 2 sqrt2 sigma N / L_y (docs/theory.md) fixes L_y; Delta fixes L_x. */
     p->ly = 2.0 * SQRT2 * p->sigma * p->n_part / lx_over_lambda;
     p->lx = p->ly / d->delta;
     p->alpha = d->alpha;
@@ -208,7 +208,7 @@ vg_status vg_params_from_dimless(vg_dimless_params *d, vg_phys_params *p)
 double vg_lx_over_lambda_md(double nu, double lx_over_sigma)
 {
     if (!pos_finite(nu) || !pos_finite(lx_over_sigma)) return NAN;
-    /* n_bar sigma^2 = 4 nu/pi and L_x/lambda_bar = 2 sqrt2 sigma n_bar L_x (physics.md 2.1). */
+    /* n_bar sigma^2 = 4 nu/pi and L_x/lambda_bar = 2 sqrt2 sigma n_bar L_x (docs/theory.md). */
     return 8.0 * SQRT2 / VG_PI * nu * lx_over_sigma;
 }
 
@@ -280,7 +280,7 @@ double vg_refstate_lambda(const vg_refstate *r, double xi)
 double vg_refstate_x(const vg_refstate *r, double xi)
 {
     if (!isfinite(xi)) return NAN;
-    /* physics.md 3.4: x = T_0R [2xi + sinh 2xi* - sinh 2(xi* - xi)]/(8 sqrt2 sigma sqrt(a) p_R
+    /* docs/theory.md: x = T_0R [2xi + sinh 2xi* - sinh 2(xi* - xi)]/(8 sqrt2 sigma sqrt(a) p_R
      * cosh^2 xi*); uses p_R itself, so x(xi*) = L_x checks Eq. (2.19). */
     const double ch = cosh(r->xi_star);
     return r->t0 * map_numer(r->xi_star, xi) /

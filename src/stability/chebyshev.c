@@ -12,7 +12,7 @@
 #include "stability_impl.h"
 
 /*
- * -phi'' - 2 sech^2(xi* - xi) phi = E K(xi)^2 phi, E = -k^2 (physics.md 4.5):
+ * -phi'' - 2 sech^2(xi* - xi) phi = E K(xi)^2 phi, E = -k^2 (docs/stability.md):
  * f is affine in k^2, so k^2 is minus an eigenvalue of this weighted problem.
  * Collocation at the N + 1 Chebyshev-Gauss-Lobatto points of [0, xi*]; the two
  * boundary rows are used to eliminate the two end values, leaving a dense

@@ -102,7 +102,7 @@ vg_status stab_exact_point(vg_stability_wall wall, double xs, vg_stability_point
     shoot s;
     vg_status st = shoot_init(&s, wall, xs);
     if (st != VG_OK) return st;
-    /* No root for k >= k1 (physics.md 4.5, item 1): bracket [0, k1]. */
+    /* No root for k >= k1 (docs/stability.md, item 1): bracket [0, k1]. */
     double lo = 0.0, hi = vg_stability_k1(xs), rlo, rhi;
     if ((st = shoot_res(&s, lo, &rlo)) != VG_OK || (st = shoot_res(&s, hi, &rhi)) != VG_OK)
         goto done;

@@ -20,7 +20,7 @@ typedef struct stab_prm {
     double k;   /* separation constant */
     double kc2; /* (k c)^2 */
     double t;   /* tanh xi* (Robin coefficient of Eq. 3.7) */
-    double s;   /* 3 tanh xi* / cosh^2 xi*: WKB amplitude term at xi = 0 (physics.md 4.3) */
+    double s;   /* 3 tanh xi* / cosh^2 xi*: WKB amplitude term at xi = 0 (docs/stability.md) */
     double lu;  /* length in u the exact solvers integrate over: min(xi*, STAB_U_TRUNC) */
 } stab_prm;
 

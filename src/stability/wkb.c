@@ -74,7 +74,7 @@ static void set_k(wkb_ctx *w, double k)
     stab_prm_init(&w->p, w->p.xs, k);
 }
 
-/* Classification of k (physics.md 4.2, corrected Eq. 3.26). */
+/* Classification of k (docs/stability.md, corrected Eq. 3.26). */
 static vg_stability_case classify(double xs, double k)
 {
     if (k <= vg_stability_k0(xs)) return VG_STABILITY_CASE_A;
@@ -82,7 +82,7 @@ static vg_stability_case classify(double xs, double k)
     return VG_STABILITY_CASE_C;
 }
 
-/* Residual of the WKB condition of case @p kase (pole-free forms of physics.md 4.3). */
+/* Residual of the WKB condition of case @p kase (pole-free forms of docs/stability.md). */
 typedef struct wkb_root {
     wkb_ctx *w;
     vg_stability_wall wall;

@@ -1,11 +1,11 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Navier-Stokes transport coefficients of the dilute inelastic hard-sphere gas in the first Sonine
- * approximation, general dimension d (physics.md 1.4), specialised to d = 2 (physics.md 1.5). */
+ * approximation, general dimension d, specialised to d = 2 (docs/theory.md). */
 #include <math.h>
 
 #include "vibrogas/transport.h"
 
-/* HCS fourth cumulant a2(alpha) in d dimensions (van Noije & Ernst 1998; physics.md 1.4),
+/* HCS fourth cumulant a2(alpha) in d dimensions (van Noije & Ernst 1998; docs/theory.md),
  * convention a2 = 4<c^4>/(d(d+2)) - 1 with c = v/sqrt(2T/m). */
 static double a2_dim(double alpha, int d)
 {

@@ -32,7 +32,7 @@ void vg_wall_drive(const vg_wall_config *w, double m, double *vx, double *vy, vg
         *vx = s * sqrt(-2.0 * log(vg_rng_uniform_pos_i(rng)));
         *vy = s * vg_rng_normal_i(rng);
     } else {
-        /* Zero-amplitude sawtooth (physics.md 3.5): v_x' = 2 v_b - v_x. */
+        /* Zero-amplitude sawtooth (docs/theory.md): v_x' = 2 v_b - v_x. */
         *vx = 2.0 * w->v_b - vx0;
     }
     if (ledger) {

@@ -47,3 +47,12 @@ if [[ $what == all || $what == conv ]]; then
       --init refstate --stop-f1 0.2 --t-block 2 --t-max 3000 --seeds 8 --seed 404 --deltas 3.4,4.2
   done
 fi
+# One MD point: alpha = 0.925, nu = 0.01, L_x = 100 sigma (xi* = 0.4568, exact NS Delta_c = 6.86,
+# MD onset 6.0 +- 0.25): damping below the threshold from the default (uniform) start, whose
+# transient the steady-state test removes; times in lambda_bar/v_b as for DSMC.
+if [[ $what == all || $what == md ]]; then
+  for d in 3.0 4.0 5.0; do
+    plain "md_damp_d$d" --engine md --alpha 0.925 --lx 100 --nu 0.01 --rates --series \
+      --stop-f1 0.3 --t-block 2 --t-max 20000 --seeds 4 --seed 505 --deltas "$d"
+  done
+fi
