@@ -109,5 +109,20 @@ int main(void)
     char *txt = vg_test_slurp(f, NULL);
     vg_test(txt && !strncmp(txt, "delta,rate,rate_err,n_rate,n_seeds\n", 35), "rates.csv header");
     free(txt);
+    /* progress on a terminal (script(1) gives the command a pty), and --quiet */
+    if (vg_test_run("command -v script >/dev/null 2>&1", NULL, 0) == 0) {
+        static char out[1 << 16];
+        char cmd[4096];
+        for (int q = 0; q < 2; ++q) {
+            snprintf(cmd, sizeof cmd,
+                     "script -qec \"'%s' sweep --alpha 0.8 --lx 5 --delta 1:2:1 --t-max 40 "
+                     "--t-block 10 --ppc 5 --force %s -o '%s/progress'\" /dev/null 2>&1",
+                     VG_CLI, q ? "--quiet" : "", dir);
+            vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "sweep on a terminal%s exits 0",
+                        q ? " with --quiet" : "");
+            int shown = strstr(out, "2/2 cases done, 0 running") != NULL;
+            vg_test(q ? !shown : shown, "progress line %s", q ? "silenced by --quiet" : "shown");
+        }
+    }
     return vg_test_summary("test_sweep_rates");
 }

@@ -130,6 +130,27 @@ VG_API vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_s
 VG_API vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
                               vg_sweep_result *res);
 
+/** Progress of a batch of cases, for a monitor (vg_sweep_monitor). */
+typedef struct vg_sweep_progress {
+    size_t done;    /**< Cases finished (successfully or not) in this batch. */
+    size_t total;   /**< Cases in this batch. */
+    size_t running; /**< Cases running now. */
+    size_t batch;   /**< 0 for the grid, r for refinement round r. */
+    double delta;   /**< Delta of the case that just started or finished. */
+    int finished;   /**< 1 if that case finished, 0 if it started. */
+    double elapsed; /**< Wall-clock seconds since the batch started. */
+} vg_sweep_progress;
+
+/** Called once when each case starts and once when it finishes, from the thread that runs it,
+ *  never concurrently with itself. Must not call back into the sweep. */
+typedef void (*vg_sweep_monitor)(const vg_sweep_progress *p, void *ctx);
+
+/** As vg_sweep_run(), reporting to @p monitor (may be NULL) with @p ctx; @p batch is copied
+ *  into the progress records. */
+VG_API vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n,
+                                        const char *const *dirs, vg_sweep_result *res, size_t batch,
+                                        vg_sweep_monitor monitor, void *ctx);
+
 /** xi_x* = sqrt(a(alpha)) Lx/lambda_bar of a case (full first Sonine a). NaN on failure. */
 VG_API double vg_sweep_case_xi(const vg_sweep_case *c);
 
@@ -195,6 +216,8 @@ typedef struct vg_sweep_plan {
                                10x-floor bracket. Default 2. */
     const char *dir;      /**< Output directory (created); NULL = write nothing. */
     int case_dirs;        /**< 1 = keep DIR/cases/d<Delta>_s<k>/ with each case's outputs. */
+    vg_sweep_monitor monitor; /**< Progress of every case (NULL = none). Default NULL. */
+    void *monitor_ctx;        /**< Passed to monitor. */
 } vg_sweep_plan;
 
 /** Defaults of a plan (base = vg_sweep_case_default()). */

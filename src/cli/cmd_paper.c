@@ -6,6 +6,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "cli_sweep.h"
@@ -534,7 +535,7 @@ typedef struct row {
 
 int cmd_paper(int argc, char **argv)
 {
-    int quick = 0, full = 0, force = 0, resume = 0;
+    int quick = 0, full = 0, force = 0, resume = 0, quiet = 0;
     const char *out = NULL, *figdir = "figures";
     uint64_t seed = 1;
     double tfac = 1.0;
@@ -551,6 +552,9 @@ int cmd_paper(int argc, char **argv)
         {"seed", 0, CLI_U64, &seed, "S", "base seed (default 1)", CLI_ANY, 0, 0, NULL, 0},
         {"time-factor", 0, CLI_DOUBLE, &tfac, "F",
          "multiply every run length (default 1; e.g. 0.05 for a smoke test)", CLI_LO_OPEN, 0.0, 0.0,
+         NULL, 0},
+        {"quiet", 'q', CLI_FLAG, &quiet, NULL,
+         "no progress (series started, their tables, the progress line) on stderr", CLI_ANY, 0, 0,
          NULL, 0},
         {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
@@ -593,7 +597,7 @@ int cmd_paper(int argc, char **argv)
         return VG_EXIT_RUNTIME;
     }
     double t0 = now();
-    fprintf(stderr, "vibrogas paper --%s: theory curves\n", pr->name);
+    if (!quiet) fprintf(stderr, "vibrogas paper --%s: theory curves\n", pr->name);
     if (write_theory(data)) return VG_EXIT_RUNTIME;
     row rows[16];
     size_t n_rows = 0;
@@ -678,15 +682,25 @@ int cmd_paper(int argc, char **argv)
             return VG_EXIT_RUNTIME;
         }
         double ts = now();
-        fprintf(stderr, "vibrogas paper: series %s (xi_x* = %.4f, %zu Delta values x %zu seeds)\n",
-                se->name, xi, p.n_deltas, p.n_seeds);
+        if (!quiet)
+            fprintf(stderr,
+                    "vibrogas paper: series %zu of %zu, %s (xi_x* = %.4f, %zu Delta values x %zu "
+                    "seeds), %.0f s so far\n",
+                    si + 1, pr->n_series, se->name, xi, p.n_deltas, p.n_seeds, now() - t0);
+        cli_sweep_progress_ctx pc = {se->name, 0};
+        if (!quiet && isatty(2)) {
+            p.monitor = cli_sweep_progress;
+            p.monitor_ctx = &pc;
+        }
         vg_sweep_summary *s = NULL;
-        if (vg_sweep_plan_run(&p, &s) != VG_OK) {
+        vg_status sst = vg_sweep_plan_run(&p, &s);
+        cli_sweep_progress_end(&pc);
+        if (sst != VG_OK) {
             cli_error("series %s: %s", se->name, vg_errmsg());
             failed = 1;
             continue;
         }
-        cli_sweep_print(stderr, s);
+        if (!quiet) cli_sweep_print(stderr, s);
         if (se->role == 4) {
             missing += write_rates_figure(data, c, s) != 0;
             lin = s->lin;

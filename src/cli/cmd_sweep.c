@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "cli_sweep.h"
@@ -67,6 +68,44 @@ void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
     else
         fprintf(fp, "Delta_lin: the fitted rate has no zero inside the Delta range (or fewer "
                     "than 3 points with a rate)\n");
+}
+
+static void hms(char *b, size_t cap, double s)
+{
+    if (!(s >= 0.0) || !isfinite(s)) {
+        snprintf(b, cap, "?");
+    } else if (s < 60.0) {
+        snprintf(b, cap, "%.0fs", s);
+    } else if (s < 3600.0) {
+        snprintf(b, cap, "%.0fm%02.0fs", floor(s / 60.0), fmod(s, 60.0));
+    } else {
+        snprintf(b, cap, "%.0fh%02.0fm", floor(s / 3600.0), fmod(s / 60.0, 60.0));
+    }
+}
+
+void cli_sweep_progress(const vg_sweep_progress *p, void *ctx)
+{
+    cli_sweep_progress_ctx *c = ctx;
+    char el[32], eta[32];
+    hms(el, sizeof el, p->elapsed);
+    if (p->done > 0) {
+        /* cases run side by side: the batch so far has taken elapsed for done cases */
+        hms(eta, sizeof eta, p->elapsed / (double)p->done * (double)(p->total - p->done));
+    } else {
+        snprintf(eta, sizeof eta, "?");
+    }
+    fprintf(stderr,
+            "\r%s%s%s%zu/%zu cases done, %zu running, Delta %.4g %s, %s elapsed, ETA %s\033[K",
+            c->label ? c->label : "", c->label ? ": " : "", p->batch ? "refinement: " : "", p->done,
+            p->total, p->running, p->delta, p->finished ? "finished" : "started", el, eta);
+    fflush(stderr);
+    c->shown = 1;
+}
+
+void cli_sweep_progress_end(cli_sweep_progress_ctx *c)
+{
+    if (c->shown) fputc('\n', stderr);
+    c->shown = 0;
 }
 
 vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi)
@@ -147,6 +186,7 @@ int cmd_sweep(int argc, char **argv)
     double xi = 0.0;
     cli_range delta = {0};
     const char *out = NULL, *deltas = NULL;
+    int quiet = 0;
     double list[256];
     int force = 0;
     cli_opt opts[] = {
@@ -221,6 +261,8 @@ int cmd_sweep(int argc, char **argv)
          CLI_ANY, 0, 0, NULL, 0},
         {"series", 0, CLI_FLAG, &c->series, NULL,
          "write the f1 block series of every case to DIR/series.csv", CLI_ANY, 0, 0, NULL, 0},
+        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line on the terminal", CLI_ANY, 0, 0,
+         NULL, 0},
         {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
         {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
@@ -320,8 +362,14 @@ int cmd_sweep(int argc, char **argv)
      * stops; cases not started are left for --resume. */
     cli_signals_install();
     p.base.stop = &cli_signal_flag;
+    cli_sweep_progress_ctx pc = {NULL, 0};
+    if (!quiet && isatty(2)) {
+        p.monitor = cli_sweep_progress;
+        p.monitor_ctx = &pc;
+    }
     vg_sweep_summary *s = NULL;
     vg_status st = vg_sweep_plan_run(&p, &s);
+    cli_sweep_progress_end(&pc);
     if (st == VG_EINTR) {
         if (p.case_dirs)
             cli_error("interrupted: finished cases and checkpoints are in '%s'; continue with "

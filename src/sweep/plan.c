@@ -22,7 +22,9 @@ vg_sweep_plan vg_sweep_plan_default(void)
                        .bisect_rounds = 0,
                        .bisect_points = 2,
                        .dir = NULL,
-                       .case_dirs = 0};
+                       .case_dirs = 0,
+                       .monitor = NULL,
+                       .monitor_ctx = NULL};
     return p;
 }
 
@@ -48,7 +50,8 @@ typedef struct plan_state {
     size_t n, cap;
 } plan_state;
 
-static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd)
+static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd,
+                           size_t batch)
 {
     size_t add = nd * p->n_seeds;
     if (ps->n + add > ps->cap) {
@@ -86,7 +89,8 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
             }
         }
     if (st == VG_OK)
-        st = vg_sweep_run(ps->cases + ps->n, add, (const char *const *)dirs, ps->res + ps->n);
+        st = vg_sweep_run_monitored(ps->cases + ps->n, add, (const char *const *)dirs,
+                                    ps->res + ps->n, batch, p->monitor, p->monitor_ctx);
     for (size_t i = 0; i < add; ++i)
         free(dirs[i]);
     free(dirs);
@@ -421,7 +425,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     for (size_t i = 0; i < nd; ++i)
         grid[i] = p->deltas ? p->deltas[i] : p->delta_min + (double)i * p->delta_step;
     if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max) grid[nd - 1] = p->delta_max;
-    st = run_batch(p, &ps, grid, nd);
+    st = run_batch(p, &ps, grid, nd, 0);
     free(grid);
     if (st == VG_OK) st = aggregate(&ps, s);
     for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
@@ -436,7 +440,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
         for (size_t i = 0; i < np; ++i)
             nd_[i] = b.lo + (b.hi - b.lo) * (double)(i + 1) / (double)(np + 1);
         vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
-        st = run_batch(p, &ps, nd_, np);
+        st = run_batch(p, &ps, nd_, np, r + 1);
         free(nd_);
         if (st == VG_OK) st = aggregate(&ps, s);
     }

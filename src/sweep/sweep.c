@@ -412,19 +412,54 @@ done:
     return res->status = st;
 }
 
-vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
-                       vg_sweep_result *res)
+static double mono_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n, const char *const *dirs,
+                                 vg_sweep_result *res, size_t batch, vg_sweep_monitor monitor,
+                                 void *ctx)
 {
     if ((!cases || !res) && n) return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
     long long ni = (long long)n;
+    size_t done = 0, running = 0;
+    const double t0 = mono_now();
 #pragma omp parallel for schedule(dynamic, 1)
     for (long long i = 0; i < ni; ++i) {
+        if (monitor) {
+#pragma omp critical(vg_sweep_monitor)
+            {
+                ++running;
+                vg_sweep_progress pg = {done,           n, running,        batch,
+                                        cases[i].delta, 0, mono_now() - t0};
+                monitor(&pg, ctx);
+            }
+        }
         vg_status st = vg_sweep_run_case(&cases[i], dirs ? dirs[i] : NULL, &res[i]);
         if (st != VG_OK && st != VG_EINTR)
             vg_log(VG_LOG_WARN, "sweep case Delta = %g failed: %s", cases[i].delta, vg_errmsg());
+        if (monitor) {
+#pragma omp critical(vg_sweep_monitor)
+            {
+                --running;
+                ++done;
+                vg_sweep_progress pg = {done,           n, running,        batch,
+                                        cases[i].delta, 1, mono_now() - t0};
+                monitor(&pg, ctx);
+            }
+        }
     }
     for (size_t i = 0; i < n; ++i)
         if (res[i].status == VG_EINTR)
             return VG_FAIL(VG_EINTR, "sweep stopped before its cases finished");
     return VG_OK;
+}
+
+vg_status vg_sweep_run(const vg_sweep_case *cases, size_t n, const char *const *dirs,
+                       vg_sweep_result *res)
+{
+    return vg_sweep_run_monitored(cases, n, dirs, res, 0, NULL, NULL);
 }
