@@ -39,6 +39,8 @@ int main(void)
                            "data/fig06_rhox.csv",
                            "data/fig07_f1.csv",
                            "data/fig10_rhobar.csv",
+                           "data/fig13_rates_theory.csv",
+                           "data/fig13_rates_dsmc.csv",
                            "dsmc_a0.95_lx10/delta_c.json"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; ++i)
         vg_test(exists(dir, files[i]), "%s written", files[i]);

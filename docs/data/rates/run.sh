@@ -56,3 +56,13 @@ if [[ $what == all || $what == md ]]; then
       --stop-f1 0.3 --t-block 2 --t-max 20000 --seeds 4 --seed 505 --deltas "$d"
   done
 fi
+# The same growth measurement at the same xi* = 1.0221 in a smaller and a larger box
+# (alpha = 0.90, L_x = 6.90; alpha = 0.97, L_x = 13.06 lambda_bar): does the gap to the
+# linearized NS rates shrink as the Knudsen number lambda_bar/L_x goes down?
+if [[ $what == all || $what == knudsen ]]; then
+  for a in 0.90 0.97; do
+    run "growth_a$a" --engine dsmc --alpha "$a" --xi 1.0221 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max 3000 --seeds 8 --seed 606 \
+      --deltas 3.0,3.4,3.8,4.2
+  done
+fi
