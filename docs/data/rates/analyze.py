@@ -12,15 +12,25 @@
                                            restricted to LO <= Delta <= HI), and the zero
                                            crossing by the rule of vg_sweep_dc_rate_zero
                                            (weighted quadratic, root inside the data)
+  analyze.py gap ALPHA THEORY.csv RATES.csv  rows alpha-tagged: delta,alpha,s - s_NS,err,s_NS
   analyze.py shift THEORY.csv RATES.csv ... the shift d (and scale a) with which the linearized
                                            NS rate fits the measured ones, s = a s_NS(Delta + d)
                                            (THEORY.csv: vibrogas spectrum output, rank 1, q 1);
                                            the measured threshold is then Delta_NS - d
 Pure Python (no numpy)."""
 import csv
+import gzip
 import math
+import os
 import sys
 from collections import defaultdict
+
+
+def opentext(path):
+    """A CSV file, or its .gz when only that exists."""
+    if not os.path.exists(path) and os.path.exists(path + ".gz"):
+        path += ".gz"
+    return gzip.open(path, "rt") if path.endswith(".gz") else open(path)
 
 
 def growth(t, f, z, f_hi, k_noise=3.0):
@@ -50,7 +60,7 @@ def growth(t, f, z, f_hi, k_noise=3.0):
 
 def refit(path, fhis):
     cases = defaultdict(lambda: ([], [], []))
-    with open(path) as fp:
+    with opentext(path) as fp:
         for r in csv.DictReader(fp):
             c = cases[(float(r["delta"]), r["seed"])]
             c[0].append(float(r["t"]))
@@ -110,7 +120,7 @@ def damp(d, cmins):
         for r in csv.DictReader(fp):
             steady[(float(r["delta"]), r["seed"])] = float(r["steady_time"])
     ser = defaultdict(lambda: ([], []))
-    with open(d + "/series.csv") as fp:
+    with opentext(d + "/series.csv") as fp:
         for r in csv.DictReader(fp):
             k = (float(r["delta"]), r["seed"])
             ser[k][0].append(float(r["t"]))
@@ -229,6 +239,30 @@ def shift(theory, paths):
               f"+ {dd - min(ok):.3f} - {max(ok) - dd:.3f}")
 
 
+def theory(path):
+    th = []
+    with open(path) as fp:
+        for r in csv.DictReader(fp):
+            if r["rank"] == "1" and r["q"] == "1" and r["kind"] == "mode":
+                th.append((float(r["delta"]), float(r["re_s"])))
+    th.sort()
+    return th
+
+
+def interp(th, d):
+    for (d0, s0), (d1, s1) in zip(th, th[1:]):
+        if d0 <= d <= d1:
+            return s0 + (s1 - s0) * (d - d0) / (d1 - d0)
+    return float("nan")
+
+
+def gap(alpha, tpath, paths):
+    th = theory(tpath)
+    for d, s, e, _ in load(paths):
+        t = interp(th, d)
+        print(f"{d:.6g},{alpha},{s - t:.6g},{e:.3g},{t:.6g}")
+
+
 def zero(paths, lo=-math.inf, hi=math.inf):
     pts = load(paths, lo, hi)
     print("delta,rate,rate_err,n_rate")
@@ -287,6 +321,8 @@ if __name__ == "__main__":
             lo, hi = (float(x) for x in args[0].split(":"))
             args = args[1:]
         zero(args, lo, hi)
+    elif len(sys.argv) >= 5 and sys.argv[1] == "gap":
+        gap(sys.argv[2], sys.argv[3], sys.argv[4:])
     elif len(sys.argv) >= 4 and sys.argv[1] == "shift":
         shift(sys.argv[2], sys.argv[3:])
     else:

@@ -51,10 +51,16 @@ fi
 # MD onset 6.0 +- 0.25): damping below the threshold from the default (uniform) start, whose
 # transient the steady-state test removes; times in lambda_bar/v_b as for DSMC.
 if [[ $what == all || $what == md ]]; then
-  for d in 3.0 4.0 5.0; do
+  for d in 3.0 4.0 5.0 6.0; do
     plain "md_damp_d$d" --engine md --alpha 0.925 --lx 100 --nu 0.01 --rates --series \
       --stop-f1 0.3 --t-block 2 --t-max 20000 --seeds 4 --seed 505 --deltas "$d"
   done
+fi
+# MD growth above the threshold from the default start: blocks of 10 lambda_bar/v_b (the block
+# noise of ~800 disks is 0.05 at 2), up to |f1| = 0.3.
+if [[ $what == all || $what == mdgrowth ]]; then
+  plain md_growth --engine md --alpha 0.925 --lx 100 --nu 0.01 --rates --series --stop-f1 0.3 \
+    --t-block 10 --t-max 5000 --seeds 8 --seed 707 --deltas 7.0,8.0,9.0
 fi
 # The same growth measurement at the same xi* = 1.0221 in a smaller and a larger box
 # (alpha = 0.90, L_x = 6.90; alpha = 0.97, L_x = 13.06 lambda_bar): does the gap to the
