@@ -30,8 +30,8 @@ sed -e "s/@PROJECT_VERSION@/$version/" -e "s/@PROJECT_VERSION_MAJOR@/$vmaj/" \
 random123=$(dirname "$(dirname "$(find /usr/include /usr/local/include -name philox.h -path '*Random123*' 2>/dev/null | head -n1)")")
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cflags="-std=c17 -D_POSIX_C_SOURCE=200809L -O1 -g -ffp-contract=off $san
-  -Iinclude -I$build/include -Isrc -Isrc/cli -I$random123 $(pkg-config --cflags inih gsl zlib)"
-libs="$(pkg-config --libs inih gsl zlib) -lm"
+  -Iinclude -I$build/include -Isrc -Isrc/cli -I$random123 $(pkg-config --cflags inih gsl zlib lapacke)"
+libs="$(pkg-config --libs inih gsl zlib lapacke) -lm"
 
 # Only the modules the harnesses reach, instrumented for coverage.
 sources=(src/core/error.c src/core/log.c src/core/version.c src/io/afile.c src/io/checkpoint.c
