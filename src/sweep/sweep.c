@@ -430,7 +430,7 @@ vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n, const cha
 #pragma omp parallel for schedule(dynamic, 1)
     for (long long i = 0; i < ni; ++i) {
         if (monitor) {
-#pragma omp critical(vg_sweep_monitor)
+#pragma omp critical
             {
                 ++running;
                 vg_sweep_progress pg = {done,           n, running,        batch,
@@ -442,7 +442,7 @@ vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n, const cha
         if (st != VG_OK && st != VG_EINTR)
             vg_log(VG_LOG_WARN, "sweep case Delta = %g failed: %s", cases[i].delta, vg_errmsg());
         if (monitor) {
-#pragma omp critical(vg_sweep_monitor)
+#pragma omp critical
             {
                 --running;
                 ++done;

@@ -46,6 +46,12 @@ if [[ $what == all || $what == conv ]]; then
     run "conv_ppc$ppc" --engine dsmc --alpha 0.95 --lx 10 --ppc "$ppc" --rates --series \
       --init refstate --stop-f1 0.2 --t-block 2 --t-max 3000 --seeds 8 --seed 404 --deltas 3.4,4.2
   done
+  # time step halved, and cells halved at the particle number of ppc 10
+  run conv_dt --engine dsmc --alpha 0.95 --lx 10 --ppc 10 --dt-frac 0.1 --rates --series \
+    --init refstate --stop-f1 0.2 --t-block 2 --t-max 3000 --seeds 8 --seed 404 --deltas 3.4,4.2
+  run conv_cell --engine dsmc --alpha 0.95 --lx 10 --ppc 2.5 --cell-frac 0.1666666667 --rates \
+    --series --init refstate --stop-f1 0.2 --t-block 2 --t-max 3000 --seeds 8 --seed 404 \
+    --deltas 3.4,4.2
 fi
 # One MD point: alpha = 0.925, nu = 0.01, L_x = 100 sigma (xi* = 0.4568, exact NS Delta_c = 6.86,
 # MD onset 6.0 +- 0.25): damping below the threshold from the default (uniform) start, whose
