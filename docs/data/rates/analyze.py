@@ -58,6 +58,18 @@ def growth(t, f, z, f_hi, k_noise=3.0):
     return s, math.sqrt(res / (m - 2) / sxx)
 
 
+def summarize(v):
+    """Seed average of (rate, err, ...) tuples as src/sweep/plan.c: mean, and the larger of the
+    scatter / sqrt(n) and the combined errors of the cases (NaN ones left out of the latter)."""
+    n = len(v)
+    m = sum(x[0] for x in v) / n
+    sd = math.sqrt(sum((x[0] - m) ** 2 for x in v) / (n - 1)) if n > 1 else float("nan")
+    own = math.sqrt(sum(x[1] ** 2 for x in v)) / n
+    if n == 1:
+        return n, m, own, sd
+    return n, m, max(sd / math.sqrt(n), own) if math.isfinite(own) else sd / math.sqrt(n), sd
+
+
 def refit(path, fhis):
     cases = defaultdict(lambda: ([], [], []))
     with opentext(path) as fp:
@@ -74,11 +86,7 @@ def refit(path, fhis):
             if not v:
                 print(f"{d},{fh},0,,,")
                 continue
-            n = len(v)
-            m = sum(x[0] for x in v) / n
-            sd = math.sqrt(sum((x[0] - m) ** 2 for x in v) / (n - 1)) if n > 1 else float("nan")
-            own = math.sqrt(sum(x[1] ** 2 for x in v)) / n
-            err = max(sd / math.sqrt(n), own) if n > 1 else own
+            n, m, err, sd = summarize(v)
             print(f"{d},{fh},{n},{m:.6g},{err:.3g},{sd:.3g}")
 
 
@@ -140,11 +148,7 @@ def damp(d, cmins):
             if not v:
                 print(f"{dl},{cm},0,,,,")
                 continue
-            n = len(v)
-            m = sum(x[0] for x in v) / n
-            sd = math.sqrt(sum((x[0] - m) ** 2 for x in v) / (n - 1)) if n > 1 else float("nan")
-            own = math.sqrt(sum(x[1] ** 2 for x in v)) / n
-            err = max(sd / math.sqrt(n), own) if n > 1 and math.isfinite(own) else (sd / math.sqrt(n) if n > 1 else own)
+            n, m, err, sd = summarize(v)
             print(f"{dl},{cm},{n},{m:.6g},{err:.3g},{sd:.3g},{sum(x[2] for x in v) / n:.1f}")
 
 
