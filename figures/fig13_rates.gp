@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Extra figure (docs/stability.md 7-8): q = 1 growth/damping rate against Delta, alpha = 0.95,
 # L_x = 10 lambda_bar: the linearized hydrodynamics (wall power v_b dp and v_b dP_xx) and the
-# DSMC rates (growth from the reference state through |f1| = 0.1, or autocorrelation damping).
+# DSMC rates (growth from the reference state through |f1| = 0.2, or autocorrelation damping).
 # Usage: gnuplot -c figures/fig13_rates.gp PAPER_DIR
 if (ARGC < 1) { print "usage: gnuplot -c fig13_rates.gp PAPER_DIR"; exit status 2 }
 dir = ARG1

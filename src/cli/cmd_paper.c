@@ -633,10 +633,10 @@ int cmd_paper(int argc, char **argv)
         c->min_blocks = pr->min_blocks;
         if (tfac < 1.0) c->min_blocks = (size_t)fmax(2.0, floor(tfac * (double)pr->min_blocks));
         if (se->role == 4) {
-            /* growth from the reference state until |f1| = 0.1, else autocorrelation damping
+            /* growth from the reference state until |f1| = 0.2, else autocorrelation damping
              * over the whole (fixed-length) run */
             c->init_refstate = 1;
-            c->stop_f1 = 0.1;
+            c->stop_f1 = 0.2; /* below about 0.1 the fit sees the mode's fluctuations at ppc 5 */
             c->rates = 1;
             c->t_block = 2.0;
             c->until_steady = 0;
