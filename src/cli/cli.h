@@ -288,6 +288,13 @@ typedef int (*cli_json_fn)(const char *path, void *ctx);
 int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, const vg_series *ser,
                       cli_json_fn json, void *ctx);
 
+/*
+ * Writes a table through @p fn to @p path atomically (vg_afile: complete or absent), or to
+ * stdout for "-". Returns fn's exit status, or VG_EXIT_RUNTIME after a one-line error when the
+ * file cannot be opened or committed (or stdout flushed); a failing fn leaves no file.
+ */
+int cli_emit(const char *path, int (*fn)(FILE *fp, const void *ctx), const void *ctx);
+
 /* Commands: each returns an exit status. argv[0] is the command name. */
 int cmd_transport(int argc, char **argv);
 int cmd_refstate(int argc, char **argv);

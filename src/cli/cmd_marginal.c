@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "vibrogas/io.h"
 #include "vibrogas/stability.h"
 
 static const char *const wall_names[] = {"vibrating", "thermal", NULL};
@@ -26,8 +25,9 @@ static void landmark(FILE *fp, const char *name, double v, double paper, const c
     fprintf(fp, ",%s\n", what);
 }
 
-static int write_landmarks(FILE *fp)
+static int write_landmarks(FILE *fp, const void *ctx)
 {
+    (void)ctx;
     vg_stability_landmarks L;
     vg_status st = vg_stability_landmarks_eval(&L);
     if (st != VG_OK) {
@@ -65,9 +65,18 @@ static int write_landmarks(FILE *fp)
     return VG_EXIT_OK;
 }
 
-static int write_curve(FILE *fp, vg_stability_wall wall, vg_stability_method method,
-                       const cli_range *r)
+typedef struct curve_job {
+    vg_stability_wall wall;
+    vg_stability_method method;
+    const cli_range *r;
+} curve_job;
+
+static int write_curve(FILE *fp, const void *ctx)
 {
+    const curve_job *jb = ctx;
+    const vg_stability_wall wall = jb->wall;
+    const vg_stability_method method = jb->method;
+    const cli_range *r = jb->r;
     fprintf(fp, "xi_x_star,k_c,xi_y_star,delta_c,case\n");
     for (size_t i = 0; i < r->n; ++i) {
         double xs = cli_range_at(r, i);
@@ -137,27 +146,7 @@ int cmd_marginal(int argc, char **argv)
         range.min = range.max = xi;
         range.n = 1;
     }
-    FILE *fp = stdout;
-    vg_afile *af = NULL;
-    if (strcmp(out, "-") != 0) {
-        if (vg_afile_open(out, &af) != VG_OK) {
-            cli_error("cannot write %s: %s", out, vg_errmsg());
-            return VG_EXIT_RUNTIME;
-        }
-        fp = vg_afile_stream(af);
-    }
-    rc = landmarks ? write_landmarks(fp)
-                   : write_curve(fp, (vg_stability_wall)wall, (vg_stability_method)method, &range);
-    if (af) {
-        if (rc != VG_EXIT_OK) {
-            vg_afile_abort(af);
-        } else if (vg_afile_commit(af) != VG_OK) {
-            cli_error("writing %s: %s", out, vg_errmsg());
-            rc = VG_EXIT_RUNTIME;
-        }
-    } else if (fflush(stdout) != 0) {
-        cli_error("writing to stdout failed");
-        rc = VG_EXIT_RUNTIME;
-    }
+    curve_job jb = {(vg_stability_wall)wall, (vg_stability_method)method, &range};
+    rc = landmarks ? cli_emit(out, write_landmarks, NULL) : cli_emit(out, write_curve, &jb);
     return rc;
 }

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "cli.h"
-#include "vibrogas/io.h"
 #include "vibrogas/linear.h"
 
 static const char *const wall_names[] = {"vibrating", "thermal", NULL};
@@ -26,8 +25,9 @@ typedef struct spec_job {
     vg_stability_wall wall;
 } spec_job;
 
-static int write_spectrum(FILE *fp, const spec_job *jb)
+static int write_spectrum(FILE *fp, const void *ctx)
 {
+    const spec_job *jb = ctx;
     vg_linear_mode *m = malloc(jb->modes * sizeof *m);
     if (!m) {
         cli_error("out of memory");
@@ -59,8 +59,9 @@ static int write_spectrum(FILE *fp, const spec_job *jb)
     return rc;
 }
 
-static int write_threshold(FILE *fp, const spec_job *jb)
+static int write_threshold(FILE *fp, const void *ctx)
 {
+    const spec_job *jb = ctx;
     vg_stability_point sp;
     if (vg_stability_point_eval(jb->wall, VG_STABILITY_EXACT, jb->xi, &sp) != VG_OK) {
         cli_error("exact marginal point: %s", vg_errmsg());
@@ -89,8 +90,9 @@ static int write_threshold(FILE *fp, const spec_job *jb)
     return VG_EXIT_OK;
 }
 
-static int write_efuns(FILE *fp, const spec_job *jb)
+static int write_efuns(FILE *fp, const void *ctx)
 {
+    const spec_job *jb = ctx;
     size_t np = vg_linear_nodes(jb->w);
     double *b = malloc(10 * np * sizeof *b);
     if (!b) {
@@ -135,33 +137,6 @@ static int parse_q(const char *s, size_t q[2])
     q[0] = (size_t)a;
     q[1] = (size_t)b;
     return 0;
-}
-
-/* Opens @p path (or stdout for "-"), runs @p fn, commits atomically. */
-static int emit(const char *path, int (*fn)(FILE *, const spec_job *), const spec_job *jb)
-{
-    FILE *fp = stdout;
-    vg_afile *af = NULL;
-    if (strcmp(path, "-") != 0) {
-        if (vg_afile_open(path, &af) != VG_OK) {
-            cli_error("cannot write %s: %s", path, vg_errmsg());
-            return VG_EXIT_RUNTIME;
-        }
-        fp = vg_afile_stream(af);
-    }
-    int rc = fn(fp, jb);
-    if (af) {
-        if (rc != VG_EXIT_OK) {
-            vg_afile_abort(af);
-        } else if (vg_afile_commit(af) != VG_OK) {
-            cli_error("writing %s: %s", path, vg_errmsg());
-            rc = VG_EXIT_RUNTIME;
-        }
-    } else if (fflush(stdout) != 0) {
-        cli_error("writing to stdout failed");
-        rc = VG_EXIT_RUNTIME;
-    }
-    return rc;
 }
 
 int cmd_spectrum(int argc, char **argv)
@@ -266,8 +241,8 @@ int cmd_spectrum(int argc, char **argv)
         cli_error("%s", vg_errmsg());
         return VG_EXIT_USAGE;
     }
-    rc = emit(out, threshold ? write_threshold : write_spectrum, &jb);
-    if (rc == VG_EXIT_OK && efun) rc = emit(efun, write_efuns, &jb);
+    rc = cli_emit(out, threshold ? write_threshold : write_spectrum, &jb);
+    if (rc == VG_EXIT_OK && efun) rc = cli_emit(efun, write_efuns, &jb);
     vg_linear_free(jb.w);
     return rc;
 }

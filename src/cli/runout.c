@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the simulation commands (dsmc, md) share: wall choices, units, the series row, the
  * loop records of a checkpoint and the writing of a run directory. */
+#include <string.h>
 #include <time.h>
 
 #include "cli.h"
@@ -90,4 +91,30 @@ int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, con
         return VG_EXIT_RUNTIME;
     }
     return json(p, ctx);
+}
+
+int cli_emit(const char *path, int (*fn)(FILE *fp, const void *ctx), const void *ctx)
+{
+    FILE *fp = stdout;
+    vg_afile *af = NULL;
+    if (strcmp(path, "-") != 0) {
+        if (vg_afile_open(path, &af) != VG_OK) {
+            cli_error("cannot write %s: %s", path, vg_errmsg());
+            return VG_EXIT_RUNTIME;
+        }
+        fp = vg_afile_stream(af);
+    }
+    int rc = fn(fp, ctx);
+    if (af) {
+        if (rc != VG_EXIT_OK) {
+            vg_afile_abort(af);
+        } else if (vg_afile_commit(af) != VG_OK) {
+            cli_error("writing %s: %s", path, vg_errmsg());
+            rc = VG_EXIT_RUNTIME;
+        }
+    } else if (fflush(stdout) != 0) {
+        cli_error("writing to stdout failed");
+        rc = VG_EXIT_RUNTIME;
+    }
+    return rc;
 }

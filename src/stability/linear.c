@@ -396,6 +396,12 @@ static int cand_cmp(const void *a, const void *b)
 vg_status lin_spectrum(lin_disc *hi, lin_disc *lo, double k, double cmin, double cmax,
                        size_t max_modes, vg_linear_mode *modes, size_t *n_modes)
 {
+    return lin_spectrum_v(hi, lo, k, cmin, cmax, 0, max_modes, modes, n_modes);
+}
+
+vg_status lin_spectrum_v(lin_disc *hi, lin_disc *lo, double k, double cmin, double cmax,
+                         int vectors, size_t max_modes, vg_linear_mode *modes, size_t *n_modes)
+{
     *n_modes = 0;
     vg_status st = lin_eigen(lo, k, 0);
     if (st != VG_OK) return st;
@@ -406,7 +412,7 @@ vg_status lin_spectrum(lin_disc *hi, lin_disc *lo, double k, double cmin, double
         cl[i].re = lo->wr[i];
         cl[i].im = fabs(lo->wi[i]);
     }
-    st = lin_eigen(hi, k, 0);
+    st = lin_eigen(hi, k, vectors);
     if (st != VG_OK) {
         free(cl);
         return st;
@@ -710,12 +716,10 @@ vg_status vg_linear_spectrum(vg_linear *w, double delta, int q, size_t max_modes
     *n_modes = 0;
     vg_status st = wavenumber(w, delta, q, &k);
     if (st != VG_OK) return st;
-    st = lin_spectrum(w->hi, w->lo, k, w->cmin, w->cmax, max_modes, modes, n_modes);
+    /* the flow each mode carries needs its eigenvector: the fine solve keeps them */
+    st = lin_spectrum_v(w->hi, w->lo, k, w->cmin, w->cmax, 1, max_modes, modes, n_modes);
     if (st != VG_OK || *n_modes == 0) return st;
-    /* the flow each mode carries needs its eigenvector: one solve with vectors */
     size_t np = w->prm.points + 1;
-    st = lin_eigen(w->hi, k, 1);
-    if (st != VG_OK) return st;
     for (size_t i = 0; i < *n_modes; ++i) {
         if (modes[i].continuum) continue;
         double *f[8];

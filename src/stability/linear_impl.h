@@ -49,6 +49,9 @@ void lin_disc_free(lin_disc *d);
  */
 vg_status lin_spectrum(lin_disc *hi, lin_disc *lo, double k, double cmin, double cmax,
                        size_t max_modes, vg_linear_mode *modes, size_t *n_modes);
+/* The same, with @p vectors: the eigenvectors of @p hi are kept for lin_vector's picking. */
+vg_status lin_spectrum_v(lin_disc *hi, lin_disc *lo, double k, double cmin, double cmax,
+                         int vectors, size_t max_modes, vg_linear_mode *modes, size_t *n_modes);
 
 /*
  * The eigenvector of @p d at k whose eigenvalue is closest to (re, im), as node values
