@@ -78,3 +78,11 @@ if [[ $what == all || $what == knudsen ]]; then
       --deltas 3.0,3.4,3.8,4.2
   done
 fi
+# The damping side at the other two box sizes (for the zero crossing at each Knudsen number).
+if [[ $what == all || $what == knudsen_damp ]]; then
+  for ad in 0.90:2.0 0.97:2.4 0.90:2.4 0.97:2.6; do
+    a=${ad%%:*} d=${ad##*:}
+    plain "damp_a${a}_d$d" --engine dsmc --alpha "$a" --xi 1.0221 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max 20000 --seeds 4 --seed 303 --deltas "$d"
+  done
+fi
