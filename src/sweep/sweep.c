@@ -419,6 +419,29 @@ static double mono_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* Reports one progress record under the monitor's lock (an own lock, not an unnamed critical
+ * section, which the callback might use itself). */
+static void report(void *lock, vg_sweep_monitor monitor, void *ctx, size_t *done, size_t *running,
+                   size_t n, size_t batch, double delta, int finished, double t0)
+{
+#ifdef _OPENMP
+    omp_set_lock((omp_lock_t *)lock);
+#else
+    (void)lock;
+#endif
+    if (finished) {
+        --*running;
+        ++*done;
+    } else {
+        ++*running;
+    }
+    vg_sweep_progress pg = {*done, n, *running, batch, delta, finished, mono_now() - t0};
+    monitor(&pg, ctx);
+#ifdef _OPENMP
+    omp_unset_lock((omp_lock_t *)lock);
+#endif
+}
+
 vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n, const char *const *dirs,
                                  vg_sweep_result *res, size_t batch, vg_sweep_monitor monitor,
                                  void *ctx)
@@ -427,31 +450,24 @@ vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n, const cha
     long long ni = (long long)n;
     size_t done = 0, running = 0;
     const double t0 = mono_now();
+#ifdef _OPENMP
+    omp_lock_t lk;
+    omp_init_lock(&lk);
+    void *lock = &lk;
+#else
+    void *lock = NULL;
+#endif
 #pragma omp parallel for schedule(dynamic, 1)
     for (long long i = 0; i < ni; ++i) {
-        if (monitor) {
-#pragma omp critical
-            {
-                ++running;
-                vg_sweep_progress pg = {done,           n, running,        batch,
-                                        cases[i].delta, 0, mono_now() - t0};
-                monitor(&pg, ctx);
-            }
-        }
+        if (monitor) report(lock, monitor, ctx, &done, &running, n, batch, cases[i].delta, 0, t0);
         vg_status st = vg_sweep_run_case(&cases[i], dirs ? dirs[i] : NULL, &res[i]);
         if (st != VG_OK && st != VG_EINTR)
             vg_log(VG_LOG_WARN, "sweep case Delta = %g failed: %s", cases[i].delta, vg_errmsg());
-        if (monitor) {
-#pragma omp critical
-            {
-                --running;
-                ++done;
-                vg_sweep_progress pg = {done,           n, running,        batch,
-                                        cases[i].delta, 1, mono_now() - t0};
-                monitor(&pg, ctx);
-            }
-        }
+        if (monitor) report(lock, monitor, ctx, &done, &running, n, batch, cases[i].delta, 1, t0);
     }
+#ifdef _OPENMP
+    omp_destroy_lock(&lk);
+#endif
     for (size_t i = 0; i < n; ++i)
         if (res[i].status == VG_EINTR)
             return VG_FAIL(VG_EINTR, "sweep stopped before its cases finished");
