@@ -100,6 +100,8 @@ int main(void)
         vg_test(s->n_points == 3 && s->n_rate[0] == 2 && s->n_rate[2] == 2,
                 "every case of Delta = 1 and 5 gave a rate");
         vg_test(s->rate[0] < 0.0 && s->rate[2] > 0.0, "rate negative at 1, positive at 5");
+        vg_test(s->rate_kind[0] == VG_RATE_DAMPING && s->rate_kind[2] == VG_RATE_GROWTH,
+                "damping at 1, growth at 5");
         vg_test(!s->lin.found || (s->lin.value > 1.0 && s->lin.value < 5.0),
                 "a zero, if found, lies inside the data (%g)", s->lin.value);
         vg_sweep_summary_free(s);
@@ -107,7 +109,8 @@ int main(void)
     char f[1200];
     snprintf(f, sizeof f, "%s/rates.csv", d3);
     char *txt = vg_test_slurp(f, NULL);
-    vg_test(txt && !strncmp(txt, "delta,rate,rate_err,n_rate,n_seeds\n", 35), "rates.csv header");
+    vg_test(txt && !strncmp(txt, "delta,rate,rate_err,n_rate,n_seeds,kind\n", 40),
+            "rates.csv header");
     free(txt);
     /* progress on a terminal (script(1) gives the command a pty), and --quiet */
     if (vg_test_run("command -v script >/dev/null 2>&1", NULL, 0) == 0) {

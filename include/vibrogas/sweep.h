@@ -239,13 +239,16 @@ typedef struct vg_sweep_summary {
     vg_sweep_dc thr[3]; /**< Threshold estimates at 5x, 10x, 20x the reference floor. */
     vg_sweep_dc pitchfork;   /**< Pitchfork fit (points above 3x floor, at most 5). */
     double *rate, *rate_err; /**< With rates: per point, mean rate over the seeds that gave one
-                                  and its error: the larger of scatter / sqrt(n) (n >= 2) and
-                                  sqrt(sum of the cases' squared errors) / n; NaN where none. */
-    int *n_rate;             /**< Seeds that gave a rate. */
-    vg_sweep_dc lin;         /**< With rates: zero crossing Delta_lin of a weighted quadratic
-                                  (linear with 3 points) fit of rate(Delta); found = 0 if it lies
-                                  outside the points or fewer than 3 points have a rate. */
-    double wkb, exact;       /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
+                                  of the majority kind (rate_kind) and its error: the larger of
+                                scatter / sqrt(n) (n >= 2) and sqrt(sum of the cases' squared
+                                errors) / n; NaN where none. */
+    int *n_rate;             /**< Seeds whose rate entered (those of the kind below). */
+    vg_order_rate_kind *rate_kind; /**< Per point, the kind most seeds gave (growth or damping;
+                                        only those seeds are averaged), NONE without a rate. */
+    vg_sweep_dc lin;               /**< With rates: zero crossing Delta_lin of a weighted quadratic
+                                        (linear with 3 points) fit of rate(Delta); found = 0 if it lies
+                                        outside the points or fewer than 3 points have a rate. */
+    double wkb, exact;             /**< Theory at xi_star (vibrating wall), NaN if unavailable. */
 } vg_sweep_summary;
 
 /**

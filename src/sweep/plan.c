@@ -122,6 +122,8 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
     free(s->n_steady);
     free(s->rate);
     free(s->n_rate);
+    free(s->rate_kind);
+    s->rate_kind = calloc(m ? m : 1, sizeof *s->rate_kind);
     s->rate = calloc(2 * (m ? m : 1), sizeof *s->rate);
     s->rate_err = s->rate ? s->rate + (m ? m : 1) : NULL;
     s->n_rate = calloc(m ? m : 1, sizeof *s->n_rate);
@@ -131,7 +133,7 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
     s->n_ok = calloc(m ? m : 1, sizeof *s->n_ok);
     s->n_steady = calloc(m ? m : 1, sizeof *s->n_steady);
     if (!s->points || !s->steady_time || !s->samples || !s->n_ok || !s->n_steady || !s->rate ||
-        !s->n_rate) {
+        !s->n_rate || !s->rate_kind) {
         free(d);
         return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     }
@@ -139,6 +141,15 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
     for (size_t j = 0; j < m; ++j) {
         double sf = 0.0, sf2 = 0.0, se2 = 0.0, sfl = 0.0, st = 0.0, sr = 0.0, sr2 = 0.0, re2 = 0.0;
         int k = 0, ks = 0, kr = 0;
+        /* the seeds' rates are averaged over the kind (growth or damping) most of them gave:
+         * a damping rate and the growth of a large fluctuation do not average to anything */
+        int kinds[3] = {0, 0, 0};
+        for (size_t i = 0; i < ps->n; ++i)
+            if (ps->cases[i].delta == d[j] && ps->res[i].status == VG_OK &&
+                isfinite(ps->res[i].rate.s))
+                kinds[ps->res[i].rate.kind]++;
+        const vg_order_rate_kind kind =
+            kinds[VG_RATE_GROWTH] > kinds[VG_RATE_DAMPING] ? VG_RATE_GROWTH : VG_RATE_DAMPING;
         uint64_t ns = 0;
         for (size_t i = 0; i < ps->n; ++i) {
             const vg_sweep_result *r = &ps->res[i];
@@ -152,7 +163,7 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
             ns += r->samples;
             ++k;
             ks += r->steady;
-            if (r->rate.kind != VG_RATE_NONE && isfinite(r->rate.s)) {
+            if (r->rate.kind == kind && isfinite(r->rate.s)) {
                 sr += r->rate.s;
                 sr2 += r->rate.s * r->rate.s;
                 re2 += r->rate.s_err * r->rate.s_err; /* NaN if one case has no error */
@@ -161,6 +172,7 @@ static vg_status aggregate(const plan_state *ps, vg_sweep_summary *s)
         }
         if (k == 0) continue;
         s->n_rate[out] = kr;
+        s->rate_kind[out] = kr ? kind : VG_RATE_NONE;
         s->rate[out] = kr ? sr / kr : NAN;
         /* the larger of the seeds' scatter and the cases' own errors (as for f1) */
         s->rate_err[out] = kr ? sqrt(re2) / kr : NAN;
@@ -276,10 +288,10 @@ static vg_status write_rates(const vg_sweep_plan *p, const vg_sweep_summary *s)
         (st = vg_afile_open(path, &af)) != VG_OK)
         return st;
     FILE *fp = vg_afile_stream(af);
-    fprintf(fp, "delta,rate,rate_err,n_rate,n_seeds\n");
+    fprintf(fp, "delta,rate,rate_err,n_rate,n_seeds,kind\n");
     for (size_t i = 0; i < s->n_points; ++i)
-        fprintf(fp, "%.17g,%.17g,%.17g,%d,%zu\n", s->points[i].delta, s->rate[i], s->rate_err[i],
-                s->n_rate[i], p->n_seeds);
+        fprintf(fp, "%.17g,%.17g,%.17g,%d,%zu,%s\n", s->points[i].delta, s->rate[i], s->rate_err[i],
+                s->n_rate[i], p->n_seeds, rate_kind_name(s->rate_kind[i]));
     return vg_afile_commit(af);
 }
 
@@ -481,6 +493,7 @@ void vg_sweep_summary_free(vg_sweep_summary *s)
     free(s->n_steady);
     free(s->rate);
     free(s->n_rate);
+    free(s->rate_kind);
     for (size_t i = 0; s->results && i < s->n_cases; ++i)
         free(s->results[i].series);
     free(s->cases);
