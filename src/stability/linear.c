@@ -742,7 +742,7 @@ vg_status vg_linear_eigenfunction(vg_linear *w, double delta, int q, size_t rank
     if (rank < 1 || rank > 64) return VG_FAIL(VG_EINVAL, "linear: rank must be in 1..64");
     vg_linear_mode modes[65];
     size_t nm = 0, seen = 0, pick = SIZE_MAX;
-    st = lin_spectrum(w->hi, w->lo, k, w->cmin, w->cmax, rank + 1, modes, &nm);
+    st = lin_spectrum_v(w->hi, w->lo, k, w->cmin, w->cmax, 1, rank + 1, modes, &nm);
     if (st != VG_OK) return st;
     for (size_t i = 0; i < nm && pick == SIZE_MAX; ++i)
         if (!modes[i].continuum && ++seen == rank) pick = i;
@@ -752,7 +752,7 @@ vg_status vg_linear_eigenfunction(vg_linear *w, double delta, int q, size_t rank
     double re = modes[pick].re_s, im = modes[pick].im_s;
     double *f[8] = {out->n_re,  out->n_im,  out->T_re,  out->T_im,
                     out->ux_re, out->ux_im, out->uy_re, out->uy_im};
-    st = lin_vector(w->hi, k, &re, &im, f);
+    st = pick_vector(w->hi, &re, &im, f); /* the fine solve above kept its eigenvectors */
     if (st != VG_OK) return st;
     const size_t np = w->prm.points + 1;
     for (size_t j = 0; j < np; ++j) {
