@@ -28,6 +28,10 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 # (OpenBLAS when installed).
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_path(RANDOM123_INCLUDE_DIR Random123/philox.h REQUIRED)
+# UMFPACK (SuiteSparse) for the sparse Newton systems of the 2D hydrostatic states. Debian's
+# libsuitesparse-dev ships no CMake or pkg-config files for it.
+find_path(UMFPACK_INCLUDE_DIR suitesparse/umfpack.h REQUIRED)
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 if(VG_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS C)
 endif()
@@ -75,15 +79,16 @@ target_include_directories(vibrogas
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${RANDOM123_INCLUDE_DIR})
 target_compile_definitions(vibrogas PRIVATE VG_GITHASH="${VG_GITHASH}")
+target_include_directories(vibrogas SYSTEM PRIVATE ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(vibrogas PRIVATE vg_flags GSL::gsl ZLIB::ZLIB PkgConfig::INIH
-  PkgConfig::LAPACKE m)
+  PkgConfig::LAPACKE ${UMFPACK_LIBRARY} m)
 if(VG_OPENMP)
   target_link_libraries(vibrogas PRIVATE OpenMP::OpenMP_C)
 endif()
 # A static library must carry its private dependencies to whoever links it.
 if(NOT VG_SHARED)
   target_link_libraries(vibrogas INTERFACE GSL::gsl ZLIB::ZLIB PkgConfig::INIH
-    PkgConfig::LAPACKE m)
+    PkgConfig::LAPACKE ${UMFPACK_LIBRARY} m)
   if(VG_OPENMP)
     target_link_libraries(vibrogas INTERFACE OpenMP::OpenMP_C)
   endif()

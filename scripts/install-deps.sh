@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config git python3
   libgsl-dev librandom123-dev libinih-dev zlib1g-dev liblapacke-dev libopenblas-dev
+  libsuitesparse-dev
   gnuplot-nox
 )
 # Extra tools some targets need (fuzzing, memcheck), listed in VG_EXTRA_PACKAGES.

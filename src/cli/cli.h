@@ -300,6 +300,8 @@ int cmd_transport(int argc, char **argv);
 int cmd_refstate(int argc, char **argv);
 int cmd_marginal(int argc, char **argv);
 int cmd_spectrum(int argc, char **argv);
+int cmd_hydro(int argc, char **argv);
+int cmd_bifurcation(int argc, char **argv);
 int cmd_dsmc(int argc, char **argv);
 int cmd_md(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);

@@ -37,6 +37,8 @@ static const command commands[] = {
     {"refstate", cmd_refstate, "closed-form 1D reference state profiles"},
     {"marginal", cmd_marginal, "marginal stability curve Delta_c(xi_x*) (WKB, exact)"},
     {"spectrum", cmd_spectrum, "growth rates of the linearized hydrodynamics"},
+    {"hydro", cmd_hydro, "one steady 2D hydrostatic state (nonuniform past the threshold)"},
+    {"bifurcation", cmd_bifurcation, "bifurcation diagram of the hydrostatic states"},
     {"dsmc", cmd_dsmc, "DSMC of the inelastic Boltzmann equation in the box"},
     {"md", cmd_md, "event-driven MD of inelastic hard disks in the box"},
     {"sweep", cmd_sweep, "sweep Delta, measure |f1| and locate Delta_c"},
@@ -50,7 +52,7 @@ static void usage(FILE *fp)
                 "Dilute granular gas driven by a vibrating wall: theory, DSMC and MD.\n\n"
                 "commands:\n");
     for (size_t i = 0; i < n_commands; ++i)
-        fprintf(fp, "  %-10s %s\n", commands[i].name, commands[i].summary);
+        fprintf(fp, "  %-12s %s\n", commands[i].name, commands[i].summary);
     fprintf(fp, "\nRun 'vibrogas COMMAND --help' for the options of a command.\n");
 }
 
