@@ -74,7 +74,7 @@ vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
 
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
-foreach(ex spectrum dsmc_run md_run sweep_rates)
+foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation)
   add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
   target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
   if(VG_OPENMP)
@@ -83,6 +83,7 @@ foreach(ex spectrum dsmc_run md_run sweep_rates)
   add_test(NAME example_${ex} COMMAND example_${ex})
   set_tests_properties(example_${ex} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
+set_tests_properties(example_hydro_bifurcation PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 # Delta_lin equals the exact marginal point (2.916043, docs/stability.md) at alpha = 0.95.
 set_tests_properties(example_spectrum PROPERTIES
   PASS_REGULAR_EXPRESSION "Delta_lin = 2\\.916043 \\(exact marginal 2\\.916043\\)")

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Smoke test of vibrogas paper: every data file, figure and the table appear with a tiny time
  * factor. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,6 +42,8 @@ int main(void)
                            "data/fig10_rhobar.csv",
                            "data/fig13_rates_theory.csv",
                            "data/fig13_rates_dsmc.csv",
+                           "data/fig14_hydro_dsmc_a0.95_lx10.csv",
+                           "data/fig14_dsmc_dsmc_a0.95_lx10.csv",
                            "dsmc_a0.95_lx10/delta_c.json"};
     for (size_t i = 0; i < sizeof files / sizeof files[0]; ++i)
         vg_test(exists(dir, files[i]), "%s written", files[i]);
@@ -51,6 +54,24 @@ int main(void)
             vg_test(exists(dir, name), "%s rendered", name);
         }
     }
+    /* figure 14: the hydrostatic branch starts at the exact marginal point (Delta/Delta_c = 1)
+       and rises within a few per cent of it (supercritical at xi* = 1.022, docs/hydro.md) */
+    char hp[8192];
+    snprintf(hp, sizeof hp, "%s/data/fig14_hydro_dsmc_a0.95_lx10.csv", dir);
+    FILE *hf = fopen(hp, "r");
+    double r0 = NAN, f0 = NAN, rl = NAN, fl = NAN;
+    char line[256];
+    if (hf) {
+        int k = 0;
+        while (fgets(line, sizeof line, hf))
+            if (k++ > 0 && sscanf(line, "%lf,%lf", &rl, &fl) == 2 && isnan(r0)) {
+                r0 = rl;
+                f0 = fl;
+            }
+        fclose(hf);
+    }
+    vg_test(fabs(r0 - 1.0) < 1e-4 && f0 < 0.05 && rl < 1.06 && fl > 0.8,
+            "figure 14 branch: from (%g, %g) to (%g, %g)", r0, f0, rl, fl);
     /* --resume over the finished run reads every case back: the same results, byte for byte
        (table.csv also holds wall-clock times, so the Fig. 1 points are compared). */
     char path[8192];

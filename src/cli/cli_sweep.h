@@ -25,4 +25,8 @@ void cli_sweep_progress_end(cli_sweep_progress_ctx *c);
 /* DIR/run.json of a sweep plan. */
 vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi);
 
+/* vibrogas paper, extra figure 14 (src/cli/paper_hydro.c): the hydrostatic branch at the
+ * series' xi_x* and its |f1|(Delta); 0, or -1 after a warning. */
+int cli_paper_hydro_figure(const char *data, const char *name, const vg_sweep_summary *s);
+
 #endif

@@ -1,11 +1,16 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* vibrogas hydro and vibrogas bifurcation: steady 2D hydrostatic states (docs/hydro.md). */
+/* mallopt's M_MMAP_MAX and M_TRIM_THRESHOLD (glibc) */
+#define _DEFAULT_SOURCE 1
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "cli.h"
 #include "vibrogas/hydro.h"
@@ -123,6 +128,20 @@ static hy_common common_default(void)
     return c;
 }
 
+/*
+ * Each Newton step factorises a sparse matrix whose LU (tens of MB on the larger grids)
+ * UMFPACK allocates and frees again. glibc serves such blocks by mmap, so every factorisation
+ * pays for fresh zeroed pages: on a 100 x 300 grid that doubled the time of a branch
+ * (bench/bench_hydro.c). These commands keep them in the heap instead.
+ */
+static void heap_for_factorisations(void)
+{
+#ifdef __GLIBC__
+    mallopt(M_MMAP_MAX, 0);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 /* Checks the shared options and makes the solver; an exit status. */
 static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
 {
@@ -160,6 +179,7 @@ static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
     }
     int rc = cli_prepare_outdir(c->out, c->force);
     if (rc != VG_EXIT_OK) return rc;
+    heap_for_factorisations();
     if (vg_hydro_new(&p, h) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;

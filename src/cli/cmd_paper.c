@@ -437,7 +437,7 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
         "fig01_marginal.gp", "fig02_surface.gp", "fig03_profiles.gp", "fig04_surface.gp",
         "fig05_profiles.gp", "fig06_rhox.gp",    "fig07_f1.gp",       "fig08_surface.gp",
         "fig09_surface.gp",  "fig10_rhobar.gp",  "fig11_md_f1.gp",    "fig12_mode_shape.gp",
-        "fig13_rates.gp"};
+        "fig13_rates.gp",    "fig14_hydro.gp"};
     *have_gnuplot = system("gnuplot --version >/dev/null 2>&1") == 0;
     if (!*have_gnuplot) {
         cli_warn("gnuplot not found: data written to %s/data, no PNGs", dir);
@@ -721,6 +721,8 @@ int cmd_paper(int argc, char **argv)
                 md ? "md" : "dsmc", c->alpha, c->lx, md ? c->nu : NAN, s->xi_star, s->thr[1].value,
                 s->thr[1].err, s->pitchfork.value, s->pitchfork.err, se->role);
         /* Figure data of this series. */
+        if (!md && (se->role == 0 || se->role == 1))
+            missing += cli_paper_hydro_figure(data, se->name, s) != 0;
         char cd[4096], dst[4200], src[4200];
         if (se->role == 1) {
             case_dir(cd, sizeof cd, sdir, 2.0);

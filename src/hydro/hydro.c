@@ -855,7 +855,7 @@ static vg_status corrector(vg_hydro *h, double *z, const double *z0, const doubl
             *its = it + 1;
             return VG_OK;
         }
-        if (!(rel < 0.2 * prev) || lam < 1.0) refactor = 1;
+        if (!(rel < 0.4 * prev) || lam < 1.0) refactor = 1;
         prev = rel;
     }
     return VG_FAIL(VG_ENOCONV, "continuation corrector did not converge");
@@ -878,11 +878,12 @@ static double bp_fn(double d, void *vp)
     return s;
 }
 
-/* Branch point between d_lo (det sign s_lo) and d_hi: bisection on the sign of det J, then
- * Brent's method on the eigenvalue nearest zero. NaN on failure. */
+/* Branch point between d_lo (det sign s_lo) and d_hi: bisection on the sign of det J to 2 %,
+ * then Brent's method on the eigenvalue nearest zero (which is then the crossing one). NaN on
+ * failure. */
 static double locate_branch(vg_hydro *h, double d_lo, double d_hi, int s_lo)
 {
-    for (int it = 0; it < 60 && d_hi - d_lo > 1e-3 * d_lo; ++it) {
+    for (int it = 0; it < 60 && d_hi - d_lo > 2e-2 * d_lo; ++it) {
         double mid = 0.5 * (d_lo + d_hi);
         if (jac(h, h->u1d, h->L1d, mid) != VG_OK) return NAN;
         if (det_sign(&h->J) == s_lo)
@@ -929,21 +930,27 @@ static vg_status branch0(vg_hydro *h, const vg_hydro_cont *c, vg_hydro_point_fn 
     vg_status st = jac(h, h->u1d, h->L1d, d);
     if (st != VG_OK) return st;
     int sgn = det_sign(&h->J), count = 0;
-    const double ratio = 1.2;
+    /* steps between det evaluations: the q-th crossing is near q times the first, so a
+     * ratio below 2 sees each of them */
+    const double ratio = 1.5;
     size_t k = 0;
     while (k < c->points_1d) {
         double target = c->points_1d == 1
                             ? c->delta_min
                             : c->delta_min + (c->delta_max - c->delta_min) * (double)k /
                                                  (double)(c->points_1d - 1);
-        double next = d * ratio < target ? d * ratio : target;
+        /* below the range only the crossings' parity and count matter: larger steps */
+        double r = d < c->delta_min ? 1.9 : ratio;
+        double next = d * r < target ? d * r : target;
         if (!(next > d)) next = target;
         if ((st = jac(h, h->u1d, h->L1d, next)) != VG_OK) return st;
         int s2 = det_sign(&h->J);
         if (s2 != sgn) {
-            double db = locate_branch(h, d, next, sgn);
-            if (!isfinite(db)) return VG_FAIL(VG_ENOCONV, "branch point near Delta = %g", next);
             ++count;
+            /* only the first crossing (the q = 1 mode) is located; it must lie in range */
+            double db = count == 1 ? locate_branch(h, d, next, sgn) : NAN;
+            if (count == 1 && !isfinite(db))
+                return VG_FAIL(VG_ENOCONV, "branch point near Delta = %g", next);
             if (count == 1 && db >= c->delta_min && db <= c->delta_max) {
                 *d_branch = db;
                 *n_below = count - 1;
