@@ -449,12 +449,69 @@ static void test_init_refstate(void)
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "reference-state start takes no t_init");
 }
 
+/* Field start: a 4 x 2 grid of bin densities and temperatures. Each bin receives its share
+ * of the particles (binomial, 4 sigma) at its temperature (2 %), the grid is stretched to the
+ * box, and the field is validated. */
+static void test_init_fields(void)
+{
+    const double n[8] = {0.0, 1.0, 2.0, 1.0, 0.5, 0.0, 3.0, 0.5};
+    const double T[8] = {NAN, 1.0, 4.0, 2.0, 0.5, NAN, 3.0, 1.5};
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.lx = 8.0;
+    cfg.ly = 6.0;
+    cfg.seed = 9;
+    cfg.n_particles = 160000;
+    cfg.init = VG_DSMC_INIT_FIELDS;
+    cfg.init_n = n;
+    cfg.init_T = T;
+    cfg.init_mx = 4;
+    cfg.init_my = 2;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "field start accepted");
+    if (!sim) return;
+    vg_test(vg_dsmc_config_get(sim)->init_n == NULL, "the simulation keeps no field pointer");
+    const double *x, *y, *vx, *vy;
+    vg_dsmc_particles(sim, &x, &y, &vx, &vy);
+    size_t np = vg_dsmc_n_particles(sim);
+    double cnt[8] = {0}, e[8] = {0};
+    for (size_t i = 0; i < np; ++i) {
+        int bx = (int)(4.0 * x[i] / cfg.lx), by = (int)(2.0 * y[i] / cfg.ly);
+        cnt[by * 4 + bx] += 1.0;
+        e[by * 4 + bx] += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
+    }
+    double worst = 0.0, worst_t = 0.0;
+    for (int b = 0; b < 8; ++b) {
+        double p = n[b] / 8.0, mean = p * (double)np; /* sum of n = 8 */
+        if (p == 0.0) {
+            vg_test(cnt[b] == 0.0, "empty bin %d stays empty", b);
+            continue;
+        }
+        worst = fmax(worst, fabs(cnt[b] - mean) / sqrt(mean * (1.0 - p)));
+        worst_t = fmax(worst_t, fabs(e[b] / cnt[b] / T[b] - 1.0));
+    }
+    vg_test(worst < 4.0, "particles per bin as n_b within 4 sigma (worst %.2f)", worst);
+    vg_test(worst_t < 0.02, "bin temperatures as T_b within 2 %% (worst %.4f)", worst_t);
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants hold");
+    vg_dsmc_free(sim);
+    const double zero[8] = {0};
+    cfg.init_n = zero;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "an empty field is refused");
+    cfg.init_n = n;
+    cfg.t_init = 1.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "the field start takes no t_init");
+    cfg.t_init = 0.0;
+    const double badT[8] = {1, 1, -1, 1, 1, 1, 1, 1};
+    cfg.init_T = badT;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "T <= 0 in an occupied bin is refused");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     test_validation();
     test_resolved();
     test_init_refstate();
+    test_init_fields();
     test_elastic_conservation();
     test_ledger(VG_WALL_SAWTOOTH);
     test_ledger(VG_WALL_THERMAL);

@@ -98,6 +98,34 @@ int main(void)
     vg_test_rel(fabs(vg_order_fq(rb, my, 1)), f1, 1e-6, "|f1| from fields.csv = run.json (%g)", f1);
     vg_test(f1 > 0.3, "a modulated state (|f1| = %g)", f1);
 
+    /* a DSMC run started from that state (--init-fields) keeps its |f1| at first */
+    snprintf(cmd, sizeof cmd,
+             "dsmc --lx 10 --ly 29.5 --ppc 10 --init-fields %s/above/fields.csv --time 2 "
+             "--transient 0 --seed 4 -q -o %s/dsmc_from_hydro",
+             dir, dir);
+    vg_test_int(run(cmd, out, sizeof out), 0, "dsmc --init-fields from a hydro state exits 0");
+    snprintf(path, sizeof path, "%s/dsmc_from_hydro/run.json", dir);
+    js = vg_test_slurp(path, NULL);
+    vg_test(js && strstr(js, "\"init\": \"fields\""), "run.json records the field start");
+    double f1d = json_num(js, "\"results\"", "f1");
+    vg_test_abs(f1d, f1, 0.1, "DSMC |f1| after 2 lambda_bar/v_b (%g) near the hydro state's", f1d);
+    free(js);
+    snprintf(path, sizeof path, "%s/bad_fields.csv", dir);
+    FILE *bf = fopen(path, "w");
+    if (bf) {
+        fputs("x,y,n,T,Tx,Ty,ux,uy\n0.5,0.5,1,1,1,1,0,0\n1.5,0.5,oops,1,1,1,0,0\n", bf);
+        fclose(bf);
+    }
+    snprintf(cmd, sizeof cmd, "dsmc --lx 10 --ly 20 --init-fields %s --time 1 -q -o %s/e5", path,
+             dir);
+    vg_test_int(run(cmd, out, sizeof out), 2, "malformed --init-fields file refused");
+    vg_test(strstr(out, "bad_fields.csv:3: malformed row") != NULL, "message names file and line");
+    snprintf(cmd, sizeof cmd,
+             "dsmc --lx 10 --ly 20 --init refstate --init-fields %s/above/fields.csv --time 1 -q "
+             "-o %s/e6",
+             dir, dir);
+    vg_test_int(run(cmd, out, sizeof out), 2, "--init with --init-fields refused");
+
     /* the branch: bifurcation.csv, the summary, states written */
     snprintf(cmd, sizeof cmd,
              "bifurcation --xi 1.5 --delta 1.3:1.8 --grid 40:32 --stretch-x 3 --stretch-y 2 "

@@ -34,42 +34,56 @@ typedef struct vg_dsmc vg_dsmc;
 
 /** Initial state of a run. */
 typedef enum vg_dsmc_init {
-    VG_DSMC_INIT_UNIFORM = 0, /**< Uniform positions, Gaussian velocities at t_init (default). */
-    VG_DSMC_INIT_REFSTATE = 1 /**< The NS reference state (Eqs. 2.14, 2.19, 2.20; homogeneous
+    VG_DSMC_INIT_UNIFORM = 0,  /**< Uniform positions, Gaussian velocities at t_init (default). */
+    VG_DSMC_INIT_REFSTATE = 1, /**< The NS reference state (Eqs. 2.14, 2.19, 2.20; homogeneous
                                    in y): x drawn from n_R(x) (xi_x / xi_x* is the fraction of
                                    the particles left of x), Gaussian velocities at T_R(x). Needs
                                    a sawtooth or thermal wall and alpha < 1. */
+    VG_DSMC_INIT_FIELDS = 2    /**< A given density and temperature field on an init_mx x
+                                    init_my grid of bins covering the box (row-major, b = iy*mx +
+                                    ix, as fields.csv): each particle picks a bin with probability
+                                    proportional to n_b, a uniform position inside it and Gaussian
+                                    velocities at T_b. The grid is in fractions of the box, so a
+                                    field of another aspect ratio is stretched to this one (the
+                                    hysteresis runs start a case from the state of another Delta,
+                                    or from a hydrostatic state, docs/hydro.md). */
 } vg_dsmc_init;
 
 /** Parameters of a run. Lengths in lambda_bar, velocities in the unit above. */
 typedef struct vg_dsmc_config {
-    double alpha;        /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
-    double lx, ly;       /**< Box size in lambda_bar (> 0). Default: 10 x 5. */
-    vg_wall_config wall; /**< Wall at x = 0 (sawtooth, thermal) or VG_WALL_PERIODIC for a
-                              fully periodic box. Default: sawtooth, v_b = 1. The velocity
-                              unit is v_b or sqrt(T_w), so v_b = 1 or t_wall = 1 is the
-                              natural choice; other values are accepted. */
-    size_t n_particles;  /**< Simulated particles (>= 2). 0 = ppc x number of cells.
-                              Default: 0. */
-    double ppc;          /**< Mean particles per cell used when n_particles = 0. Default: 20. */
-    double cell_frac;    /**< Cell side as a fraction of the smallest mean free path expected in
-                              the box (reference-state lambda at x = L_x; lambda_bar for the
-                              periodic box). Cells are square up to rounding: n_cx =
-                              ceil(L_x / (cell_frac lambda_min)). Default: 1/3 (Bird). */
-    double dt_frac;      /**< Time step as a fraction of the smallest mean free time expected
-                              (reference state at x = L_x; the initial state for the periodic
-                              box). Default: 0.2. */
-    double t_init;       /**< Initial temperature (Gaussian velocities, uniform positions).
-                              0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
-                              state otherwise (its density-weighted mean temperature). Default 0. */
-    vg_dsmc_init init;   /**< Initial state. Default: VG_DSMC_INIT_UNIFORM. Only the initial
-                              state depends on it (it is not part of a checkpoint). */
-    uint64_t seed;       /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
-                              Default: 0. */
-    int n_threads;       /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
-                              limit), at most one thread per 5000 particles, one inside a
-                              parallel region whose nested regions get one thread. Results do
-                              not depend on it. Default: 0. */
+    double alpha;            /**< Normal restitution, 0 < alpha <= 1. Default: 0.95. */
+    double lx, ly;           /**< Box size in lambda_bar (> 0). Default: 10 x 5. */
+    vg_wall_config wall;     /**< Wall at x = 0 (sawtooth, thermal) or VG_WALL_PERIODIC for a
+                                  fully periodic box. Default: sawtooth, v_b = 1. The velocity
+                                  unit is v_b or sqrt(T_w), so v_b = 1 or t_wall = 1 is the
+                                  natural choice; other values are accepted. */
+    size_t n_particles;      /**< Simulated particles (>= 2). 0 = ppc x number of cells.
+                                  Default: 0. */
+    double ppc;              /**< Mean particles per cell used when n_particles = 0. Default: 20. */
+    double cell_frac;        /**< Cell side as a fraction of the smallest mean free path expected in
+                                  the box (reference-state lambda at x = L_x; lambda_bar for the
+                                  periodic box). Cells are square up to rounding: n_cx =
+                                  ceil(L_x / (cell_frac lambda_min)). Default: 1/3 (Bird). */
+    double dt_frac;          /**< Time step as a fraction of the smallest mean free time expected
+                                  (reference state at x = L_x; the initial state for the periodic
+                                  box). Default: 0.2. */
+    double t_init;           /**< Initial temperature (Gaussian velocities, uniform positions).
+                                  0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
+                                  state otherwise (its density-weighted mean temperature). Default 0. */
+    vg_dsmc_init init;       /**< Initial state. Default: VG_DSMC_INIT_UNIFORM. Only the initial
+                                  state depends on it (it is not part of a checkpoint). */
+    const double *init_n;    /**< VG_DSMC_INIT_FIELDS: density per bin (any positive scale,
+                                  >= 0, finite, not all 0); read by vg_dsmc_new only (the
+                                  simulation keeps no pointer). Default NULL. */
+    const double *init_T;    /**< VG_DSMC_INIT_FIELDS: temperature per bin in the velocity unit
+                                  squared (> 0 where init_n > 0). Default NULL. */
+    size_t init_mx, init_my; /**< VG_DSMC_INIT_FIELDS: the bins (>= 1 each). Default 0. */
+    uint64_t seed;           /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
+                                  Default: 0. */
+    int n_threads;           /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
+                                  limit), at most one thread per 5000 particles, one inside a
+                                  parallel region whose nested regions get one thread. Results do
+                                  not depend on it. Default: 0. */
 } vg_dsmc_config;
 
 /** The defaults documented above. */

@@ -244,6 +244,7 @@ char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n);
 /*
  * What the two simulation commands (dsmc, md) share besides run control (src/cli/runout.c).
  */
+#include "vibrogas/io.h"
 #include "vibrogas/sample.h"
 #include "vibrogas/walls.h"
 
@@ -275,6 +276,25 @@ int cli_ckpt_get_run(vg_ckpt_reader *r, vg_sample *smp, vg_series *ser, double *
  */
 void cli_series_row(vg_series *ser, double t, double ke, double wall_energy, double dissipated,
                     uint64_t collisions, double *prev_t, double *prev_w, double *prev_d);
+
+/*
+ * A density and temperature field read from a fields.csv (x,y,n,T,... in the engines' layout:
+ * rows with x fastest; empty bins may have an empty or NaN T): mx x my bins, arrays malloc'd.
+ * cli_read_fields returns VG_EXIT_OK, or VG_EXIT_USAGE after a one-line error naming the
+ * file and line.
+ */
+typedef struct cli_field {
+    double *n, *T;
+    size_t mx, my;
+} cli_field;
+int cli_read_fields(const char *path, cli_field *f);
+void cli_field_free(cli_field *f);
+
+/*
+ * The order parameter of a run's time-averaged fields into run.json's results: "f1" (|f_1| of
+ * the strip [3L_x/4, L_x] of fields.csv, docs/reproduction.md); nothing without a snapshot.
+ */
+void cli_json_order(vg_json *j, const vg_sample *smp);
 
 /* Writes run.json at @p path (atomically), or returns an exit status after a one-line error. */
 typedef int (*cli_json_fn)(const char *path, void *ctx);

@@ -159,6 +159,7 @@ typedef struct dsmc_report {
     size_t mx, my, sample_every;
     double xi_in, delta_in; /* --xi and --delta as given (xi_in = 0: the box in lambda_bar) */
     int sonine;
+    const vg_sample *smp;
 } dsmc_report;
 
 static int write_run_json(const char *path, void *ctx)
@@ -208,7 +209,10 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "tau_min", in.tau_min);
     vg_json_num(&j, "t_min", in.t_min);
     vg_json_num(&j, "t_init", in.t_init);
-    vg_json_str(&j, "init", cfg->init == VG_DSMC_INIT_REFSTATE ? "refstate" : "uniform");
+    vg_json_str(&j, "init",
+                cfg->init == VG_DSMC_INIT_REFSTATE
+                    ? "refstate"
+                    : (cfg->init == VG_DSMC_INIT_FIELDS ? "fields" : "uniform"));
     vg_json_num(&j, "fn_sigma", in.fn_sigma);
     vg_json_num(&j, "time", rp->t_run);
     vg_json_num(&j, "transient", rp->transient);
@@ -218,6 +222,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "series_every", rp->series_every);
     vg_json_close(&j);
     vg_json_object(&j, "results");
+    cli_json_order(&j, rp->smp);
     vg_json_num(&j, "t_end", rt->t_end);
     vg_json_u64(&j, "steps", rt->steps);
     vg_json_u64(&j, "snapshots", rt->snapshots);
@@ -293,7 +298,8 @@ int cmd_dsmc(int argc, char **argv)
     uint64_t seed = 0;
     size_t threads = 0;
     int wall = 0, sonine = 0, quiet = 0, init = 0;
-    const char *out = NULL;
+    const char *out = NULL, *init_fields = NULL;
+    cli_field fld = {NULL, NULL, 0, 0};
     cli_run run;
     memset(&run, 0, sizeof run);
     cli_opt opts[] = {
@@ -343,6 +349,10 @@ int cmd_dsmc(int argc, char **argv)
         {"init", 0, CLI_CHOICE, &init, "uniform|refstate",
          "initial state: uniform gas (default) or the NS reference state (walls, alpha < 1)",
          CLI_ANY, 0, 0, init_names, 0},
+        {"init-fields", 0, CLI_STRING, &init_fields, "FILE",
+         "initial state from a fields.csv (x,y,n,T,...: of a dsmc/md run or vibrogas hydro), "
+         "stretched to this box",
+         CLI_ANY, 0, 0, NULL, 0},
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "a(alpha) for --xi: with a2 (full, default) or a2 = 0", CLI_ANY, 0, 0, sonine_names, 0},
         {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
@@ -375,6 +385,8 @@ int cmd_dsmc(int argc, char **argv)
         O_SEVERY,
         O_SERIES,
         O_TINIT,
+        O_INIT,
+        O_INIT_FIELDS,
         O_SONINE
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
@@ -450,6 +462,18 @@ int cmd_dsmc(int argc, char **argv)
     cfg.dt_frac = dtf;
     cfg.t_init = t_init;
     cfg.init = (vg_dsmc_init)init;
+    if (init_fields && !ck) {
+        if (opts[O_INIT].seen) {
+            cli_error("--init-fields sets the initial state: no --init");
+            return VG_EXIT_USAGE;
+        }
+        if ((rc = cli_read_fields(init_fields, &fld)) != VG_EXIT_OK) return rc;
+        cfg.init = VG_DSMC_INIT_FIELDS;
+        cfg.init_n = fld.n;
+        cfg.init_T = fld.T;
+        cfg.init_mx = fld.mx;
+        cfg.init_my = fld.my;
+    }
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 
@@ -458,6 +482,7 @@ int cmd_dsmc(int argc, char **argv)
         return rc;
     vg_dsmc *sim = NULL;
     vg_status st = ck ? vg_dsmc_load_from(ck, (int)threads, &sim) : vg_dsmc_new(&cfg, &sim);
+    cli_field_free(&fld);
     if (st != VG_OK) {
         if (ck)
             cli_error("cannot resume: %s", vg_errmsg());
@@ -636,7 +661,7 @@ int cmd_dsmc(int argc, char **argv)
     if (status == VG_EXIT_OK) {
         dsmc_report rp = {sim,          &cfg,    &rt,     t_run,        transient,
                           series_every, grid[0], grid[1], sample_every, dimless ? xi : 0.0,
-                          delta,        sonine};
+                          delta,        sonine,  smp};
         status = cli_write_results(out, smp, 1.0, ser, write_run_json, &rp);
     }
     vg_series_free(ser);

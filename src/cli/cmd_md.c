@@ -135,6 +135,7 @@ typedef struct md_report {
     const vg_edmd *sim;
     const md_setup *su;
     const md_totals *rt;
+    const vg_sample *smp;
 } md_report;
 
 static int write_run_json(const char *path, void *ctx)
@@ -185,6 +186,7 @@ static int write_run_json(const char *path, void *ctx)
     if (su->dump_every > 0) vg_json_num(&j, "dump_every", su->dump_every);
     vg_json_close(&j);
     vg_json_object(&j, "results");
+    cli_json_order(&j, rp->smp);
     vg_json_num(&j, "t_end", rt->t_end);
     vg_json_u64(&j, "snapshots", rt->snapshots);
     vg_json_u64(&j, "events", rt->st.events);
@@ -532,7 +534,7 @@ int cmd_md(int argc, char **argv)
         cli_warn("TC model made %.3g%% of the collisions elastic",
                  100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
     if (status == VG_EXIT_OK) {
-        md_report rp = {sim, &su, &rt};
+        md_report rp = {sim, &su, &rt, smp};
         status = cli_write_results(out, smp, 1.0 / su.lambda_bar, ser, write_run_json, &rp);
     }
     free(buf);

@@ -1,11 +1,14 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* What the simulation commands (dsmc, md) share: wall choices, units, the series row, the
  * loop records of a checkpoint and the writing of a run directory. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "cli.h"
 #include "vibrogas/io.h"
+#include "vibrogas/order.h"
 
 /* Checkpoint records of a run command, beside the engine's (restart.h) and the options'. */
 #define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
@@ -117,4 +120,108 @@ int cli_emit(const char *path, int (*fn)(FILE *fp, const void *ctx), const void 
         rc = VG_EXIT_RUNTIME;
     }
     return rc;
+}
+
+void cli_field_free(cli_field *f)
+{
+    free(f->n);
+    free(f->T);
+    f->n = f->T = NULL;
+    f->mx = f->my = 0;
+}
+
+/* One data row: x, y, n and T (T may be empty or NaN where n = 0). 0 on success. */
+static int field_row(const char *line, double v[4])
+{
+    const char *p = line;
+    for (int k = 0; k < 4; ++k) {
+        char *end;
+        v[k] = strtod(p, &end);
+        if (end == p) {
+            if (k == 3 && (*p == ',' || *p == '\n' || *p == '\r' || *p == '\0')) {
+                v[3] = NAN; /* empty T of an empty bin */
+            } else {
+                return -1;
+            }
+        }
+        p = end;
+        if (k < 3) {
+            if (*p != ',') return -1;
+            ++p;
+        }
+    }
+    return 0;
+}
+
+int cli_read_fields(const char *path, cli_field *f)
+{
+    memset(f, 0, sizeof *f);
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        cli_error("cannot read %s", path);
+        return VG_EXIT_USAGE;
+    }
+    char line[1024];
+    size_t cap = 0, n = 0, lineno = 1;
+    double y0 = NAN;
+    int rc = VG_EXIT_OK;
+    if (!fgets(line, sizeof line, fp) || strncmp(line, "x,y,n,T", 7) != 0) {
+        cli_error("%s: not a fields.csv (header x,y,n,T,...)", path);
+        rc = VG_EXIT_USAGE;
+    }
+    while (rc == VG_EXIT_OK && fgets(line, sizeof line, fp)) {
+        ++lineno;
+        double v[4];
+        if (field_row(line, v) != 0 || !(v[2] >= 0.0) || !isfinite(v[2])) {
+            cli_error("%s:%zu: malformed row", path, lineno);
+            rc = VG_EXIT_USAGE;
+            break;
+        }
+        if (n == 0) y0 = v[1];
+        if (v[1] == y0) f->mx = n + 1;
+        if (n == cap) {
+            cap = cap ? 2 * cap : 1024;
+            double *a = realloc(f->n, cap * sizeof *a),
+                   *b = a ? realloc(f->T, cap * sizeof *b) : NULL;
+            if (a) f->n = a;
+            if (!a || !b) {
+                cli_error("out of memory reading %s", path);
+                rc = VG_EXIT_RUNTIME;
+                break;
+            }
+            f->T = b;
+        }
+        f->n[n] = v[2];
+        f->T[n] = v[2] > 0.0 ? v[3] : 0.0;
+        if (++n > 1000000) {
+            cli_error("%s: more than 1e6 bins", path);
+            rc = VG_EXIT_USAGE;
+        }
+    }
+    fclose(fp);
+    if (rc == VG_EXIT_OK && (n == 0 || f->mx == 0 || n % f->mx != 0)) {
+        cli_error("%s: %zu rows do not form a grid of %zu columns", path, n, f->mx);
+        rc = VG_EXIT_USAGE;
+    }
+    if (rc != VG_EXIT_OK) {
+        cli_field_free(f);
+        return rc;
+    }
+    f->my = n / f->mx;
+    return VG_EXIT_OK;
+}
+
+void cli_json_order(vg_json *j, const vg_sample *smp)
+{
+    if (!smp || vg_sample_snapshots(smp) == 0) return;
+    const vg_sample_config *sc = vg_sample_config_get(smp);
+    size_t nb = sc->mx * sc->my;
+    double *n = malloc(nb * sizeof *n), *rb = malloc(sc->my * sizeof *rb);
+    vg_fields f = {n, NULL, NULL, NULL, NULL, NULL};
+    if (n && rb && sc->my >= 2 && vg_sample_fields(smp, &f) == VG_OK &&
+        vg_order_rho_bar(n, sc->mx, sc->my, 0.75, 1.0, rb, NULL) == VG_OK) {
+        vg_json_num(j, "f1", fabs(vg_order_fq(rb, sc->my, 1)));
+    }
+    free(n);
+    free(rb);
 }

@@ -106,8 +106,28 @@ static vg_status validate(const vg_dsmc_config *c)
         return VG_FAIL(VG_EINVAL, "dt_frac = %g, need 0 < dt_frac <= 100", c->dt_frac);
     if (!(c->t_init >= 0.0 && isfinite(c->t_init)))
         return VG_FAIL(VG_EINVAL, "t_init = %g, need t_init >= 0 (0 = automatic)", c->t_init);
-    if (c->init != VG_DSMC_INIT_UNIFORM && c->init != VG_DSMC_INIT_REFSTATE)
-        return VG_FAIL(VG_EINVAL, "init = %d, need uniform (0) or refstate (1)", (int)c->init);
+    if (c->init != VG_DSMC_INIT_UNIFORM && c->init != VG_DSMC_INIT_REFSTATE &&
+        c->init != VG_DSMC_INIT_FIELDS)
+        return VG_FAIL(VG_EINVAL, "init = %d, need uniform (0), refstate (1) or fields (2)",
+                       (int)c->init);
+    if (c->init == VG_DSMC_INIT_FIELDS) {
+        if (!c->init_n || !c->init_T || c->init_mx < 1 || c->init_my < 1 ||
+            c->init_mx > 1000000 / c->init_my)
+            return VG_FAIL(VG_EINVAL, "the field start needs init_n, init_T and a grid of 1 to "
+                                      "1e6 bins");
+        double sum = 0.0;
+        for (size_t b = 0; b < c->init_mx * c->init_my; ++b) {
+            double nb = c->init_n[b], tb = c->init_T[b];
+            if (!(nb >= 0.0 && isfinite(nb)))
+                return VG_FAIL(VG_EINVAL, "initial field: n = %g in bin %zu", nb, b);
+            if (nb > 0.0 && !finite_pos(tb))
+                return VG_FAIL(VG_EINVAL, "initial field: T = %g in bin %zu (n > 0)", tb, b);
+            sum += nb;
+        }
+        if (!(sum > 0.0)) return VG_FAIL(VG_EINVAL, "initial field: every bin is empty");
+        if (c->t_init > 0.0)
+            return VG_FAIL(VG_EINVAL, "the field start sets the temperatures itself: no t_init");
+    }
     if (c->init == VG_DSMC_INIT_REFSTATE &&
         (c->wall.kind == VG_WALL_PERIODIC || !(c->alpha < 1.0) || c->t_init > 0.0))
         return VG_FAIL(VG_EINVAL, "the reference-state start needs a sawtooth or thermal wall, "
@@ -366,6 +386,23 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     double *X = s->x, *Y = s->y, *VX = s->vx, *VY = s->vy, *X2 = s->x2, *Y2 = s->y2;
     double *VX2 = s->vx2, *VY2 = s->vy2;
     uint32_t *CELL = s->cell[0];
+    /* field start: the cumulative bin weights (searched per particle) */
+    const size_t fmx = cfg->init_mx, fmy = cfg->init_my;
+    double *cdf = NULL;
+    if (cfg->init == VG_DSMC_INIT_FIELDS) {
+        cdf = malloc(fmx * fmy * sizeof *cdf);
+        if (!cdf) {
+            vg_dsmc_free(s);
+            return VG_FAIL(VG_ENOMEM, "initial field of %zu bins", fmx * fmy);
+        }
+        double acc = 0.0;
+        for (size_t b = 0; b < fmx * fmy; ++b)
+            cdf[b] = acc += cfg->init_n[b];
+        for (size_t b = 0; b < fmx * fmy; ++b)
+            cdf[b] /= acc;
+        cdf[fmx * fmy - 1] = 1.0;
+    }
+    const double *fT = cfg->init_T;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(s->n_threads)
 #endif
@@ -376,6 +413,21 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
             double xi = xs * px / lx, ch = cosh(xs - xi);
             px = lx * vg_ref_x_over_lx(xs, xi);
             sdi = sqrt(tmin) * ch;
+        } else if (cdf) {
+            /* bin by the first uniform, position inside it by the second and a third */
+            double w = px / lx;
+            size_t lo = 0, hi = fmx * fmy - 1;
+            while (lo < hi) {
+                size_t mid = (lo + hi) / 2;
+                if (cdf[mid] > w)
+                    hi = mid;
+                else
+                    lo = mid + 1;
+            }
+            size_t bx = lo % fmx, by = lo / fmx;
+            px = lx * ((double)bx + py / ly) / (double)fmx;
+            py = ly * ((double)by + vg_rng_uniform_i(&r)) / (double)fmy;
+            sdi = sqrt(fT[lo]);
         }
         X[i] = px < lx ? px : 0.0;
         Y[i] = py < ly ? py : 0.0;
@@ -397,7 +449,16 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         CELL[i] = vg_dsmc_cell_of_(s, X[i], Y[i]);
     }
     vg_dsmc_sort_serial_(s);
-    const double g0 = 5.0 * (ref ? sqrt(tmin) * cosh(xs) : sqrt(info.t_init)); /* hottest */
+    double g0 = 5.0 * (ref ? sqrt(tmin) * cosh(xs) : sqrt(info.t_init)); /* hottest */
+    if (cdf) {
+        double tmax = 0.0;
+        for (size_t b = 0; b < fmx * fmy; ++b)
+            if (cfg->init_n[b] > 0.0 && fT[b] > tmax) tmax = fT[b];
+        g0 = 5.0 * sqrt(tmax);
+        free(cdf);
+    }
+    /* the simulation keeps no pointer to the caller's field */
+    s->cfg.init_n = s->cfg.init_T = NULL;
     for (size_t c = 0; c < nc; ++c)
         s->gmax[c] = g0;
 
