@@ -89,7 +89,7 @@ typedef struct vg_hydro_obs {
     int n_unstable;         /**< Unstable eigenvalues (-1: unknown); set by the continuation. */
     int newton_iterations;  /**< Of the last solve. */
     double residual;        /**< Max-norm of the residual after the last solve. */
-    double cells_per_width; /**< Nodes across the densest region's half-width in each
+    double nodes_per_half_width; /**< Nodes across the densest region's half-width in each
                                  direction (smaller of the two); resolution measure. */
 } vg_hydro_obs;
 

@@ -251,7 +251,7 @@ static void write_row(FILE *fp, int branch, vg_hydro_kind kind, const vg_hydro_o
     fputc(',', fp);
     num(fp, o->min_T);
     fputc(',', fp);
-    num(fp, o->cells_per_width);
+    num(fp, o->nodes_per_half_width);
     fputc('\n', fp);
 }
 
@@ -433,7 +433,7 @@ static void json_obs(vg_json *j, const char *key, const vg_hydro_obs *o)
     vg_json_num(j, "min_T", o->min_T);
     vg_json_num(j, "p", o->p);
     vg_json_num(j, "L", o->L);
-    vg_json_num(j, "nodes_per_half_width", o->cells_per_width);
+    vg_json_num(j, "nodes_per_half_width", o->nodes_per_half_width);
     vg_json_int(j, "newton_iterations", o->newton_iterations);
     vg_json_num(j, "residual", o->residual);
     if (o->n_unstable >= 0) vg_json_int(j, "n_unstable", o->n_unstable);

@@ -735,7 +735,7 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
     o->max_n_over_nbar = 1.0 / (cmin * cmin * mean);
     o->min_T = h->tscale * cmin * cmin;
     double wx = half_width_nodes(h, bmin, 0), wy = half_width_nodes(h, bmin, 1);
-    o->cells_per_width = wx < wy ? wx : wy;
+    o->nodes_per_half_width = wx < wy ? wx : wy;
     /* |f1| on the engines' default bins (about lambda_bar/2). */
     double lx = vg_hydro_lx(h);
     size_t mx = (size_t)lround(2.0 * lx), my = (size_t)lround(2.0 * lx * h->delta);
