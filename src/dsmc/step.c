@@ -182,7 +182,21 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
 {
     if (nc < 2) return;
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
-    double gm = s->gmax[c];
+    /* g_max from the cell's own particles: every relative velocity lies in the box of the
+     * component ranges, so |v_i - v_j| <= sqrt((max vx - min vx)^2 + (max vy - min vy)^2).
+     * An exact bound at every step (one branch-free pass), so it follows the state: a cold
+     * dense cluster gets a small one, where a running maximum keeps the largest speed the cell
+     * ever saw and has most candidates rejected. */
+    double xlo = vx[0], xhi = vx[0], ylo = vy[0], yhi = vy[0];
+    for (uint32_t k = 1; k < nc; ++k) {
+        xlo = vx[k] < xlo ? vx[k] : xlo;
+        xhi = vx[k] > xhi ? vx[k] : xhi;
+        ylo = vy[k] < ylo ? vy[k] : ylo;
+        yhi = vy[k] > yhi ? vy[k] : yhi;
+    }
+    double gm = sqrt((xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo));
+    if (!(gm > 0.0)) gm = 1e-300; /* all velocities equal: no pair can collide */
+    s->gmax[c] = gm;
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
@@ -224,7 +238,6 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
             coll += (uint64_t)try_pair(vx, vy, i, j, wu, &gm2, h, &diss, &rb);
         }
     }
-    if (gm2 > gm * gm) s->gmax[c] = sqrt(gm2);
     acc->diss += s->diss_k * diss;
     acc->coll += coll;
     acc->cand += ncand;
