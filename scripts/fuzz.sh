@@ -31,7 +31,7 @@ random123=$(dirname "$(dirname "$(find /usr/include /usr/local/include -name phi
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 cflags="-std=c17 -D_POSIX_C_SOURCE=200809L -O1 -g -ffp-contract=off $san
   -Iinclude -I$build/include -Isrc -Isrc/cli -I$random123 $(pkg-config --cflags inih gsl zlib lapacke)"
-libs="$(pkg-config --libs inih gsl zlib lapacke) -lm"
+libs="$(pkg-config --libs inih gsl zlib lapacke) -lumfpack -lm"
 
 # Only the modules the harnesses reach, instrumented for coverage.
 sources=(src/core/error.c src/core/log.c src/core/version.c src/io/afile.c src/io/checkpoint.c
