@@ -35,6 +35,7 @@ if [[ $up == 1 ]]; then
         --ppc 10 --time $T --transient $T0 --seed "$seed" -q --force -o "$dir" 2>"$dir.log" ||
         { cat "$dir.log" >&2; exit 1; }
       rm -f "$dir/timeseries.csv"
+      gzip -9f "$dir/fields.csv"
     fi
     echo "$chain up seed $seed Delta $d: $(grep -o '"f1": [0-9.e-]*' "$dir/run.json" | head -1)" >&2
   done
@@ -46,13 +47,17 @@ if [[ ! -f $base/hydro/run.json ]]; then
     --stretch-y 2 --max-density 400 -q --force -o "$base/hydro"
 fi
 prev=$base/hydro/fields.csv
+# finished cases keep their fields gzipped; the next case reads them back through a copy
+unz() { if [[ -f $1.gz ]]; then zcat "$1.gz" >"$base/.init.csv"; echo "$base/.init.csv"; else echo "$1"; fi; }
 for d in "${deltas[@]}"; do
   dir=$base/d$d
   if [[ ! -f $dir/run.json ]]; then
+    init=$(unz "$prev")
     OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} "$vg" dsmc --alpha "$alpha" --xi "$xi" --delta "$d" \
-      --ppc 10 --init-fields "$prev" --time $T --transient $T0 --seed "$seed" -q --force \
+      --ppc 10 --init-fields "$init" --time $T --transient $T0 --seed "$seed" -q --force \
       -o "$dir" 2>"$dir.log" || { cat "$dir.log" >&2; exit 1; }
-    rm -f "$dir/timeseries.csv"
+    rm -f "$dir/timeseries.csv" "$base/.init.csv"
+    gzip -9f "$dir/fields.csv"
   fi
   f1=$(grep -o '"f1": [0-9.e-]*' "$dir/run.json" | head -1 | awk '{print $2}')
   echo "$chain seed $seed Delta $d: |f1| = $f1" >&2
