@@ -233,25 +233,20 @@ static void num(FILE *fp, double v)
 
 static void write_row(FILE *fp, int branch, vg_hydro_kind kind, const vg_hydro_obs *o)
 {
-    num(fp, o->delta);
-    fputc(',', fp);
-    num(fp, o->f1);
-    fputc(',', fp);
-    num(fp, o->max_n_over_nbar);
-    fputc(',', fp);
-    num(fp, o->p);
-    fprintf(fp, ",%d,", branch);
+    const double head[4] = {o->delta, o->f1, o->max_n_over_nbar, o->p};
+    const double tail[4] = {o->sigma_c, o->L, o->min_T, o->nodes_per_half_width};
+    for (int k = 0; k < 4; ++k) {
+        num(fp, head[k]);
+        fputc(',', fp);
+    }
+    fprintf(fp, "%d,", branch);
     if (o->n_unstable >= 0) fprintf(fp, "%d", o->n_unstable == 0);
     fprintf(fp, ",%s,", kind_names[kind]);
     if (o->n_unstable >= 0) fprintf(fp, "%d", o->n_unstable);
-    fputc(',', fp);
-    num(fp, o->sigma_c);
-    fputc(',', fp);
-    num(fp, o->L);
-    fputc(',', fp);
-    num(fp, o->min_T);
-    fputc(',', fp);
-    num(fp, o->nodes_per_half_width);
+    for (int k = 0; k < 4; ++k) {
+        fputc(',', fp);
+        num(fp, tail[k]);
+    }
     fputc('\n', fp);
 }
 
