@@ -35,8 +35,9 @@ for r in sorted(rows, key=lambda r: (r[0], r[1], r[2], -r[3])):
     w.writerow(r)
 # long runs (long.sh): 6000 lambda_bar/v_b, the last 1000 averaged
 for d in sorted(glob.glob(os.path.join(root, "long", "*", "run.json"))):
-    m = re.search(r"long/(a0\d+)_(down|up)_d([0-9.]+)/run.json", d)
+    m = re.search(r"long/(a0\d+)_(down|up)_d([0-9.]+)(_s(\d+))?/run.json", d)
     res = json.load(open(d))["results"]
-    w.writerow([m.group(1), "11-" + m.group(2), 6000, float(m.group(3)),
+    seed = m.group(5) or "11"
+    w.writerow([m.group(1), seed + "-" + m.group(2), 6000, float(m.group(3)),
                 f'{res.get("f1", float("nan")):.4f}', f'{res.get("max_n_over_nbar", float("nan")):.4g}',
                 "", "", "", ""])
