@@ -184,6 +184,26 @@ static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
+    /* The uniform state itself is dense at the far wall for large xi* ((2 xi* + sinh 2 xi*) /
+     * (4 xi*): 551 at xi* = 5); the limit must lie above it. By default 10 times it, at least
+     * 200. */
+    vg_hydro_obs o;
+    if (vg_hydro_observe(*h, &o) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        vg_hydro_free(*h);
+        *h = NULL;
+        return VG_EXIT_RUNTIME;
+    }
+    if (!cli_find(opts, n_opts, "max-density")->seen) {
+        c->max_density = fmax(200.0, 10.0 * o.max_n_over_nbar);
+    } else if (!(c->max_density > o.max_n_over_nbar)) {
+        cli_error("--max-density %g is below the uniform state's own max n/n_bar = %g at "
+                  "xi_x* = %g",
+                  c->max_density, o.max_n_over_nbar, c->xi);
+        vg_hydro_free(*h);
+        *h = NULL;
+        return VG_EXIT_USAGE;
+    }
     return VG_EXIT_OK;
 }
 
