@@ -104,7 +104,8 @@ typedef struct hy_common {
          CLI_DOUBLE,                                                                                \
          &(c).max_density,                                                                          \
          "N",                                                                                       \
-         "follow the nonuniform branch up to max n/n_bar = N (default 200)",                        \
+         "follow the nonuniform branch up to max n/n_bar = N (default 10x the uniform state's, "    \
+         ">= 200)",                                                                                 \
          CLI_LO_OPEN,                                                                               \
          1.0,                                                                                       \
          0.0,                                                                                       \
