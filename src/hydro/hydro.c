@@ -659,11 +659,7 @@ vg_status vg_hydro_bins(const vg_hydro *h, size_t mx, size_t my, double *nb, dou
     const size_t n = h->n;
     double *lnn = malloc(n * sizeof *lnn);
     if (!lnn) return VG_FAIL(VG_ENOMEM, "bins");
-    double mean = 0.0;
-    for (size_t b = 0; b < n; ++b) {
-        double c = cbrt(h->u[b]);
-        mean += h->W[b] / (c * c);
-    }
+    const double mean = vg_hydro_mean_inv_theta(h);
     for (size_t b = 0; b < n; ++b)
         lnn[b] = -(2.0 / 3.0) * log(h->u[b]) - log(mean); /* ln(n / n_bar) */
     static const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
@@ -720,11 +716,10 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
     memset(o, 0, sizeof *o);
     o->delta = h->delta;
     o->L = h->L;
-    double mean = 0.0, umin = HUGE_VAL;
+    const double mean = vg_hydro_mean_inv_theta(h);
+    double umin = HUGE_VAL;
     size_t bmin = 0;
     for (size_t b = 0; b < n; ++b) {
-        double c = cbrt(h->u[b]);
-        mean += h->W[b] / (c * c);
         if (h->u[b] < umin) {
             umin = h->u[b];
             bmin = b;
