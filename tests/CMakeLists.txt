@@ -72,6 +72,11 @@ vg_add_test(test_sweep_rates LABELS regression TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
 
+# Seeded runs of both engines and of two sweeps give the recorded bytes (test_identity.sh).
+add_test(NAME test_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_identity.sh
+  $<TARGET_FILE:vibrogas-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/identity.sha256)
+set_tests_properties(test_identity PROPERTIES LABELS "regression;cli" TIMEOUT 120)
+
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
 foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation)
