@@ -349,9 +349,6 @@ int main(void)
                                   VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
                     VG_EXIT_OK, "fresh run starts");
         vg_test(rd == NULL && vg_io_exists("rc"), "fresh: no reader, directory made");
-        vg_test(!cli_run_due(&run, 0.49) && cli_run_due(&run, 0.5) && !cli_run_due(&run, 0.7) &&
-                    cli_run_due(&run, 1.2) && !cli_run_due(&run, 1.4),
-                "checkpoints due at multiples of --checkpoint-every");
         vg_test_int(cli_run_save(&run, outd, VG_CKPT_TAG('T', 'E', 'S', 'T'), "dsmc", ropts, nr,
                                  NULL, NULL),
                     VG_EXIT_OK, "checkpoint written");
@@ -413,55 +410,13 @@ int main(void)
         vg_test(vg_series_new(&ser) == VG_OK && vg_series_new(&ser2) == VG_OK &&
                     vg_sample_new(&sc, &smp) == VG_OK && vg_sample_new(&sc, &smp2) == VG_OK,
                 "series and samplers made");
-        /* Cumulative wall energy 6, 9, 18 and dissipation 4, 9, 16 at t = 2, 2, 5: the rows
-         * hold the averages since the row before, 4 and 4 (since t = 0 they would be 3.6 and 3.2;
-         * exact in binary), and there is none for a repeated t. */
-        double pt = 0.0, pw = 0.0, pd = 0.0;
-        cli_series_row(ser, 2.0, 10.0, 6.0, 4.0, 7, &pt, &pw, &pd);
-        cli_series_row(ser, 2.0, 11.0, 9.0, 9.0, 8, &pt, &pw, &pd);
-        cli_series_row(ser, 5.0, 12.0, 18.0, 16.0, 9, &pt, &pw, &pd);
-        const vg_series_row *r0 = vg_series_at(ser, 0), *r1 = vg_series_at(ser, 1);
-        vg_test(vg_series_length(ser) == 2 && r0->wall_power == 3.0 && r0->dissipation == 2.0 &&
-                    r0->kinetic_energy == 10.0 && r0->collisions == 7 && r1->t == 5.0 &&
-                    r1->wall_power == 4.0 && r1->dissipation == 4.0 && r1->collisions == 9 &&
-                    pt == 5.0 && pw == 18.0 && pd == 16.0,
-                "series rows: interval averages of the cumulative sums, none at a repeated time");
-        /* Loop records through a checkpoint: sampler sums, rows and doubles come back exactly. */
+        /* The run driver's series rows and loop records are tested in test_run. */
+        const vg_series_row r0 = {2.0, 10.0, 3.0, 2.0, 7}, r1 = {5.0, 12.0, 4.0, 4.0, 9};
+        vg_test(vg_series_append(ser, &r0) == VG_OK && vg_series_append(ser, &r1) == VG_OK,
+                "series rows");
         const double x[3] = {0.25, 1.5, 1.75}, y[3] = {0.5, 0.5, 0.25};
         const double vx[3] = {1.0, -2.0, 0.5}, vy[3] = {0.0, 3.0, -1.0};
         vg_sample_add(smp, 3, x, y, vx, vy);
-        const double loop[3] = {1.0 / 3.0, -0.0, 1e300};
-        double back[3] = {0, 0, 0};
-        const uint32_t kind = VG_CKPT_TAG('T', 'E', 'S', 'T');
-        vg_ckpt_writer *w = NULL;
-        vg_test(vg_ckpt_writer_open("loop.vgck", kind, &w) == VG_OK &&
-                    cli_ckpt_add_run(w, smp, ser, loop, 3) == VG_OK &&
-                    vg_ckpt_writer_commit(w) == VG_OK,
-                "loop records written");
-        vg_ckpt_reader *rd = NULL;
-        vg_test(vg_ckpt_reader_open("loop.vgck", kind, &rd) == VG_OK &&
-                    cli_ckpt_get_run(rd, smp2, ser2, back, 3) == VG_EXIT_OK,
-                "loop records read back");
-        vg_ckpt_reader_free(rd);
-        double c1[2], c2[2];
-        vg_sample_counts(smp, c1);
-        vg_sample_counts(smp2, c2);
-        vg_test(!memcmp(loop, back, sizeof loop) && vg_sample_snapshots(smp2) == 1 &&
-                    c2[0] == c1[0] && c2[1] == c1[1] && c2[0] == 1.0 && c2[1] == 2.0 &&
-                    vg_series_length(ser2) == 2 && vg_series_at(ser2, 1)->wall_power == 4.0,
-                "resumed loop state equals the saved one (counts 1 and 2 per bin)");
-        /* Asking for more loop doubles than were saved: a one-line "cannot resume" error. */
-        double more[4];
-        vg_test(vg_ckpt_reader_open("loop.vgck", kind, &rd) == VG_OK, "reopened");
-        FILE *cap = NULL;
-        int saved = capture_begin(&cap);
-        int got = cli_ckpt_get_run(rd, smp2, ser2, more, 4);
-        capture_end(cap, saved);
-        vg_ckpt_reader_free(rd);
-        vg_test(got == VG_EXIT_RUNTIME &&
-                    !strncmp(errbuf, "vibrogas: error: cannot resume: ", 32) &&
-                    strchr(errbuf, '\n') == errbuf + strlen(errbuf) - 1,
-                "a short loop record refuses to resume, in one line: %s", errbuf);
         /* Results: fields.csv, timeseries.csv, then run.json through the callback. */
         vg_test(cli_prepare_outdir("res", 0) == VG_EXIT_OK, "results directory");
         vg_test_int(cli_write_results("res", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,

@@ -28,6 +28,8 @@
 #include "vibrogas/rng.h"
 #include "vibrogas/sample.h"
 #include "vibrogas/stability.h"
+#include "vibrogas/engine.h"
+#include "vibrogas/run.h"
 #include "vibrogas/sweep.h"
 #include "vibrogas/transport.h"
 #include "vibrogas/version.h"

@@ -155,9 +155,9 @@ extern char **cli_argv;
  *   resumed (reader != NULL): the options now hold the checkpoint's values (plus the
  *     command-line overrides named in may_change) and out_dir is the --resume DIR; load the
  *     engine, sampler, series and loop state from reader, then vg_ckpt_reader_free(reader).
- *   loop: after each step/interval, if cli_run_due(&run, t) or cli_interrupted():
- *     cli_run_save(&run, out_dir, kind, "dsmc", opts, n, add_records, ctx), and on a signal
- *     return VG_EXIT_SIGNAL (the checkpoint was written first).
+ *   run: the driver (run.h) with the hooks of cli_sim_hooks, which write checkpoints with
+ *     cli_run_save(&run, out_dir, kind, "dsmc", opts, n, add_records, ctx); on a signal the
+ *     command writes what was sampled and returns VG_EXIT_SIGNAL (the checkpoint first).
  * The checkpoint (DIR/checkpoint.vgck) holds the resolved options (record 'ARGV',
  * "--name=value" strings) so --resume needs no other input.
  */
@@ -167,7 +167,6 @@ typedef struct cli_run {
     double checkpoint_every; /* simulated time between checkpoints; 0 = only on signals */
     const char *resume;      /* run directory to continue; NULL for a fresh run */
     int force;               /* overwrite a previous run's results */
-    double next_checkpoint;  /* next checkpoint time (set by cli_run_start / cli_run_due) */
     int signals;             /* set once cli_signals_install() was called */
 } cli_run;
 
@@ -199,12 +198,6 @@ typedef struct cli_run {
 int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opts, int argc,
                   char **argv, const char **out_dir, uint32_t kind, const char *const *may_change,
                   vg_ckpt_reader **reader);
-
-/*
- * Non-zero when simulated time @p t has reached the next checkpoint time
- * (multiples of checkpoint_every); advances it. Always 0 when checkpoint_every = 0.
- */
-int cli_run_due(cli_run *run, double t);
 
 /*
  * Fault injection for the reliability tests (docs/reliability.md): with the
@@ -259,23 +252,33 @@ vg_wall_kind cli_wall_kind(int choice);
 const char *cli_velocity_unit(vg_wall_kind kind);
 
 /*
- * The state of a run command's loop kept beside the engine's records in a checkpoint:
- * sampler sums, series rows, and @p n doubles of loop variables. cli_ckpt_add_run adds them
- * (errors are sticky in the writer); cli_ckpt_get_run reads them back and returns VG_EXIT_OK,
- * or VG_EXIT_RUNTIME after the line "cannot resume: ...".
+ * The run driver (run.h) behind `vibrogas dsmc` and `vibrogas md`: checkpoints written to
+ * OUT/checkpoint.vgck with the options (cli_run_save), the stop request of SIGINT/SIGTERM, the
+ * fault injection of the reliability tests, and a progress line on a terminal.
  */
-vg_status cli_ckpt_add_run(vg_ckpt_writer *w, const vg_sample *smp, const vg_series *ser,
-                           const double *loop, size_t n);
-int cli_ckpt_get_run(vg_ckpt_reader *r, vg_sample *smp, vg_series *ser, double *loop, size_t n);
+#include "vibrogas/engine.h"
+#include "vibrogas/run.h"
 
-/*
- * Appends the timeseries.csv row for time @p t: kinetic energy @p ke, wall power and
- * dissipation averaged since the previous row (time *prev_t, cumulative wall energy *prev_w
- * and dissipation *prev_d, updated here) from the cumulative @p wall_energy and
- * @p dissipated, and the cumulative @p collisions. Nothing if t is not after *prev_t.
- */
-void cli_series_row(vg_series *ser, double t, double ke, double wall_energy, double dissipated,
-                    uint64_t collisions, double *prev_t, double *prev_w, double *prev_d);
+typedef struct cli_sim {
+    const char *command; /* "dsmc", "md" */
+    cli_run *run;
+    const char *out;
+    cli_opt *opts;
+    size_t n_opts;
+    int show;                  /* progress line on stderr */
+    double t0_wall, last_show; /* set by cli_sim_hooks */
+    int reported;              /* an error was printed already */
+} cli_sim;
+
+/* A fresh engine of @p type from @p cfg, or the one of the checkpoint @p ck; VG_EXIT_OK or an
+ * exit status after a one-line error ("cannot resume: ..." for a checkpoint). */
+int cli_sim_engine(const vg_engine_type *type, const void *cfg, vg_ckpt_reader *ck, int threads,
+                   vg_engine **out);
+/* The hooks of @p s into @p h. */
+vg_status cli_sim_hooks(cli_sim *s, vg_run_hooks *h);
+/* vg_run_execute, then the end of the progress line: VG_EXIT_OK (also when stopped by a
+ * signal: vg_run_summary_get().stopped says so), or VG_EXIT_RUNTIME after a one-line error. */
+int cli_sim_execute(cli_sim *s, vg_run *r);
 
 /*
  * A density and temperature field read from a fields.csv (x,y,n,T,... in the engines' layout:

@@ -8,8 +8,10 @@
 
 #include "cli.h"
 #include "vibrogas/dsmc.h"
+#include "vibrogas/engine.h"
 #include "vibrogas/io.h"
 #include "vibrogas/restart.h"
+#include "vibrogas/run.h"
 #include "vibrogas/sample.h"
 #include "vibrogas/transport.h"
 
@@ -24,95 +26,6 @@ typedef struct run_totals {
     uint64_t collisions, candidates, hits, steps, snapshots;
     int interrupted;
 } run_totals;
-
-/* State of the main loop besides the engine, sampler and series (doubles only). */
-typedef struct dsmc_loop {
-    double ke0;                      /* kinetic energy at t = 0 */
-    double started;                  /* 1 once the averaging window after the transient began */
-    double avg_t0, w_at, m_at, d_at; /* window start: time, wall energy/momentum, dissipation */
-    double prev_t, prev_w, prev_d;   /* previous series row: time, wall energy, dissipation */
-} dsmc_loop;
-
-enum { N_LOOP = sizeof(dsmc_loop) / sizeof(double) };
-_Static_assert(sizeof(dsmc_loop) == N_LOOP * sizeof(double), "dsmc_loop holds only doubles");
-
-typedef struct dsmc_ckpt {
-    const vg_dsmc *sim;
-    const vg_sample *smp;
-    const vg_series *ser;
-    const dsmc_loop *lp;
-} dsmc_ckpt;
-
-/* Everything a resumed run needs: engine, sampler sums, series rows, loop state. */
-static vg_status dsmc_fill(vg_ckpt_writer *w, void *ctx)
-{
-    const dsmc_ckpt *c = ctx;
-    double v[N_LOOP];
-    memcpy(v, c->lp, sizeof v);
-    vg_dsmc_save_to(c->sim, w); /* errors are sticky in the writer */
-    return cli_ckpt_add_run(w, c->smp, c->ser, v, N_LOOP);
-}
-
-/* Appends the timeseries.csv row for time t (averages since the previous row). */
-static void series_row(const vg_dsmc *sim, vg_series *ser, dsmc_loop *lp, double t)
-{
-    cli_series_row(ser, t, vg_dsmc_kinetic_energy(sim), vg_dsmc_wall_ledger(sim).energy,
-                   vg_dsmc_dissipated(sim), vg_dsmc_collisions(sim), &lp->prev_t, &lp->prev_w,
-                   &lp->prev_d);
-}
-
-/* Steps between the cheap runtime invariant checks (vg_dsmc_check, O(N)). */
-#define CHECK_EVERY 256
-
-/* Steps advanced in one call at most (a signal waits that long). */
-#define ADVANCE_MAX 16
-
-/* The first multiple of @p m at or after @p k (m >= 1). */
-static uint64_t next_multiple(uint64_t k, uint64_t m)
-{
-    return (k + m - 1) / m * m;
-}
-
-/*
- * The first step k' >= k at which the step loop does anything besides stepping: the last
- * step, the first sample and every sample_every-th after it, series rows, invariant checks,
- * the first step whose time (steps x dt, as vg_dsmc_time) reaches the next checkpoint;
- * at most ADVANCE_MAX - 1 steps after k.
- */
-static uint64_t next_event(uint64_t k, uint64_t n_steps, uint64_t first_sample,
-                           uint64_t sample_every, uint64_t series_steps, const cli_run *run,
-                           double dt)
-{
-    uint64_t e = n_steps;
-    if (k + ADVANCE_MAX - 1 < e) e = k + ADVANCE_MAX - 1;
-    uint64_t ns = k <= first_sample ? first_sample
-                                    : first_sample + next_multiple(k - first_sample, sample_every);
-    if (ns < e) e = ns;
-    if (next_multiple(k, series_steps) < e) e = next_multiple(k, series_steps);
-    if (next_multiple(k, CHECK_EVERY) < e) e = next_multiple(k, CHECK_EVERY);
-    if (run->checkpoint_every > 0 && isfinite(run->next_checkpoint)) {
-        for (uint64_t j = k; j < e; ++j)
-            if ((double)j * dt >= run->next_checkpoint) {
-                e = j;
-                break;
-            }
-    }
-    return e;
-}
-
-static void progress(double t, double t_end, double t_start_wall, uint64_t coll, double ke,
-                     size_t n)
-{
-    double el = cli_wall_clock() - t_start_wall, frac = t_end > 0 ? t / t_end : 1.0;
-    double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
-    char bar[21];
-    int filled = (int)(20.0 * (frac < 1.0 ? frac : 1.0));
-    for (int i = 0; i < 20; ++i)
-        bar[i] = i < filled ? '#' : '.';
-    bar[20] = '\0';
-    fprintf(stderr, "\rdsmc [%s] %5.1f%%  t = %-9.4g %.3g coll/s  T = %-9.4g ETA %5.0f s ", bar,
-            100.0 * frac, t, el > 0 ? (double)coll / el : 0.0, ke / (double)n, eta);
-}
 
 static void write_units(vg_json *j, const char *vu)
 {
@@ -480,33 +393,31 @@ int cmd_dsmc(int argc, char **argv)
     if (!ck && (rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
                                    NULL, &ck)) != VG_EXIT_OK)
         return rc;
-    vg_dsmc *sim = NULL;
-    vg_status st = ck ? vg_dsmc_load_from(ck, (int)threads, &sim) : vg_dsmc_new(&cfg, &sim);
+    const int resumed = ck != NULL;
+    vg_engine *eng = NULL;
+    rc = cli_sim_engine(&vg_engine_dsmc, &cfg, ck, (int)threads, &eng);
     cli_field_free(&fld);
-    if (st != VG_OK) {
-        if (ck)
-            cli_error("cannot resume: %s", vg_errmsg());
-        else
-            cli_error("%s", vg_errmsg());
+    if (rc != VG_EXIT_OK) {
         vg_ckpt_reader_free(ck);
-        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+        return rc;
     }
+    const vg_dsmc *sim = vg_engine_sim(eng);
     vg_dsmc_info in = vg_dsmc_info_get(sim);
     if (opts[O_STEPS].seen) t_run = (double)steps * in.dt;
     const double q_steps = floor(t_run / in.dt + 0.5);
     if (!(q_steps <= 4294967295.0)) {
         cli_error("the run needs %.4g steps of dt = %g; at most 2^32 - 1 are possible", q_steps,
                   in.dt);
-        vg_dsmc_free(sim);
+        vg_ckpt_reader_free(ck);
+        vg_engine_free(eng);
         return VG_EXIT_USAGE;
     }
-    uint64_t n_steps = (uint64_t)q_steps;
-    if (n_steps < 1) n_steps = 1;
-    t_run = (double)n_steps * in.dt;
+    t_run = fmax(1.0, q_steps) * in.dt;
     if (transient < 0) transient = 0.25 * t_run;
     if (!(transient < t_run)) {
         cli_error("--transient %g must be shorter than the run (%g)", transient, t_run);
-        vg_dsmc_free(sim);
+        vg_ckpt_reader_free(ck);
+        vg_engine_free(eng);
         return VG_EXIT_USAGE;
     }
     if (!opts[O_GRID].seen) {
@@ -516,124 +427,38 @@ int cmd_dsmc(int argc, char **argv)
     if (!opts[O_SEVERY].seen) sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
     if (sample_every < 1) sample_every = 1;
     if (!opts[O_SERIES].seen) series_every = t_run / 200.0;
-    /* An interval longer than any run (2^32 steps) gives only the last row; the clamp also
-     * keeps the conversion defined for a huge --series-every. */
-    const double q_series = floor(series_every / in.dt + 0.5);
-    uint64_t series_steps = q_series < 1.0            ? 1
-                            : q_series > 4294967296.0 ? (uint64_t)1 << 32
-                                                      : (uint64_t)q_series;
-    series_every = (double)series_steps * in.dt;
 
-    vg_sample_config sc = {grid[0], grid[1], lx, ly, 1.0, 0.0}; /* point particles: no margin */
-    vg_sample *smp = NULL;
-    vg_series *ser = NULL;
-    if (vg_sample_new(&sc, &smp) != VG_OK || vg_series_new(&ser) != VG_OK) {
-        cli_error("%s", vg_errmsg());
-        vg_sample_free(smp);
-        vg_dsmc_free(sim);
-        return VG_EXIT_USAGE;
+    vg_run_config rcfg = vg_run_config_default();
+    rcfg.t_end = t_run;
+    rcfg.transient = transient;
+    rcfg.sample_every = (double)sample_every * in.dt;
+    rcfg.series_every = series_every;
+    rcfg.checkpoint_every = run.checkpoint_every;
+    rcfg.mx = grid[0];
+    rcfg.my = grid[1];
+    cli_sim cs = {"dsmc", &run, out, opts, n_opts, !quiet && isatty(2), 0, 0, 0};
+    vg_run *r = NULL;
+    vg_status st = cli_sim_hooks(&cs, &rcfg.hooks);
+    if (st == VG_OK) st = vg_run_new(eng, &rcfg, ck, &r);
+    vg_ckpt_reader_free(ck);
+    if (st != VG_OK) {
+        cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+        vg_engine_free(eng);
+        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
-    cli_signals_install();
-    const int show = !quiet && isatty(2);
-    const uint64_t first_sample = (uint64_t)ceil(transient / in.dt - 1e-9);
+    int status = cli_sim_execute(&cs, r);
+    const vg_run_schedule sch = vg_run_schedule_get(r);
+    series_every = sch.series_every;
+    const vg_run_summary sum = vg_run_summary_get(r);
+    const vg_sample *smp = vg_run_sample(r);
+    size_t n = vg_dsmc_n_particles(sim);
     run_totals rt;
     memset(&rt, 0, sizeof rt);
-    /* Loop state, all doubles so that a checkpoint can store it as one record. */
-    dsmc_loop lp;
-    memset(&lp, 0, sizeof lp);
-    lp.ke0 = vg_dsmc_kinetic_energy(sim);
-    lp.started = first_sample == 0;
-    if (ck) {
-        /* Resumed: sampler, series and loop state as they were at the checkpoint. */
-        double v[N_LOOP];
-        if (cli_ckpt_get_run(ck, smp, ser, v, N_LOOP) != VG_EXIT_OK) {
-            vg_ckpt_reader_free(ck);
-            vg_series_free(ser);
-            vg_sample_free(smp);
-            vg_dsmc_free(sim);
-            return VG_EXIT_RUNTIME;
-        }
-        memcpy(&lp, v, sizeof lp);
-        vg_ckpt_reader_free(ck);
-        ck = NULL;
-        run.next_checkpoint = INFINITY; /* next multiple of --checkpoint-every after now */
-        (void)cli_run_due(&run, vg_dsmc_time(sim));
-    } else {
-        vg_series_row row0 = {0.0, lp.ke0, 0.0, 0.0, 0};
-        vg_series_append(ser, &row0);
-    }
-    dsmc_ckpt ckc = {sim, smp, ser, &lp};
-    double t0_wall = cli_wall_clock(), last_show = -1;
-    size_t n = vg_dsmc_n_particles(sim);
-    int status = VG_EXIT_OK;
-    for (uint64_t k = vg_dsmc_steps(sim) + 1; k <= n_steps; ++k) {
-        /* Steps k .. k' in one call, k' the next step at which anything below can happen
-         * (sample, series row, check, checkpoint, end); a signal is seen at k'. */
-        const uint64_t kn =
-            next_event(k, n_steps, first_sample, sample_every, series_steps, &run, in.dt);
-        if (vg_dsmc_advance(sim, kn - k + 1) != VG_OK) {
-            cli_error("%s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-            break;
-        }
-        k = kn;
-        double t = vg_dsmc_time(sim);
-        if (!lp.started && k == first_sample) {
-            vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-            lp.avg_t0 = t;
-            lp.w_at = l.energy;
-            lp.m_at = l.momentum;
-            lp.d_at = vg_dsmc_dissipated(sim);
-            lp.started = 1;
-        }
-        if (k >= first_sample && (k - first_sample) % sample_every == 0) {
-            const double *x, *y, *vx, *vy;
-            vg_dsmc_particles(sim, &x, &y, &vx, &vy);
-            vg_sample_add(smp, n, x, y, vx, vy);
-        }
-        int interrupted = cli_interrupted() != 0;
-        const int regular = k % series_steps == 0 || k == n_steps;
-        if (regular) series_row(sim, ser, &lp, t);
-        /* Checkpoint: the state after step k, exactly as an uninterrupted run has it, after a
-         * passing invariant check (a failing one stops the run and keeps the last good file). */
-        const int due = cli_run_due(&run, t);
-        if (due || interrupted || k % CHECK_EVERY == 0) {
-            if (cli_fault_due(t)) vg_dsmc_inject_fault(sim, 0);
-            if (vg_dsmc_check(sim) != VG_OK) {
-                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t,
-                          vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-                break;
-            }
-        }
-        if ((due || interrupted) && cli_run_save(&run, out, VG_CKPT_KIND_DSMC, "dsmc", opts, n_opts,
-                                                 dsmc_fill, &ckc) != VG_EXIT_OK) {
-            status = VG_EXIT_RUNTIME;
-            break;
-        }
-        if (interrupted && !regular) series_row(sim, ser, &lp, t);
-        if (show) {
-            double now = cli_wall_clock();
-            if (now - last_show >= 1.0 || k == n_steps) {
-                last_show = now;
-                progress(t, t_run, t0_wall, vg_dsmc_collisions(sim), vg_dsmc_kinetic_energy(sim),
-                         n);
-            }
-        }
-        if (interrupted) {
-            rt.interrupted = 1;
-            break;
-        }
-    }
-    if (show) fputc('\n', stderr);
-    if (status == VG_EXIT_OK && vg_dsmc_check(sim) != VG_OK) {
-        cli_error("invariant check failed: %s", vg_errmsg());
-        status = VG_EXIT_RUNTIME;
-    }
     vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-    rt.ke0 = lp.ke0;
-    rt.avg_t0 = lp.avg_t0;
-    rt.ke1 = vg_dsmc_kinetic_energy(sim);
+    rt.interrupted = sum.stopped;
+    rt.ke0 = sum.ke_initial;
+    rt.avg_t0 = sum.window_start;
+    rt.ke1 = sum.ke_final;
     rt.wall_energy = l.energy;
     rt.wall_momentum = l.momentum;
     rt.hits = l.hits;
@@ -641,14 +466,11 @@ int cmd_dsmc(int argc, char **argv)
     rt.collisions = vg_dsmc_collisions(sim);
     rt.candidates = vg_dsmc_candidates(sim);
     rt.steps = vg_dsmc_steps(sim);
-    rt.t_end = vg_dsmc_time(sim);
-    rt.snapshots = vg_sample_snapshots(smp);
-    if (rt.t_end > rt.avg_t0) {
-        rt.avg_wall_power = (l.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
-        rt.avg_dissipation = (rt.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar =
-            (l.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / ly / ((double)n / (lx * ly));
-    }
+    rt.t_end = sum.t;
+    rt.snapshots = sum.snapshots;
+    rt.avg_wall_power = sum.mean_wall_power;
+    rt.avg_dissipation = sum.mean_dissipation;
+    rt.wall_pxx_over_nbar = sum.mean_wall_force / ly / ((double)n / (lx * ly));
     accuracy(smp, &in, &rt);
     if (rt.max_cell_over_lambda > 0.5)
         cli_warn("cells reached %.3g local mean free paths (accurate range <= 0.5); rerun with a "
@@ -662,11 +484,10 @@ int cmd_dsmc(int argc, char **argv)
         dsmc_report rp = {sim,          &cfg,    &rt,     t_run,        transient,
                           series_every, grid[0], grid[1], sample_every, dimless ? xi : 0.0,
                           delta,        sonine,  smp};
-        status = cli_write_results(out, smp, 1.0, ser, write_run_json, &rp);
+        status = cli_write_results(out, smp, 1.0, vg_run_series(r), write_run_json, &rp);
     }
-    vg_series_free(ser);
-    vg_sample_free(smp);
-    vg_dsmc_free(sim);
+    vg_run_free(r);
+    vg_engine_free(eng);
     if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
     return status;
 }

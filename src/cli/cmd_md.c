@@ -12,34 +12,8 @@
 #include "vibrogas/io.h"
 #include "vibrogas/refstate.h"
 #include "vibrogas/restart.h"
+#include "vibrogas/run.h"
 #include "vibrogas/sample.h"
-
-/* Loop state, all doubles so that a checkpoint stores it as one record. */
-typedef struct md_loop {
-    double ke0, avg_t0, w_at, d_at, m_at, started;
-    double k_sample, k_series, k_dump, frames;
-    double prev_w, prev_d, prev_t;
-} md_loop;
-enum { N_LOOP = sizeof(md_loop) / sizeof(double) };
-_Static_assert(sizeof(md_loop) == N_LOOP * sizeof(double), "md_loop holds only doubles");
-
-typedef struct md_ckpt {
-    const vg_edmd *sim;
-    const vg_sample *smp;
-    const vg_series *ser;
-    const md_loop *lp;
-} md_ckpt;
-
-/* Everything a resumed run needs: engine, sampler sums, series rows, loop state. */
-static vg_status md_fill(vg_ckpt_writer *w, void *ctx)
-{
-    const md_ckpt *c = ctx;
-    double v[N_LOOP];
-    memcpy(v, c->lp, sizeof v);
-    vg_status rc = vg_edmd_save_to(c->sim, w);
-    if (rc) return rc;
-    return cli_ckpt_add_run(w, c->smp, c->ser, v, N_LOOP);
-}
 
 typedef struct md_totals {
     double ke0, ke1, t_end, avg_t0, avg_wall_power, avg_dissipation, wall_pxx_over_nbar;
@@ -111,9 +85,9 @@ static void dump_frame(FILE *fp, const vg_edmd *sim, const double *x, const doub
 }
 
 /* DIR/snapshot_NNNNNN.xyz (frame k), atomically; OVITO reads the numbered sequence. */
-static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x, double *y,
-                     double *vx, double *vy)
+static int dump_file(const char *dir, uint64_t k, vg_engine *e)
 {
+    const vg_edmd *sim = vg_engine_sim(e);
     char name[64], path[4096];
     snprintf(name, sizeof name, "snapshot_%06llu.xyz", (unsigned long long)k);
     vg_afile *af = NULL;
@@ -121,13 +95,22 @@ static int dump_file(const char *dir, uint64_t k, const vg_edmd *sim, double *x,
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
-    vg_edmd_state(sim, x, y, vx, vy);
-    dump_frame(vg_afile_stream(af), sim, x, y, vx, vy);
+    vg_engine_view v = vg_engine_view_get(e);
+    dump_frame(vg_afile_stream(af), sim, v.x, v.y, v.vx, v.vy);
     if (vg_afile_commit(af) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
     return VG_EXIT_OK;
+}
+
+/* The frame hook of the run driver: DIR/snapshot_NNNNNN.xyz. */
+static vg_status frame_hook(void *ctx, vg_run *r, uint64_t k)
+{
+    cli_sim *s = ctx;
+    if (dump_file(s->out, k, vg_run_engine(r)) == VG_EXIT_OK) return VG_OK;
+    s->reported = 1;
+    return VG_FAIL(VG_EIO, "frame %llu not written", (unsigned long long)k);
 }
 
 /* What run.json reports besides the engine's own state. */
@@ -346,19 +329,21 @@ int cmd_md(int argc, char **argv)
     if (!ck && (rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
                                    NULL, &ck)) != VG_EXIT_OK)
         return rc;
-    vg_edmd *sim = NULL;
-    vg_status st = ck ? vg_edmd_load_from(ck, &sim) : vg_edmd_new(&cfg, &sim);
-    if (st != VG_OK) {
-        cli_error("%s%s", ck ? "cannot resume: " : "", vg_errmsg());
+    const int resumed = ck != NULL;
+    vg_engine *eng = NULL;
+    if ((rc = cli_sim_engine(&vg_engine_md, &cfg, ck, 0, &eng)) != VG_EXIT_OK) {
         vg_ckpt_reader_free(ck);
-        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+        return rc;
     }
+    const vg_edmd *sim = vg_engine_sim(eng);
     const vg_edmd_config *rc_cfg = vg_edmd_config_get(sim);
     size_t n = vg_edmd_n_particles(sim);
     md_setup su;
     memset(&su, 0, sizeof su);
     su.nbar = (double)n / (rc_cfg->lx * rc_cfg->ly);
-    su.lambda_bar = 1.0 / (2.0 * sqrt(2.0) * su.nbar); /* Eq. (3.4), sigma = 1 */
+    /* Eq. (3.4), sigma = 1: vg_engine_units().lambda_bar, evaluated as fields.csv always had it
+     * (the two orders of the same product differ in the last bit). */
+    su.lambda_bar = 1.0 / (2.0 * sqrt(2.0) * su.nbar);
     if (rc_cfg->wall.kind != VG_WALL_PERIODIC && alpha < 1.0) {
         vg_phys_params pp;
         memset(&pp, 0, sizeof pp);
@@ -384,7 +369,7 @@ int cmd_md(int argc, char **argv)
     if (!(su.transient < t_run)) {
         cli_error("--transient %g must be shorter than the run (%g)", su.transient, t_run);
         vg_ckpt_reader_free(ck);
-        vg_edmd_free(sim);
+        vg_engine_free(eng);
         return VG_EXIT_USAGE;
     }
     su.mx = opts[O_GRID].seen ? grid[0]
@@ -395,152 +380,55 @@ int cmd_md(int argc, char **argv)
     su.series_every = series_every > 0 ? series_every : t_run / 200.0;
     su.dump_every = dump_every;
 
-    /* Disk centres stay sigma/2 (= 0.5) from every wall: densities per reachable bin area. */
-    vg_sample_config sc = {su.mx,      su.my, rc_cfg->lx,
-                           rc_cfg->ly, 1.0,   rc_cfg->wall.kind == VG_WALL_PERIODIC ? 0.0 : 0.5};
-    vg_sample *smp = NULL;
-    vg_series *ser = NULL;
-    double *buf = malloc(4 * n * sizeof *buf);
-    vg_status src = buf ? vg_sample_new(&sc, &smp) : VG_ENOMEM;
-    if (src != VG_OK || vg_series_new(&ser) != VG_OK) {
+    vg_run_config rcfg = vg_run_config_default();
+    rcfg.t_end = t_run;
+    rcfg.transient = su.transient;
+    rcfg.sample_every = su.sample_every;
+    rcfg.series_every = su.series_every;
+    rcfg.frame_every = dump_every;
+    rcfg.checkpoint_every = run.checkpoint_every;
+    rcfg.mx = su.mx;
+    rcfg.my = su.my;
+    cli_sim cs = {"md", &run, out, opts, n_opts, !quiet && isatty(2), 0, 0, 0};
+    cli_sim_hooks(&cs, &rcfg.hooks);
+    rcfg.hooks.frame = frame_hook;
+    vg_run *r = NULL;
+    vg_status st = vg_run_new(eng, &rcfg, ck, &r);
+    vg_ckpt_reader_free(ck);
+    if (st != VG_OK) {
         /* A grid that does not fit (VG_EINVAL) is a parameter out of range: exit 2, as dsmc. */
-        if (src == VG_EINVAL)
-            cli_error("--grid %zu:%zu: %s", sc.mx, sc.my, vg_errmsg());
+        if (st == VG_EINVAL)
+            cli_error("--grid %zu:%zu: %s", su.mx, su.my, vg_errmsg());
         else
-            cli_error("%s", buf ? vg_errmsg() : "out of memory");
-        vg_ckpt_reader_free(ck);
-        free(buf);
-        vg_sample_free(smp);
-        vg_series_free(ser);
-        vg_edmd_free(sim);
-        return src == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+            cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+        vg_engine_free(eng);
+        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
-    double *x = buf, *y = buf + n, *vx = buf + 2 * n, *vy = buf + 3 * n;
-    int status = VG_EXIT_OK;
-    const int show = !quiet && isatty(2);
+    int status = cli_sim_execute(&cs, r);
+    const vg_run_summary sum = vg_run_summary_get(r);
     md_totals rt;
     memset(&rt, 0, sizeof rt);
-    md_loop lp;
-    memset(&lp, 0, sizeof lp);
-    /* Event times on fixed grids: samples at transient + k dt_s, rows at k dt_r, frames at k dt_d.
-     */
-    if (ck) {
-        double v[N_LOOP];
-        status = cli_ckpt_get_run(ck, smp, ser, v, N_LOOP);
-        if (status == VG_EXIT_OK) memcpy(&lp, v, sizeof lp);
-        vg_ckpt_reader_free(ck);
-        ck = NULL;
-        run.next_checkpoint = INFINITY; /* next multiple of --checkpoint-every after now */
-        (void)cli_run_due(&run, vg_edmd_time(sim));
-    } else {
-        lp.ke0 = vg_edmd_kinetic_energy(sim);
-        lp.k_series = 1;
-        vg_series_row row0 = {0.0, lp.ke0, 0.0, 0.0, 0};
-        vg_series_append(ser, &row0);
-        if (dump_every > 0) {
-            status = dump_file(out, 0, sim, x, y, vx, vy);
-            lp.frames = 1;
-            lp.k_dump = 1;
-        }
-    }
-    md_ckpt ckc = {sim, smp, ser, &lp};
-    double t0_wall = cli_wall_clock(), last_show = -1;
-    while (status == VG_EXIT_OK) {
-        double t_s = su.transient + lp.k_sample * su.sample_every;
-        double t_r = lp.k_series * su.series_every;
-        double t_d = dump_every > 0 ? lp.k_dump * dump_every : INFINITY;
-        double t_next = fmin(fmin(t_s, t_r), fmin(t_d, t_run));
-        if (t_next < vg_edmd_time(sim)) /* resumed exactly at the end */
-            t_next = vg_edmd_time(sim);
-        if ((st = vg_edmd_run_until(sim, t_next)) != VG_OK) {
-            cli_error("%s", vg_errmsg());
-            status = VG_EXIT_RUNTIME;
-            break;
-        }
-        vg_edmd_stats es = vg_edmd_stats_get(sim);
-        if (!lp.started && t_next >= su.transient) {
-            lp.avg_t0 = t_next;
-            lp.w_at = es.drive.energy;
-            lp.m_at = es.drive.momentum;
-            lp.d_at = es.dissipated;
-            lp.started = 1;
-        }
-        if (t_next == t_s) {
-            vg_edmd_state(sim, x, y, vx, vy);
-            vg_sample_add(smp, n, x, y, vx, vy);
-            lp.k_sample++;
-        }
-        if (t_next == t_d) {
-            if ((status = dump_file(out, (uint64_t)lp.k_dump, sim, x, y, vx, vy)) != VG_EXIT_OK)
-                break;
-            lp.frames++;
-            lp.k_dump++;
-        }
-        int interrupted = cli_interrupted() != 0;
-        int last = t_next >= t_run || interrupted;
-        if (t_next == t_r || last) {
-            cli_series_row(ser, t_next, vg_edmd_kinetic_energy(sim), es.drive.energy, es.dissipated,
-                           es.collisions, &lp.prev_t, &lp.prev_w, &lp.prev_d);
-            if (t_next == t_r) lp.k_series++;
-        }
-        /* Invariant check at every time-series row and before every checkpoint; checkpoint at
-         * this boundary: the state is exactly that of an uninterrupted run (run_until never
-         * alters the dynamics). A failing check stops the run and keeps the last good file. */
-        const int due = cli_run_due(&run, t_next);
-        if (due || interrupted || t_next == t_r || last) {
-            if (cli_fault_due(t_next)) vg_edmd_inject_fault(sim, 0);
-            if (vg_edmd_check(sim) != VG_OK) {
-                cli_error("invariant check failed at t = %g: %s (last checkpoint kept)", t_next,
-                          vg_errmsg());
-                status = VG_EXIT_RUNTIME;
-                break;
-            }
-        }
-        if (due || interrupted) {
-            if (cli_run_save(&run, out, VG_CKPT_KIND_EDMD, "md", opts, n_opts, md_fill, &ckc) !=
-                VG_EXIT_OK) {
-                status = VG_EXIT_RUNTIME;
-                break;
-            }
-        }
-        if (show) {
-            double now = cli_wall_clock();
-            if (now - last_show >= 1.0 || last) {
-                double el = now - t0_wall;
-                last_show = now;
-                fprintf(stderr, "\rmd: t = %-10.4g %5.1f%%  %.3g coll/s  T = %-9.4g ", t_next,
-                        100.0 * t_next / t_run, el > 0 ? (double)es.collisions / el : 0.0,
-                        vg_edmd_kinetic_energy(sim) / (double)n);
-            }
-        }
-        if (interrupted) rt.interrupted = 1;
-        if (last) break;
-    }
-    if (show) fputc('\n', stderr);
     rt.st = vg_edmd_stats_get(sim);
-    rt.ke0 = lp.ke0;
-    rt.avg_t0 = lp.avg_t0;
-    rt.frames = (uint64_t)lp.frames;
-    rt.ke1 = vg_edmd_kinetic_energy(sim);
-    rt.t_end = vg_edmd_time(sim);
-    rt.snapshots = vg_sample_snapshots(smp);
-    if (rt.t_end > rt.avg_t0 && lp.started) {
-        rt.avg_wall_power = (rt.st.drive.energy - lp.w_at) / (rt.t_end - rt.avg_t0);
-        rt.avg_dissipation = (rt.st.dissipated - lp.d_at) / (rt.t_end - rt.avg_t0);
-        rt.wall_pxx_over_nbar =
-            (rt.st.drive.momentum - lp.m_at) / (rt.t_end - rt.avg_t0) / rc_cfg->ly / su.nbar;
-    }
+    rt.interrupted = sum.stopped;
+    rt.ke0 = sum.ke_initial;
+    rt.avg_t0 = sum.window_start;
+    rt.frames = sum.frames;
+    rt.ke1 = sum.ke_final;
+    rt.t_end = sum.t;
+    rt.snapshots = sum.snapshots;
+    rt.avg_wall_power = sum.mean_wall_power;
+    rt.avg_dissipation = sum.mean_dissipation;
+    rt.wall_pxx_over_nbar = sum.mean_wall_force / rc_cfg->ly / su.nbar;
     if (rt.st.tc_collisions > 0)
         cli_warn("TC model made %.3g%% of the collisions elastic",
                  100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
     if (status == VG_EXIT_OK) {
-        md_report rp = {sim, &su, &rt, smp};
-        status = cli_write_results(out, smp, 1.0 / su.lambda_bar, ser, write_run_json, &rp);
+        md_report rp = {sim, &su, &rt, vg_run_sample(r)};
+        status = cli_write_results(out, vg_run_sample(r), 1.0 / su.lambda_bar, vg_run_series(r),
+                                   write_run_json, &rp);
     }
-    free(buf);
-    vg_series_free(ser);
-    vg_sample_free(smp);
-    vg_edmd_free(sim);
+    vg_run_free(r);
+    vg_engine_free(eng);
     if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
     return status;
 }

@@ -104,7 +104,6 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
                   vg_ckpt_reader **reader)
 {
     *reader = NULL;
-    run->next_checkpoint = run->checkpoint_every > 0 ? run->checkpoint_every : INFINITY;
     if (!run->resume) {
         int rc = cli_prepare_outdir(*out_dir, run->force);
         if (rc != VG_EXIT_OK) return rc;
@@ -172,22 +171,10 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
     free(av);
     cli_keep(saved);
     *out_dir = dir;
-    run->next_checkpoint = INFINITY; /* the caller sets it from the restored time */
     cli_signals_install();
     run->signals = 1;
     *reader = r;
     return VG_EXIT_OK;
-}
-
-int cli_run_due(cli_run *run, double t)
-{
-    if (!(run->checkpoint_every > 0)) return 0;
-    if (!isfinite(run->next_checkpoint))
-        run->next_checkpoint = (floor(t / run->checkpoint_every) + 1.0) * run->checkpoint_every;
-    if (t < run->next_checkpoint) return 0;
-    while (run->next_checkpoint <= t)
-        run->next_checkpoint += run->checkpoint_every;
-    return 1;
 }
 
 int cli_run_save(const cli_run *run, const char *dir, uint32_t kind, const char *command,

@@ -9,11 +9,7 @@
 #include "cli.h"
 #include "vibrogas/io.h"
 #include "vibrogas/order.h"
-
-/* Checkpoint records of a run command, beside the engine's (restart.h) and the options'. */
-#define TAG_SAMP VG_CKPT_TAG('S', 'A', 'M', 'P')
-#define TAG_SERS VG_CKPT_TAG('S', 'E', 'R', 'S')
-#define TAG_LOOP VG_CKPT_TAG('L', 'O', 'O', 'P')
+#include "vibrogas/run.h"
 
 double cli_wall_clock(void)
 {
@@ -36,39 +32,89 @@ const char *cli_velocity_unit(vg_wall_kind kind)
                                      : "initial sqrt(T/m)";
 }
 
-vg_status cli_ckpt_add_run(vg_ckpt_writer *w, const vg_sample *smp, const vg_series *ser,
-                           const double *loop, size_t n)
+/* --- the run driver's hooks for dsmc and md ------------------------------------------- */
+
+int cli_sim_engine(const vg_engine_type *type, const void *cfg, vg_ckpt_reader *ck, int threads,
+                   vg_engine **out)
 {
-    vg_ckpt_add_sample(w, TAG_SAMP, smp);
-    vg_ckpt_add_series(w, TAG_SERS, ser);
-    return vg_ckpt_add_doubles(w, TAG_LOOP, loop, n);
+    vg_status st = ck ? vg_engine_load(type, ck, threads, out) : vg_engine_new(type, cfg, out);
+    if (st == VG_OK) return VG_EXIT_OK;
+    cli_error("%s%s", ck ? "cannot resume: " : "", vg_errmsg());
+    return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
 }
 
-int cli_ckpt_get_run(vg_ckpt_reader *r, vg_sample *smp, vg_series *ser, double *loop, size_t n)
+static vg_status sim_fill(vg_ckpt_writer *w, void *ctx)
 {
-    if (vg_ckpt_get_sample(r, TAG_SAMP, smp) != VG_OK ||
-        vg_ckpt_get_series(r, TAG_SERS, ser) != VG_OK ||
-        vg_ckpt_get_doubles(r, TAG_LOOP, loop, n) != VG_OK) {
-        cli_error("cannot resume: %s", vg_errmsg());
-        return VG_EXIT_RUNTIME;
-    }
-    return VG_EXIT_OK;
+    return vg_run_save_to(ctx, w);
 }
 
-void cli_series_row(vg_series *ser, double t, double ke, double wall_energy, double dissipated,
-                    uint64_t collisions, double *prev_t, double *prev_w, double *prev_d)
+static vg_status sim_checkpoint(void *ctx, vg_run *r)
 {
-    if (!(t > *prev_t)) return;
-    vg_series_row row;
-    row.t = t;
-    row.kinetic_energy = ke;
-    row.wall_power = (wall_energy - *prev_w) / (t - *prev_t);
-    row.dissipation = (dissipated - *prev_d) / (t - *prev_t);
-    row.collisions = collisions;
-    vg_series_append(ser, &row);
-    *prev_t = t;
-    *prev_w = wall_energy;
-    *prev_d = dissipated;
+    cli_sim *s = ctx;
+    if (cli_run_save(s->run, s->out, vg_engine_type_of(vg_run_engine(r))->ckpt_kind, s->command,
+                     s->opts, s->n_opts, sim_fill, r) == VG_EXIT_OK)
+        return VG_OK;
+    s->reported = 1; /* cli_run_save printed the reason */
+    return VG_FAIL(VG_EIO, "checkpoint not written");
+}
+
+static int sim_stop(void *ctx)
+{
+    (void)ctx;
+    return cli_interrupted() != 0;
+}
+
+static void sim_fault(void *ctx, vg_run *r)
+{
+    (void)ctx;
+    if (cli_fault_due(vg_engine_time(vg_run_engine(r))))
+        vg_engine_inject_fault(vg_run_engine(r), 0);
+}
+
+/* "dsmc [####......]  42.0%  t = 84  1.2e+06 coll/s  T = 0.31  ETA 12 s", at most once a second
+ * and at the end. */
+static void sim_progress(void *ctx, const vg_run *r)
+{
+    cli_sim *s = ctx;
+    if (!s->show) return;
+    const vg_engine *e = vg_run_engine(r);
+    const double t = vg_engine_time(e), t_end = vg_run_schedule_get(r).t_end,
+                 now = cli_wall_clock();
+    if (now - s->last_show < 1.0 && t < t_end) return;
+    s->last_show = now;
+    vg_engine_stats es = vg_engine_stats_get(e);
+    double el = now - s->t0_wall, frac = t_end > 0 ? t / t_end : 1.0;
+    double eta = frac > 0 ? el * (1.0 - frac) / frac : 0.0;
+    char bar[21];
+    int filled = (int)(20.0 * (frac < 1.0 ? frac : 1.0));
+    for (int i = 0; i < 20; ++i)
+        bar[i] = i < filled ? '#' : '.';
+    bar[20] = '\0';
+    fprintf(stderr, "\r%s [%s] %5.1f%%  t = %-9.4g %.3g coll/s  T = %-9.4g ETA %5.0f s ",
+            s->command, bar, 100.0 * frac, t, el > 0 ? (double)es.collisions / el : 0.0,
+            es.kinetic_energy / (double)vg_engine_n_particles(e), eta);
+}
+
+vg_status cli_sim_hooks(cli_sim *s, vg_run_hooks *h)
+{
+    memset(h, 0, sizeof *h);
+    h->ctx = s;
+    h->checkpoint = sim_checkpoint;
+    h->stop = sim_stop;
+    h->progress = sim_progress;
+    h->before_check = sim_fault;
+    s->t0_wall = cli_wall_clock();
+    s->last_show = -1.0;
+    return VG_OK;
+}
+
+int cli_sim_execute(cli_sim *s, vg_run *r)
+{
+    vg_status st = vg_run_execute(r);
+    if (s->show) fputc('\n', stderr);
+    if (st == VG_OK || st == VG_EINTR) return VG_EXIT_OK;
+    if (!s->reported) cli_error("%s", vg_errmsg());
+    return VG_EXIT_RUNTIME;
 }
 
 int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, const vg_series *ser,
