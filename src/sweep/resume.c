@@ -204,7 +204,7 @@ vg_status sweep_result_save(const char *dir, const vg_sweep_case *c, const vg_sw
     return VG_OK;
 }
 
-vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_engine *e,
+vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const vg_engine *e,
                           const vg_order *ord, const sweep_blocks *b)
 {
     char path[4096];
@@ -225,7 +225,7 @@ vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_e
     if ((st = vg_ckpt_writer_open(path, KIND_CASE, &w)) == VG_OK) {
         const uint64_t n3[3] = {nb, b->raw_len, b->per_block};
         case_add(w, c);
-        sweep_engine_save_to(e, w);
+        vg_engine_save_to(e, w);
         vg_ckpt_add_u64s(w, T_BLKN, n3, 3);
         vg_ckpt_add_double(w, T_BLKT, b->t);
         vg_ckpt_add_doubles(w, T_BLTS, ts, nb);
@@ -249,7 +249,7 @@ vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_e
     return st;
 }
 
-vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e, vg_order *ord,
+vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, vg_engine **e, vg_order *ord,
                           vg_sample *blk, double *cnt, sweep_blocks *b, int *found)
 {
     *found = 0;
@@ -280,7 +280,7 @@ vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine 
         return VG_FAIL(VG_EFORMAT, "sweep checkpoint '%s': block records do not fit the case",
                        path);
     }
-    if ((st = sweep_engine_load_from(e, r)) != VG_OK) {
+    if ((st = sweep_engine_load(e, r)) != VG_OK) {
         vg_ckpt_reader_free(r);
         return st;
     }

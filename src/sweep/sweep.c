@@ -249,21 +249,16 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         if ((st = sweep_result_load(dir, c, res, &found)) != VG_OK) return res->status = st;
         if (found) return res->status;
     }
-    sweep_engine *e = NULL;
+    vg_engine *e = NULL;
     if ((st = sweep_engine_new(c, &e)) != VG_OK) return res->status = st;
-    double lx, ly, lambda;
-    size_t np;
-    sweep_engine_geometry(e, &lx, &ly, &lambda, &np);
+    const vg_engine_units u = vg_engine_units_get(e);
+    const double lx = u.lx, ly = u.ly, lambda = u.lambda_bar;
+    const size_t np = vg_engine_n_particles(e);
     res->lambda_bar = lambda;
     res->n_particles = np;
     size_t mx = c->mx, my = grid_my(c);
-    /* MD disk centres stay sigma/2 (= 0.5 in MD units) from every wall. */
-    vg_sample_config sc = {.mx = mx,
-                           .my = my,
-                           .lx = lx,
-                           .ly = ly,
-                           .mass = 1.0,
-                           .margin = c->engine == VG_SWEEP_MD ? 0.5 : 0.0};
+    /* The engine's margin: MD disk centres stay sigma/2 from every wall. */
+    vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0, .margin = u.margin};
     vg_sample *blk = NULL, *acc = NULL;
     vg_order_config oc = vg_order_config_default(mx, my);
     oc.strip_lo = c->strip_lo;
@@ -291,7 +286,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         /* Interrupted in an earlier run: continue from the case's checkpoint, bit for bit. */
         sweep_blocks b = {0};
         int found = 0;
-        st = sweep_case_load(dir, c, e, ord, blk, cnt, &b, &found);
+        st = sweep_case_load(dir, c, &e, ord, blk, cnt, &b, &found);
         if (b.raw) {
             raw = b.raw;
             cap_raw = b.cap_raw;
@@ -307,9 +302,10 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         double ke = 0.0;
         for (size_t k = 1; k <= ns; ++k) {
             double ts = t + (double)k * c->t_block / (double)ns;
-            if ((st = sweep_engine_run_until(e, ts)) != VG_OK) goto done;
-            sweep_engine_sample(e, blk);
-            ke += sweep_engine_ke(e);
+            if ((st = vg_engine_run_until(e, ts * u.time_scale)) != VG_OK) goto done;
+            vg_engine_view v = vg_engine_view_get(e);
+            vg_sample_add(blk, v.n, v.x, v.y, v.vx, v.vy);
+            ke += vg_engine_stats_get(e).kinetic_energy / (double)v.n;
         }
         t += c->t_block;
         per_block = vg_sample_snapshots(blk);
@@ -347,7 +343,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         /* Checkpoint every few blocks and when asked to stop, after a passing invariant check
          * (a failing one ends the case and keeps the last good checkpoint). */
         const int stop = c->stop && *c->stop;
-        if ((nb % every == 0 || stop) && (st = sweep_engine_check(e)) != VG_OK) {
+        if ((nb % every == 0 || stop) && (st = vg_engine_check(e)) != VG_OK) {
             st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
                          t, vg_errmsg());
             goto done;
@@ -362,7 +358,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
             goto done;
         }
     }
-    if ((st = sweep_engine_check(e)) != VG_OK) {
+    if ((st = vg_engine_check(e)) != VG_OK) {
         st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s", c->delta, t, vg_errmsg());
         goto done;
     }
@@ -407,7 +403,7 @@ done:
     vg_order_free(ord);
     vg_sample_free(blk);
     vg_sample_free(acc);
-    sweep_engine_free(e);
+    vg_engine_free(e);
     res->cpu_seconds = thread_cpu() - cpu0;
     return res->status = st;
 }

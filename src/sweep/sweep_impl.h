@@ -6,29 +6,14 @@
 #include "vibrogas/sample.h"
 #include "vibrogas/sweep.h"
 
-typedef struct sweep_engine sweep_engine;
-
-/* Creates the engine of case @p c (validated here). */
-vg_status sweep_engine_new(const vg_sweep_case *c, sweep_engine **out);
-void sweep_engine_free(sweep_engine *e);
-/* Advances to time t in lambda_bar/v_b. */
-vg_status sweep_engine_run_until(sweep_engine *e, double t);
-/* The engine's runtime invariant check (vg_dsmc_check / vg_edmd_check). */
-vg_status sweep_engine_check(const sweep_engine *e);
-/* Adds a snapshot of the current state to @p s. */
-void sweep_engine_sample(sweep_engine *e, vg_sample *s);
-/* Kinetic energy per particle (m v_b^2). */
-double sweep_engine_ke(const sweep_engine *e);
-/* Box in engine length units, lambda_bar in the same units, particle count. */
-void sweep_engine_geometry(const sweep_engine *e, double *lx, double *ly, double *lambda,
-                           size_t *n);
-
-/* Checkpoints of a case (engine state as in restart.h), src/sweep/resume.c. */
 #include "vibrogas/checkpoint.h"
+#include "vibrogas/engine.h"
 #include "vibrogas/order.h"
-vg_status sweep_engine_save_to(const sweep_engine *e, vg_ckpt_writer *w);
-/* Replaces the engine's simulation by the one in @p r (same case). */
-vg_status sweep_engine_load_from(sweep_engine *e, vg_ckpt_reader *r);
+
+/* The engine of case @p c (validated here; engines.c). */
+vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out);
+/* Replaces *e by the engine of the same kind in @p r (a checkpoint of the same case). */
+vg_status sweep_engine_load(vg_engine **e, vg_ckpt_reader *r);
 
 /*
  * Finished case: if DIR/result.vgck exists, fills *res from it and sets *found.
@@ -49,14 +34,14 @@ typedef struct sweep_blocks {
 } sweep_blocks;
 
 /* Writes DIR/case.vgck atomically: the case, the engine, the blocks. */
-vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const sweep_engine *e,
+vg_status sweep_case_save(const char *dir, const vg_sweep_case *c, const vg_engine *e,
                           const vg_order *ord, const sweep_blocks *b);
 /*
  * Interrupted case: if DIR/case.vgck exists, restores the engine, the blocks
  * (re-added to @p ord through @p blk and @p cnt, scratch of the case's grid)
  * and sets *found. Another case's or a corrupted file is an error.
  */
-vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, sweep_engine *e, vg_order *ord,
+vg_status sweep_case_load(const char *dir, const vg_sweep_case *c, vg_engine **e, vg_order *ord,
                           vg_sample *blk, double *cnt, sweep_blocks *b, int *found);
 
 #endif
