@@ -505,9 +505,91 @@ static void test_init_fields(void)
     vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "T <= 0 in an occupied bin is refused");
 }
 
+/* The particle start: the given states scaled to the box (equal counts: particle by particle,
+ * exactly), or drawn from them (other counts: every velocity is one of the given ones, the mean
+ * kinetic energy as theirs within its statistical error). */
+static void test_init_particles(void)
+{
+    /* A source state: 500 particles in a 4 x 2 box of some unit, velocities of two kinds. */
+    enum { NP = 500 };
+    static double px[NP], py[NP], pvx[NP], pvy[NP];
+    double e0 = 0.0;
+    for (size_t i = 0; i < NP; ++i) {
+        px[i] = 4.0 * (double)(i % 25) / 25.0 + 0.01;
+        py[i] = 2.0 * (double)(i / 25) / 20.0 + 0.02;
+        pvx[i] = (i % 3 ? 0.5 : -1.25) + 0.001 * (double)i;
+        pvy[i] = (i % 2 ? 0.75 : -0.25);
+        e0 += 0.5 * (pvx[i] * pvx[i] + pvy[i] * pvy[i]);
+    }
+    vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.lx = 6.0;
+    cfg.ly = 9.0;
+    cfg.seed = 3;
+    cfg.n_particles = NP;
+    cfg.init = VG_DSMC_INIT_PARTICLES;
+    cfg.init_np = NP;
+    cfg.init_x = px;
+    cfg.init_y = py;
+    cfg.init_vx = pvx;
+    cfg.init_vy = pvy;
+    cfg.init_lx = 4.0;
+    cfg.init_ly = 2.0;
+    vg_dsmc *sim = NULL;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "particle start accepted");
+    if (!sim) return;
+    vg_test(vg_dsmc_config_get(sim)->init_x == NULL, "the simulation keeps no particle pointer");
+    vg_test(vg_dsmc_kinetic_energy(sim) == e0,
+            "equal counts: the kinetic energy is the given one exactly (%.17g)", e0);
+    /* Particles are sorted by cell: match each by its velocity (all distinct here). */
+    const double *x, *y, *vx, *vy;
+    vg_dsmc_particles(sim, &x, &y, &vx, &vy);
+    size_t matched = 0;
+    for (size_t i = 0; i < NP; ++i)
+        for (size_t j = 0; j < NP; ++j)
+            if (vx[i] == pvx[j] && vy[i] == pvy[j] && x[i] == px[j] * (6.0 / 4.0) &&
+                y[i] == py[j] * (9.0 / 2.0)) {
+                matched++;
+                break;
+            }
+    vg_test_int((long long)matched, NP, "equal counts: each particle is a given one, scaled");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants hold");
+    vg_dsmc_free(sim);
+    /* 20000 particles drawn from the 500: kinetic energy per particle as the source's. */
+    cfg.n_particles = 20000;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_OK, "resampled particle start accepted");
+    if (!sim) return;
+    vg_dsmc_particles(sim, &x, &y, &vx, &vy);
+    double m2 = 0.0, k = vg_dsmc_kinetic_energy(sim) / 20000.0, kb = e0 / NP;
+    size_t from = 0;
+    for (size_t j = 0; j < NP; ++j)
+        m2 += pow(0.5 * (pvx[j] * pvx[j] + pvy[j] * pvy[j]) - kb, 2);
+    for (size_t i = 0; i < 20000; ++i)
+        for (size_t j = 0; j < NP; ++j)
+            if (vx[i] == pvx[j] && vy[i] == pvy[j]) {
+                from++;
+                break;
+            }
+    vg_test_int((long long)from, 20000, "resampled: every velocity is one of the given ones");
+    const double sigma = sqrt(m2 / NP / 20000.0);
+    vg_test(fabs(k - kb) < 5.0 * sigma,
+            "resampled: kinetic energy per particle %.5f as the source's %.5f within 5 sigma "
+            "(%.2g)",
+            k, kb, sigma);
+    vg_dsmc_free(sim);
+    px[7] = 4.5;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "a particle outside its box is refused");
+    px[7] = 1.0;
+    pvy[3] = NAN;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "a non-finite velocity is refused");
+    pvy[3] = 0.0;
+    cfg.init_lx = 0.0;
+    vg_test_int(vg_dsmc_new(&cfg, &sim), VG_EINVAL, "a box of length 0 is refused");
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
+    test_init_particles();
     test_validation();
     test_resolved();
     test_init_refstate();

@@ -1,5 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* vibrogas dsmc: usage errors, output files and columns, and 1 vs 2 threads byte-identical. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,6 +37,70 @@ static int same_file(const char *d1, const char *d2, const char *name)
     free(a);
     free(b);
     return same;
+}
+
+/* The number after "key": in run.json text @p js (NAN if absent). */
+static double json_num(const char *js, const char *key)
+{
+    char pat[128];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = js ? strstr(js, pat) : NULL;
+    return p ? strtod(p + strlen(pat), NULL) : NAN;
+}
+
+/* --init-from DIR: the final particles of a dsmc or md run, exactly when box and count agree. */
+static void init_from(void)
+{
+    char a[1024], b[1024], c[1024], m[1024], cmd[4096], out[4096];
+    snprintf(a, sizeof a, "%s", vg_test_tmpdir("dsmc_from_a"));
+    snprintf(b, sizeof b, "%s", vg_test_tmpdir("dsmc_from_b"));
+    snprintf(c, sizeof c, "%s", vg_test_tmpdir("dsmc_from_c"));
+    snprintf(m, sizeof m, "%s", vg_test_tmpdir("dsmc_from_md"));
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --lx 4 --ly 3 --particles 3000 --time 5 --seed 2 -q -o %s", a);
+    vg_test_int(run(cmd, out, sizeof out), 0, "source run");
+    char fin[1100];
+    snprintf(fin, sizeof fin, "%s/final.vgck", a);
+    vg_test(exists(fin), "a run leaves its final state in final.vgck");
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --lx 4 --ly 3 --particles 3000 --time 1 --seed 5 --init-from %s -q -o %s",
+             a, b);
+    vg_test_int(run(cmd, out, sizeof out), 0, "--init-from the source, same box and count");
+    size_t l = 0;
+    char *ja = slurp(a, "run.json", &l), *jb = slurp(b, "run.json", &l);
+    const double ka = json_num(ja, "kinetic_energy_final"),
+                 kb = json_num(jb, "kinetic_energy_initial");
+    vg_test(ka > 0 && ka == kb,
+            "it starts with the source's final kinetic energy exactly (%.17g, %.17g)", ka, kb);
+    vg_test(jb && strstr(jb, "\"init\": \"particles\""), "run.json names the particle start");
+    free(jb);
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --lx 4 --ly 6 --particles 6000 --time 1 --seed 5 --init-from %s -q -o %s",
+             a, c);
+    vg_test_int(run(cmd, out, sizeof out), 0,
+                "--init-from into a box twice as wide, twice the count");
+    jb = slurp(c, "run.json", &l);
+    const double t0 = json_num(jb, "kinetic_energy_initial") / 6000.0, ta = ka / 3000.0;
+    /* 6000 draws from 3000 velocities: the mean kinetic energy within 10 % (about 4 sigma). */
+    vg_test(fabs(t0 / ta - 1.0) < 0.1, "resampled start: T = %.4f as the source's %.4f", t0, ta);
+    free(ja);
+    free(jb);
+    char md[4096];
+    snprintf(md, sizeof md,
+             "'%s' md --alpha 0.9 --nu 0.02 --lx 40 --delta 1 --time 100 --seed 3 -q -o %s 2>&1",
+             VG_CLI, m);
+    vg_test_int(vg_test_run(md, out, sizeof out), 0, "an MD run");
+    snprintf(cmd, sizeof cmd, "--alpha 0.9 --lx 4 --ly 4 --time 1 --init-from %s -q -o %s/d", m, m);
+    vg_test_int(run(cmd, out, sizeof out), 0,
+                "--init-from an MD run (positions scaled from sigma)");
+    snprintf(cmd, sizeof cmd, "--alpha 0.9 --lx 4 --ly 4 --time 1 --init-from %s/none -q -o %s/e",
+             m, m);
+    vg_test_int(run(cmd, out, sizeof out), 2, "--init-from a directory without final.vgck");
+    vg_test(strstr(out, "no final.vgck") && strchr(out, '\n') == out + strlen(out) - 1,
+            "one-line error: %s", out);
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --lx 4 --ly 4 --time 1 --init refstate --init-from %s -q -o %s/f", a, m);
+    vg_test_int(run(cmd, out, sizeof out), 2, "--init-from with --init is a usage error");
 }
 
 int main(void)
@@ -135,5 +200,6 @@ int main(void)
         lines += ts[i] == '\n';
     vg_test_int((long long)lines, 3, "--series-every 1e300: header, t = 0 and the last step");
     free(ts);
+    init_from();
     return vg_test_summary("test_dsmc_cli");
 }

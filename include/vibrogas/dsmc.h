@@ -39,7 +39,7 @@ typedef enum vg_dsmc_init {
                                    in y): x drawn from n_R(x) (xi_x / xi_x* is the fraction of
                                    the particles left of x), Gaussian velocities at T_R(x). Needs
                                    a sawtooth or thermal wall and alpha < 1. */
-    VG_DSMC_INIT_FIELDS = 2    /**< A given density and temperature field on an init_mx x
+    VG_DSMC_INIT_FIELDS = 2,   /**< A given density and temperature field on an init_mx x
                                     init_my grid of bins covering the box (row-major, b = iy*mx +
                                     ix, as fields.csv): each particle picks a bin with probability
                                     proportional to n_b, a uniform position inside it and Gaussian
@@ -47,6 +47,13 @@ typedef enum vg_dsmc_init {
                                     field of another aspect ratio is stretched to this one (the
                                     hysteresis runs start a case from the state of another Delta,
                                     or from a hydrostatic state, docs/hydro.md). */
+    VG_DSMC_INIT_PARTICLES = 3 /**< Given particles (init_np of them, in a box init_lx x init_ly of
+                                    any length unit, e.g. the final state of another DSMC or MD
+                                    run): particle i takes the state of particle j = i when the
+                                    counts are equal, else of j = floor(init_np u_i) with u_i
+                                    uniform from its own random stream; its position scaled by
+                                    (L_x / init_lx, L_y / init_ly), its velocity unchanged (and
+                                    the mean velocity is not subtracted). */
 } vg_dsmc_init;
 
 /** Parameters of a run. Lengths in lambda_bar, velocities in the unit above. */
@@ -78,12 +85,19 @@ typedef struct vg_dsmc_config {
     const double *init_T;    /**< VG_DSMC_INIT_FIELDS: temperature per bin in the velocity unit
                                   squared (> 0 where init_n > 0). Default NULL. */
     size_t init_mx, init_my; /**< VG_DSMC_INIT_FIELDS: the bins (>= 1 each). Default 0. */
-    uint64_t seed;           /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
-                                  Default: 0. */
-    int n_threads;           /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
-                                  limit), at most one thread per 5000 particles, one inside a
-                                  parallel region whose nested regions get one thread. Results do
-                                  not depend on it. Default: 0. */
+    size_t init_np;          /**< VG_DSMC_INIT_PARTICLES: the given particles (>= 1). Default 0. */
+    const double *init_x, *init_y;   /**< VG_DSMC_INIT_PARTICLES: positions in
+                                          [0, init_lx] x [0, init_ly]; read by vg_dsmc_new only.
+                                          Default NULL. */
+    const double *init_vx, *init_vy; /**< VG_DSMC_INIT_PARTICLES: velocities (finite), in the
+                                          velocity unit. Default NULL. */
+    double init_lx, init_ly;         /**< VG_DSMC_INIT_PARTICLES: their box (> 0). Default 0. */
+    uint64_t seed; /**< Philox key. 0 = draw one from the OS (vg_dsmc_info_get().seed).
+                        Default: 0. */
+    int n_threads; /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
+                        limit), at most one thread per 5000 particles, one inside a
+                        parallel region whose nested regions get one thread. Results do
+                        not depend on it. Default: 0. */
 } vg_dsmc_config;
 
 /** The defaults documented above. */

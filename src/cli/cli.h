@@ -294,6 +294,21 @@ int cli_read_fields(const char *path, cli_field *f);
 void cli_field_free(cli_field *f);
 
 /*
+ * The final particles of a dsmc or md run directory (DIR/final.vgck, written at the end of every
+ * run): n particles, xyv = x[n], y[n], vx[n], vy[n] (malloc'd) in the run's box lx x ly of its
+ * own length unit. cli_read_state returns VG_EXIT_OK, or VG_EXIT_USAGE after a one-line error.
+ */
+typedef struct cli_state {
+    double *xyv;
+    size_t n;
+    double lx, ly;
+} cli_state;
+int cli_read_state(const char *dir, cli_state *s);
+void cli_state_free(cli_state *s);
+/* Writes DIR/final.vgck: the engine's records (the state --init-from reads). */
+int cli_write_final(const char *dir, const vg_engine *e);
+
+/*
  * The order parameter of a run's time-averaged fields into run.json's results: "f1" (|f_1| of
  * the strip [3L_x/4, L_x] of fields.csv, docs/reproduction.md); nothing without a snapshot.
  */

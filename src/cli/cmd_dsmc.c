@@ -125,7 +125,9 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_str(&j, "init",
                 cfg->init == VG_DSMC_INIT_REFSTATE
                     ? "refstate"
-                    : (cfg->init == VG_DSMC_INIT_FIELDS ? "fields" : "uniform"));
+                    : (cfg->init == VG_DSMC_INIT_FIELDS      ? "fields"
+                       : cfg->init == VG_DSMC_INIT_PARTICLES ? "particles"
+                                                             : "uniform"));
     vg_json_num(&j, "fn_sigma", in.fn_sigma);
     vg_json_num(&j, "time", rp->t_run);
     vg_json_num(&j, "transient", rp->transient);
@@ -211,7 +213,8 @@ int cmd_dsmc(int argc, char **argv)
     uint64_t seed = 0;
     size_t threads = 0;
     int wall = 0, sonine = 0, quiet = 0, init = 0;
-    const char *out = NULL, *init_fields = NULL;
+    const char *out = NULL, *init_fields = NULL, *init_from = NULL;
+    cli_state from = {NULL, 0, 0, 0};
     cli_field fld = {NULL, NULL, 0, 0};
     cli_run run;
     memset(&run, 0, sizeof run);
@@ -266,6 +269,10 @@ int cmd_dsmc(int argc, char **argv)
          "initial state from a fields.csv (x,y,n,T,...: of a dsmc/md run or vibrogas hydro), "
          "stretched to this box",
          CLI_ANY, 0, 0, NULL, 0},
+        {"init-from", 0, CLI_STRING, &init_from, "DIR",
+         "initial state: the final particles of the dsmc or md run in DIR (DIR/final.vgck), "
+         "scaled to this box and resampled to this particle count",
+         CLI_ANY, 0, 0, NULL, 0},
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "a(alpha) for --xi: with a2 (full, default) or a2 = 0", CLI_ANY, 0, 0, sonine_names, 0},
         {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
@@ -300,6 +307,7 @@ int cmd_dsmc(int argc, char **argv)
         O_TINIT,
         O_INIT,
         O_INIT_FIELDS,
+        O_INIT_FROM,
         O_SONINE
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
@@ -387,6 +395,22 @@ int cmd_dsmc(int argc, char **argv)
         cfg.init_mx = fld.mx;
         cfg.init_my = fld.my;
     }
+    if (init_from && !ck) {
+        if (opts[O_INIT].seen || init_fields) {
+            cli_error("--init-from sets the initial state: no --init or --init-fields");
+            cli_field_free(&fld);
+            return VG_EXIT_USAGE;
+        }
+        if ((rc = cli_read_state(init_from, &from)) != VG_EXIT_OK) return rc;
+        cfg.init = VG_DSMC_INIT_PARTICLES;
+        cfg.init_np = from.n;
+        cfg.init_x = from.xyv;
+        cfg.init_y = from.xyv + from.n;
+        cfg.init_vx = from.xyv + 2 * from.n;
+        cfg.init_vy = from.xyv + 3 * from.n;
+        cfg.init_lx = from.lx;
+        cfg.init_ly = from.ly;
+    }
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 
@@ -397,6 +421,7 @@ int cmd_dsmc(int argc, char **argv)
     vg_engine *eng = NULL;
     rc = cli_sim_engine(&vg_engine_dsmc, &cfg, ck, (int)threads, &eng);
     cli_field_free(&fld);
+    cli_state_free(&from);
     if (rc != VG_EXIT_OK) {
         vg_ckpt_reader_free(ck);
         return rc;
@@ -480,6 +505,7 @@ int cmd_dsmc(int argc, char **argv)
         cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with a "
                  "smaller --dt",
                  rt.max_dt_over_tau);
+    if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
         dsmc_report rp = {sim,          &cfg,    &rt,     t_run,        transient,
                           series_every, grid[0], grid[1], sample_every, dimless ? xi : 0.0,

@@ -422,6 +422,7 @@ int cmd_md(int argc, char **argv)
     if (rt.st.tc_collisions > 0)
         cli_warn("TC model made %.3g%% of the collisions elastic",
                  100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
+    if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
         md_report rp = {sim, &su, &rt, vg_run_sample(r)};
         status = cli_write_results(out, vg_run_sample(r), 1.0 / su.lambda_bar, vg_run_series(r),

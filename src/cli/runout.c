@@ -257,6 +257,81 @@ int cli_read_fields(const char *path, cli_field *f)
     return VG_EXIT_OK;
 }
 
+#define FINAL_NAME "final.vgck"
+
+int cli_write_final(const char *dir, const vg_engine *e)
+{
+    char p[4096];
+    vg_ckpt_writer *w = NULL;
+    if (vg_io_join(p, sizeof p, dir, FINAL_NAME) != VG_OK ||
+        vg_ckpt_writer_open(p, vg_engine_type_of(e)->ckpt_kind, &w) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    if (vg_engine_save_to(e, w) != VG_OK) {
+        char msg[512];
+        snprintf(msg, sizeof msg, "%s", vg_errmsg());
+        vg_ckpt_writer_abort(w);
+        cli_error("%s not written: %s", p, msg);
+        return VG_EXIT_RUNTIME;
+    }
+    if (vg_ckpt_writer_commit(w) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
+    return VG_EXIT_OK;
+}
+
+void cli_state_free(cli_state *s)
+{
+    free(s->xyv);
+    memset(s, 0, sizeof *s);
+}
+
+int cli_read_state(const char *dir, cli_state *s)
+{
+    static const vg_engine_type *const types[] = {&vg_engine_dsmc, &vg_engine_md};
+    memset(s, 0, sizeof *s);
+    char p[4096];
+    if (vg_io_join(p, sizeof p, dir, FINAL_NAME) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return VG_EXIT_USAGE;
+    }
+    if (!vg_io_exists(p)) {
+        cli_error("--init-from %s: no %s there (a dsmc or md run directory holds one at its end)",
+                  dir, FINAL_NAME);
+        return VG_EXIT_USAGE;
+    }
+    vg_engine *e = NULL;
+    for (size_t k = 0; k < 2 && !e; ++k) {
+        vg_ckpt_reader *r = NULL;
+        if (vg_ckpt_reader_open(p, types[k]->ckpt_kind, &r) != VG_OK) continue;
+        if (vg_engine_load(types[k], r, 1, &e) != VG_OK) e = NULL;
+        vg_ckpt_reader_free(r);
+    }
+    if (!e) {
+        cli_error("--init-from %s: %s is not a readable DSMC or MD state", dir, p);
+        return VG_EXIT_USAGE;
+    }
+    const vg_engine_units u = vg_engine_units_get(e);
+    const vg_engine_view v = vg_engine_view_get(e);
+    s->xyv = malloc(4 * v.n * sizeof *s->xyv);
+    if (!s->xyv) {
+        vg_engine_free(e);
+        cli_error("out of memory reading %s", p);
+        return VG_EXIT_RUNTIME;
+    }
+    s->n = v.n;
+    s->lx = u.lx;
+    s->ly = u.ly;
+    memcpy(s->xyv, v.x, v.n * sizeof *v.x);
+    memcpy(s->xyv + v.n, v.y, v.n * sizeof *v.y);
+    memcpy(s->xyv + 2 * v.n, v.vx, v.n * sizeof *v.vx);
+    memcpy(s->xyv + 3 * v.n, v.vy, v.n * sizeof *v.vy);
+    vg_engine_free(e);
+    return VG_EXIT_OK;
+}
+
 void cli_json_order(vg_json *j, const vg_sample *smp)
 {
     if (!smp || vg_sample_snapshots(smp) == 0) return;

@@ -107,9 +107,26 @@ static vg_status validate(const vg_dsmc_config *c)
     if (!(c->t_init >= 0.0 && isfinite(c->t_init)))
         return VG_FAIL(VG_EINVAL, "t_init = %g, need t_init >= 0 (0 = automatic)", c->t_init);
     if (c->init != VG_DSMC_INIT_UNIFORM && c->init != VG_DSMC_INIT_REFSTATE &&
-        c->init != VG_DSMC_INIT_FIELDS)
-        return VG_FAIL(VG_EINVAL, "init = %d, need uniform (0), refstate (1) or fields (2)",
+        c->init != VG_DSMC_INIT_FIELDS && c->init != VG_DSMC_INIT_PARTICLES)
+        return VG_FAIL(VG_EINVAL,
+                       "init = %d, need uniform (0), refstate (1), fields (2) or particles (3)",
                        (int)c->init);
+    if (c->init == VG_DSMC_INIT_PARTICLES) {
+        if (!c->init_x || !c->init_y || !c->init_vx || !c->init_vy || c->init_np < 1 ||
+            !finite_pos(c->init_lx) || !finite_pos(c->init_ly))
+            return VG_FAIL(VG_EINVAL, "the particle start needs init_np >= 1 particles, their "
+                                      "four arrays and their box (init_lx, init_ly > 0)");
+        for (size_t i = 0; i < c->init_np; ++i) {
+            if (!(c->init_x[i] >= 0.0 && c->init_x[i] <= c->init_lx && c->init_y[i] >= 0.0 &&
+                  c->init_y[i] <= c->init_ly))
+                return VG_FAIL(VG_EINVAL, "initial particle %zu at (%g, %g) is outside its box", i,
+                               c->init_x[i], c->init_y[i]);
+            if (!isfinite(c->init_vx[i]) || !isfinite(c->init_vy[i]))
+                return VG_FAIL(VG_EINVAL, "initial particle %zu has a non-finite velocity", i);
+        }
+        if (c->t_init > 0.0)
+            return VG_FAIL(VG_EINVAL, "the particle start sets the velocities itself: no t_init");
+    }
     if (c->init == VG_DSMC_INIT_FIELDS) {
         if (!c->init_n || !c->init_T || c->init_mx < 1 || c->init_my < 1 ||
             c->init_mx > 1000000 / c->init_my)
@@ -403,6 +420,11 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         cdf[fmx * fmy - 1] = 1.0;
     }
     const double *fT = cfg->init_T;
+    /* particle start: the given states, scaled to this box */
+    const int part = cfg->init == VG_DSMC_INIT_PARTICLES;
+    const size_t np0 = cfg->init_np;
+    const double sx = part ? lx / cfg->init_lx : 1.0, sy = part ? ly / cfg->init_ly : 1.0;
+    const double *PX = cfg->init_x, *PY = cfg->init_y, *PVX = cfg->init_vx, *PVY = cfg->init_vy;
 #ifdef _OPENMP
 #pragma omp parallel for schedule(static) num_threads(s->n_threads)
 #endif
@@ -429,10 +451,19 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
             py = ly * ((double)by + vg_rng_uniform_i(&r)) / (double)fmy;
             sdi = sqrt(fT[lo]);
         }
+        size_t j = i;
+        if (part && np0 != n) {
+            j = (size_t)((double)np0 * vg_rng_uniform_i(&r));
+            if (j >= np0) j = np0 - 1;
+        }
+        if (part) {
+            px = PX[j] * sx;
+            py = PY[j] * sy;
+        }
         X[i] = px < lx ? px : 0.0;
         Y[i] = py < ly ? py : 0.0;
-        VX[i] = sdi * vg_rng_normal_i(&r);
-        VY[i] = sdi * vg_rng_normal_i(&r);
+        VX[i] = part ? PVX[j] : sdi * vg_rng_normal_i(&r);
+        VY[i] = part ? PVY[j] : sdi * vg_rng_normal_i(&r);
         X2[i] = Y2[i] = VX2[i] = VY2[i] = 0.0;
         CELL[i] = 0;
     }
@@ -443,6 +474,7 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     }
     mx /= (double)n;
     my /= (double)n;
+    if (part) mx = my = 0.0; /* the given state as it is */
     for (size_t i = 0; i < n; ++i) {
         VX[i] -= mx;
         VY[i] -= my;
@@ -457,8 +489,15 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         g0 = 5.0 * sqrt(tmax);
         free(cdf);
     }
-    /* the simulation keeps no pointer to the caller's field */
+    if (part) {
+        double v2 = 0.0;
+        for (size_t i = 0; i < n; ++i)
+            v2 = fmax(v2, VX[i] * VX[i] + VY[i] * VY[i]);
+        g0 = fmax(2.0 * sqrt(v2), 1e-300);
+    }
+    /* the simulation keeps no pointer to the caller's field or particles */
     s->cfg.init_n = s->cfg.init_T = NULL;
+    s->cfg.init_x = s->cfg.init_y = s->cfg.init_vx = s->cfg.init_vy = NULL;
     for (size_t c = 0; c < nc; ++c)
         s->gmax[c] = g0;
 
