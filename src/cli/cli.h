@@ -305,6 +305,13 @@ typedef struct cli_state {
 } cli_state;
 int cli_read_state(const char *dir, cli_state *s);
 void cli_state_free(cli_state *s);
+/*
+ * The energy results of a run into run.json: kinetic energy at the start and end, the wall's
+ * and the collisions' totals and their balance residual, the window's mean wall power and
+ * dissipation, and (walls only) the mean wall force times @p force_scale (1/(L_y n_bar) gives
+ * wall_pressure_over_nbar).
+ */
+void cli_json_run_energy(vg_json *j, const vg_run *r, double force_scale);
 /* Writes DIR/final.vgck: the engine's records (the state --init-from reads). */
 int cli_write_final(const char *dir, const vg_engine *e);
 

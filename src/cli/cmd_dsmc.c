@@ -18,13 +18,9 @@
 static const char *const sonine_names[] = {"full", "maxwell", NULL};
 static const char *const init_names[] = {"uniform", "refstate", NULL};
 
+/* The accuracy diagnostics of the sampled fields (docs/dsmc.md). */
 typedef struct run_totals {
-    double ke0, ke1, wall_energy, wall_momentum, dissipated, t_end;
-    double avg_wall_power, avg_dissipation, avg_t0;
-    double wall_pxx_over_nbar; /* momentum per unit time and wall length over n_bar (N/(L_x L_y)) */
     double max_cell_over_lambda, max_dt_over_tau, max_n;
-    uint64_t collisions, candidates, hits, steps, snapshots;
-    int interrupted;
 } run_totals;
 
 static void write_units(vg_json *j, const char *vu)
@@ -68,6 +64,7 @@ typedef struct dsmc_report {
     const vg_dsmc *sim;
     const vg_dsmc_config *cfg;
     const run_totals *rt;
+    const vg_run *run;
     double t_run, transient, series_every;
     size_t mx, my, sample_every;
     double xi_in, delta_in; /* --xi and --delta as given (xi_in = 0: the box in lambda_bar) */
@@ -81,6 +78,7 @@ static int write_run_json(const char *path, void *ctx)
     const vg_dsmc *sim = rp->sim;
     const vg_dsmc_config *cfg = rp->cfg;
     const run_totals *rt = rp->rt;
+    const vg_run_summary sum = vg_run_summary_get(rp->run);
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -93,7 +91,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_str(&j, "command", "dsmc");
     vg_json_u64(&j, "seed", in.seed);
     vg_json_int(&j, "threads", in.n_threads);
-    vg_json_bool(&j, "interrupted", rt->interrupted);
+    vg_json_bool(&j, "interrupted", sum.stopped);
     const char *vu = cli_velocity_unit(cfg->wall.kind);
     vg_json_object(&j, "parameters");
     vg_json_num(&j, "alpha", cfg->alpha);
@@ -138,27 +136,15 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_close(&j);
     vg_json_object(&j, "results");
     cli_json_order(&j, rp->smp);
-    vg_json_num(&j, "t_end", rt->t_end);
-    vg_json_u64(&j, "steps", rt->steps);
-    vg_json_u64(&j, "snapshots", rt->snapshots);
-    vg_json_u64(&j, "collisions", rt->collisions);
-    vg_json_u64(&j, "candidates", rt->candidates);
+    vg_json_num(&j, "t_end", sum.t);
+    vg_json_u64(&j, "steps", vg_dsmc_steps(sim));
+    vg_json_u64(&j, "snapshots", sum.snapshots);
+    vg_json_u64(&j, "collisions", vg_dsmc_collisions(sim));
+    vg_json_u64(&j, "candidates", vg_dsmc_candidates(sim));
     vg_json_num(&j, "collisions_per_particle",
-                2.0 * (double)rt->collisions / (double)in.n_particles);
-    vg_json_num(&j, "kinetic_energy_initial", rt->ke0);
-    vg_json_num(&j, "kinetic_energy_final", rt->ke1);
-    vg_json_num(&j, "temperature_final", rt->ke1 / (double)in.n_particles);
-    vg_json_num(&j, "wall_energy", rt->wall_energy);
-    vg_json_num(&j, "wall_momentum", rt->wall_momentum);
-    vg_json_u64(&j, "wall_hits", rt->hits);
-    vg_json_num(&j, "dissipated", rt->dissipated);
-    vg_json_num(&j, "energy_balance_residual",
-                (rt->ke1 - rt->ke0) - (rt->wall_energy - rt->dissipated));
-    vg_json_num(&j, "sampled_from", rt->avg_t0);
-    vg_json_num(&j, "mean_wall_power", rt->avg_wall_power);
-    vg_json_num(&j, "mean_dissipation", rt->avg_dissipation);
-    if (cfg->wall.kind != VG_WALL_PERIODIC)
-        vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
+                2.0 * (double)vg_dsmc_collisions(sim) / (double)in.n_particles);
+    cli_json_run_energy(&j, rp->run,
+                        1.0 / cfg->ly / ((double)in.n_particles / (cfg->lx * cfg->ly)));
     vg_json_num(&j, "max_n_over_nbar", rt->max_n);
     vg_json_num(&j, "max_cell_over_lambda", rt->max_cell_over_lambda);
     vg_json_num(&j, "max_dt_over_tau", rt->max_dt_over_tau);
@@ -474,28 +460,8 @@ int cmd_dsmc(int argc, char **argv)
     int status = cli_sim_execute(&cs, r);
     const vg_run_schedule sch = vg_run_schedule_get(r);
     series_every = sch.series_every;
-    const vg_run_summary sum = vg_run_summary_get(r);
     const vg_sample *smp = vg_run_sample(r);
-    size_t n = vg_dsmc_n_particles(sim);
     run_totals rt;
-    memset(&rt, 0, sizeof rt);
-    vg_wall_ledger l = vg_dsmc_wall_ledger(sim);
-    rt.interrupted = sum.stopped;
-    rt.ke0 = sum.ke_initial;
-    rt.avg_t0 = sum.window_start;
-    rt.ke1 = sum.ke_final;
-    rt.wall_energy = l.energy;
-    rt.wall_momentum = l.momentum;
-    rt.hits = l.hits;
-    rt.dissipated = vg_dsmc_dissipated(sim);
-    rt.collisions = vg_dsmc_collisions(sim);
-    rt.candidates = vg_dsmc_candidates(sim);
-    rt.steps = vg_dsmc_steps(sim);
-    rt.t_end = sum.t;
-    rt.snapshots = sum.snapshots;
-    rt.avg_wall_power = sum.mean_wall_power;
-    rt.avg_dissipation = sum.mean_dissipation;
-    rt.wall_pxx_over_nbar = sum.mean_wall_force / ly / ((double)n / (lx * ly));
     accuracy(smp, &in, &rt);
     if (rt.max_cell_over_lambda > 0.5)
         cli_warn("cells reached %.3g local mean free paths (accurate range <= 0.5); rerun with a "
@@ -507,13 +473,25 @@ int cmd_dsmc(int argc, char **argv)
                  rt.max_dt_over_tau);
     if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        dsmc_report rp = {sim,          &cfg,    &rt,     t_run,        transient,
-                          series_every, grid[0], grid[1], sample_every, dimless ? xi : 0.0,
-                          delta,        sonine,  smp};
+        dsmc_report rp = {sim,
+                          &cfg,
+                          &rt,
+                          r,
+                          t_run,
+                          transient,
+                          series_every,
+                          grid[0],
+                          grid[1],
+                          sample_every,
+                          dimless ? xi : 0.0,
+                          delta,
+                          sonine,
+                          smp};
         status = cli_write_results(out, smp, 1.0, vg_run_series(r), write_run_json, &rp);
     }
+    const int stopped = vg_run_summary_get(r).stopped;
     vg_run_free(r);
     vg_engine_free(eng);
-    if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
+    if (status == VG_EXIT_OK && stopped) return VG_EXIT_SIGNAL;
     return status;
 }

@@ -15,13 +15,6 @@
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"
 
-typedef struct md_totals {
-    double ke0, ke1, t_end, avg_t0, avg_wall_power, avg_dissipation, wall_pxx_over_nbar;
-    uint64_t snapshots, frames;
-    int interrupted;
-    vg_edmd_stats st;
-} md_totals;
-
 typedef struct md_setup {
     double lambda_bar, nbar, xi_x, xi_y, t_run, transient, sample_every, series_every, dump_every;
     size_t mx, my;
@@ -117,7 +110,7 @@ static vg_status frame_hook(void *ctx, vg_run *r, uint64_t k)
 typedef struct md_report {
     const vg_edmd *sim;
     const md_setup *su;
-    const md_totals *rt;
+    const vg_run *run;
     const vg_sample *smp;
 } md_report;
 
@@ -126,7 +119,8 @@ static int write_run_json(const char *path, void *ctx)
     const md_report *rp = ctx;
     const vg_edmd *sim = rp->sim;
     const md_setup *su = rp->su;
-    const md_totals *rt = rp->rt;
+    const vg_run_summary sum = vg_run_summary_get(rp->run);
+    const vg_edmd_stats st = vg_edmd_stats_get(sim);
     vg_afile *af = NULL;
     if (vg_afile_open(path, &af) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -139,7 +133,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_provenance(&j, cli_argc, cli_argv);
     vg_json_str(&j, "command", "md");
     vg_json_u64(&j, "seed", c->seed);
-    vg_json_bool(&j, "interrupted", rt->interrupted);
+    vg_json_bool(&j, "interrupted", sum.stopped);
     const char *vu = cli_velocity_unit(c->wall.kind);
     vg_json_object(&j, "parameters");
     vg_json_num(&j, "alpha", c->alpha);
@@ -170,31 +164,19 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_close(&j);
     vg_json_object(&j, "results");
     cli_json_order(&j, rp->smp);
-    vg_json_num(&j, "t_end", rt->t_end);
-    vg_json_u64(&j, "snapshots", rt->snapshots);
-    vg_json_u64(&j, "events", rt->st.events);
-    vg_json_u64(&j, "collisions", rt->st.collisions);
-    vg_json_num(&j, "collisions_per_particle", 2.0 * (double)rt->st.collisions / (double)n);
-    vg_json_u64(&j, "tc_collisions", rt->st.tc_collisions);
+    vg_json_num(&j, "t_end", sum.t);
+    vg_json_u64(&j, "snapshots", sum.snapshots);
+    vg_json_u64(&j, "events", st.events);
+    vg_json_u64(&j, "collisions", st.collisions);
+    vg_json_num(&j, "collisions_per_particle", 2.0 * (double)st.collisions / (double)n);
+    vg_json_u64(&j, "tc_collisions", st.tc_collisions);
     vg_json_num(&j, "tc_fraction",
-                rt->st.collisions ? (double)rt->st.tc_collisions / (double)rt->st.collisions : 0.0);
-    vg_json_u64(&j, "crossings", rt->st.crossings);
-    vg_json_u64(&j, "specular_wall_hits", rt->st.wall_hits);
-    vg_json_u64(&j, "drive_hits", rt->st.drive.hits);
-    vg_json_num(&j, "kinetic_energy_initial", rt->ke0);
-    vg_json_num(&j, "kinetic_energy_final", rt->ke1);
-    vg_json_num(&j, "temperature_final", rt->ke1 / (double)n);
-    vg_json_num(&j, "wall_energy", rt->st.drive.energy);
-    vg_json_num(&j, "wall_momentum", rt->st.drive.momentum);
-    vg_json_num(&j, "dissipated", rt->st.dissipated);
-    vg_json_num(&j, "energy_balance_residual",
-                (rt->ke1 - rt->ke0) - (rt->st.drive.energy - rt->st.dissipated));
-    vg_json_num(&j, "sampled_from", rt->avg_t0);
-    vg_json_num(&j, "mean_wall_power", rt->avg_wall_power);
-    vg_json_num(&j, "mean_dissipation", rt->avg_dissipation);
-    if (c->wall.kind != VG_WALL_PERIODIC)
-        vg_json_num(&j, "wall_pressure_over_nbar", rt->wall_pxx_over_nbar);
-    if (rt->frames) vg_json_u64(&j, "dump_frames", rt->frames); /* snapshot_NNNNNN.xyz */
+                st.collisions ? (double)st.tc_collisions / (double)st.collisions : 0.0);
+    vg_json_u64(&j, "crossings", st.crossings);
+    vg_json_u64(&j, "specular_wall_hits", st.wall_hits);
+    vg_json_u64(&j, "drive_hits", st.drive.hits);
+    cli_json_run_energy(&j, rp->run, 1.0 / c->ly / su->nbar);
+    if (sum.frames) vg_json_u64(&j, "dump_frames", sum.frames); /* snapshot_NNNNNN.xyz */
     vg_json_close(&j);
     write_units(&j, vu);
     vg_json_end(&j);
@@ -405,31 +387,19 @@ int cmd_md(int argc, char **argv)
         return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
     int status = cli_sim_execute(&cs, r);
-    const vg_run_summary sum = vg_run_summary_get(r);
-    md_totals rt;
-    memset(&rt, 0, sizeof rt);
-    rt.st = vg_edmd_stats_get(sim);
-    rt.interrupted = sum.stopped;
-    rt.ke0 = sum.ke_initial;
-    rt.avg_t0 = sum.window_start;
-    rt.frames = sum.frames;
-    rt.ke1 = sum.ke_final;
-    rt.t_end = sum.t;
-    rt.snapshots = sum.snapshots;
-    rt.avg_wall_power = sum.mean_wall_power;
-    rt.avg_dissipation = sum.mean_dissipation;
-    rt.wall_pxx_over_nbar = sum.mean_wall_force / rc_cfg->ly / su.nbar;
-    if (rt.st.tc_collisions > 0)
+    const vg_edmd_stats mst = vg_edmd_stats_get(sim);
+    if (mst.tc_collisions > 0)
         cli_warn("TC model made %.3g%% of the collisions elastic",
-                 100.0 * (double)rt.st.tc_collisions / (double)rt.st.collisions);
+                 100.0 * (double)mst.tc_collisions / (double)mst.collisions);
     if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        md_report rp = {sim, &su, &rt, vg_run_sample(r)};
+        md_report rp = {sim, &su, r, vg_run_sample(r)};
         status = cli_write_results(out, vg_run_sample(r), 1.0 / su.lambda_bar, vg_run_series(r),
                                    write_run_json, &rp);
     }
+    const int stopped = vg_run_summary_get(r).stopped;
     vg_run_free(r);
     vg_engine_free(eng);
-    if (status == VG_EXIT_OK && rt.interrupted) return VG_EXIT_SIGNAL;
+    if (status == VG_EXIT_OK && stopped) return VG_EXIT_SIGNAL;
     return status;
 }

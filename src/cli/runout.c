@@ -257,6 +257,27 @@ int cli_read_fields(const char *path, cli_field *f)
     return VG_EXIT_OK;
 }
 
+void cli_json_run_energy(vg_json *j, const vg_run *r, double force_scale)
+{
+    const vg_run_summary m = vg_run_summary_get(r);
+    const vg_engine *e = vg_run_engine(r);
+    const vg_engine_stats es = vg_engine_stats_get(e);
+    vg_json_num(j, "kinetic_energy_initial", m.ke_initial);
+    vg_json_num(j, "kinetic_energy_final", m.ke_final);
+    vg_json_num(j, "temperature_final", m.ke_final / (double)vg_engine_n_particles(e));
+    vg_json_num(j, "wall_energy", es.wall.energy);
+    vg_json_num(j, "wall_momentum", es.wall.momentum);
+    vg_json_u64(j, "wall_hits", es.wall.hits);
+    vg_json_num(j, "dissipated", es.dissipated);
+    vg_json_num(j, "energy_balance_residual",
+                (m.ke_final - m.ke_initial) - (es.wall.energy - es.dissipated));
+    vg_json_num(j, "sampled_from", m.window_start);
+    vg_json_num(j, "mean_wall_power", m.mean_wall_power);
+    vg_json_num(j, "mean_dissipation", m.mean_dissipation);
+    if (vg_engine_units_get(e).wall != VG_WALL_PERIODIC)
+        vg_json_num(j, "wall_pressure_over_nbar", m.mean_wall_force * force_scale);
+}
+
 #define FINAL_NAME "final.vgck"
 
 int cli_write_final(const char *dir, const vg_engine *e)
