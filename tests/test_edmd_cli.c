@@ -8,6 +8,60 @@
 
 #include "vg_test.h"
 
+/* The number after "key": in run.json text @p js (NAN if absent). */
+static double json_num(const char *js, const char *key)
+{
+    char pat[128];
+    snprintf(pat, sizeof pat, "\"%s\": ", key);
+    const char *p = js ? strstr(js, pat) : NULL;
+    return p ? strtod(p + strlen(pat), NULL) : NAN;
+}
+
+static int md(const char *args, char *out, size_t cap)
+{
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "'%s' md %s 2>&1", VG_CLI, args);
+    return vg_test_run(cmd, out, cap);
+}
+
+/* --init-from DIR: the same disks (same box and count: the source's final kinetic energy
+ * exactly), a random half of them in a box half as wide, and a refusal when too few. */
+static void init_from(void)
+{
+    char a[1024], cmd[4096], out[4096], p[2048];
+    snprintf(a, sizeof a, "%s", vg_test_tmpdir("md_from"));
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --nu 0.02 --lx 60 --delta 1 --time 300 --seed 5 -q -o %s/a", a);
+    vg_test_int(md(cmd, out, sizeof out), 0, "source run");
+    snprintf(
+        cmd, sizeof cmd,
+        "--alpha 0.9 --nu 0.02 --lx 60 --delta 1 --time 10 --seed 6 --init-from %s/a -q -o %s/b", a,
+        a);
+    vg_test_int(md(cmd, out, sizeof out), 0, "--init-from the source, same box");
+    snprintf(p, sizeof p, "%s/a/run.json", a);
+    char *ja = vg_test_slurp(p, NULL);
+    snprintf(p, sizeof p, "%s/b/run.json", a);
+    char *jb = vg_test_slurp(p, NULL);
+    const double ka = json_num(ja, "kinetic_energy_final"),
+                 kb = json_num(jb, "kinetic_energy_initial");
+    vg_test(ka > 0 && ka == kb, "it starts with the source's final kinetic energy exactly (%.17g)",
+            kb);
+    vg_test(jb && strstr(jb, "\"init\": \"particles\""), "run.json names the particle start");
+    free(ja);
+    free(jb);
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --nu 0.02 --lx 60 --delta 0.5 --time 10 --seed 6 --init-from %s/a -q -o "
+             "%s/c",
+             a, a);
+    vg_test_int(md(cmd, out, sizeof out), 0,
+                "--init-from into a box half as wide (half the disks)");
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --nu 0.02 --lx 60 --delta 2 --time 10 --init-from %s/a -q -o %s/d", a, a);
+    vg_test_int(md(cmd, out, sizeof out), 2, "--init-from a run with fewer disks is refused");
+    vg_test(strstr(out, "fewer than this run's") && strchr(out, '\n') == out + strlen(out) - 1,
+            "one-line error: %s", out);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -169,5 +223,6 @@ int main(void)
     vg_test(a && b && !strcmp(a, b), "resumed run: fields.csv identical to the uninterrupted run");
     free(a);
     free(b);
+    init_from();
     return vg_test_summary("test_edmd_cli");
 }

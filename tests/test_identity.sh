@@ -29,6 +29,7 @@ export OMP_NUM_THREADS=2
 "$vg" md --alpha 0.95 --nu 0.03 --lx 40 --delta 0.5 --wall thermal --time 200 --seed 9 -q -o md_thermal
 "$vg" dsmc --alpha 0.9 --xi 1.0 --delta 2.0 --time 10 --seed 8 --init-from dsmc -q -o dsmc_from
 "$vg" dsmc --alpha 0.9 --lx 6 --ly 6 --time 10 --seed 8 --init-from md -q -o dsmc_from_md
+"$vg" md --alpha 0.9 --nu 0.02 --lx 60 --delta 0.5 --time 50 --seed 6 --init-from md -q -o md_from
 "$vg" sweep --engine dsmc --alpha 0.9 --xi 1.0 --deltas 1.0,2.5 --seeds 2 --t-max 150 --ppc 6 \
     --case-dirs -q -o sweep_dsmc >/dev/null
 "$vg" sweep --engine md --alpha 0.9 --xi 1.0 --nu 0.02 --deltas 1.0,2.0 --t-max 150 --case-dirs \

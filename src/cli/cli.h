@@ -302,6 +302,7 @@ typedef struct cli_state {
     double *xyv;
     size_t n;
     double lx, ly;
+    double margin; /* closest approach of a centre to a wall in that run (0, or sigma/2) */
 } cli_state;
 int cli_read_state(const char *dir, cli_state *s);
 void cli_state_free(cli_state *s);

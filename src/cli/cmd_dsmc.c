@@ -200,7 +200,7 @@ int cmd_dsmc(int argc, char **argv)
     size_t threads = 0;
     int wall = 0, sonine = 0, quiet = 0, init = 0;
     const char *out = NULL, *init_fields = NULL, *init_from = NULL;
-    cli_state from = {NULL, 0, 0, 0};
+    cli_state from = {NULL, 0, 0, 0, 0};
     cli_field fld = {NULL, NULL, 0, 0};
     cli_run run;
     memset(&run, 0, sizeof run);

@@ -12,6 +12,7 @@
 #include "vibrogas/io.h"
 #include "vibrogas/refstate.h"
 #include "vibrogas/restart.h"
+#include "vibrogas/rng.h"
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"
 
@@ -19,6 +20,7 @@ typedef struct md_setup {
     double lambda_bar, nbar, xi_x, xi_y, t_run, transient, sample_every, series_every, dump_every;
     size_t mx, my;
     int have_xi;
+    const char *init_from; /* --init-from DIR, or NULL */
 } md_setup;
 
 static void write_units(vg_json *j, const char *vu)
@@ -97,6 +99,63 @@ static int dump_file(const char *dir, uint64_t k, vg_engine *e)
     return VG_EXIT_OK;
 }
 
+/*
+ * --init-from DIR: this run's disks take the final state of the run in DIR (a random subset when
+ * it holds more), positions mapped from its reachable box onto this one, velocities kept.
+ */
+static int init_from(vg_engine *eng, const char *dir)
+{
+    vg_edmd *sim = vg_engine_sim(eng);
+    cli_state st;
+    int rc = cli_read_state(dir, &st);
+    if (rc != VG_EXIT_OK) return rc;
+    const size_t n = vg_edmd_n_particles(sim);
+    if (st.n < n) {
+        cli_error("--init-from %s: its %zu particles are fewer than this run's %zu disks (give "
+                  "--particles or a lower --nu)",
+                  dir, st.n, n);
+        cli_state_free(&st);
+        return VG_EXIT_USAGE;
+    }
+    size_t *idx = malloc(st.n * sizeof *idx);
+    double *v = malloc(4 * n * sizeof *v);
+    if (!idx || !v) {
+        free(idx);
+        free(v);
+        cli_state_free(&st);
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    /* The first n of a seeded shuffle (Fisher-Yates; all of them, in order, when n = st.n). */
+    vg_rng r;
+    vg_rng_init(&r, vg_edmd_seed(sim), 0x1417u);
+    for (size_t i = 0; i < st.n; ++i)
+        idx[i] = i;
+    for (size_t i = 0; n < st.n && i < n; ++i) {
+        size_t j = i + (size_t)vg_rng_below(&r, (uint32_t)(st.n - i));
+        size_t t = idx[i];
+        idx[i] = idx[j];
+        idx[j] = t;
+    }
+    const vg_engine_units u = vg_engine_units_get(eng);
+    const double sx = (u.lx - 2.0 * u.margin) / (st.lx - 2.0 * st.margin);
+    const double sy = (u.ly - 2.0 * u.margin) / (st.ly - 2.0 * st.margin);
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = idx[i];
+        v[i] = u.margin + (st.xyv[j] - st.margin) * sx;
+        v[n + i] = u.margin + (st.xyv[st.n + j] - st.margin) * sy;
+        v[2 * n + i] = st.xyv[2 * st.n + j];
+        v[3 * n + i] = st.xyv[3 * st.n + j];
+    }
+    vg_status s = vg_edmd_set_state(sim, v, v + n, v + 2 * n, v + 3 * n);
+    free(idx);
+    free(v);
+    cli_state_free(&st);
+    if (s == VG_OK) return VG_EXIT_OK;
+    cli_error("--init-from %s: the state scaled to this box is not valid: %s", dir, vg_errmsg());
+    return VG_EXIT_USAGE;
+}
+
 /* The frame hook of the run driver: DIR/snapshot_NNNNNN.xyz. */
 static vg_status frame_hook(void *ctx, vg_run *r, uint64_t k)
 {
@@ -154,6 +213,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "tc", c->tc);
     vg_json_num(&j, "t_init", c->t_init);
     vg_json_num(&j, "cell_size", c->cell_size);
+    vg_json_str(&j, "init", rp->su->init_from ? "particles" : "lattice");
     vg_json_num(&j, "time", su->t_run);
     vg_json_num(&j, "transient", su->transient);
     vg_json_int(&j, "grid_x", (long long)su->mx);
@@ -195,7 +255,7 @@ int cmd_md(int argc, char **argv)
     size_t particles = 0, grid[2] = {0, 0};
     uint64_t seed = 0;
     int wall = 0, quiet = 0, debug = 0;
-    const char *out = NULL;
+    const char *out = NULL, *init_from_dir = NULL;
     cli_run run;
     memset(&run, 0, sizeof run);
     cli_opt opts[] = {
@@ -238,6 +298,10 @@ int cmd_md(int argc, char **argv)
         {"dump-every", 0, CLI_DOUBLE, &dump_every, "DT",
          "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"init-from", 0, CLI_STRING, &init_from_dir, "DIR",
+         "initial state: the final particles of the dsmc or md run in DIR (DIR/final.vgck), "
+         "mapped onto this box (a random subset when it holds more)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY,
          0, 0, NULL, 0},
         {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
@@ -317,6 +381,10 @@ int cmd_md(int argc, char **argv)
         vg_ckpt_reader_free(ck);
         return rc;
     }
+    if (init_from_dir && !resumed && (rc = init_from(eng, init_from_dir)) != VG_EXIT_OK) {
+        vg_engine_free(eng);
+        return rc;
+    }
     const vg_edmd *sim = vg_engine_sim(eng);
     const vg_edmd_config *rc_cfg = vg_edmd_config_get(sim);
     size_t n = vg_edmd_n_particles(sim);
@@ -361,6 +429,7 @@ int cmd_md(int argc, char **argv)
     su.sample_every = opts[O_SEVERY].seen ? sample_every : 0.5 * su.lambda_bar;
     su.series_every = series_every > 0 ? series_every : t_run / 200.0;
     su.dump_every = dump_every;
+    su.init_from = init_from_dir;
 
     vg_run_config rcfg = vg_run_config_default();
     rcfg.t_end = t_run;

@@ -345,6 +345,7 @@ int cli_read_state(const char *dir, cli_state *s)
     s->n = v.n;
     s->lx = u.lx;
     s->ly = u.ly;
+    s->margin = u.margin;
     memcpy(s->xyv, v.x, v.n * sizeof *v.x);
     memcpy(s->xyv + v.n, v.y, v.n * sizeof *v.y);
     memcpy(s->xyv + 2 * v.n, v.vx, v.n * sizeof *v.vx);
