@@ -54,6 +54,14 @@ static vg_status on_checkpoint(void *ctx, vg_run *r)
     }
     return vg_ckpt_writer_commit(w);
 }
+/* Counts snapshots and finishes the run at the fifth. */
+static vg_status finish_at_5(void *ctx, vg_run *r, const vg_engine_view *v)
+{
+    (void)v;
+    if (++((counter *)ctx)->samples == 5) vg_run_finish(r);
+    return VG_OK;
+}
+
 static int on_stop(void *ctx)
 {
     counter *c = ctx;
@@ -392,6 +400,55 @@ int main(void)
         vg_run_new(e, &rc, NULL, &r);
         vg_run_execute(r);
         stop_resume(md_engine, &rc, r, 20, path, "MD");
+        vg_run_free(r);
+        vg_engine_free(e);
+    }
+
+    /* nearest_step: a stepped engine on the schedule's times; first_sample continues a schedule;
+     * vg_run_finish ends a run early with VG_OK. */
+    {
+        counter c;
+        memset(&c, 0, sizeof c);
+        vg_engine *e = dsmc_engine();
+        const double dt = vg_engine_units_get(e).dt;
+        /* snapshots at 0.37 + 0.37 k (k = 0..9): 10, each at the step nearest its time */
+        vg_run_config rc = config(0.37 + 9.0 * 0.37, 0.37, 0.37, 0.0, &c);
+        rc.mx = 0;
+        rc.nearest_step = 1;
+        vg_run *r = NULL;
+        vg_test(vg_run_new(e, &rc, NULL, &r) == VG_OK && vg_run_execute(r) == VG_OK,
+                "nearest-step run completes");
+        const double t_last = vg_engine_time(e);
+        vg_test(c.samples == 10 && fabs(t_last - 3.7) <= 0.5 * dt && vg_run_series(r) == NULL,
+                "nearest step: 10 snapshots, the last within dt/2 of t = 3.7 (t = %g)", t_last);
+        vg_run_free(r);
+        /* continue the same engine: snapshots k = 10..19 */
+        rc.first_sample = 10;
+        rc.t_end = 0.37 + 19.0 * 0.37;
+        vg_test(vg_run_new(e, &rc, NULL, &r) == VG_OK && vg_run_execute(r) == VG_OK &&
+                    c.samples == 20 && fabs(vg_engine_time(e) - 7.4) <= 0.5 * dt,
+                "first_sample continues the schedule: 20 snapshots, the last at t = 7.4");
+        vg_run_free(r);
+        rc.first_sample = 0;
+        rc.nearest_step = 0;
+        vg_test(vg_run_new(e, &rc, NULL, &r) == VG_OK && r, "lattice run on the same engine");
+        vg_run_free(r);
+        rc.first_sample = 3;
+        vg_test(vg_run_new(e, &rc, NULL, &r) == VG_EINVAL,
+                "first_sample on the step lattice is refused");
+        vg_engine_free(e);
+    }
+    {
+        counter c;
+        memset(&c, 0, sizeof c);
+        vg_engine *e = md_engine();
+        vg_run_config rc = config(400.0, 0.0, 10.0, 0.0, &c);
+        rc.hooks.sample = finish_at_5;
+        vg_run *r = NULL;
+        vg_test(vg_run_new(e, &rc, NULL, &r) == VG_OK && vg_run_execute(r) == VG_OK &&
+                    c.samples == 5 && vg_engine_time(e) == 40.0,
+                "vg_run_finish from a hook ends the run there with VG_OK (t = %g)",
+                vg_engine_time(e));
         vg_run_free(r);
         vg_engine_free(e);
     }

@@ -25,7 +25,8 @@
  * series_every and frame_every are rounded to whole steps (t_end to at least one step, at most
  * 2^32 - 1), the first snapshot is at the first step at or after the transient, and every step
  * is a possible stop point (the stop hook is polled at least every 16 steps). An event-driven
- * engine stops only at the schedule's times. Results do not depend on where a run was
+ * engine stops only at the schedule's times, and so does a stepped one with nearest_step (each
+ * time reached to the nearest step). Results do not depend on where a run was
  * checkpointed and resumed (tested byte for byte).
  */
 #ifndef VIBROGAS_RUN_H
@@ -73,6 +74,14 @@ typedef struct vg_run_config {
     double frame_every;      /**< time between frames; 0 = no frames */
     double checkpoint_every; /**< time between checkpoints; 0 = only when stopped */
     size_t mx, my;           /**< sampling bins over the box; 0 = no sampler (hooks only) */
+    int nearest_step;        /**< 1: a stepped engine follows the schedule's times to the
+                                  nearest step (vg_engine_run_until) instead of running on its
+                                  step lattice, as an event-driven engine does; the sweep's
+                                  schedules, in lambda_bar/v_b for both engines, run so. */
+    uint64_t first_sample;   /**< time-driven schedule: snapshots already taken by an earlier
+                                  part of the run, which continues at k = first_sample (for a
+                                  caller that keeps its own record of a run, as a sweep case's
+                                  checkpoint does). Default 0. */
     vg_run_hooks hooks;
 } vg_run_config;
 
@@ -124,6 +133,10 @@ VG_API void vg_run_free(vg_run *r);
  * checkpoint is written after it).
  */
 VG_API vg_status vg_run_execute(vg_run *r);
+
+/** Ends the run at the current stop point as if it had reached its end (a hook's decision,
+ *  e.g. a sweep case that is steady): vg_run_execute returns VG_OK after it. */
+VG_API void vg_run_finish(vg_run *r);
 
 /** Adds the engine's records and the run's (sampler 'SAMP', series 'SERS', loop 'LOOP') to
  *  @p w, the records vg_run_new reads back. */

@@ -79,7 +79,7 @@ struct vg_run {
     vg_engine *e;
     vg_run_config c;
     vg_run_schedule s;
-    int stepped, fresh, stopped;
+    int stepped, fresh, stopped, finish;
     vg_sample *smp;
     vg_series *ser;
     run_loop lp;
@@ -113,7 +113,10 @@ static vg_status resolve(vg_run *r)
     if (!(c->series_every >= 0.0 && c->frame_every >= 0.0 && c->checkpoint_every >= 0.0))
         return VG_FAIL(VG_EINVAL, "run: series, frame and checkpoint intervals must be >= 0");
     s->dt = vg_engine_units_get(r->e).dt;
-    r->stepped = s->dt > 0.0;
+    /* "stepped" below: the step-lattice schedule */
+    r->stepped = s->dt > 0.0 && !c->nearest_step;
+    if (r->stepped && c->first_sample)
+        return VG_FAIL(VG_EINVAL, "run: first_sample continues a time-driven schedule only");
     s->transient = c->transient;
     if (r->stepped) {
         const double q = floor(c->t_end / s->dt + 0.5);
@@ -174,6 +177,7 @@ vg_status vg_run_new(vg_engine *e, const vg_run_config *cfg, vg_ckpt_reader *res
         r->lp.ke0 = vg_engine_stats_get(e).kinetic_energy;
         r->lp.started = r->stepped && r->s.first_sample == 0;
         r->lp.k_series = 1;
+        r->lp.k_sample = (double)cfg->first_sample;
         if (r->ser) {
             vg_series_row row0 = {0.0, r->lp.ke0, 0.0, 0.0, 0};
             st = vg_series_append(r->ser, &row0);
@@ -329,6 +333,7 @@ static vg_status execute_stepped(vg_run *r)
         const int stop = h->stop && h->stop(h->ctx);
         const int regular = (s->series_steps && k % s->series_steps == 0) || k == s->n_steps;
         if ((st = stop_point(r, t, regular, ckpt_due(r, t), stop)) != VG_OK) return st;
+        if (r->finish) return VG_OK;
     }
     return VG_OK;
 }
@@ -363,7 +368,7 @@ static vg_status execute_events(vg_run *r)
         const int last = t >= s->t_end;
         if (t == t_r) l->k_series++;
         if ((st = stop_point(r, t, t == t_r || last, ckpt_due(r, t), stop)) != VG_OK) return st;
-        if (last) return VG_OK;
+        if (last || r->finish) return VG_OK;
     }
 }
 
@@ -378,6 +383,11 @@ vg_status vg_run_execute(vg_run *r)
     }
     r->fresh = 0;
     return r->stepped ? execute_stepped(r) : execute_events(r);
+}
+
+void vg_run_finish(vg_run *r)
+{
+    r->finish = 1;
 }
 
 vg_engine *vg_run_engine(const vg_run *r)

@@ -13,6 +13,7 @@
 #include "sweep_impl.h"
 #include "vibrogas/io.h"
 #include "vibrogas/refstate.h"
+#include "vibrogas/run.h"
 #include "vibrogas/transport.h"
 
 vg_sweep_case vg_sweep_case_default(void)
@@ -231,6 +232,91 @@ static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
 #define SWEEP_CKPT_BLOCKS 4
 #define SWEEP_CKPT_TIME   100.0
 
+/* A case's blocks, filled by the run driver's sample hook (below). */
+typedef struct case_loop {
+    const vg_sweep_case *c;
+    const char *dir;
+    vg_sample *blk; /* the current block's snapshots */
+    vg_order *ord;
+    double *cnt;
+    double **raw; /* raw sampler sums of every block (to rebuild the post-transient fields) */
+    size_t n_raw, cap_raw, raw_len;
+    uint64_t per_block;
+    size_t ns, every, j; /* snapshots per block, blocks between checkpoints, in this block */
+    double t, ke;        /* end of the last block (lambda_bar/v_b), kinetic energy sum */
+} case_loop;
+
+/* Keeps a copy of the block's raw sums. */
+static vg_status keep_raw(case_loop *L)
+{
+    size_t len;
+    const double *r = vg_sample_raw(L->blk, &len);
+    if (L->n_raw == L->cap_raw) {
+        size_t nc = L->cap_raw ? 2 * L->cap_raw : 64;
+        double **nr = realloc(L->raw, nc * sizeof *nr);
+        if (!nr) return VG_FAIL(VG_ENOMEM, "sweep: allocation");
+        L->raw = nr;
+        L->cap_raw = nc;
+    }
+    L->raw[L->n_raw] = malloc(len * sizeof **L->raw);
+    if (!L->raw[L->n_raw]) return VG_FAIL(VG_ENOMEM, "sweep: allocation");
+    memcpy(L->raw[L->n_raw++], r, len * sizeof *r);
+    L->raw_len = len;
+    return VG_OK;
+}
+
+/*
+ * The sample hook of a case: snapshots into the block; at a block's end its |f_q| and kinetic
+ * energy into the order accumulator, then the case's stopping rules (grown, steady), the
+ * checkpoint every few blocks and on a stop request (after a passing invariant check: a
+ * failing one ends the case and keeps the last good checkpoint).
+ */
+static vg_status case_sample(void *ctx, vg_run *r, const vg_engine_view *v)
+{
+    case_loop *L = ctx;
+    const vg_sweep_case *c = L->c;
+    vg_engine *e = vg_run_engine(r);
+    vg_sample_add(L->blk, v->n, v->x, v->y, v->vx, v->vy);
+    L->ke += vg_engine_stats_get(e).kinetic_energy / (double)v->n;
+    if (++L->j < L->ns) return VG_OK;
+    L->j = 0;
+    L->t += c->t_block;
+    L->per_block = vg_sample_snapshots(L->blk);
+    vg_sample_counts(L->blk, L->cnt);
+    vg_status st = vg_order_add_block(L->ord, L->t, L->cnt, L->ke / (double)L->ns);
+    L->ke = 0.0;
+    if (st == VG_OK) st = keep_raw(L);
+    vg_sample_reset(L->blk);
+    if (st != VG_OK) return st;
+    const size_t nb = vg_order_n_blocks(L->ord);
+    if (grown(c, L->ord)) {
+        vg_run_finish(r);
+        return VG_OK;
+    }
+    if (c->until_steady && nb >= 20 && nb % 4 == 0) {
+        int steady = 0;
+        size_t d = transient_blocks(L->ord, &steady);
+        vg_order_result orr;
+        if (steady && nb - d >= c->min_blocks && vg_order_result_get(L->ord, d, &orr) == VG_OK &&
+            (orr.f1_err <= c->target_err || orr.f1_abs >= 5.0 * orr.f1_err)) {
+            vg_run_finish(r);
+            return VG_OK;
+        }
+    }
+    const int stop = c->stop && *c->stop;
+    if ((nb % L->every == 0 || stop) && (st = vg_engine_check(e)) != VG_OK)
+        return VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
+                       L->t, vg_errmsg());
+    if (L->dir && (nb % L->every == 0 || stop)) {
+        sweep_blocks b = {L->t, L->raw, L->n_raw, L->cap_raw, L->raw_len, L->per_block};
+        if ((st = sweep_case_save(L->dir, c, e, L->ord, &b)) != VG_OK) return st;
+    }
+    if (stop)
+        return VG_FAIL(VG_EINTR, "sweep case Delta = %g stopped at t = %g%s", c->delta, L->t,
+                       L->dir ? " (checkpoint written)" : "");
+    return VG_OK;
+}
+
 vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_result *res)
 {
     if (!c || !res) return VG_FAIL(VG_EINVAL, "sweep: NULL argument");
@@ -264,100 +350,62 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     oc.strip_lo = c->strip_lo;
     oc.strip_hi = c->strip_hi;
     vg_order *ord = NULL;
-    double *cnt = malloc(mx * my * sizeof *cnt);
-    double **raw = NULL;
-    size_t cap_raw = 0, n_raw = 0, raw_len = 0;
-    uint64_t per_block = 0;
-    if (!cnt) {
+    vg_run *run = NULL;
+    case_loop L = {c, dir, NULL, NULL, malloc(mx * my * sizeof(double)), NULL, 0, 0, 0, 0, 0,
+                   0, 0,   0.0,  0.0};
+    if (!L.cnt) {
         st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
         goto done;
     }
     if ((st = vg_sample_new(&sc, &blk)) != VG_OK || (st = vg_sample_new(&sc, &acc)) != VG_OK ||
         (st = vg_order_new(&oc, &ord)) != VG_OK)
         goto done;
-    size_t every = (size_t)ceil(SWEEP_CKPT_TIME / c->t_block - 1e-9);
-    if (every < SWEEP_CKPT_BLOCKS) every = SWEEP_CKPT_BLOCKS;
-    size_t ns = (size_t)floor(c->t_block / c->t_sample + 0.5);
-    if (ns < 1) ns = 1;
-    double t = 0.0;
+    L.blk = blk;
+    L.ord = ord;
+    L.every = (size_t)ceil(SWEEP_CKPT_TIME / c->t_block - 1e-9);
+    if (L.every < SWEEP_CKPT_BLOCKS) L.every = SWEEP_CKPT_BLOCKS;
+    L.ns = (size_t)floor(c->t_block / c->t_sample + 0.5);
+    if (L.ns < 1) L.ns = 1;
     size_t first = 0;
     int steady = 0;
     if (dir && c->resume) {
         /* Interrupted in an earlier run: continue from the case's checkpoint, bit for bit. */
         sweep_blocks b = {0};
         int found = 0;
-        st = sweep_case_load(dir, c, &e, ord, blk, cnt, &b, &found);
+        st = sweep_case_load(dir, c, &e, ord, blk, L.cnt, &b, &found);
         if (b.raw) {
-            raw = b.raw;
-            cap_raw = b.cap_raw;
-            n_raw = b.n_raw;
-            raw_len = b.raw_len;
-            per_block = b.per_block;
-            t = b.t;
+            L.raw = b.raw;
+            L.cap_raw = b.cap_raw;
+            L.n_raw = b.n_raw;
+            L.raw_len = b.raw_len;
+            L.per_block = b.per_block;
+            L.t = b.t;
         }
         if (st != VG_OK) goto done;
     }
-    while (t + 0.5 * c->t_block <= c->t_max) {
-        vg_sample_reset(blk);
-        double ke = 0.0;
-        for (size_t k = 1; k <= ns; ++k) {
-            double ts = t + (double)k * c->t_block / (double)ns;
-            if ((st = vg_engine_run_until(e, ts * u.time_scale)) != VG_OK) goto done;
-            vg_engine_view v = vg_engine_view_get(e);
-            vg_sample_add(blk, v.n, v.x, v.y, v.vx, v.vy);
-            ke += vg_engine_stats_get(e).kinetic_energy / (double)v.n;
-        }
-        t += c->t_block;
-        per_block = vg_sample_snapshots(blk);
-        vg_sample_counts(blk, cnt);
-        if ((st = vg_order_add_block(ord, t, cnt, ke / (double)ns)) != VG_OK) goto done;
-        /* Keep the raw sums of every block so the post-transient fields can be rebuilt. */
-        size_t len;
-        const double *r = vg_sample_raw(blk, &len);
-        size_t nb = vg_order_n_blocks(ord);
-        if (nb > cap_raw) {
-            size_t nc = cap_raw ? 2 * cap_raw : 64;
-            double **nr = realloc(raw, nc * sizeof *nr);
-            if (!nr) {
-                st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
-                goto done;
-            }
-            raw = nr;
-            cap_raw = nc;
-        }
-        raw[n_raw] = malloc(len * sizeof **raw);
-        if (!raw[n_raw]) {
-            st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
+    /* Blocks of t_block while a block's middle lies within t_max; ns snapshots each, at
+     * k t_block/ns (k >= 1) in lambda_bar/v_b, each reached to the engine's nearest step. */
+    size_t n_blocks = 0;
+    for (double tb = 0.0; tb + 0.5 * c->t_block <= c->t_max; tb += c->t_block)
+        ++n_blocks;
+    const size_t done_blocks = vg_order_n_blocks(ord);
+    if (n_blocks > done_blocks) {
+        const double se = c->t_block / (double)L.ns * u.time_scale;
+        vg_run_config rc = vg_run_config_default();
+        rc.sample_every = se;
+        rc.transient = se;
+        rc.t_end = se + (double)(n_blocks * L.ns - 1) * se;
+        rc.nearest_step = 1;
+        rc.first_sample = done_blocks * L.ns;
+        rc.hooks.ctx = &L;
+        rc.hooks.sample = case_sample;
+        if ((st = vg_run_new(e, &rc, NULL, &run)) != VG_OK || (st = vg_run_execute(run)) != VG_OK)
             goto done;
-        }
-        memcpy(raw[n_raw++], r, len * sizeof *r);
-        raw_len = len;
-        if (grown(c, ord)) break;
-        if (c->until_steady && nb >= 20 && nb % 4 == 0) {
-            size_t d = transient_blocks(ord, &steady);
-            vg_order_result orr;
-            if (steady && nb - d >= c->min_blocks && vg_order_result_get(ord, d, &orr) == VG_OK &&
-                (orr.f1_err <= c->target_err || orr.f1_abs >= 5.0 * orr.f1_err))
-                break;
-        }
-        /* Checkpoint every few blocks and when asked to stop, after a passing invariant check
-         * (a failing one ends the case and keeps the last good checkpoint). */
-        const int stop = c->stop && *c->stop;
-        if ((nb % every == 0 || stop) && (st = vg_engine_check(e)) != VG_OK) {
-            st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
-                         t, vg_errmsg());
-            goto done;
-        }
-        if (dir && (nb % every == 0 || stop)) {
-            sweep_blocks b = {t, raw, n_raw, cap_raw, raw_len, per_block};
-            if ((st = sweep_case_save(dir, c, e, ord, &b)) != VG_OK) goto done;
-        }
-        if (stop) {
-            st = VG_FAIL(VG_EINTR, "sweep case Delta = %g stopped at t = %g%s", c->delta, t,
-                         dir ? " (checkpoint written)" : "");
-            goto done;
-        }
     }
+    const double t = L.t;
+    double **raw = L.raw;
+    const size_t raw_len = L.raw_len;
+    const uint64_t per_block = L.per_block;
     if ((st = vg_engine_check(e)) != VG_OK) {
         st = VG_FAIL(st, "sweep case Delta = %g, t = %g: %s", c->delta, t, vg_errmsg());
         goto done;
@@ -394,12 +442,13 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         st = sweep_result_save(dir, c, res);
     }
 done:
-    if (raw) {
-        for (size_t i = 0; i < n_raw; ++i)
-            free(raw[i]);
-        free(raw);
+    vg_run_free(run);
+    if (L.raw) {
+        for (size_t i = 0; i < L.n_raw; ++i)
+            free(L.raw[i]);
+        free(L.raw);
     }
-    free(cnt);
+    free(L.cnt);
     vg_order_free(ord);
     vg_sample_free(blk);
     vg_sample_free(acc);
