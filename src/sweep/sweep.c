@@ -276,6 +276,7 @@ static vg_status case_sample(void *ctx, vg_run *r, const vg_engine_view *v)
     case_loop *L = ctx;
     const vg_sweep_case *c = L->c;
     vg_engine *e = vg_run_engine(r);
+    if (L->j == 0) vg_sample_reset(L->blk); /* a new block (the scratch of a resume, too) */
     vg_sample_add(L->blk, v->n, v->x, v->y, v->vx, v->vy);
     L->ke += vg_engine_stats_get(e).kinetic_energy / (double)v->n;
     if (++L->j < L->ns) return VG_OK;
@@ -286,7 +287,6 @@ static vg_status case_sample(void *ctx, vg_run *r, const vg_engine_view *v)
     vg_status st = vg_order_add_block(L->ord, L->t, L->cnt, L->ke / (double)L->ns);
     L->ke = 0.0;
     if (st == VG_OK) st = keep_raw(L);
-    vg_sample_reset(L->blk);
     if (st != VG_OK) return st;
     const size_t nb = vg_order_n_blocks(L->ord);
     if (grown(c, L->ord)) {
