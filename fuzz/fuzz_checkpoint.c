@@ -7,6 +7,8 @@
 
 #include "fuzz_util.h"
 #include "vibrogas/checkpoint.h"
+#include "vibrogas/rng.h"
+#include "vibrogas/sample.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -45,12 +47,12 @@ static void exercise(const uint8_t *data, size_t size)
         }
         vg_rng rng[4];
         for (size_t k = 0; k <= 4; ++k)
-            (void)vg_ckpt_get_rngs(r, tag, rng, k);
+            (void)vg_rng_load_from(rng, k, r, tag);
         double one;
         (void)vg_ckpt_get_double(r, tag, &one);
         vg_series *ser = NULL;
         if (vg_series_new(&ser) == VG_OK) {
-            (void)vg_ckpt_get_series(r, tag, ser);
+            (void)vg_series_load_from(ser, r, tag);
             vg_series_free(ser);
         }
         /* A sampler shaped like the record claims, when that is small. */
@@ -67,7 +69,7 @@ static void exercise(const uint8_t *data, size_t size)
             vg_sample *smp = NULL;
             if (mx >= 1 && my >= 1 && mx <= 1024 && my <= 1024 &&
                 vg_sample_new(&sc, &smp) == VG_OK) {
-                (void)vg_ckpt_get_sample(r, tag, smp);
+                (void)vg_sample_load_from(smp, r, tag);
                 vg_sample_free(smp);
             }
         }

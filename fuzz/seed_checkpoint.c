@@ -4,6 +4,8 @@
 
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/io.h"
+#include "vibrogas/rng.h"
+#include "vibrogas/sample.h"
 
 int main(int argc, char **argv)
 {
@@ -38,11 +40,11 @@ int main(int argc, char **argv)
         vg_ckpt_add_double(w, VG_CKPT_TAG('T', 'I', 'M', 'E'), 2.5);
         vg_ckpt_add_u64s(w, VG_CKPT_TAG('C', 'N', 'T', 'S'), c, 2);
         vg_ckpt_add_doubles(w, VG_CKPT_TAG('P', 'O', 'S', ' '), x, 6);
-        vg_ckpt_add_rngs(w, VG_CKPT_TAG('R', 'N', 'G', 'S'), rng, 2);
+        vg_rng_save_to(rng, 2, w, VG_CKPT_TAG('R', 'N', 'G', 'S'));
         vg_ckpt_add_str(w, VG_CKPT_TAG('N', 'A', 'M', 'E'), "sawtooth");
         vg_ckpt_add_strings(w, VG_CKPT_TAG('A', 'R', 'G', 'V'), 2, args);
-        vg_ckpt_add_sample(w, VG_CKPT_TAG('S', 'A', 'M', 'P'), s);
-        vg_ckpt_add_series(w, VG_CKPT_TAG('S', 'E', 'R', 'S'), ser);
+        vg_sample_save_to(s, w, VG_CKPT_TAG('S', 'A', 'M', 'P'));
+        vg_series_save_to(ser, w, VG_CKPT_TAG('S', 'E', 'R', 'S'));
         vg_ckpt_add(w, VG_CKPT_TAG('R', 'A', 'W', ' '), "xyz", 3);
         bad |= vg_ckpt_writer_commit(w) != VG_OK;
         vg_sample_free(s);

@@ -9,6 +9,8 @@
 #include "vg_test.h"
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/io.h"
+#include "vibrogas/rng.h"
+#include "vibrogas/sample.h"
 
 #define KIND_A VG_CKPT_TAG('D', 'S', 'M', 'C')
 #define KIND_B VG_CKPT_TAG('E', 'D', 'M', 'D')
@@ -137,12 +139,12 @@ int main(void)
     vg_ckpt_add_u64(w, T_STEP, 123456789012345ull);
     vg_ckpt_add_doubles(w, T_POS, pos, NPOS);
     vg_ckpt_add_u64s(w, T_CNT, counts, 3);
-    vg_ckpt_add_rngs(w, T_RNG, rng, NRNG);
+    vg_rng_save_to(rng, NRNG, w, T_RNG);
     vg_ckpt_add_str(w, T_NAME, "sawtooth");
     vg_ckpt_add_strings(w, T_ARGV, 6, argv_in);
-    vg_ckpt_add_sample(w, T_SAMP, samp);
+    vg_sample_save_to(samp, w, T_SAMP);
     vg_ckpt_add(w, T_RAW, "abc", 3); /* odd size: padding */
-    vg_test_int(vg_ckpt_add_series(w, T_SER, ser), VG_OK, "records added");
+    vg_test_int(vg_series_save_to(ser, w, T_SER), VG_OK, "records added");
     vg_test(!vg_io_exists(path), "nothing under the final name before commit");
     vg_test_int(vg_ckpt_writer_commit(w), VG_OK, "commit");
     vg_test(vg_io_exists(path), "file exists after commit");
@@ -182,7 +184,7 @@ int main(void)
         vg_ckpt_get_u64s(r, T_CNT, c2, 3);
         vg_test(memcmp(counts, c2, sizeof counts) == 0, "u64 array identical");
         vg_rng rng2[NRNG];
-        vg_test_int(vg_ckpt_get_rngs(r, T_RNG, rng2, NRNG), VG_OK, "streams read");
+        vg_test_int(vg_rng_load_from(rng2, NRNG, r, T_RNG), VG_OK, "streams read");
         int same = 1;
         for (int i = 0; i < NRNG; ++i)
             for (int k = 0; k < 9; ++k)
@@ -199,12 +201,12 @@ int main(void)
             ok = !strcmp(av[i], argv_in[i]);
         vg_test(ok, "string list identical (empty string kept)");
         free(av);
-        vg_test_int(vg_ckpt_get_sample(r, T_SAMP, samp2), VG_OK, "sampler restored");
+        vg_test_int(vg_sample_load_from(samp2, r, T_SAMP), VG_OK, "sampler restored");
         size_t l1, l2;
         const double *s1 = vg_sample_raw(samp, &l1), *s2 = vg_sample_raw(samp2, &l2);
         vg_test(l1 == l2 && memcmp(s1, s2, l1 * sizeof *s1) == 0 && vg_sample_snapshots(samp2) == 2,
                 "sampler sums and snapshot count identical");
-        vg_test_int(vg_ckpt_get_series(r, T_SER, ser2), VG_OK, "series restored");
+        vg_test_int(vg_series_load_from(ser2, r, T_SER), VG_OK, "series restored");
         ok = vg_series_length(ser2) == 11;
         for (size_t i = 0; ok && i < 11; ++i)
             ok = memcmp(vg_series_at(ser, i), vg_series_at(ser2, i), sizeof(vg_series_row)) == 0;
@@ -227,10 +229,10 @@ int main(void)
         sc3.mx = 4;
         vg_sample *samp3 = NULL;
         vg_sample_new(&sc3, &samp3);
-        vg_test_int(vg_ckpt_get_sample(r, T_SAMP, samp3), VG_EFORMAT, "sampler grid mismatch");
+        vg_test_int(vg_sample_load_from(samp3, r, T_SAMP), VG_EFORMAT, "sampler grid mismatch");
         vg_test(vg_sample_snapshots(samp3) == 0, "mismatched sampler left unchanged");
         vg_sample_free(samp3);
-        vg_test_int(vg_ckpt_get_rngs(r, T_RNG, rng2, NRNG + 1), VG_EFORMAT, "stream count");
+        vg_test_int(vg_rng_load_from(rng2, NRNG + 1, r, T_RNG), VG_EFORMAT, "stream count");
 
         n_warnings = 0;
         vg_set_log_handler(count_log, NULL);

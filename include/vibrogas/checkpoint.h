@@ -39,8 +39,6 @@
 #include <stdint.h>
 
 #include "vibrogas/core.h"
-#include "vibrogas/rng.h"
-#include "vibrogas/sample.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -90,17 +88,14 @@ VG_API vg_status vg_ckpt_add_u64s(vg_ckpt_writer *w, uint32_t tag, const uint64_
 VG_API vg_status vg_ckpt_add_double(vg_ckpt_writer *w, uint32_t tag, double v);
 /** Appends one unsigned 64-bit integer. */
 VG_API vg_status vg_ckpt_add_u64(vg_ckpt_writer *w, uint32_t tag, uint64_t v);
-/** Appends @p n random streams (seed, stream, counter, buffered block, words used). */
-VG_API vg_status vg_ckpt_add_rngs(vg_ckpt_writer *w, uint32_t tag, const vg_rng *r, size_t n);
 /** Appends a NUL-terminated string (stored with its terminator). */
 VG_API vg_status vg_ckpt_add_str(vg_ckpt_writer *w, uint32_t tag, const char *s);
 /** Appends @p n strings as consecutive NUL-terminated strings (e.g. a command line). */
 VG_API vg_status vg_ckpt_add_strings(vg_ckpt_writer *w, uint32_t tag, size_t n,
                                      const char *const *s);
-/** Appends a field sampler: its grid and box, snapshot count and raw sums. */
-VG_API vg_status vg_ckpt_add_sample(vg_ckpt_writer *w, uint32_t tag, const vg_sample *s);
-/** Appends every row of a time series. */
-VG_API vg_status vg_ckpt_add_series(vg_ckpt_writer *w, uint32_t tag, const vg_series *s);
+/** Appends one record made of @p n byte ranges, in order (a header and an array, say). */
+VG_API vg_status vg_ckpt_add_parts(vg_ckpt_writer *w, uint32_t tag, size_t n,
+                                   const void *const *data, const size_t *size);
 
 /**
  * Finishes the header, flushes, fsyncs and renames the file to its final name,
@@ -145,6 +140,8 @@ VG_API void vg_ckpt_reader_free(vg_ckpt_reader *r);
 VG_API uint32_t vg_ckpt_reader_kind(const vg_ckpt_reader *r);
 /** Library version that wrote the file (borrowed, NUL-terminated). */
 VG_API const char *vg_ckpt_reader_version(const vg_ckpt_reader *r);
+/** The file name (or the name given to vg_ckpt_reader_open_mem), for messages. */
+VG_API const char *vg_ckpt_reader_name(const vg_ckpt_reader *r);
 /** Git hash of the build that wrote the file (borrowed, NUL-terminated). */
 VG_API const char *vg_ckpt_reader_githash(const vg_ckpt_reader *r);
 /** Number of records. */
@@ -178,8 +175,6 @@ VG_API vg_status vg_ckpt_get_u64s(vg_ckpt_reader *r, uint32_t tag, uint64_t *v, 
 VG_API vg_status vg_ckpt_get_double(vg_ckpt_reader *r, uint32_t tag, double *v);
 /** Reads one unsigned 64-bit integer. */
 VG_API vg_status vg_ckpt_get_u64(vg_ckpt_reader *r, uint32_t tag, uint64_t *v);
-/** Restores exactly @p n random streams written by vg_ckpt_add_rngs(). */
-VG_API vg_status vg_ckpt_get_rngs(vg_ckpt_reader *r, uint32_t tag, vg_rng *v, size_t n);
 /**
  * Borrows a string written by vg_ckpt_add_str() (VG_EFORMAT if it is not
  * NUL-terminated or contains a NUL before the end).
@@ -190,13 +185,6 @@ VG_API vg_status vg_ckpt_get_str(vg_ckpt_reader *r, uint32_t tag, const char **s
  * holding a NULL-terminated array of *n pointers and the strings; free() it.
  */
 VG_API vg_status vg_ckpt_get_strings(vg_ckpt_reader *r, uint32_t tag, size_t *n, char ***out);
-/**
- * Restores a sampler written by vg_ckpt_add_sample() into @p s, which must
- * have the same grid, box and mass (VG_EFORMAT otherwise, @p s unchanged).
- */
-VG_API vg_status vg_ckpt_get_sample(vg_ckpt_reader *r, uint32_t tag, vg_sample *s);
-/** Replaces the rows of @p s with those of record @p tag (VG_ENOMEM, VG_EFORMAT). */
-VG_API vg_status vg_ckpt_get_series(vg_ckpt_reader *r, uint32_t tag, vg_series *s);
 
 /**
  * Logs a warning (vg_log) for each record no getter asked for: a newer minor

@@ -14,6 +14,7 @@
 
 #include <stdint.h>
 
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/core.h"
 
 #ifdef __cplusplus
@@ -43,6 +44,11 @@ VG_API double vg_rng_uniform_pos(vg_rng *r);
 VG_API double vg_rng_normal(vg_rng *r);
 /** Uniform integer in [0, n) without modulo bias (n > 0). */
 VG_API uint32_t vg_rng_below(vg_rng *r, uint32_t n);
+/** Checkpoint record @p tag holding @p n streams (44 bytes each: seed, stream, counter, the
+ *  current block and the words used of it). */
+VG_API vg_status vg_rng_save_to(const vg_rng *r, size_t n, vg_ckpt_writer *w, uint32_t tag);
+/** Restores exactly @p n streams from a record of vg_rng_save_to (VG_EFORMAT otherwise). */
+VG_API vg_status vg_rng_load_from(vg_rng *r, size_t n, vg_ckpt_reader *rd, uint32_t tag);
 /** Draws a non-zero seed from the operating system's entropy (for seed = 0). */
 VG_API uint64_t vg_rng_entropy_seed(void);
 

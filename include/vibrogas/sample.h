@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/core.h"
 
 #ifdef __cplusplus
@@ -86,6 +87,13 @@ VG_API vg_status vg_sample_write_csv(const vg_sample *s, const char *path, doubl
 VG_API const double *vg_sample_raw(const vg_sample *s, size_t *len);
 VG_API vg_status vg_sample_restore(vg_sample *s, const double *raw, size_t len, uint64_t snapshots);
 
+/** Checkpoint record @p tag: grid and box (u64 mx, my; double lx, ly, mass), snapshot count and
+ *  raw sums (u64 snapshots, len; double sums[len]). */
+VG_API vg_status vg_sample_save_to(const vg_sample *s, vg_ckpt_writer *w, uint32_t tag);
+/** Restores a record of vg_sample_save_to into @p s, which must have the same grid and box
+ *  (VG_EFORMAT otherwise, naming both). */
+VG_API vg_status vg_sample_load_from(vg_sample *s, vg_ckpt_reader *r, uint32_t tag);
+
 /** Energy time series (opaque): rows t, kinetic_energy, wall_power, dissipation, collisions. */
 typedef struct vg_series vg_series;
 typedef struct vg_series_row {
@@ -106,6 +114,10 @@ VG_API const vg_series_row *vg_series_at(const vg_series *s, size_t i);
 VG_API void vg_series_clear(vg_series *s);
 /** Writes timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions), atomically. */
 VG_API vg_status vg_series_write_csv(const vg_series *s, const char *path);
+/** Checkpoint record @p tag: every row (4 doubles and a u64 each). */
+VG_API vg_status vg_series_save_to(const vg_series *s, vg_ckpt_writer *w, uint32_t tag);
+/** Replaces the rows of @p s by those of a record of vg_series_save_to. */
+VG_API vg_status vg_series_load_from(vg_series *s, vg_ckpt_reader *r, uint32_t tag);
 
 #ifdef __cplusplus
 }

@@ -73,7 +73,7 @@ vg_status vg_edmd_save_to(const vg_edmd *s, vg_ckpt_writer *w)
         (rc = vg_ckpt_add(w, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) !=
             VG_OK)
         return rc;
-    return vg_ckpt_add_rngs(w, T_RNG, &s->rng_wall, 1);
+    return vg_rng_save_to(&s->rng_wall, 1, w, T_RNG);
 }
 
 static vg_status get_exact(vg_ckpt_reader *r, uint32_t tag, void *dst, size_t size)
@@ -179,7 +179,7 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
                         ((size_t)s->cal.n_heap + 1) * sizeof *s->cal.heap)) != VG_OK ||
         (rc = get_exact(r, T_CHED, s->cal.head, ((size_t)s->cal.nb + 1) * sizeof *s->cal.head)) !=
             VG_OK ||
-        (rc = vg_ckpt_get_rngs(r, T_RNG, &s->rng_wall, 1)) != VG_OK) {
+        (rc = vg_rng_load_from(&s->rng_wall, 1, r, T_RNG)) != VG_OK) {
         vg_edmd_free(s);
         return rc == VG_EFORMAT ? rc : VG_FAIL(VG_EFORMAT, "MD checkpoint: %s", vg_errmsg());
     }

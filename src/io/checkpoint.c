@@ -12,14 +12,12 @@
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/io.h"
 
-#define CK_MAGIC        "VGCK"
-#define CK_ENDIAN       0x01020304u
-#define CK_ENDIAN_SWAP  0x04030201u
-#define CK_RECHEAD      16u
-#define CK_VERSION_LEN  12u
-#define CK_MAX_RECORDS  4096u
-#define CK_RNG_BYTES    44u /* seed, stream, counter (3 x 8), buf (4 x 4), used (4) */
-#define CK_SERIES_BYTES 40u /* t, kinetic_energy, wall_power, dissipation (4 x 8), collisions */
+#define CK_MAGIC       "VGCK"
+#define CK_ENDIAN      0x01020304u
+#define CK_ENDIAN_SWAP 0x04030201u
+#define CK_RECHEAD     16u
+#define CK_VERSION_LEN 12u
+#define CK_MAX_RECORDS 4096u
 
 /* Header field offsets (see checkpoint.h). */
 enum {
@@ -204,24 +202,23 @@ vg_status vg_ckpt_add_u64(vg_ckpt_writer *w, uint32_t tag, uint64_t v)
     return vg_ckpt_add(w, tag, &v, sizeof v);
 }
 
-vg_status vg_ckpt_add_rngs(vg_ckpt_writer *w, uint32_t tag, const vg_rng *r, size_t n)
+vg_status vg_ckpt_add_parts(vg_ckpt_writer *w, uint32_t tag, size_t n, const void *const *data,
+                            const size_t *size)
 {
-    if (n > SIZE_MAX / CK_RNG_BYTES) {
-        if (w->err == VG_OK) w->err = VG_FAIL(VG_ENOMEM, "checkpoint record too large");
-        return w->err;
-    }
-    size_t size = n * CK_RNG_BYTES;
-    if (!writer_begin(w, tag, size)) return w->err;
+    size_t total = 0;
     for (size_t i = 0; i < n; ++i) {
-        unsigned char b[CK_RNG_BYTES];
-        put_u64(b, 0, r[i].seed);
-        put_u64(b, 8, r[i].stream);
-        put_u64(b, 16, r[i].counter);
-        memcpy(b + 24, r[i].buf, 16);
-        put_u32(b, 40, r[i].used);
-        writer_bytes(w, b, sizeof b);
+        if (size[i] > SIZE_MAX - total) {
+            if (w->err == VG_OK) w->err = VG_FAIL(VG_ENOMEM, "checkpoint record too large");
+            return w->err;
+        }
+        if (size[i] > 0 && !data[i] && w->err == VG_OK)
+            w->err = VG_FAIL(VG_EINVAL, "checkpoint record with no data");
+        total += size[i];
     }
-    return writer_end(w, size);
+    if (!writer_begin(w, tag, total)) return w->err;
+    for (size_t i = 0; i < n; ++i)
+        writer_bytes(w, data[i], size[i]);
+    return writer_end(w, total);
 }
 
 vg_status vg_ckpt_add_str(vg_ckpt_writer *w, uint32_t tag, const char *s)
@@ -237,45 +234,6 @@ vg_status vg_ckpt_add_strings(vg_ckpt_writer *w, uint32_t tag, size_t n, const c
     if (!writer_begin(w, tag, size)) return w->err;
     for (size_t i = 0; i < n; ++i)
         writer_bytes(w, s[i], strlen(s[i]) + 1);
-    return writer_end(w, size);
-}
-
-/* Sampler record: u64 mx, my; double lx, ly, mass; u64 snapshots, len; double sums[len]. */
-vg_status vg_ckpt_add_sample(vg_ckpt_writer *w, uint32_t tag, const vg_sample *s)
-{
-    const vg_sample_config *c = vg_sample_config_get(s);
-    size_t len = 0;
-    const double *raw = vg_sample_raw(s, &len);
-    size_t size = 7 * 8 + len * sizeof *raw;
-    if (!writer_begin(w, tag, size)) return w->err;
-    unsigned char b[56];
-    put_u64(b, 0, (uint64_t)c->mx);
-    put_u64(b, 8, (uint64_t)c->my);
-    memcpy(b + 16, &c->lx, 8);
-    memcpy(b + 24, &c->ly, 8);
-    memcpy(b + 32, &c->mass, 8);
-    put_u64(b, 40, vg_sample_snapshots(s));
-    put_u64(b, 48, (uint64_t)len);
-    writer_bytes(w, b, sizeof b);
-    writer_bytes(w, raw, len * sizeof *raw);
-    return writer_end(w, size);
-}
-
-vg_status vg_ckpt_add_series(vg_ckpt_writer *w, uint32_t tag, const vg_series *s)
-{
-    size_t n = vg_series_length(s);
-    size_t size = n * CK_SERIES_BYTES;
-    if (!writer_begin(w, tag, size)) return w->err;
-    for (size_t i = 0; i < n; ++i) {
-        const vg_series_row *row = vg_series_at(s, i);
-        unsigned char b[CK_SERIES_BYTES];
-        memcpy(b + 0, &row->t, 8);
-        memcpy(b + 8, &row->kinetic_energy, 8);
-        memcpy(b + 16, &row->wall_power, 8);
-        memcpy(b + 24, &row->dissipation, 8);
-        put_u64(b, 32, row->collisions);
-        writer_bytes(w, b, sizeof b);
-    }
     return writer_end(w, size);
 }
 
@@ -536,6 +494,11 @@ uint32_t vg_ckpt_reader_kind(const vg_ckpt_reader *r)
     return r->kind;
 }
 
+const char *vg_ckpt_reader_name(const vg_ckpt_reader *r)
+{
+    return r->name;
+}
+
 const char *vg_ckpt_reader_version(const vg_ckpt_reader *r)
 {
     return r->version;
@@ -640,35 +603,6 @@ vg_status vg_ckpt_get_u64(vg_ckpt_reader *r, uint32_t tag, uint64_t *v)
     return vg_ckpt_get(r, tag, v, sizeof *v);
 }
 
-vg_status vg_ckpt_get_rngs(vg_ckpt_reader *r, uint32_t tag, vg_rng *v, size_t n)
-{
-    const void *data;
-    size_t have;
-    vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK) return rc;
-    if (n > SIZE_MAX / CK_RNG_BYTES || have != n * CK_RNG_BYTES)
-        return size_mismatch(r, tag, have, n * CK_RNG_BYTES);
-    const unsigned char *b = data;
-    for (size_t i = 0; i < n; ++i, b += CK_RNG_BYTES) {
-        uint32_t used = get_u32(b, 40);
-        if (used > 4) {
-            char tn[5];
-            vg_ckpt_tag_name(tag, tn);
-            return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s': bad random stream state",
-                           r->name, tn);
-        }
-    }
-    b = data;
-    for (size_t i = 0; i < n; ++i, b += CK_RNG_BYTES) {
-        v[i].seed = get_u64(b, 0);
-        v[i].stream = get_u64(b, 8);
-        v[i].counter = get_u64(b, 16);
-        memcpy(v[i].buf, b + 24, 16);
-        v[i].used = get_u32(b, 40);
-    }
-    return VG_OK;
-}
-
 vg_status vg_ckpt_get_str(vg_ckpt_reader *r, uint32_t tag, const char **s)
 {
     const void *data;
@@ -714,58 +648,6 @@ vg_status vg_ckpt_get_strings(vg_ckpt_reader *r, uint32_t tag, size_t *n, char *
     v[k] = NULL;
     *n = count;
     *out = v;
-    return VG_OK;
-}
-
-vg_status vg_ckpt_get_sample(vg_ckpt_reader *r, uint32_t tag, vg_sample *s)
-{
-    const void *data;
-    size_t have;
-    vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK) return rc;
-    char tn[5];
-    vg_ckpt_tag_name(tag, tn);
-    const unsigned char *b = data;
-    if (have < 56) return size_mismatch(r, tag, have, 56);
-    uint64_t mx = get_u64(b, 0), my = get_u64(b, 8), snaps = get_u64(b, 40), len = get_u64(b, 48);
-    double lx, ly, mass;
-    memcpy(&lx, b + 16, 8);
-    memcpy(&ly, b + 24, 8);
-    memcpy(&mass, b + 32, 8);
-    const vg_sample_config *c = vg_sample_config_get(s);
-    if (mx != c->mx || my != c->my || lx != c->lx || ly != c->ly || mass != c->mass)
-        return VG_FAIL(VG_EFORMAT,
-                       "checkpoint '%s': record '%s': sampler grid %llux%llu box %g x %g does "
-                       "not match this run's %zux%zu box %g x %g",
-                       r->name, tn, (unsigned long long)mx, (unsigned long long)my, lx, ly, c->mx,
-                       c->my, c->lx, c->ly);
-    if (len > (have - 56) / 8 || have - 56 != len * 8)
-        return VG_FAIL(VG_EFORMAT,
-                       "checkpoint '%s': record '%s': %zu bytes do not hold %llu sampler sums",
-                       r->name, tn, have, (unsigned long long)len);
-    /* Records are 8-byte aligned in a malloc'd buffer, so the sums can be read in place. */
-    return vg_sample_restore(s, (const double *)(const void *)(b + 56), (size_t)len, snaps);
-}
-
-vg_status vg_ckpt_get_series(vg_ckpt_reader *r, uint32_t tag, vg_series *s)
-{
-    const void *data;
-    size_t have;
-    vg_status rc = vg_ckpt_find(r, tag, &data, &have);
-    if (rc != VG_OK) return rc;
-    if (have % CK_SERIES_BYTES != 0)
-        return size_mismatch(r, tag, have, have - have % CK_SERIES_BYTES);
-    vg_series_clear(s);
-    const unsigned char *b = data;
-    for (size_t i = 0; i < have / CK_SERIES_BYTES; ++i, b += CK_SERIES_BYTES) {
-        vg_series_row row;
-        memcpy(&row.t, b + 0, 8);
-        memcpy(&row.kinetic_energy, b + 8, 8);
-        memcpy(&row.wall_power, b + 16, 8);
-        memcpy(&row.dissipation, b + 24, 8);
-        row.collisions = get_u64(b, 32);
-        if ((rc = vg_series_append(s, &row)) != VG_OK) return rc;
-    }
     return VG_OK;
 }
 

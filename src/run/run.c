@@ -168,8 +168,8 @@ vg_status vg_run_new(vg_engine *e, const vg_run_config *cfg, vg_ckpt_reader *res
     if (st == VG_OK && resume) {
         double v[N_EVENT];
         size_t n = r->stepped ? N_STEPPED : N_EVENT;
-        if (r->smp) st = vg_ckpt_get_sample(resume, TAG_SAMP, r->smp);
-        if (st == VG_OK && r->ser) st = vg_ckpt_get_series(resume, TAG_SERS, r->ser);
+        if (r->smp) st = vg_sample_load_from(r->smp, resume, TAG_SAMP);
+        if (st == VG_OK && r->ser) st = vg_series_load_from(r->ser, resume, TAG_SERS);
         if (st == VG_OK) st = vg_ckpt_get_doubles(resume, TAG_LOOP, v, n);
         if (st == VG_OK) unpack(&r->lp, r->stepped, v);
     } else if (st == VG_OK) {
@@ -210,8 +210,8 @@ vg_status vg_run_save_to(const vg_run *r, vg_ckpt_writer *w)
     size_t n = pack(&r->lp, r->stepped, v);
     vg_status st = vg_engine_save_to(r->e, w);
     if (st != VG_OK) return st;
-    if (r->smp) vg_ckpt_add_sample(w, TAG_SAMP, r->smp); /* errors are sticky in the writer */
-    if (r->ser) vg_ckpt_add_series(w, TAG_SERS, r->ser);
+    if (r->smp && (st = vg_sample_save_to(r->smp, w, TAG_SAMP)) != VG_OK) return st;
+    if (r->ser && (st = vg_series_save_to(r->ser, w, TAG_SERS)) != VG_OK) return st;
     return vg_ckpt_add_doubles(w, TAG_LOOP, v, n);
 }
 

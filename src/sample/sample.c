@@ -256,3 +256,111 @@ vg_status vg_series_write_csv(const vg_series *s, const char *path)
     }
     return vg_afile_commit(af);
 }
+
+/* --- checkpoint records (checkpoint.h container) ------------------------------------------ */
+
+#define SAMPLE_HEAD 56u /* u64 mx, my; double lx, ly, mass; u64 snapshots, len */
+
+vg_status vg_sample_save_to(const vg_sample *s, vg_ckpt_writer *w, uint32_t tag)
+{
+    const vg_sample_config *c = vg_sample_config_get(s);
+    size_t len = 0;
+    const double *raw = vg_sample_raw(s, &len);
+    const uint64_t mx = c->mx, my = c->my, snaps = vg_sample_snapshots(s), n = len;
+    unsigned char h[SAMPLE_HEAD];
+    memcpy(h, &mx, 8);
+    memcpy(h + 8, &my, 8);
+    memcpy(h + 16, &c->lx, 8);
+    memcpy(h + 24, &c->ly, 8);
+    memcpy(h + 32, &c->mass, 8);
+    memcpy(h + 40, &snaps, 8);
+    memcpy(h + 48, &n, 8);
+    const void *parts[2] = {h, raw};
+    const size_t sizes[2] = {sizeof h, len * sizeof *raw};
+    return vg_ckpt_add_parts(w, tag, 2, parts, sizes);
+}
+
+vg_status vg_sample_load_from(vg_sample *s, vg_ckpt_reader *r, uint32_t tag)
+{
+    const void *data;
+    size_t have;
+    vg_status rc = vg_ckpt_find(r, tag, &data, &have);
+    if (rc != VG_OK) return rc;
+    char tn[5];
+    vg_ckpt_tag_name(tag, tn);
+    const char *name = vg_ckpt_reader_name(r);
+    const unsigned char *b = data;
+    if (have < SAMPLE_HEAD)
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' has %zu bytes, expected %u", name,
+                       tn, have, SAMPLE_HEAD);
+    uint64_t mx, my, snaps, len;
+    double lx, ly, mass;
+    memcpy(&mx, b, 8);
+    memcpy(&my, b + 8, 8);
+    memcpy(&lx, b + 16, 8);
+    memcpy(&ly, b + 24, 8);
+    memcpy(&mass, b + 32, 8);
+    memcpy(&snaps, b + 40, 8);
+    memcpy(&len, b + 48, 8);
+    const vg_sample_config *c = vg_sample_config_get(s);
+    if (mx != c->mx || my != c->my || lx != c->lx || ly != c->ly || mass != c->mass)
+        return VG_FAIL(VG_EFORMAT,
+                       "checkpoint '%s': record '%s': sampler grid %llux%llu box %g x %g does "
+                       "not match this run's %zux%zu box %g x %g",
+                       name, tn, (unsigned long long)mx, (unsigned long long)my, lx, ly, c->mx,
+                       c->my, c->lx, c->ly);
+    if (len > (have - SAMPLE_HEAD) / 8 || have - SAMPLE_HEAD != len * 8)
+        return VG_FAIL(VG_EFORMAT,
+                       "checkpoint '%s': record '%s': %zu bytes do not hold %llu sampler sums",
+                       name, tn, have, (unsigned long long)len);
+    /* Records are 8-byte aligned in a malloc'd buffer, so the sums can be read in place. */
+    return vg_sample_restore(s, (const double *)(const void *)(b + SAMPLE_HEAD), (size_t)len,
+                             snaps);
+}
+
+#define SERIES_ROW 40u /* t, kinetic_energy, wall_power, dissipation (4 x 8), collisions */
+
+vg_status vg_series_save_to(const vg_series *s, vg_ckpt_writer *w, uint32_t tag)
+{
+    const size_t n = vg_series_length(s);
+    unsigned char *b = malloc(n ? n * SERIES_ROW : 1);
+    if (!b) return VG_FAIL(VG_ENOMEM, "series checkpoint of %zu rows", n);
+    for (size_t i = 0; i < n; ++i) {
+        const vg_series_row *row = vg_series_at(s, i);
+        unsigned char *p = b + i * SERIES_ROW;
+        memcpy(p, &row->t, 8);
+        memcpy(p + 8, &row->kinetic_energy, 8);
+        memcpy(p + 16, &row->wall_power, 8);
+        memcpy(p + 24, &row->dissipation, 8);
+        memcpy(p + 32, &row->collisions, 8);
+    }
+    vg_status st = vg_ckpt_add(w, tag, b, n * SERIES_ROW);
+    free(b);
+    return st;
+}
+
+vg_status vg_series_load_from(vg_series *s, vg_ckpt_reader *r, uint32_t tag)
+{
+    const void *data;
+    size_t have;
+    vg_status rc = vg_ckpt_find(r, tag, &data, &have);
+    if (rc != VG_OK) return rc;
+    if (have % SERIES_ROW != 0) {
+        char tn[5];
+        vg_ckpt_tag_name(tag, tn);
+        return VG_FAIL(VG_EFORMAT, "checkpoint '%s': record '%s' has %zu bytes, not rows of %u",
+                       vg_ckpt_reader_name(r), tn, have, SERIES_ROW);
+    }
+    vg_series_clear(s);
+    const unsigned char *b = data;
+    for (size_t i = 0; i < have / SERIES_ROW; ++i, b += SERIES_ROW) {
+        vg_series_row row;
+        memcpy(&row.t, b, 8);
+        memcpy(&row.kinetic_energy, b + 8, 8);
+        memcpy(&row.wall_power, b + 16, 8);
+        memcpy(&row.dissipation, b + 24, 8);
+        memcpy(&row.collisions, b + 32, 8);
+        if ((rc = vg_series_append(s, &row)) != VG_OK) return rc;
+    }
+    return VG_OK;
+}
