@@ -101,6 +101,11 @@ set_target_properties(vibrogas-cli PROPERTIES OUTPUT_NAME vibrogas
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(vibrogas-cli PRIVATE ${CMAKE_SOURCE_DIR}/src/cli ${RANDOM123_INCLUDE_DIR})
 target_link_libraries(vibrogas-cli PRIVATE vibrogas vg_flags GSL::gsl PkgConfig::INIH m)
+# Where `vibrogas paper` finds its gnuplot scripts without --figures: ./figures, then the
+# source tree's, then the installed copy.
+target_compile_definitions(vibrogas-cli PRIVATE
+  VG_FIGURES_SOURCE="${CMAKE_SOURCE_DIR}/figures"
+  VG_FIGURES_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/vibrogas/figures")
 if(VG_OPENMP)
   target_link_libraries(vibrogas-cli PRIVATE OpenMP::OpenMP_C)
 endif()
@@ -135,3 +140,5 @@ else()
 endif()
 configure_file(cmake/vibrogas.pc.in ${CMAKE_BINARY_DIR}/vibrogas.pc @ONLY)
 install(FILES ${CMAKE_BINARY_DIR}/vibrogas.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+install(DIRECTORY figures/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vibrogas/figures
+  FILES_MATCHING PATTERN "*.gp")

@@ -154,6 +154,18 @@ VG_API vg_status vg_sweep_run_monitored(const vg_sweep_case *cases, size_t n,
 /** xi_x* = sqrt(a(alpha)) Lx/lambda_bar of a case (full first Sonine a). NaN on failure. */
 VG_API double vg_sweep_case_xi(const vg_sweep_case *c);
 
+/** L_x giving xi_x* = @p xi at restitution @p alpha (full first Sonine): in lambda_bar for
+ *  DSMC, in sigma at area fraction @p nu for MD (L_x/lambda_bar = (8 sqrt 2/pi) nu L_x/sigma).
+ *  NaN if a(alpha) <= 0. */
+VG_API double vg_sweep_lx_for_xi(vg_sweep_engine engine, double alpha, double xi, double nu);
+
+/** Sampling bins of a case along y: round(mx Delta), at least 2 (mx along x). */
+VG_API size_t vg_sweep_case_my(const vg_sweep_case *c);
+
+/** DIR/cases/d<Delta>_s<k>: the directory vg_sweep_plan_run keeps case k (seed index) at
+ *  @p delta in (case_dirs). VG_EINVAL if it does not fit @p cap. */
+VG_API vg_status vg_sweep_case_dir(char *buf, size_t cap, const char *dir, double delta, size_t k);
+
 /** One point of |f_1| vs Delta. */
 typedef struct vg_sweep_point {
     double delta;       /**< Aspect ratio. */

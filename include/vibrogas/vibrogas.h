@@ -25,6 +25,7 @@
 #include "vibrogas/linear.h"
 #include "vibrogas/order.h"
 #include "vibrogas/refstate.h"
+#include "vibrogas/repro.h"
 #include "vibrogas/restart.h"
 #include "vibrogas/rng.h"
 #include "vibrogas/run.h"

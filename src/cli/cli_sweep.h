@@ -7,9 +7,6 @@
 
 #include "vibrogas/sweep.h"
 
-/* Lx giving xi_x* = xi: lambda_bar units (DSMC) or sigma at area fraction nu (MD). NaN if a <= 0.
- */
-double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu);
 /* Human-readable table of a sweep and its Delta_c estimates. */
 void cli_sweep_print(FILE *fp, const vg_sweep_summary *s);
 /* Progress line on stderr for vg_sweep_plan.monitor (ctx: a cli_sweep_progress_ctx), redrawn in
@@ -24,9 +21,5 @@ void cli_sweep_progress(const vg_sweep_progress *p, void *ctx);
 void cli_sweep_progress_end(cli_sweep_progress_ctx *c);
 /* DIR/run.json of a sweep plan. */
 vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi);
-
-/* vibrogas paper, extra figure 14 (src/cli/paper_hydro.c): the hydrostatic branch at the
- * series' xi_x* and its |f1|(Delta); 0, or -1 after a warning. */
-int cli_paper_hydro_figure(const char *data, const char *name, const vg_sweep_summary *s);
 
 #endif

@@ -15,16 +15,6 @@
 static const char *const engine_names[] = {"dsmc", "md", NULL};
 static const char *const init_names[] = {"uniform", "refstate", NULL};
 
-double cli_sweep_lx_for_xi(int engine, double alpha, double xi, double nu)
-{
-    double a = vg_transport_a(alpha, VG_SONINE_FULL);
-    if (!(a > 0.0)) return NAN;
-    double lx_lambda = xi / sqrt(a);
-    if (engine == VG_SWEEP_MD) /* Lx/lambda_bar = (8 sqrt 2/pi) nu Lx/sigma */
-        return lx_lambda / (8.0 * sqrt(2.0) / VG_PI * nu);
-    return lx_lambda;
-}
-
 void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
 {
     fprintf(fp, "xi_x* = %.4f   (WKB Delta_c = %.4g, exact = %.4g)\n", s->xi_star, s->wkb,
@@ -328,7 +318,7 @@ int cmd_sweep(int argc, char **argv)
     }
     if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen) c->lx = 100.0;
     if (xi_seen) {
-        c->lx = cli_sweep_lx_for_xi(engine, c->alpha, xi, c->nu);
+        c->lx = vg_sweep_lx_for_xi((vg_sweep_engine)engine, c->alpha, xi, c->nu);
         if (!isfinite(c->lx)) {
             cli_error("no reference state at alpha = %g (a(alpha) <= 0)", c->alpha);
             return VG_EXIT_USAGE;

@@ -76,14 +76,13 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
             ps->cases[j].delta = deltas[i];
             ps->cases[j].seed = case_seed(p->seed, deltas[i], k);
             if (p->dir && p->case_dirs && st == VG_OK) {
-                char name[64], sub[4096];
-                snprintf(name, sizeof name, "cases/d%.6f_s%zu", deltas[i], k);
+                char sub[4096];
                 dirs[i * p->n_seeds + k] = malloc(4096);
                 if (!dirs[i * p->n_seeds + k]) {
                     st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
                     break;
                 }
-                if ((st = vg_io_join(sub, sizeof sub, p->dir, name)) == VG_OK &&
+                if ((st = vg_sweep_case_dir(sub, sizeof sub, p->dir, deltas[i], k)) == VG_OK &&
                     (st = vg_io_mkdir_p(sub)) == VG_OK)
                     memcpy(dirs[i * p->n_seeds + k], sub, strlen(sub) + 1);
             }
@@ -499,4 +498,11 @@ void vg_sweep_summary_free(vg_sweep_summary *s)
     free(s->cases);
     free(s->results);
     free(s);
+}
+
+vg_status vg_sweep_case_dir(char *buf, size_t cap, const char *dir, double delta, size_t k)
+{
+    char name[64];
+    snprintf(name, sizeof name, "cases/d%.6f_s%zu", delta, k);
+    return vg_io_join(buf, cap, dir, name);
 }

@@ -63,7 +63,17 @@ static double thread_cpu(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static size_t grid_my(const vg_sweep_case *c)
+double vg_sweep_lx_for_xi(vg_sweep_engine engine, double alpha, double xi, double nu)
+{
+    double a = vg_transport_a(alpha, VG_SONINE_FULL);
+    if (!(a > 0.0)) return NAN;
+    double lx_lambda = xi / sqrt(a);
+    if (engine == VG_SWEEP_MD) /* Lx/lambda_bar = (8 sqrt 2/pi) nu Lx/sigma */
+        return lx_lambda / (8.0 * sqrt(2.0) / VG_PI * nu);
+    return lx_lambda;
+}
+
+size_t vg_sweep_case_my(const vg_sweep_case *c)
 {
     double my = floor((double)c->mx * c->delta + 0.5);
     return my < 2.0 ? 2 : (size_t)my;
@@ -342,7 +352,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     const size_t np = vg_engine_n_particles(e);
     res->lambda_bar = lambda;
     res->n_particles = np;
-    size_t mx = c->mx, my = grid_my(c);
+    size_t mx = c->mx, my = vg_sweep_case_my(c);
     /* The engine's margin: MD disk centres stay sigma/2 from every wall. */
     vg_sample_config sc = {.mx = mx, .my = my, .lx = lx, .ly = ly, .mass = 1.0, .margin = u.margin};
     vg_sample *blk = NULL, *acc = NULL;
