@@ -94,13 +94,21 @@ if(NOT VG_SHARED)
   endif()
 endif()
 
-# The command-line tool, built as build/vibrogas.
-file(GLOB VG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.c)
-add_executable(vibrogas-cli ${VG_CLI_SOURCES})
+# The command-line tool, built as build/vibrogas: its core (option tables, config files, output
+# directories, signals, run control and the run driver's hooks) is an internal static library
+# that the tests link; the commands (src/cli/cmd_*.c) and main.c make the executable.
+set(VG_CLI_CORE_SOURCES opts.c config.c outdir.c signals.c runctl.c runout.c)
+list(TRANSFORM VG_CLI_CORE_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/src/cli/)
+add_library(vibrogas-clicore STATIC ${VG_CLI_CORE_SOURCES})
+target_include_directories(vibrogas-clicore PUBLIC ${CMAKE_SOURCE_DIR}/src/cli)
+target_link_libraries(vibrogas-clicore PUBLIC vibrogas PkgConfig::INIH m PRIVATE vg_flags)
+file(GLOB VG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/cmd_*.c)
+add_executable(vibrogas-cli ${CMAKE_SOURCE_DIR}/src/cli/main.c ${VG_CLI_SOURCES})
 set_target_properties(vibrogas-cli PROPERTIES OUTPUT_NAME vibrogas
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(vibrogas-cli PRIVATE ${CMAKE_SOURCE_DIR}/src/cli ${RANDOM123_INCLUDE_DIR})
-target_link_libraries(vibrogas-cli PRIVATE vibrogas vg_flags GSL::gsl PkgConfig::INIH m)
+target_link_libraries(vibrogas-cli PRIVATE vibrogas-clicore vibrogas vg_flags GSL::gsl
+  PkgConfig::INIH m)
 # Where `vibrogas paper` finds its gnuplot scripts without --figures: ./figures, then the
 # source tree's, then the installed copy.
 target_compile_definitions(vibrogas-cli PRIVATE

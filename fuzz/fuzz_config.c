@@ -7,6 +7,12 @@
 
 #include "cli/cli.h"
 
+/* The invocation the CLI functions run in: the tool's command names (config sections of the
+ * other commands are skipped), running "dsmc". */
+static const cli_command tcommands[] = {
+    {"dsmc", NULL, ""}, {"md", NULL, ""}, {"hydro", NULL, ""}, {"bifurcation", NULL, ""}};
+static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0};
+
 int cli_argc;
 char **cli_argv;
 
@@ -53,7 +59,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (size_t i = 0; i < N_OPTS; ++i)
         opts[i].seen = 0;
     out_dir = resume = NULL;
-    (void)cli_config_string("dsmc", opts, N_OPTS, ini, ini_len, "fuzz.ini");
+    (void)cli_config_string(&tctx, opts, N_OPTS, ini, ini_len, "fuzz.ini");
 
     if (nul) {
         char *words = malloc(argv_len + 1);
@@ -67,7 +73,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             for (char *tok = strtok(words, " \n"); tok; tok = strtok(NULL, " \n"))
                 argv[argc++] = tok;
             argv[argc] = NULL;
-            (void)cli_parse("dsmc", opts, N_OPTS, argc, argv);
+            (void)cli_parse(&tctx, opts, N_OPTS, argc, argv);
             /* Consume every parsed value so that a dangling pointer shows up under ASan. */
             volatile size_t sink = 0;
             if (out_dir) sink += strlen(out_dir);
@@ -79,6 +85,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         free(words);
         free(argv);
     }
-    cli_config_release();
+    cli_ctx_free(&tctx);
     return 0;
 }

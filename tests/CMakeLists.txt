@@ -33,7 +33,8 @@ vg_add_test(test_transport LABELS unit)
 vg_add_test(test_order LABELS unit)
 vg_add_test(test_checkpoint LABELS unit restart)
 vg_add_test(test_refstate LABELS unit)
-vg_add_test(test_config LABELS unit cli SOURCES ../src/cli/opts.c ../src/cli/config.c ../src/cli/outdir.c ../src/cli/signals.c ../src/cli/runctl.c ../src/cli/runout.c)
+vg_add_test(test_config LABELS unit cli)
+target_link_libraries(test_config PRIVATE vibrogas-clicore)
 vg_add_test(test_dsmc LABELS unit invariant threads TIMEOUT 60)
 # The same with OpenMP allowed one thread: each thread then runs several ranges of the
 # DSMC step in turn, a path the default run (as many threads as ranges) does not take.

@@ -13,6 +13,12 @@
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/io.h"
 
+/* The invocation the CLI functions run in: the tool's command names (config sections of the
+ * other commands are skipped), running "dsmc". */
+static const cli_command tcommands[] = {
+    {"dsmc", NULL, ""}, {"md", NULL, ""}, {"hydro", NULL, ""}, {"bifurcation", NULL, ""}};
+static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0};
+
 /* The tool's globals live in main.c, which this test does not link. */
 int cli_argc;
 char **cli_argv;
@@ -105,7 +111,7 @@ static int parse(const char *line)
     reset();
     FILE *cap = NULL;
     int saved = capture_begin(&cap);
-    int rc = cli_parse("dsmc", opts, N_OPTS, argc, argv);
+    int rc = cli_parse(&tctx, opts, N_OPTS, argc, argv);
     capture_end(cap, saved);
     /* One line at most. */
     char *nl = strchr(errbuf, '\n');
@@ -159,6 +165,8 @@ int main(void)
                           "\n"
                           "[md]\n"
                           "alpha = 0.2   ; not ours\n"
+                          "[bifurcation]\n"
+                          "xi = 1.5      ; nor this\n"
                           "[dsmc]\n"
                           "particles = 4000\n"
                           "out = results/run 1\n"
@@ -169,7 +177,7 @@ int main(void)
     vg_test_int(parse("--config run.ini"), CLI_PARSE_OK, "config file accepted: %s", errbuf);
     vg_test(alpha == 0.7, "top-level key applied (alpha = %g)", alpha);
     vg_test(n_part == 4000 && verbose == 1 && wall == 2 && grid[0] == 8 && grid[1] == 4,
-            "section keys applied, [md] section skipped");
+            "section keys applied, [md] and [bifurcation] sections skipped");
     vg_test(out_dir && !strcmp(out_dir, "results/run 1"), "string value kept after parsing");
     vg_test(checkpoint_every == 2.5, "underscore stands for '-' in keys");
     vg_test(opts[0].seen && opts[1].seen, "options from the file count as given");
@@ -280,28 +288,28 @@ int main(void)
     /* The same reader on a string (the fuzzing entry point). */
     reset();
     const char text[] = "[dsmc]\nalpha=0.25\n";
-    vg_test_int(cli_config_string("dsmc", opts, N_OPTS, text, sizeof text - 1, "mem.ini"), 0,
+    vg_test_int(cli_config_string(&tctx, opts, N_OPTS, text, sizeof text - 1, "mem.ini"), 0,
                 "string config");
     vg_test(alpha == 0.25, "string config applied");
 
     /* Output directories. */
-    vg_test_int(cli_prepare_outdir("fresh/run", 0), VG_EXIT_OK, "fresh directory accepted");
+    vg_test_int(cli_prepare_outdir(&tctx, "fresh/run", 0), VG_EXIT_OK, "fresh directory accepted");
     vg_test(vg_io_exists("fresh/run"), "directory created at start");
     write_file("fresh/run/run.json", "{}\n");
     write_file("fresh/run/checkpoint.vgck", "x");
     fflush(stderr);
-    vg_test_int(cli_prepare_outdir("fresh/run", 0), VG_EXIT_USAGE,
+    vg_test_int(cli_prepare_outdir(&tctx, "fresh/run", 0), VG_EXIT_USAGE,
                 "previous results refused without --force");
-    vg_test_int(cli_prepare_outdir("fresh/run", 1), VG_EXIT_OK, "--force accepted");
+    vg_test_int(cli_prepare_outdir(&tctx, "fresh/run", 1), VG_EXIT_OK, "--force accepted");
     vg_test(vg_io_exists("fresh/run/run.json") && !vg_io_exists("fresh/run/checkpoint.vgck"),
             "--force removes only the stale checkpoint");
     vg_io_mkdir_p("fresh/run2");
     write_file("fresh/run2/checkpoint.vgck", "x");
-    vg_test_int(cli_prepare_outdir("fresh/run2", 0), VG_EXIT_USAGE,
+    vg_test_int(cli_prepare_outdir(&tctx, "fresh/run2", 0), VG_EXIT_USAGE,
                 "unfinished run's checkpoint refused without --force");
     write_file("plainfile", "not a directory\n");
     /* Works as root too: no permission bits involved. */
-    vg_test_int(cli_prepare_outdir("plainfile/sub", 0), VG_EXIT_RUNTIME,
+    vg_test_int(cli_prepare_outdir(&tctx, "plainfile/sub", 0), VG_EXIT_RUNTIME,
                 "unwritable directory is an error at start");
     vg_test_int(cli_prepare_resume("fresh/run"), VG_EXIT_OK, "resume directory accepted");
     vg_test_int(cli_prepare_resume("nowhere"), VG_EXIT_RUNTIME, "missing resume directory");
@@ -320,7 +328,7 @@ int main(void)
         for (size_t i = 0; dump && i < nd && i < 14; ++i)
             argv[i + 1] = dump[i];
         reset();
-        vg_test_int(cli_parse("dsmc", opts, N_OPTS, (int)nd + 1, argv), CLI_PARSE_OK,
+        vg_test_int(cli_parse(&tctx, opts, N_OPTS, (int)nd + 1, argv), CLI_PARSE_OK,
                     "dump parses back");
         vg_test(memcmp(&alpha, &a0, sizeof a0) == 0 && n_part == 7 && !strcmp(out_dir, "a/b") &&
                     grid[0] == 3 && grid[1] == 5 && verbose == 1 && wall == 1,
@@ -344,8 +352,8 @@ int main(void)
         static char a4[] = "--checkpoint-every=0.5";
         char *av[] = {a0, a1, a2, a3, a4, NULL};
         vg_ckpt_reader *rd = NULL;
-        vg_test_int(cli_parse("dsmc", ropts, nr, 5, av), CLI_PARSE_OK, "run options parse");
-        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 5, av, &outd,
+        vg_test_int(cli_parse(&tctx, ropts, nr, 5, av), CLI_PARSE_OK, "run options parse");
+        vg_test_int(cli_run_start(&tctx, &run, ropts, nr, 5, av, &outd,
                                   VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
                     VG_EXIT_OK, "fresh run starts");
         vg_test(rd == NULL && vg_io_exists("rc"), "fresh: no reader, directory made");
@@ -360,8 +368,8 @@ int main(void)
             ropts[i].seen = 0;
         static char b1[] = "--resume=rc", b2[] = "--t-end=8", b3[] = "--alpha=0.5";
         char *bv[] = {a0, b1, b2, NULL};
-        cli_parse("dsmc", ropts, nr, 3, bv);
-        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 3, bv, &outd,
+        cli_parse(&tctx, ropts, nr, 3, bv);
+        vg_test_int(cli_run_start(&tctx, &run, ropts, nr, 3, bv, &outd,
                                   VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
                     VG_EXIT_OK, "resume starts");
         vg_test(rd != NULL && alpha == 0.37 && checkpoint_every == 8.0 && outd &&
@@ -373,8 +381,8 @@ int main(void)
         memset(&run, 0, sizeof run);
         for (size_t i = 0; i < nr; ++i)
             ropts[i].seen = 0;
-        cli_parse("dsmc", ropts, nr, 3, cv);
-        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 3, cv, &outd,
+        cli_parse(&tctx, ropts, nr, 3, cv);
+        vg_test_int(cli_run_start(&tctx, &run, ropts, nr, 3, cv, &outd,
                                   VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
                     VG_EXIT_USAGE, "changing alpha on resume is a usage error");
         /* A corrupted checkpoint: exit 1, file left as it was. */
@@ -391,8 +399,8 @@ int main(void)
         memset(&run, 0, sizeof run);
         for (size_t i = 0; i < nr; ++i)
             ropts[i].seen = 0;
-        cli_parse("dsmc", ropts, nr, 2, bv);
-        vg_test_int(cli_run_start(&run, "dsmc", ropts, nr, 2, bv, &outd,
+        cli_parse(&tctx, ropts, nr, 2, bv);
+        vg_test_int(cli_run_start(&tctx, &run, ropts, nr, 2, bv, &outd,
                                   VG_CKPT_TAG('T', 'E', 'S', 'T'), may_change, &rd),
                     VG_EXIT_RUNTIME, "corrupted checkpoint: exit status 1");
         fp = fopen("rc/checkpoint.vgck", "rb");
@@ -418,7 +426,7 @@ int main(void)
         const double vx[3] = {1.0, -2.0, 0.5}, vy[3] = {0.0, 3.0, -1.0};
         vg_sample_add(smp, 3, x, y, vx, vy);
         /* Results: fields.csv, timeseries.csv, then run.json through the callback. */
-        vg_test(cli_prepare_outdir("res", 0) == VG_EXIT_OK, "results directory");
+        vg_test(cli_prepare_outdir(&tctx, "res", 0) == VG_EXIT_OK, "results directory");
         vg_test_int(cli_write_results("res", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,
                     "results written");
         vg_test(vg_io_exists("res/fields.csv") && vg_io_exists("res/timeseries.csv") &&
@@ -429,7 +437,7 @@ int main(void)
         vg_test(!vg_io_exists("no"), "nothing made for an unwritable directory");
         /* A run that ended in the transient: no snapshot, so no fields.csv (and a warning). */
         vg_sample_reset(smp);
-        vg_test(cli_prepare_outdir("res0", 0) == VG_EXIT_OK, "second results directory");
+        vg_test(cli_prepare_outdir(&tctx, "res0", 0) == VG_EXIT_OK, "second results directory");
         vg_test_int(cli_write_results("res0", smp, 1.0, ser, json_stub, NULL), VG_EXIT_OK,
                     "results without a snapshot written");
         vg_test(!vg_io_exists("res0/fields.csv") && vg_io_exists("res0/timeseries.csv") &&
@@ -461,6 +469,6 @@ int main(void)
     waitpid(pid, &status, 0);
     vg_test(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM,
             "first SIGTERM sets the flag, the second kills (status %d)", status);
-    cli_config_release();
+    cli_ctx_free(&tctx);
     return vg_test_summary("test_config");
 }

@@ -10,6 +10,34 @@
 /* Exit statuses of every command. */
 enum { VG_EXIT_OK = 0, VG_EXIT_RUNTIME = 1, VG_EXIT_USAGE = 2, VG_EXIT_SIGNAL = 130 };
 
+/*
+ * One invocation of the tool. main() owns the only one and hands it to the command; the CLI
+ * keeps no other mutable state (besides the signal flag, which a handler must reach):
+ * the command line (provenance of run.json), the command table (config files skip the
+ * sections of the other commands), strings that option values point into (config files,
+ * the options of a resumed checkpoint) and the directories cli_prepare_outdir created.
+ */
+typedef struct cli_ctx cli_ctx;
+typedef struct cli_command {
+    const char *name;
+    int (*run)(cli_ctx *ctx, int argc, char **argv);
+    const char *summary;
+} cli_command;
+struct cli_ctx {
+    int argc;
+    char **argv;                 /* the whole command line */
+    const cli_command *commands; /* the tool's commands */
+    size_t n_commands;
+    const char *command; /* the running command's name */
+    char **store;        /* blocks kept until cli_ctx_free (cli_keep) */
+    size_t n_store, cap_store;
+    char made[4096]; /* the directory the last cli_prepare_outdir made ... */
+    size_t made_top; /* ... and the length of its prefix that existed before */
+};
+void cli_ctx_init(cli_ctx *c, int argc, char **argv, const cli_command *commands, size_t n);
+/* Frees the kept blocks (option strings pointing into them become invalid). */
+void cli_ctx_free(cli_ctx *c);
+
 /* One line "vibrogas: error: ..." on stderr. */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* One line "vibrogas: warning: ..." on stderr. */
@@ -69,7 +97,10 @@ enum { CLI_PARSE_OK = 0, CLI_PARSE_HELP = 1, CLI_PARSE_ERROR = 2 };
  * "vibrogas: error: --alpha must be in (0, 1], got 1.5" and returns
  * CLI_PARSE_ERROR. Positional arguments are rejected.
  */
-int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char **argv);
+int cli_parse(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv);
+
+/* Whether the option called @p name was given (on the command line or in a config file). */
+int cli_given(const cli_opt *opts, size_t n_opts, const char *name);
 
 /*
  * Sets one option from its textual value, as cli_parse would (also used by
@@ -93,14 +124,13 @@ cli_opt *cli_find(cli_opt *opts, size_t n_opts, const char *name);
  * String values are copied into storage that lives until exit.
  * Both functions return 0 on success, -1 after printing the error.
  */
-int cli_config_file(const char *command, cli_opt *opts, size_t n_opts, const char *path);
+int cli_config_file(cli_ctx *ctx, cli_opt *opts, size_t n_opts, const char *path);
 /* As cli_config_file on @p len bytes of @p text; @p name stands for the file in messages. */
-int cli_config_string(const char *command, cli_opt *opts, size_t n_opts, const char *text,
-                      size_t len, const char *name);
-/* Frees the stored config strings (invalidates CLI_STRING values set from a file). */
-void cli_config_release(void);
-/* Keeps a malloc'd block alive until cli_config_release() (e.g. strings options point into). */
-int cli_keep(void *block);
+int cli_config_string(cli_ctx *ctx, cli_opt *opts, size_t n_opts, const char *text, size_t len,
+                      const char *name);
+/* Keeps a malloc'd block alive until cli_ctx_free() (e.g. strings options point into); frees it
+ * and returns -1 if it cannot. */
+int cli_keep(cli_ctx *ctx, void *block);
 
 /*
  * Output-directory policy for a fresh run (src/cli/outdir.c): refuses a
@@ -113,14 +143,14 @@ int cli_keep(void *block);
  * work. Returns VG_EXIT_OK or the exit status to return, after printing the
  * one-line error.
  */
-int cli_prepare_outdir(const char *dir, int force);
+int cli_prepare_outdir(cli_ctx *ctx, const char *dir, int force);
 /*
  * Removes the directories the last cli_prepare_outdir() created, innermost
  * first, as long as they are empty; main() calls it when a command fails, so
  * that an error found after the directory check (one that needs the resolved
  * engine) leaves no empty directory behind. Results and checkpoints stay.
  */
-void cli_outdir_abandon(void);
+void cli_outdir_abandon(cli_ctx *ctx);
 /* For --resume DIR: the directory must exist and be writable (exit status 1 otherwise). */
 int cli_prepare_resume(const char *dir);
 
@@ -140,10 +170,6 @@ int cli_interrupted(void);
 /* Prints "usage: vibrogas COMMAND SYNOPSIS", @p about, and the option table. */
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts);
-
-/* Splits a command line into argc/argv for run.json provenance. */
-extern int cli_argc;
-extern char **cli_argv;
 
 /*
  * Checkpoint, resume and interruption for long runs (src/cli/runctl.c).
@@ -195,8 +221,8 @@ typedef struct cli_run {
  * (2 usage, 1 unreadable/corrupt checkpoint: one line naming the problem, the
  * file left as it was).
  */
-int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opts, int argc,
-                  char **argv, const char **out_dir, uint32_t kind, const char *const *may_change,
+int cli_run_start(cli_ctx *ctx, cli_run *run, cli_opt *opts, size_t n_opts, int argc, char **argv,
+                  const char **out_dir, uint32_t kind, const char *const *may_change,
                   vg_ckpt_reader **reader);
 
 /*
@@ -342,15 +368,15 @@ int cli_write_results(const char *dir, const vg_sample *smp, double x_scale, con
 int cli_emit(const char *path, int (*fn)(FILE *fp, const void *ctx), const void *ctx);
 
 /* Commands: each returns an exit status. argv[0] is the command name. */
-int cmd_transport(int argc, char **argv);
-int cmd_refstate(int argc, char **argv);
-int cmd_marginal(int argc, char **argv);
-int cmd_spectrum(int argc, char **argv);
-int cmd_hydro(int argc, char **argv);
-int cmd_bifurcation(int argc, char **argv);
-int cmd_dsmc(int argc, char **argv);
-int cmd_md(int argc, char **argv);
-int cmd_sweep(int argc, char **argv);
-int cmd_paper(int argc, char **argv);
+int cmd_transport(cli_ctx *ctx, int argc, char **argv);
+int cmd_refstate(cli_ctx *ctx, int argc, char **argv);
+int cmd_marginal(cli_ctx *ctx, int argc, char **argv);
+int cmd_spectrum(cli_ctx *ctx, int argc, char **argv);
+int cmd_hydro(cli_ctx *ctx, int argc, char **argv);
+int cmd_bifurcation(cli_ctx *ctx, int argc, char **argv);
+int cmd_dsmc(cli_ctx *ctx, int argc, char **argv);
+int cmd_md(cli_ctx *ctx, int argc, char **argv);
+int cmd_sweep(cli_ctx *ctx, int argc, char **argv);
+int cmd_paper(cli_ctx *ctx, int argc, char **argv);
 
 #endif

@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 
+#include "cli.h"
 #include "vibrogas/sweep.h"
 
 /* Human-readable table of a sweep and its Delta_c estimates. */
@@ -20,6 +21,7 @@ void cli_sweep_progress(const vg_sweep_progress *p, void *ctx);
 /* Ends a progress line drawn by cli_sweep_progress (a newline), if any. */
 void cli_sweep_progress_end(cli_sweep_progress_ctx *c);
 /* DIR/run.json of a sweep plan. */
-vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi);
+vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_sweep_plan *p,
+                                  double xi);
 
 #endif

@@ -61,6 +61,7 @@ static void write_units(vg_json *j, const char *vu)
 
 /* What run.json reports besides the engine's own state. */
 typedef struct dsmc_report {
+    const cli_ctx *cli;
     const vg_dsmc *sim;
     const vg_dsmc_config *cfg;
     const run_totals *rt;
@@ -87,7 +88,7 @@ static int write_run_json(const char *path, void *ctx)
     vg_dsmc_info in = vg_dsmc_info_get(sim);
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(af));
-    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_provenance(&j, rp->cli->argc, rp->cli->argv);
     vg_json_str(&j, "command", "dsmc");
     vg_json_u64(&j, "seed", in.seed);
     vg_json_int(&j, "threads", in.n_threads);
@@ -190,7 +191,7 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
     rt->max_dt_over_tau = md;
 }
 
-int cmd_dsmc(int argc, char **argv)
+int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
 {
     vg_dsmc_config cfg = vg_dsmc_config_default();
     double alpha = 0.95, xi = 0, delta = 0, lx = 0, ly = 0, t_run = 200.0, transient = -1;
@@ -307,7 +308,7 @@ int cmd_dsmc(int argc, char **argv)
         "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
         "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
         "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
-    int rc = cli_parse("dsmc", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "dsmc",
                  "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
@@ -321,8 +322,8 @@ int cmd_dsmc(int argc, char **argv)
     vg_ckpt_reader *ck = NULL;
     if (run.resume) {
         static const char *const may_change[] = {"threads", "quiet", NULL};
-        rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
-                           may_change, &ck);
+        rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC, may_change,
+                           &ck);
         if (rc != VG_EXIT_OK) return rc;
     }
     const int dimless = opts[O_XI].seen || opts[O_DELTA].seen;
@@ -400,7 +401,7 @@ int cmd_dsmc(int argc, char **argv)
     cfg.seed = seed;
     cfg.n_threads = (int)threads;
 
-    if (!ck && (rc = cli_run_start(&run, "dsmc", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
+    if (!ck && (rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
                                    NULL, &ck)) != VG_EXIT_OK)
         return rc;
     const int resumed = ck != NULL;
@@ -473,7 +474,8 @@ int cmd_dsmc(int argc, char **argv)
                  rt.max_dt_over_tau);
     if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        dsmc_report rp = {sim,
+        dsmc_report rp = {ctx,
+                          sim,
                           &cfg,
                           &rt,
                           r,

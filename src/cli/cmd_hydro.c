@@ -26,6 +26,7 @@ typedef struct hy_common {
     int wall, sonine, force, quiet;
     size_t grid[2], bins[2];
     const char *out;
+    cli_ctx *cli; /* the invocation (provenance, directories made) */
 } hy_common;
 
 #define HY_COMMON_OPTS(c)                                                                           \
@@ -125,7 +126,7 @@ typedef struct hy_common {
 
 static hy_common common_default(void)
 {
-    hy_common c = {0.95, NAN, NAN, 2.0, 1.5, 200.0, 0, 0, 0, 0, {64, 64}, {0, 0}, NULL};
+    hy_common c = {0.95, NAN, NAN, 2.0, 1.5, 200.0, 0, 0, 0, 0, {64, 64}, {0, 0}, NULL, NULL};
     return c;
 }
 
@@ -178,7 +179,7 @@ static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
         cli_error("--grid %zu:%zu: each of NX, NY must be in 8..4000", p.nx, p.ny);
         return VG_EXIT_USAGE;
     }
-    int rc = cli_prepare_outdir(c->out, c->force);
+    int rc = cli_prepare_outdir(c->cli, c->out, c->force);
     if (rc != VG_EXIT_OK) return rc;
     heap_for_factorisations();
     if (vg_hydro_new(&p, h) != VG_OK) {
@@ -470,7 +471,7 @@ static int write_run_json(const char *dir, const char *command, const hy_common 
     }
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(af));
-    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_provenance(&j, c->cli->argc, c->cli->argv);
     vg_json_str(&j, "command", command);
     json_params(&j, c, h);
     int rc = body(&j, ctx);
@@ -542,9 +543,10 @@ static int hydro_body(vg_json *j, const void *ctx)
     return VG_EXIT_OK;
 }
 
-int cmd_hydro(int argc, char **argv)
+int cmd_hydro(cli_ctx *ctx, int argc, char **argv)
 {
     hy_common c = common_default();
+    c.cli = ctx;
     double delta = NAN;
     int only_1d = 0;
     cli_opt opts[] = {
@@ -557,7 +559,7 @@ int cmd_hydro(int argc, char **argv)
         HY_COMMON_OPTS(c),
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse("hydro", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "hydro",
                  "[--alpha A] (--xi X | --lx LX) --delta D [--wall vibrating|thermal]\n"
@@ -711,9 +713,10 @@ static int write_picks(vg_hydro *h, const hy_common *c, hy_pick *picks, size_t n
     return VG_EXIT_OK;
 }
 
-int cmd_bifurcation(int argc, char **argv)
+int cmd_bifurcation(cli_ctx *ctx, int argc, char **argv)
 {
     hy_common c = common_default();
+    c.cli = ctx;
     double range[2] = {NAN, NAN}, ds = 0.02, ds_max = 0.1;
     size_t points_1d = 41, max_states = 200;
     int eigen = 0;
@@ -739,7 +742,7 @@ int cmd_bifurcation(int argc, char **argv)
         HY_COMMON_OPTS(c),
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse("bifurcation", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "bifurcation",
                  "[--alpha A] (--xi X | --lx LX) --delta MIN:MAX [--wall vibrating|thermal]\n"

@@ -98,7 +98,7 @@ static int write_curve(FILE *fp, const void *ctx)
     return VG_EXIT_OK;
 }
 
-int cmd_marginal(int argc, char **argv)
+int cmd_marginal(cli_ctx *ctx, int argc, char **argv)
 {
     int wall = 0, method = 0, landmarks = 0;
     double xi = NAN;
@@ -120,7 +120,7 @@ int cmd_marginal(int argc, char **argv)
          0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse("marginal", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "marginal",
                  "[--wall vibrating|thermal] [--method wkb|exact|chebyshev] "

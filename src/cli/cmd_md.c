@@ -167,6 +167,7 @@ static vg_status frame_hook(void *ctx, vg_run *r, uint64_t k)
 
 /* What run.json reports besides the engine's own state. */
 typedef struct md_report {
+    const cli_ctx *cli;
     const vg_edmd *sim;
     const md_setup *su;
     const vg_run *run;
@@ -189,7 +190,7 @@ static int write_run_json(const char *path, void *ctx)
     size_t n = vg_edmd_n_particles(sim);
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(af));
-    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_provenance(&j, rp->cli->argc, rp->cli->argv);
     vg_json_str(&j, "command", "md");
     vg_json_u64(&j, "seed", c->seed);
     vg_json_bool(&j, "interrupted", sum.stopped);
@@ -247,7 +248,7 @@ static int write_run_json(const char *path, void *ctx)
     return VG_EXIT_OK;
 }
 
-int cmd_md(int argc, char **argv)
+int cmd_md(cli_ctx *ctx, int argc, char **argv)
 {
     vg_edmd_config cfg = vg_edmd_config_default();
     double alpha = 0.925, nu = 0.01, lx = 100.0, delta = 1.0, vb = 1.0, t_run = 1e5, transient = -1;
@@ -328,7 +329,7 @@ int cmd_md(int argc, char **argv)
         "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
         "was\n"
         "sampled, then exit 130; --resume DIR continues bit-identically.";
-    int rc = cli_parse("md", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(
             stdout, "md",
@@ -342,8 +343,8 @@ int cmd_md(int argc, char **argv)
     vg_ckpt_reader *ck = NULL;
     if (run.resume) {
         static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
-        rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
-                           may_change, &ck);
+        rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, may_change,
+                           &ck);
         if (rc != VG_EXIT_OK) return rc;
     }
     if (!out) {
@@ -372,7 +373,7 @@ int cmd_md(int argc, char **argv)
     if (cfg.wall.kind == VG_WALL_SAWTOOTH && alpha == 1.0)
         cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
 
-    if (!ck && (rc = cli_run_start(&run, "md", opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
+    if (!ck && (rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
                                    NULL, &ck)) != VG_EXIT_OK)
         return rc;
     const int resumed = ck != NULL;
@@ -462,7 +463,7 @@ int cmd_md(int argc, char **argv)
                  100.0 * (double)mst.tc_collisions / (double)mst.collisions);
     if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        md_report rp = {sim, &su, r, vg_run_sample(r)};
+        md_report rp = {ctx, sim, &su, r, vg_run_sample(r)};
         status = cli_write_results(out, vg_run_sample(r), 1.0 / su.lambda_bar, vg_run_series(r),
                                    write_run_json, &rp);
     }

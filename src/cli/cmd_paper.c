@@ -84,9 +84,9 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
 
 /* One series: its sweep, its progress and table lines, its figure data. 0, or 1 if the sweep
  * failed (message printed); the Delta_c row is added to rows unless it is the rates series. */
-static int run_series(const vg_repro_profile *pr, size_t i, const vg_repro_options *o,
-                      const char *out, const char *data, int quiet, double t0, vg_repro_row *rows,
-                      size_t *n_rows, vg_sweep_dc *lin, int *missing)
+static int run_series(const cli_ctx *ctx, const vg_repro_profile *pr, size_t i,
+                      const vg_repro_options *o, const char *out, const char *data, int quiet,
+                      double t0, vg_repro_row *rows, size_t *n_rows, vg_sweep_dc *lin, int *missing)
 {
     const vg_repro_series *se = &pr->series[i];
     char sdir[4096];
@@ -98,7 +98,7 @@ static int run_series(const vg_repro_profile *pr, size_t i, const vg_repro_optio
         return 1;
     }
     const double xi = vg_sweep_case_xi(&p.base);
-    if (vg_io_mkdir_p(sdir) != VG_OK || cli_sweep_write_runjson(sdir, &p, xi) != VG_OK) {
+    if (vg_io_mkdir_p(sdir) != VG_OK || cli_sweep_write_runjson(ctx, sdir, &p, xi) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return 1;
     }
@@ -134,8 +134,8 @@ static int run_series(const vg_repro_profile *pr, size_t i, const vg_repro_optio
 }
 
 /* DIR/run.json of the reproduction. */
-static int write_runjson(const char *out, const vg_repro_profile *pr, const vg_repro_options *o,
-                         double wall)
+static int write_runjson(const cli_ctx *ctx, const char *out, const vg_repro_profile *pr,
+                         const vg_repro_options *o, double wall)
 {
     char path[4096];
     vg_afile *rj = NULL;
@@ -146,7 +146,7 @@ static int write_runjson(const char *out, const vg_repro_profile *pr, const vg_r
     }
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(rj));
-    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_provenance(&j, ctx->argc, ctx->argv);
     vg_json_object(&j, "parameters");
     vg_json_str(&j, "profile", pr->name);
     vg_json_u64(&j, "seed", o->seed);
@@ -192,7 +192,7 @@ static void print_tail(const vg_sweep_dc *lin, double wall, const char *profile,
            have_gp ? "" : "; gnuplot missing: no PNGs");
 }
 
-int cmd_paper(int argc, char **argv)
+int cmd_paper(cli_ctx *ctx, int argc, char **argv)
 {
     int quick = 0, full = 0, force = 0, resume = 0, quiet = 0;
     const char *out = NULL, *figdir = NULL;
@@ -231,7 +231,7 @@ int cmd_paper(int argc, char **argv)
         "MD sweeps at alpha = 0.925, Lx = 100 sigma (Figs. 8-10). Writes DIR/<series>/ (sweep\n"
         "outputs), DIR/data/*.csv (figure data), DIR/figNN.png (gnuplot, if installed),\n"
         "DIR/table.csv, and prints the Delta_c table. docs/reproduction.md discusses the results.";
-    int rc = cli_parse("paper", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "paper", "[--quick | --full] -o DIR", about, opts, n_opts);
         return VG_EXIT_OK;
@@ -250,7 +250,7 @@ int cmd_paper(int argc, char **argv)
         cli_error("--force and --resume exclude each other");
         return VG_EXIT_USAGE;
     }
-    if ((rc = resume ? cli_prepare_resume(out) : cli_prepare_outdir(out, force)) != VG_EXIT_OK)
+    if ((rc = resume ? cli_prepare_resume(out) : cli_prepare_outdir(ctx, out, force)) != VG_EXIT_OK)
         return rc;
     if (vg_repro_profile_check(pr) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -274,7 +274,7 @@ int cmd_paper(int argc, char **argv)
     vg_sweep_dc lin = {0};
     int failed = 0, missing = 0;
     for (size_t si = 0; si < pr->n_series && si < 32; ++si)
-        failed |= run_series(pr, si, &o, out, data, quiet, t0, rows, &n_rows, &lin, &missing);
+        failed |= run_series(ctx, pr, si, &o, out, data, quiet, t0, rows, &n_rows, &lin, &missing);
     if (path_in(path, sizeof path, data, "fig01_points.csv") ||
         vg_repro_points_write(path, rows, n_rows) != VG_OK) {
         cli_error("%s", vg_errmsg());
@@ -290,7 +290,7 @@ int cmd_paper(int argc, char **argv)
     vg_repro_table_print(stdout, rows, n_rows);
     const double wall = now() - t0;
     print_tail(&lin, wall, pr->name, have_gp);
-    if ((rc = write_runjson(out, pr, &o, wall)) != VG_EXIT_OK) return rc;
+    if ((rc = write_runjson(ctx, out, pr, &o, wall)) != VG_EXIT_OK) return rc;
     if (failed) {
         cli_error("some series failed (messages above)");
         return VG_EXIT_RUNTIME;

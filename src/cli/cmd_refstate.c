@@ -28,7 +28,7 @@ static int write_rows(FILE *fp, double xi_star, size_t points)
     return VG_EXIT_OK;
 }
 
-int cmd_refstate(int argc, char **argv)
+int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
 {
     double alpha = 0.95, xi = 0.0, lx_over_lambda = 0.0;
     int wall = 0, sonine = VG_SONINE_FULL;
@@ -66,7 +66,7 @@ int cmd_refstate(int argc, char **argv)
         "the same for both walls (T_0R is (e/tanh xi*)^2 m v_b^2 for the vibrating wall, T_w\n"
         "for the thermal one). At alpha = 1, a = 0, so no box has xi_x* > 0: --xi still prints\n"
         "the shapes (with a warning), --lx-over-lambda is an error.";
-    int rc = cli_parse("refstate", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "refstate",
                  "(--xi XI | --lx-over-lambda L) [--alpha A] [--wall vibrating|thermal] "

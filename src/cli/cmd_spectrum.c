@@ -139,7 +139,7 @@ static int parse_q(const char *s, size_t q[2])
     return 0;
 }
 
-int cmd_spectrum(int argc, char **argv)
+int cmd_spectrum(cli_ctx *ctx, int argc, char **argv)
 {
     double alpha = 0.95, xi = NAN, lx = NAN, delta = NAN;
     int wall = 0, power = 0, sonine = 0, threshold = 0;
@@ -178,7 +178,7 @@ int cmd_spectrum(int argc, char **argv)
         {"out", 'o', CLI_STRING, &out, "FILE", "output CSV (default - = stdout)", 0, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse("spectrum", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(
             stdout, "spectrum",

@@ -98,7 +98,8 @@ void cli_sweep_progress_end(cli_sweep_progress_ctx *c)
     c->shown = 0;
 }
 
-vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, double xi)
+vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_sweep_plan *p,
+                                  double xi)
 {
     char path[4096];
     vg_status st = vg_io_join(path, sizeof path, dir, "run.json");
@@ -107,7 +108,7 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     if ((st = vg_afile_open(path, &af)) != VG_OK) return st;
     vg_json j;
     vg_json_begin(&j, vg_afile_stream(af));
-    vg_json_provenance(&j, cli_argc, cli_argv);
+    vg_json_provenance(&j, ctx->argc, ctx->argv);
     const vg_sweep_case *c = &p->base;
     vg_json_object(&j, "parameters");
     vg_json_str(&j, "engine", c->engine == VG_SWEEP_MD ? "md" : "dsmc");
@@ -168,7 +169,7 @@ vg_status cli_sweep_write_runjson(const char *dir, const vg_sweep_plan *p, doubl
     return vg_afile_commit(af);
 }
 
-int cmd_sweep(int argc, char **argv)
+int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
 {
     vg_sweep_plan p = vg_sweep_plan_default();
     vg_sweep_case *c = &p.base;
@@ -273,7 +274,7 @@ int cmd_sweep(int argc, char **argv)
         "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
         "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
         "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
-    int rc = cli_parse("sweep", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "sweep",
                  "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
@@ -340,11 +341,11 @@ int cmd_sweep(int argc, char **argv)
         }
         p.case_dirs = 1;
         if ((rc = cli_prepare_resume(out)) != VG_EXIT_OK) return rc;
-    } else if ((rc = cli_prepare_outdir(out, force)) != VG_EXIT_OK) {
+    } else if ((rc = cli_prepare_outdir(ctx, out, force)) != VG_EXIT_OK) {
         return rc;
     }
     double xs = vg_sweep_case_xi(c);
-    if (cli_sweep_write_runjson(out, &p, xs) != VG_OK) {
+    if (cli_sweep_write_runjson(ctx, out, &p, xs) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }

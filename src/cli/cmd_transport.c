@@ -26,7 +26,7 @@ static int write_rows(FILE *fp, const cli_range *alpha, vg_sonine sonine)
     return VG_EXIT_OK;
 }
 
-int cmd_transport(int argc, char **argv)
+int cmd_transport(cli_ctx *ctx, int argc, char **argv)
 {
     cli_range alpha = {0};
     int sonine = VG_SONINE_FULL;
@@ -49,7 +49,7 @@ int cmd_transport(int argc, char **argv)
         "a = pi zeta*/(16 (kappa* - mu*)) (Eq. 2.17) and e = sqrt(2a/pi)/zeta* (Eq. 2.20, in\n"
         "units of sqrt(m) v_b; inf at alpha = 1). One CSV row per alpha. a < 0 (e = nan) below\n"
         "alpha = 0.3186 (full) or 0.2 (maxwell): kappa* < mu* there and no reference state exists.";
-    int rc = cli_parse("transport", opts, n_opts, argc, argv);
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
     if (rc == CLI_PARSE_HELP) {
         cli_help(stdout, "transport", "--alpha A|MIN:MAX:N [--sonine full|maxwell] [-o FILE]",
                  about, opts, n_opts);

@@ -8,51 +8,48 @@
 
 #include "cli.h"
 
-/*
- * Section names that belong to other commands: a shared file may hold [dsmc]
- * and [md] sections side by side, each command reading its own. Kept in step
- * with the command table in main.c.
- */
-static const char *const known_commands[] = {"transport", "refstate", "marginal", "dsmc",
-                                             "md",        "sweep",    "paper",    NULL};
-
-/* String values from config files live here until exit (or cli_config_release). */
-static char **store;
-static size_t n_store, cap_store;
-
-void cli_config_release(void)
+void cli_ctx_init(cli_ctx *c, int argc, char **argv, const cli_command *commands, size_t n)
 {
-    for (size_t i = 0; i < n_store; ++i)
-        free(store[i]);
-    free(store);
-    store = NULL;
-    n_store = cap_store = 0;
+    memset(c, 0, sizeof *c);
+    c->argc = argc;
+    c->argv = argv;
+    c->commands = commands;
+    c->n_commands = n;
+    c->command = "vibrogas";
 }
 
-int cli_keep(void *block)
+void cli_ctx_free(cli_ctx *c)
 {
-    if (n_store == cap_store) {
-        size_t cap = cap_store ? 2 * cap_store : 16;
-        char **p = realloc(store, cap * sizeof *p);
-        if (!p) return -1;
-        store = p;
-        cap_store = cap;
+    for (size_t i = 0; i < c->n_store; ++i)
+        free(c->store[i]);
+    free(c->store);
+    c->store = NULL;
+    c->n_store = c->cap_store = 0;
+}
+
+int cli_keep(cli_ctx *c, void *block)
+{
+    if (c->n_store == c->cap_store) {
+        size_t cap = c->cap_store ? 2 * c->cap_store : 16;
+        char **p = realloc(c->store, cap * sizeof *p);
+        if (!p) {
+            free(block);
+            return -1;
+        }
+        c->store = p;
+        c->cap_store = cap;
     }
-    store[n_store++] = block;
+    c->store[c->n_store++] = block;
     return 0;
 }
 
-static char *store_copy(const char *s)
+static char *store_copy(cli_ctx *ctx, const char *s)
 {
     size_t len = strlen(s);
     char *c = malloc(len + 1);
     if (!c) return NULL;
     memcpy(c, s, len + 1);
-    if (cli_keep(c) != 0) {
-        free(c);
-        return NULL;
-    }
-    return c;
+    return cli_keep(ctx, c) == 0 ? c : NULL;
 }
 
 /* The input, read line by line so that errors can name the line. */
@@ -66,6 +63,7 @@ typedef struct cfg_input {
 } cfg_input;
 
 typedef struct cfg_state {
+    cli_ctx *ctx;
     const char *command;
     cli_opt *opts;
     size_t n_opts;
@@ -116,10 +114,12 @@ static char *cfg_reader(char *buf, int num, void *stream)
     return buf;
 }
 
-static int section_known(const char *section)
+/* A section of another command: a shared file may hold [dsmc] and [md] sections side by side,
+ * each command reading its own. */
+static int section_known(const cli_ctx *ctx, const char *section)
 {
-    for (int i = 0; known_commands[i]; ++i)
-        if (!strcmp(section, known_commands[i])) return 1;
+    for (size_t i = 0; i < ctx->n_commands; ++i)
+        if (!strcmp(section, ctx->commands[i].name)) return 1;
     return 0;
 }
 
@@ -129,7 +129,7 @@ static int cfg_handler(void *user, const char *section, const char *key, const c
     if (st->failed) return 1; /* only the first error is reported */
     const int line = st->in->line;
     if (section[0] != '\0' && strcmp(section, st->command) != 0) {
-        if (section_known(section)) return 1; /* another command's section */
+        if (section_known(st->ctx, section)) return 1; /* another command's section */
         cli_error("%s:%d: unknown section [%s] (expected [%s] or none)", st->name,
                   st->in->section_line ? st->in->section_line : line, section, st->command);
         st->failed = 1;
@@ -185,7 +185,7 @@ static int cfg_handler(void *user, const char *section, const char *key, const c
     }
     const char *v = value;
     if (o->type == CLI_STRING) {
-        v = store_copy(value);
+        v = store_copy(st->ctx, value);
         if (!v) {
             cli_error("%s: out of memory", origin);
             st->failed = 1;
@@ -199,10 +199,9 @@ static int cfg_handler(void *user, const char *section, const char *key, const c
     return 1;
 }
 
-static int cfg_run(const char *command, cli_opt *opts, size_t n_opts, cfg_input *in,
-                   const char *name)
+static int cfg_run(cli_ctx *ctx, cli_opt *opts, size_t n_opts, cfg_input *in, const char *name)
 {
-    cfg_state st = {command, opts, n_opts, name, in, NULL, 0};
+    cfg_state st = {ctx, ctx->command, opts, n_opts, name, in, NULL, 0};
     st.key_line = calloc(n_opts ? n_opts : 1, sizeof *st.key_line);
     if (!st.key_line) {
         cli_error("out of memory reading '%s'", name);
@@ -227,7 +226,7 @@ static int cfg_run(const char *command, cli_opt *opts, size_t n_opts, cfg_input 
     return 0;
 }
 
-int cli_config_file(const char *command, cli_opt *opts, size_t n_opts, const char *path)
+int cli_config_file(cli_ctx *ctx, cli_opt *opts, size_t n_opts, const char *path)
 {
     FILE *fp = fopen(path, "r");
     if (!fp) {
@@ -236,7 +235,7 @@ int cli_config_file(const char *command, cli_opt *opts, size_t n_opts, const cha
     }
     cfg_input in = {0};
     in.fp = fp;
-    int rc = cfg_run(command, opts, n_opts, &in, path);
+    int rc = cfg_run(ctx, opts, n_opts, &in, path);
     if (rc == 0 && ferror(fp)) {
         cli_error("reading config file '%s' failed", path);
         rc = -1;
@@ -245,11 +244,11 @@ int cli_config_file(const char *command, cli_opt *opts, size_t n_opts, const cha
     return rc;
 }
 
-int cli_config_string(const char *command, cli_opt *opts, size_t n_opts, const char *text,
-                      size_t len, const char *name)
+int cli_config_string(cli_ctx *ctx, cli_opt *opts, size_t n_opts, const char *text, size_t len,
+                      const char *name)
 {
     cfg_input in = {0};
     in.text = text;
     in.len = len;
-    return cfg_run(command, opts, n_opts, &in, name);
+    return cfg_run(ctx, opts, n_opts, &in, name);
 }

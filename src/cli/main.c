@@ -9,9 +9,6 @@
 #include "cli.h"
 #include "vibrogas/core.h"
 
-int cli_argc;
-char **cli_argv;
-
 /*
  * OpenBLAS (Debian's LAPACK/BLAS when installed) starts a thread per core for every call; the
  * tool's matrices are small (the linearized hydrodynamics: a few hundred rows) and its own
@@ -26,13 +23,7 @@ static void blas_one_thread(void)
     if (openblas_set_num_threads && !getenv("OPENBLAS_NUM_THREADS")) openblas_set_num_threads(1);
 }
 
-typedef struct command {
-    const char *name;
-    int (*run)(int argc, char **argv);
-    const char *summary;
-} command;
-
-static const command commands[] = {
+static const cli_command commands[] = {
     {"transport", cmd_transport, "transport coefficients kappa*, mu*, zeta*, a2, a, e"},
     {"refstate", cmd_refstate, "closed-form 1D reference state profiles"},
     {"marginal", cmd_marginal, "marginal stability curve Delta_c(xi_x*) (WKB, exact)"},
@@ -60,8 +51,6 @@ int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
     blas_one_thread();
-    cli_argc = argc;
-    cli_argv = argv;
     if (argc < 2) {
         usage(stderr);
         return VG_EXIT_USAGE;
@@ -83,8 +72,12 @@ int main(int argc, char **argv)
     }
     for (size_t i = 0; i < n_commands; ++i)
         if (!strcmp(name, commands[i].name)) {
-            int rc = commands[i].run(argc - 1, argv + 1);
-            if (rc != VG_EXIT_OK) cli_outdir_abandon();
+            cli_ctx ctx;
+            cli_ctx_init(&ctx, argc, argv, commands, n_commands);
+            ctx.command = commands[i].name;
+            int rc = commands[i].run(&ctx, argc - 1, argv + 1);
+            if (rc != VG_EXIT_OK) cli_outdir_abandon(&ctx);
+            cli_ctx_free(&ctx);
             return rc;
         }
     if (name[0] == '-')

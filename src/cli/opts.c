@@ -263,8 +263,16 @@ typedef struct parsed_arg {
     const char *value;
 } parsed_arg;
 
-int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char **argv)
+int cli_given(const cli_opt *opts, size_t n_opts, const char *name)
 {
+    for (size_t i = 0; i < n_opts; ++i)
+        if (!strcmp(opts[i].name, name)) return opts[i].seen;
+    return 0;
+}
+
+int cli_parse(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv)
+{
+    const char *command = ctx->command;
     /* "--config FILE" is built in unless the table has its own "config" option. */
     const int builtin_config = cli_find(opts, n_opts, "config") == NULL;
     struct option *lo = calloc(n_opts + 3, sizeof *lo);
@@ -353,7 +361,7 @@ int cli_parse(const char *command, cli_opt *opts, size_t n_opts, int argc, char 
         rc = CLI_PARSE_ERROR;
     }
     /* Pass 2: the config file first, then the command line, so the command line wins. */
-    if (rc == CLI_PARSE_OK && config && cli_config_file(command, opts, n_opts, config) != 0)
+    if (rc == CLI_PARSE_OK && config && cli_config_file(ctx, opts, n_opts, config) != 0)
         rc = CLI_PARSE_ERROR;
     for (size_t i = 0; rc == CLI_PARSE_OK && i < n_args; ++i) {
         char origin[80];

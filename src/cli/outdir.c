@@ -9,17 +9,15 @@
 #include "cli.h"
 #include "vibrogas/io.h"
 
-/* What the last cli_prepare_outdir created, for cli_outdir_abandon(): its directory, and
- * the length of the prefix of that path that ends with the first component that did not
- * exist (0: nothing was created). */
-static char made[4096];
-static size_t made_top;
-
-static void note_missing(const char *dir)
+/* What the last cli_prepare_outdir created, for cli_outdir_abandon() (in the context): its
+ * directory, and the length of the prefix of that path that ends with the first component that
+ * did not exist (0: nothing was created). */
+static void note_missing(cli_ctx *ctx, const char *dir)
 {
-    made_top = 0;
+    char *made = ctx->made;
+    ctx->made_top = 0;
     size_t len = strlen(dir);
-    if (len >= sizeof made) return;
+    if (len >= sizeof ctx->made) return;
     memcpy(made, dir, len + 1);
     for (size_t i = 1; i <= len; ++i) {
         if (made[i] != '/' && made[i] != '\0') continue;
@@ -28,14 +26,16 @@ static void note_missing(const char *dir)
         int missing = !vg_io_exists(made);
         made[i] = c;
         if (missing) {
-            made_top = i;
+            ctx->made_top = i;
             return;
         }
     }
 }
 
-void cli_outdir_abandon(void)
+void cli_outdir_abandon(cli_ctx *ctx)
 {
+    char *made = ctx->made;
+    size_t made_top = ctx->made_top;
     /* Innermost first; rmdir removes only empty directories, so whatever a run wrote stays. */
     size_t len = strlen(made);
     while (len > 1 && made[len - 1] == '/')
@@ -48,10 +48,10 @@ void cli_outdir_abandon(void)
         while (len > 0 && made[len - 1] == '/')
             --len;
     }
-    made_top = 0;
+    ctx->made_top = 0;
 }
 
-int cli_prepare_outdir(const char *dir, int force)
+int cli_prepare_outdir(cli_ctx *ctx, const char *dir, int force)
 {
     if (!dir || !*dir) {
         cli_error("the output directory name is empty");
@@ -75,10 +75,10 @@ int cli_prepare_outdir(const char *dir, int force)
                   dir, ckpt, dir);
         return VG_EXIT_USAGE;
     }
-    note_missing(dir);
+    note_missing(ctx, dir);
     if (vg_io_check_writable(dir) != VG_OK) {
         cli_error("%s", vg_errmsg());
-        cli_outdir_abandon();
+        cli_outdir_abandon(ctx);
         return VG_EXIT_RUNTIME;
     }
     /* A stale checkpoint must not be resumed into the new run's results. */

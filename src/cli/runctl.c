@@ -99,13 +99,14 @@ static int in_list(const char *name, const char *const *list)
     return 0;
 }
 
-int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opts, int argc,
-                  char **argv, const char **out_dir, uint32_t kind, const char *const *may_change,
+int cli_run_start(cli_ctx *ctx, cli_run *run, cli_opt *opts, size_t n_opts, int argc, char **argv,
+                  const char **out_dir, uint32_t kind, const char *const *may_change,
                   vg_ckpt_reader **reader)
 {
+    const char *command = ctx->command;
     *reader = NULL;
     if (!run->resume) {
-        int rc = cli_prepare_outdir(*out_dir, run->force);
+        int rc = cli_prepare_outdir(ctx, *out_dir, run->force);
         if (rc != VG_EXIT_OK) return rc;
         cli_signals_install();
         run->signals = 1;
@@ -160,8 +161,8 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
     av[n_saved + 1] = NULL;
     /* Stored options first, then the command line's overrides. Stored strings must outlive
      * this call (CLI_STRING options point into them): they stay allocated until exit. */
-    if (cli_parse(command, opts, n_opts, (int)n_saved + 1, av) != CLI_PARSE_OK ||
-        cli_parse(command, opts, n_opts, argc, argv) != CLI_PARSE_OK) {
+    if (cli_parse(ctx, opts, n_opts, (int)n_saved + 1, av) != CLI_PARSE_OK ||
+        cli_parse(ctx, opts, n_opts, argc, argv) != CLI_PARSE_OK) {
         cli_error("cannot resume: the options stored in '%s' are not valid for this build", path);
         free(av);
         free(saved);
@@ -169,7 +170,11 @@ int cli_run_start(cli_run *run, const char *command, cli_opt *opts, size_t n_opt
         return VG_EXIT_RUNTIME;
     }
     free(av);
-    cli_keep(saved);
+    if (cli_keep(ctx, saved) != 0) {
+        vg_ckpt_reader_free(r);
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
     *out_dir = dir;
     cli_signals_install();
     run->signals = 1;
