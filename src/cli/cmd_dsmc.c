@@ -474,21 +474,10 @@ int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
                  rt.max_dt_over_tau);
     if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        dsmc_report rp = {ctx,
-                          sim,
-                          &cfg,
-                          &rt,
-                          r,
-                          t_run,
-                          transient,
-                          series_every,
-                          grid[0],
-                          grid[1],
-                          sample_every,
-                          dimless ? xi : 0.0,
-                          delta,
-                          sonine,
-                          smp};
+        dsmc_report rp = {ctx,     sim,     &cfg,         &rt,
+                          r,       t_run,   transient,    series_every,
+                          grid[0], grid[1], sample_every, dimless ? xi : 0.0,
+                          delta,   sonine,  smp};
         status = cli_write_results(out, smp, 1.0, vg_run_series(r), write_run_json, &rp);
     }
     const int stopped = vg_run_summary_get(r).stopped;
