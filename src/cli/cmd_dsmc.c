@@ -191,276 +191,240 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
     rt->max_dt_over_tau = md;
 }
 
-int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
-{
-    vg_dsmc_config cfg = vg_dsmc_config_default();
-    double alpha = 0.95, xi = 0, delta = 0, lx = 0, ly = 0, t_run = 200.0, transient = -1;
-    double cell = cfg.cell_frac, dtf = cfg.dt_frac, t_init = 0, ppc = cfg.ppc, series_every = 0;
-    size_t particles = 0, steps = 0, grid[2] = {0, 0}, sample_every = 0;
-    uint64_t seed = 0;
-    size_t threads = 0;
-    int wall = 0, sonine = 0, quiet = 0, init = 0;
-    const char *out = NULL, *init_fields = NULL, *init_from = NULL;
-    cli_state from = {NULL, 0, 0, 0, 0};
-    cli_field fld = {NULL, NULL, 0, 0};
+/* The options of vibrogas dsmc and what the command resolves from them. */
+typedef struct dsmc_args {
+    double alpha, xi, delta, lx, ly, t_run, transient, cell, dtf, t_init, ppc, series_every;
+    size_t particles, steps, grid[2], sample_every, threads;
+    uint64_t seed;
+    int wall, sonine, quiet, init;
+    const char *out, *init_fields, *init_from;
     cli_run run;
-    memset(&run, 0, sizeof run);
-    cli_opt opts[] = {
-        {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.95)",
+    cli_opt opts[32];
+    size_t n_opts;
+} dsmc_args;
+
+/* The option table (pointing into @p a) with its defaults. */
+static void dsmc_options(dsmc_args *a)
+{
+    const vg_dsmc_config d = vg_dsmc_config_default();
+    memset(a, 0, sizeof *a);
+    a->alpha = 0.95;
+    a->t_run = 200.0;
+    a->transient = -1;
+    a->cell = d.cell_frac;
+    a->dtf = d.dt_frac;
+    a->ppc = d.ppc;
+    const cli_opt t[] = {
+        {"alpha", 'a', CLI_DOUBLE, &a->alpha, "A", "restitution coefficient (default 0.95)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
-        {"xi", 0, CLI_DOUBLE, &xi, "X", "xi_x* = sqrt(a(alpha)) L_x/lambda_bar (with --delta)",
+        {"xi", 0, CLI_DOUBLE, &a->xi, "X", "xi_x* = sqrt(a(alpha)) L_x/lambda_bar (with --delta)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1000.0, NULL, 0},
-        {"delta", 0, CLI_DOUBLE, &delta, "D", "aspect ratio L_y/L_x (with --xi)",
+        {"delta", 0, CLI_DOUBLE, &a->delta, "D", "aspect ratio L_y/L_x (with --xi)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e4, NULL, 0},
-        {"lx", 0, CLI_DOUBLE, &lx, "LX", "box length L_x in lambda_bar (with --ly)",
+        {"lx", 0, CLI_DOUBLE, &a->lx, "LX", "box length L_x in lambda_bar (with --ly)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
-        {"ly", 0, CLI_DOUBLE, &ly, "LY", "box width L_y in lambda_bar (with --lx)",
+        {"ly", 0, CLI_DOUBLE, &a->ly, "LY", "box width L_y in lambda_bar (with --lx)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
-        {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
+        {"wall", 0, CLI_CHOICE, &a->wall, "sawtooth|thermal|periodic",
          "wall at x = 0 (default sawtooth, v_b = 1; thermal: T_w = 1; periodic: no walls)", CLI_ANY,
          0, 0, cli_wall_names, 0},
-        {"particles", 'N', CLI_SIZE, &particles, "N",
+        {"particles", 'N', CLI_SIZE, &a->particles, "N",
          "simulated particles (default: --ppc per cell)", CLI_LO_CLOSED | CLI_HI_CLOSED, 2.0, 4e9,
          NULL, 0},
-        {"ppc", 0, CLI_DOUBLE, &ppc, "P",
+        {"ppc", 0, CLI_DOUBLE, &a->ppc, "P",
          "mean particles per cell without --particles (default 20)", CLI_LO_CLOSED | CLI_HI_CLOSED,
          1.0, 1e6, NULL, 0},
-        {"cell", 0, CLI_DOUBLE, &cell, "F",
+        {"cell", 0, CLI_DOUBLE, &a->cell, "F",
          "cell side / smallest expected mean free path (default 1/3)", CLI_LO_OPEN | CLI_HI_CLOSED,
          0.0, 100.0, NULL, 0},
-        {"dt", 0, CLI_DOUBLE, &dtf, "F",
+        {"dt", 0, CLI_DOUBLE, &a->dtf, "F",
          "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,
          0.0, 100.0, NULL, 0},
-        {"time", 't', CLI_DOUBLE, &t_run, "T", "simulated time (default 200)",
+        {"time", 't', CLI_DOUBLE, &a->t_run, "T", "simulated time (default 200)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
-        {"steps", 0, CLI_SIZE, &steps, "S", "number of steps (instead of --time)",
+        {"steps", 0, CLI_SIZE, &a->steps, "S", "number of steps (instead of --time)",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 4e9, NULL, 0},
-        {"transient", 0, CLI_DOUBLE, &transient, "T0",
+        {"transient", 0, CLI_DOUBLE, &a->transient, "T0",
          "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"grid", 0, CLI_GRID, grid, "MX:MY",
+        {"grid", 0, CLI_GRID, a->grid, "MX:MY",
          "sampling bins (default about lambda_bar/2: round(2 L_x):round(2 L_y))",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
-        {"sample-every", 0, CLI_SIZE, &sample_every, "K",
+        {"sample-every", 0, CLI_SIZE, &a->sample_every, "K",
          "steps between field snapshots (default ceil(1/dt), about one mean free time)",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 1e9, NULL, 0},
-        {"series-every", 0, CLI_DOUBLE, &series_every, "T",
+        {"series-every", 0, CLI_DOUBLE, &a->series_every, "T",
          "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL,
          0},
-        {"t-init", 0, CLI_DOUBLE, &t_init, "T",
+        {"t-init", 0, CLI_DOUBLE, &a->t_init, "T",
          "initial temperature (default: 1 periodic, else the reference state's mean)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
-        {"init", 0, CLI_CHOICE, &init, "uniform|refstate",
+        {"init", 0, CLI_CHOICE, &a->init, "uniform|refstate",
          "initial state: uniform gas (default) or the NS reference state (walls, alpha < 1)",
          CLI_ANY, 0, 0, init_names, 0},
-        {"init-fields", 0, CLI_STRING, &init_fields, "FILE",
+        {"init-fields", 0, CLI_STRING, &a->init_fields, "FILE",
          "initial state from a fields.csv (x,y,n,T,...: of a dsmc/md run or vibrogas hydro), "
          "stretched to this box",
          CLI_ANY, 0, 0, NULL, 0},
-        {"init-from", 0, CLI_STRING, &init_from, "DIR",
+        {"init-from", 0, CLI_STRING, &a->init_from, "DIR",
          "initial state: the final particles of the dsmc or md run in DIR (DIR/final.vgck), "
          "scaled to this box and resampled to this particle count",
          CLI_ANY, 0, 0, NULL, 0},
-        {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
+        {"sonine", 0, CLI_CHOICE, &a->sonine, "full|maxwell",
          "a(alpha) for --xi: with a2 (full, default) or a2 = 0", CLI_ANY, 0, 0, sonine_names, 0},
-        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
-         0, 0, NULL, 0},
-        {"threads", 'j', CLI_SIZE, &threads, "T",
+        {"seed", 's', CLI_U64, &a->seed, "S", "random seed (default 0: drawn and reported)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"threads", 'j', CLI_SIZE, &a->threads, "T",
          "OpenMP threads (default: OpenMP's, at most 1 per 5000 particles); results do not "
          "depend on it",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 0.0, 1024.0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+        {"out", 'o', CLI_STRING, &a->out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
-        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress bar", CLI_ANY, 0, 0, NULL, 0},
-        CLI_RUN_OPTS(&run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
-                           "(--threads, --quiet and --checkpoint-every may change)"),
+        {"quiet", 'q', CLI_FLAG, &a->quiet, NULL, "no progress bar", CLI_ANY, 0, 0, NULL, 0},
+        CLI_RUN_OPTS(&a->run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
+                              "(--threads, --quiet and --checkpoint-every may change)"),
     };
-    enum {
-        O_ALPHA,
-        O_XI,
-        O_DELTA,
-        O_LX,
-        O_LY,
-        O_WALL,
-        O_PART,
-        O_PPC,
-        O_CELL,
-        O_DT,
-        O_TIME,
-        O_STEPS,
-        O_TRANS,
-        O_GRID,
-        O_SEVERY,
-        O_SERIES,
-        O_TINIT,
-        O_INIT,
-        O_INIT_FIELDS,
-        O_INIT_FROM,
-        O_SONINE
-    };
-    const size_t n_opts = sizeof opts / sizeof opts[0];
-    const char *about =
-        "DSMC of the inelastic Boltzmann equation for smooth hard disks (docs/dsmc.md)\n"
-        "in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
-        "a sawtooth (v_b = 1) or thermal (T_w = 1) wall at x = 0 and specular walls elsewhere,\n"
-        "or a fully periodic box. Give the box as the paper's dimensionless set\n"
-        "(--xi, --delta; L_x = xi/sqrt(a(alpha))) or in mean free paths (--lx, --ly).\n"
-        "Units: lambda_bar = m = 1, velocities in v_b, sqrt(T_w/m) or the initial sqrt(T/m).\n"
-        "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
-        "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
-        "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "dsmc",
-                 "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
-                 "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
-                 "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
-                 about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
-    vg_ckpt_reader *ck = NULL;
-    if (run.resume) {
-        static const char *const may_change[] = {"threads", "quiet", NULL};
-        rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC, may_change,
-                           &ck);
-        if (rc != VG_EXIT_OK) return rc;
-    }
-    const int dimless = opts[O_XI].seen || opts[O_DELTA].seen;
-    const int phys = opts[O_LX].seen || opts[O_LY].seen;
-    if (dimless == phys || (dimless && !(opts[O_XI].seen && opts[O_DELTA].seen)) ||
-        (phys && !(opts[O_LX].seen && opts[O_LY].seen))) {
+    _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "dsmc options");
+    memcpy(a->opts, t, sizeof t);
+    a->n_opts = sizeof t / sizeof t[0];
+}
+
+static int given(const dsmc_args *a, const char *name)
+{
+    return cli_given(a->opts, a->n_opts, name);
+}
+
+/* The box from --xi/--delta or --lx/--ly, and the checks that need no engine. */
+static int dsmc_box(dsmc_args *a, int *dimless)
+{
+    *dimless = given(a, "xi") || given(a, "delta");
+    const int phys = given(a, "lx") || given(a, "ly");
+    if (*dimless == phys || (*dimless && !(given(a, "xi") && given(a, "delta"))) ||
+        (phys && !(given(a, "lx") && given(a, "ly")))) {
         cli_error("give the box as --xi X --delta D or as --lx LX --ly LY (see 'vibrogas dsmc "
                   "--help')");
         return VG_EXIT_USAGE;
     }
-    if (!out) {
+    if (!a->out) {
         cli_error("--out DIR is required (see 'vibrogas dsmc --help')");
         return VG_EXIT_USAGE;
     }
     /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices). */
-    if (opts[O_PART].seen && (rc = cli_check_memory("--particles", (double)particles,
-                                                    72.0 * (double)particles)) != VG_EXIT_OK)
+    int rc;
+    if (given(a, "particles") && (rc = cli_check_memory("--particles", (double)a->particles,
+                                                        72.0 * (double)a->particles)) != VG_EXIT_OK)
         return rc;
-    if (opts[O_TIME].seen && opts[O_STEPS].seen) {
+    if (given(a, "time") && given(a, "steps")) {
         cli_error("give --time or --steps, not both");
         return VG_EXIT_USAGE;
     }
-    if (dimless) {
-        if (alpha == 1.0) {
-            cli_error("--xi with alpha = 1: a(1) = 0, so no box has xi_x* > 0; use --lx --ly");
-            return VG_EXIT_USAGE;
-        }
-        double a = vg_transport_a(alpha, (vg_sonine)sonine);
-        if (!(a > 0)) {
-            cli_error("a(alpha = %g) = %g <= 0: --xi does not define a box; use --lx --ly", alpha,
-                      a);
-            return VG_EXIT_USAGE;
-        }
-        lx = xi / sqrt(a);
-        ly = delta * lx;
+    if (!*dimless) return VG_EXIT_OK;
+    if (a->alpha == 1.0) {
+        cli_error("--xi with alpha = 1: a(1) = 0, so no box has xi_x* > 0; use --lx --ly");
+        return VG_EXIT_USAGE;
     }
-    cfg.alpha = alpha;
-    cfg.lx = lx;
-    cfg.ly = ly;
-    cfg.wall.kind = cli_wall_kind(wall);
-    cfg.n_particles = particles;
-    cfg.ppc = ppc;
-    cfg.cell_frac = cell;
-    cfg.dt_frac = dtf;
-    cfg.t_init = t_init;
-    cfg.init = (vg_dsmc_init)init;
-    if (init_fields && !ck) {
-        if (opts[O_INIT].seen) {
-            cli_error("--init-fields sets the initial state: no --init");
-            return VG_EXIT_USAGE;
-        }
-        if ((rc = cli_read_fields(init_fields, &fld)) != VG_EXIT_OK) return rc;
-        cfg.init = VG_DSMC_INIT_FIELDS;
-        cfg.init_n = fld.n;
-        cfg.init_T = fld.T;
-        cfg.init_mx = fld.mx;
-        cfg.init_my = fld.my;
+    double aa = vg_transport_a(a->alpha, (vg_sonine)a->sonine);
+    if (!(aa > 0)) {
+        cli_error("a(alpha = %g) = %g <= 0: --xi does not define a box; use --lx --ly", a->alpha,
+                  aa);
+        return VG_EXIT_USAGE;
     }
-    if (init_from && !ck) {
-        if (opts[O_INIT].seen || init_fields) {
-            cli_error("--init-from sets the initial state: no --init or --init-fields");
-            cli_field_free(&fld);
-            return VG_EXIT_USAGE;
-        }
-        if ((rc = cli_read_state(init_from, &from)) != VG_EXIT_OK) return rc;
-        cfg.init = VG_DSMC_INIT_PARTICLES;
-        cfg.init_np = from.n;
-        cfg.init_x = from.xyv;
-        cfg.init_y = from.xyv + from.n;
-        cfg.init_vx = from.xyv + 2 * from.n;
-        cfg.init_vy = from.xyv + 3 * from.n;
-        cfg.init_lx = from.lx;
-        cfg.init_ly = from.ly;
-    }
-    cfg.seed = seed;
-    cfg.n_threads = (int)threads;
+    a->lx = a->xi / sqrt(aa);
+    a->ly = a->delta * a->lx;
+    return VG_EXIT_OK;
+}
 
-    if (!ck && (rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_DSMC,
-                                   NULL, &ck)) != VG_EXIT_OK)
-        return rc;
-    const int resumed = ck != NULL;
-    vg_engine *eng = NULL;
-    rc = cli_sim_engine(&vg_engine_dsmc, &cfg, ck, (int)threads, &eng);
-    cli_field_free(&fld);
-    cli_state_free(&from);
-    if (rc != VG_EXIT_OK) {
-        vg_ckpt_reader_free(ck);
-        return rc;
+/* The engine's configuration, with the initial state of --init, --init-fields or --init-from
+ * (whose data @p fld and @p from hold until the engine is made; with @p read 0, for a resumed
+ * run whose engine comes from its checkpoint, only the kind of start is recorded). */
+static int dsmc_config(const dsmc_args *a, int read, vg_dsmc_config *cfg, cli_field *fld,
+                       cli_state *from)
+{
+    *cfg = vg_dsmc_config_default();
+    cfg->alpha = a->alpha;
+    cfg->lx = a->lx;
+    cfg->ly = a->ly;
+    cfg->wall.kind = cli_wall_kind(a->wall);
+    cfg->n_particles = a->particles;
+    cfg->ppc = a->ppc;
+    cfg->cell_frac = a->cell;
+    cfg->dt_frac = a->dtf;
+    cfg->t_init = a->t_init;
+    cfg->init = (vg_dsmc_init)a->init;
+    cfg->seed = a->seed;
+    cfg->n_threads = (int)a->threads;
+    int rc;
+    if (a->init_fields && a->init_from) {
+        cli_error("give --init-fields or --init-from, not both");
+        return VG_EXIT_USAGE;
     }
-    const vg_dsmc *sim = vg_engine_sim(eng);
-    vg_dsmc_info in = vg_dsmc_info_get(sim);
-    if (opts[O_STEPS].seen) t_run = (double)steps * in.dt;
-    const double q_steps = floor(t_run / in.dt + 0.5);
+    if ((a->init_fields || a->init_from) && given(a, "init")) {
+        cli_error("--init-fields and --init-from set the initial state: no --init");
+        return VG_EXIT_USAGE;
+    }
+    if (a->init_fields) cfg->init = VG_DSMC_INIT_FIELDS;
+    if (a->init_from) cfg->init = VG_DSMC_INIT_PARTICLES;
+    if (!read) return VG_EXIT_OK;
+    if (a->init_fields) {
+        if ((rc = cli_read_fields(a->init_fields, fld)) != VG_EXIT_OK) return rc;
+        cfg->init_n = fld->n;
+        cfg->init_T = fld->T;
+        cfg->init_mx = fld->mx;
+        cfg->init_my = fld->my;
+    }
+    if (a->init_from) {
+        if ((rc = cli_read_state(a->init_from, from)) != VG_EXIT_OK) return rc;
+        cfg->init_np = from->n;
+        cfg->init_x = from->xyv;
+        cfg->init_y = from->xyv + from->n;
+        cfg->init_vx = from->xyv + 2 * from->n;
+        cfg->init_vy = from->xyv + 3 * from->n;
+        cfg->init_lx = from->lx;
+        cfg->init_ly = from->ly;
+    }
+    return VG_EXIT_OK;
+}
+
+/* The schedule in the engine's steps: run length, transient, bins, sampling and series. */
+static int dsmc_schedule(dsmc_args *a, const vg_dsmc_info *in, vg_run_config *rc)
+{
+    if (given(a, "steps")) a->t_run = (double)a->steps * in->dt;
+    const double q_steps = floor(a->t_run / in->dt + 0.5);
     if (!(q_steps <= 4294967295.0)) {
         cli_error("the run needs %.4g steps of dt = %g; at most 2^32 - 1 are possible", q_steps,
-                  in.dt);
-        vg_ckpt_reader_free(ck);
-        vg_engine_free(eng);
+                  in->dt);
         return VG_EXIT_USAGE;
     }
-    t_run = fmax(1.0, q_steps) * in.dt;
-    if (transient < 0) transient = 0.25 * t_run;
-    if (!(transient < t_run)) {
-        cli_error("--transient %g must be shorter than the run (%g)", transient, t_run);
-        vg_ckpt_reader_free(ck);
-        vg_engine_free(eng);
+    a->t_run = fmax(1.0, q_steps) * in->dt;
+    if (a->transient < 0) a->transient = 0.25 * a->t_run;
+    if (!(a->transient < a->t_run)) {
+        cli_error("--transient %g must be shorter than the run (%g)", a->transient, a->t_run);
         return VG_EXIT_USAGE;
     }
-    if (!opts[O_GRID].seen) {
-        grid[0] = (size_t)fmax(1.0, floor(2.0 * lx + 0.5));
-        grid[1] = (size_t)fmax(1.0, floor(2.0 * ly + 0.5));
+    if (!given(a, "grid")) {
+        a->grid[0] = (size_t)fmax(1.0, floor(2.0 * a->lx + 0.5));
+        a->grid[1] = (size_t)fmax(1.0, floor(2.0 * a->ly + 0.5));
     }
-    if (!opts[O_SEVERY].seen) sample_every = (size_t)ceil(1.0 / dtf - 1e-9);
-    if (sample_every < 1) sample_every = 1;
-    if (!opts[O_SERIES].seen) series_every = t_run / 200.0;
+    if (!given(a, "sample-every")) a->sample_every = (size_t)ceil(1.0 / a->dtf - 1e-9);
+    if (a->sample_every < 1) a->sample_every = 1;
+    if (!given(a, "series-every")) a->series_every = a->t_run / 200.0;
+    *rc = vg_run_config_default();
+    rc->t_end = a->t_run;
+    rc->transient = a->transient;
+    rc->sample_every = (double)a->sample_every * in->dt;
+    rc->series_every = a->series_every;
+    rc->checkpoint_every = a->run.checkpoint_every;
+    rc->mx = a->grid[0];
+    rc->my = a->grid[1];
+    return VG_EXIT_OK;
+}
 
-    vg_run_config rcfg = vg_run_config_default();
-    rcfg.t_end = t_run;
-    rcfg.transient = transient;
-    rcfg.sample_every = (double)sample_every * in.dt;
-    rcfg.series_every = series_every;
-    rcfg.checkpoint_every = run.checkpoint_every;
-    rcfg.mx = grid[0];
-    rcfg.my = grid[1];
-    cli_sim cs = {"dsmc", &run, out, opts, n_opts, !quiet && isatty(2), 0, 0, 0};
-    vg_run *r = NULL;
-    vg_status st = cli_sim_hooks(&cs, &rcfg.hooks);
-    if (st == VG_OK) st = vg_run_new(eng, &rcfg, ck, &r);
-    vg_ckpt_reader_free(ck);
-    if (st != VG_OK) {
-        cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
-        vg_engine_free(eng);
-        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
-    }
-    int status = cli_sim_execute(&cs, r);
-    const vg_run_schedule sch = vg_run_schedule_get(r);
-    series_every = sch.series_every;
+/* After the run: the accuracy warnings, final.vgck, fields, series and run.json. */
+static int dsmc_results(cli_ctx *ctx, dsmc_args *a, const vg_dsmc_config *cfg, vg_engine *eng,
+                        vg_run *r, int dimless, int status)
+{
+    const vg_dsmc *sim = vg_engine_sim(eng);
+    const vg_dsmc_info in = vg_dsmc_info_get(sim);
+    a->series_every = vg_run_schedule_get(r).series_every;
     const vg_sample *smp = vg_run_sample(r);
     run_totals rt;
     accuracy(smp, &in, &rt);
@@ -472,17 +436,113 @@ int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
         cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with a "
                  "smaller --dt",
                  rt.max_dt_over_tau);
-    if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
+    if (status == VG_EXIT_OK) status = cli_write_final(a->out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
-        dsmc_report rp = {ctx,     sim,     &cfg,         &rt,
-                          r,       t_run,   transient,    series_every,
-                          grid[0], grid[1], sample_every, dimless ? xi : 0.0,
-                          delta,   sonine,  smp};
-        status = cli_write_results(out, smp, 1.0, vg_run_series(r), write_run_json, &rp);
+        dsmc_report rp = {ctx,
+                          sim,
+                          cfg,
+                          &rt,
+                          r,
+                          a->t_run,
+                          a->transient,
+                          a->series_every,
+                          a->grid[0],
+                          a->grid[1],
+                          a->sample_every,
+                          dimless ? a->xi : 0.0,
+                          a->delta,
+                          a->sonine,
+                          smp};
+        status = cli_write_results(a->out, smp, 1.0, vg_run_series(r), write_run_json, &rp);
     }
-    const int stopped = vg_run_summary_get(r).stopped;
+    if (status == VG_EXIT_OK && vg_run_summary_get(r).stopped) return VG_EXIT_SIGNAL;
+    return status;
+}
+
+/* Options parsed: resume or start, engine, schedule, run, results. */
+static int dsmc_run(cli_ctx *ctx, dsmc_args *a, int argc, char **argv)
+{
+    /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
+    vg_ckpt_reader *ck = NULL;
+    int rc, dimless = 0;
+    if (a->run.resume) {
+        static const char *const may_change[] = {"threads", "quiet", NULL};
+        rc = cli_run_start(ctx, &a->run, a->opts, a->n_opts, argc, argv, &a->out, VG_CKPT_KIND_DSMC,
+                           may_change, &ck);
+        if (rc != VG_EXIT_OK) return rc;
+    }
+    vg_dsmc_config cfg;
+    cli_field fld = {NULL, NULL, 0, 0};
+    cli_state from = {NULL, 0, 0, 0, 0};
+    if ((rc = dsmc_box(a, &dimless)) != VG_EXIT_OK ||
+        (rc = dsmc_config(a, !ck, &cfg, &fld, &from)) != VG_EXIT_OK ||
+        (!ck && (rc = cli_run_start(ctx, &a->run, a->opts, a->n_opts, argc, argv, &a->out,
+                                    VG_CKPT_KIND_DSMC, NULL, &ck)) != VG_EXIT_OK)) {
+        cli_field_free(&fld);
+        cli_state_free(&from);
+        vg_ckpt_reader_free(ck);
+        return rc;
+    }
+    const int resumed = ck != NULL;
+    vg_engine *eng = NULL;
+    rc = cli_sim_engine(&vg_engine_dsmc, &cfg, ck, (int)a->threads, &eng);
+    cli_field_free(&fld);
+    cli_state_free(&from);
+    vg_run_config rcfg;
+    if (rc == VG_EXIT_OK) {
+        const vg_dsmc_info in = vg_dsmc_info_get(vg_engine_sim(eng));
+        rc = dsmc_schedule(a, &in, &rcfg);
+    }
+    if (rc != VG_EXIT_OK) {
+        vg_ckpt_reader_free(ck);
+        vg_engine_free(eng);
+        return rc;
+    }
+    cli_sim cs = {"dsmc", &a->run, a->out, a->opts, a->n_opts, !a->quiet && isatty(2), 0, 0, 0};
+    vg_run *r = NULL;
+    vg_status st = cli_sim_hooks(&cs, &rcfg.hooks);
+    if (st == VG_OK) st = vg_run_new(eng, &rcfg, ck, &r);
+    vg_ckpt_reader_free(ck);
+    if (st != VG_OK) {
+        cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+        vg_engine_free(eng);
+        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+    }
+    rc = dsmc_results(ctx, a, &cfg, eng, r, dimless, cli_sim_execute(&cs, r));
     vg_run_free(r);
     vg_engine_free(eng);
-    if (status == VG_EXIT_OK && stopped) return VG_EXIT_SIGNAL;
-    return status;
+    return rc;
+}
+
+int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
+{
+    dsmc_args *a = malloc(sizeof *a);
+    if (!a) {
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    dsmc_options(a);
+    static const char *const about =
+        "DSMC of the inelastic Boltzmann equation for smooth hard disks (docs/dsmc.md)\n"
+        "in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
+        "a sawtooth (v_b = 1) or thermal (T_w = 1) wall at x = 0 and specular walls elsewhere,\n"
+        "or a fully periodic box. Give the box as the paper's dimensionless set\n"
+        "(--xi, --delta; L_x = xi/sqrt(a(alpha))) or in mean free paths (--lx, --ly).\n"
+        "Units: lambda_bar = m = 1, velocities in v_b, sqrt(T_w/m) or the initial sqrt(T/m).\n"
+        "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
+        "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
+        "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
+    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, "dsmc",
+                 "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
+                 "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
+                 "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
+                 about, a->opts, a->n_opts);
+        free(a);
+        return VG_EXIT_OK;
+    }
+    rc = rc == CLI_PARSE_OK ? dsmc_run(ctx, a, argc, argv) : VG_EXIT_USAGE;
+    free(a);
+    return rc;
 }
