@@ -248,147 +248,128 @@ static int write_run_json(const char *path, void *ctx)
     return VG_EXIT_OK;
 }
 
-int cmd_md(cli_ctx *ctx, int argc, char **argv)
-{
-    vg_edmd_config cfg = vg_edmd_config_default();
-    double alpha = 0.925, nu = 0.01, lx = 100.0, delta = 1.0, vb = 1.0, t_run = 1e5, transient = -1;
-    double tc = 0, cell = 0, sample_every = 0, series_every = 0, dump_every = 0;
-    size_t particles = 0, grid[2] = {0, 0};
-    uint64_t seed = 0;
-    int wall = 0, quiet = 0, debug = 0;
-    const char *out = NULL, *init_from_dir = NULL;
+/* The options of vibrogas md. */
+typedef struct md_args {
+    double alpha, nu, lx, delta, vb, t_run, transient, tc, cell, sample_every, series_every,
+        dump_every;
+    size_t particles, grid[2];
+    uint64_t seed;
+    int wall, quiet, debug;
+    const char *out, *init_from_dir;
     cli_run run;
-    memset(&run, 0, sizeof run);
-    cli_opt opts[] = {
-        {"alpha", 'a', CLI_DOUBLE, &alpha, "A", "restitution coefficient (default 0.925)",
+    cli_opt opts[32];
+    size_t n_opts;
+} md_args;
+
+/* The option table (pointing into @p a) with its defaults. */
+static void md_options(md_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->alpha = 0.925;
+    a->nu = 0.01;
+    a->lx = 100.0;
+    a->delta = 1.0;
+    a->vb = 1.0;
+    a->t_run = 1e5;
+    a->transient = -1;
+    const cli_opt t[] = {
+        {"alpha", 'a', CLI_DOUBLE, &a->alpha, "A", "restitution coefficient (default 0.925)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
-        {"nu", 0, CLI_DOUBLE, &nu, "NU", "area fraction N pi sigma^2/(4 L_x L_y) (default 0.01)",
+        {"nu", 0, CLI_DOUBLE, &a->nu, "NU", "area fraction N pi sigma^2/(4 L_x L_y) (default 0.01)",
          CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.7, NULL, 0},
-        {"particles", 'N', CLI_SIZE, &particles, "N", "number of disks (instead of --nu)",
+        {"particles", 'N', CLI_SIZE, &a->particles, "N", "number of disks (instead of --nu)",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 4e9, NULL, 0},
-        {"lx", 0, CLI_DOUBLE, &lx, "LX", "wall-to-wall length L_x in sigma (default 100)",
+        {"lx", 0, CLI_DOUBLE, &a->lx, "LX", "wall-to-wall length L_x in sigma (default 100)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 1.0, 1e8, NULL, 0},
-        {"delta", 0, CLI_DOUBLE, &delta, "D", "aspect ratio L_y/L_x (default 1)",
+        {"delta", 0, CLI_DOUBLE, &a->delta, "D", "aspect ratio L_y/L_x (default 1)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
-        {"wall", 0, CLI_CHOICE, &wall, "sawtooth|thermal|periodic",
+        {"wall", 0, CLI_CHOICE, &a->wall, "sawtooth|thermal|periodic",
          "wall at x = 0 (default sawtooth; thermal: T_w = 1; periodic: no walls)", CLI_ANY, 0, 0,
          cli_wall_names, 0},
-        {"vb", 0, CLI_DOUBLE, &vb, "V",
+        {"vb", 0, CLI_DOUBLE, &a->vb, "V",
          "sawtooth wall speed in code units (default 1: the velocity unit)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e6, NULL, 0},
-        {"time", 't', CLI_DOUBLE, &t_run, "T",
+        {"time", 't', CLI_DOUBLE, &a->t_run, "T",
          "simulated time in sigma/(velocity unit) (default 1e5)", CLI_LO_OPEN | CLI_HI_CLOSED, 0.0,
          1e15, NULL, 0},
-        {"transient", 0, CLI_DOUBLE, &transient, "T0",
+        {"transient", 0, CLI_DOUBLE, &a->transient, "T0",
          "time before sampling starts (default 1/4 of the run)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"grid", 0, CLI_GRID, grid, "MX:MY",
+        {"grid", 0, CLI_GRID, a->grid, "MX:MY",
          "sampling bins (default about lambda_bar/4: round(4 L_x/lambda_bar):round(4 "
          "L_y/lambda_bar))",
          CLI_LO_CLOSED | CLI_HI_CLOSED, 1.0, 100000.0, NULL, 0},
-        {"sample-every", 0, CLI_DOUBLE, &sample_every, "DT",
+        {"sample-every", 0, CLI_DOUBLE, &a->sample_every, "DT",
          "time between field snapshots (default lambda_bar/2: about a mean free time at T ~ 1)",
          CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"series-every", 0, CLI_DOUBLE, &series_every, "DT",
+        {"series-every", 0, CLI_DOUBLE, &a->series_every, "DT",
          "time between timeseries.csv rows (default run time / 200)", CLI_LO_OPEN, 0.0, 0.0, NULL,
          0},
-        {"tc", 0, CLI_DOUBLE, &tc, "TC",
+        {"tc", 0, CLI_DOUBLE, &a->tc, "TC",
          "TC model: collisions within TC of a disk's previous one are elastic (default 0: off)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"cell", 0, CLI_DOUBLE, &cell, "L", "cell side in sigma (default 0: automatic)",
+        {"cell", 0, CLI_DOUBLE, &a->cell, "L", "cell side in sigma (default 0: automatic)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"dump-every", 0, CLI_DOUBLE, &dump_every, "DT",
+        {"dump-every", 0, CLI_DOUBLE, &a->dump_every, "DT",
          "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"init-from", 0, CLI_STRING, &init_from_dir, "DIR",
+        {"init-from", 0, CLI_STRING, &a->init_from_dir, "DIR",
          "initial state: the final particles of the dsmc or md run in DIR (DIR/final.vgck), "
          "mapped onto this box (a random subset when it holds more)",
          CLI_ANY, 0, 0, NULL, 0},
-        {"debug", 0, CLI_FLAG, &debug, NULL, "check contact distances and overlaps (slow)", CLI_ANY,
-         0, 0, NULL, 0},
-        {"seed", 's', CLI_U64, &seed, "S", "random seed (default 0: drawn and reported)", CLI_ANY,
-         0, 0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+        {"debug", 0, CLI_FLAG, &a->debug, NULL, "check contact distances and overlaps (slow)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"seed", 's', CLI_U64, &a->seed, "S", "random seed (default 0: drawn and reported)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"out", 'o', CLI_STRING, &a->out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
-        CLI_RUN_OPTS(&run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
-                           "(--quiet and --checkpoint-every may change); the result is "
-                           "bit-identical to an uninterrupted run"),
-        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line", CLI_ANY, 0, 0, NULL, 0},
+        CLI_RUN_OPTS(&a->run, "continue the run in DIR from DIR/checkpoint.vgck with its options "
+                              "(--quiet and --checkpoint-every may change); the result is "
+                              "bit-identical to an uninterrupted run"),
+        {"quiet", 'q', CLI_FLAG, &a->quiet, NULL, "no progress line", CLI_ANY, 0, 0, NULL, 0},
     };
-    enum { O_ALPHA, O_NU, O_PART, O_LX, O_DELTA, O_WALL, O_VB, O_TIME, O_TRANS, O_GRID, O_SEVERY };
-    const size_t n_opts = sizeof opts / sizeof opts[0];
-    const char *about =
-        "Event-driven MD of smooth inelastic hard disks (docs/md.md): exact\n"
-        "collisions with constant restitution alpha (or the TC model), a sawtooth (v_b = 1) or\n"
-        "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
-        "or a periodic box. The box is L_x x (Delta L_x) sigma, wall to wall, with N = round(4 nu\n"
-        "L_x L_y / pi) disks or --particles N. Code units sigma = m = 1, velocities in v_b,\n"
-        "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; "
-        "n/n_bar;\n"
-        "T, Tx, Ty, ux, uy), DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,\n"
-        "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
-        "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
-        "was\n"
-        "sampled, then exit 130; --resume DIR continues bit-identically.";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(
-            stdout, "md",
-            "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
-            "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
-            "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
-            about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    vg_ckpt_reader *ck = NULL;
-    if (run.resume) {
-        static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
-        rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD, may_change,
-                           &ck);
-        if (rc != VG_EXIT_OK) return rc;
-    }
-    if (!out) {
+    _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "md options");
+    memcpy(a->opts, t, sizeof t);
+    a->n_opts = sizeof t / sizeof t[0];
+}
+
+/* The engine's configuration from the options, after the checks that need no engine. */
+static int md_config(const md_args *a, vg_edmd_config *cfg)
+{
+    if (!a->out) {
         cli_error("--out DIR is required (see 'vibrogas md --help')");
         return VG_EXIT_USAGE;
     }
-    if (opts[O_NU].seen && opts[O_PART].seen) {
+    if (cli_given(a->opts, a->n_opts, "nu") && cli_given(a->opts, a->n_opts, "particles")) {
         cli_error("give --nu or --particles, not both");
         return VG_EXIT_USAGE;
     }
-    if (cell != 0 && cell < 1) {
-        cli_error("--cell must be 0 (automatic) or >= 1, got %g", cell);
+    if (a->cell != 0 && a->cell < 1) {
+        cli_error("--cell must be 0 (automatic) or >= 1, got %g", a->cell);
         return VG_EXIT_USAGE;
     }
-    cfg.alpha = alpha;
-    cfg.lx = lx;
-    cfg.ly = delta * lx;
-    cfg.wall.kind = cli_wall_kind(wall);
-    cfg.wall.v_b = vb;
-    cfg.n_particles = particles;
-    cfg.nu = nu;
-    cfg.tc = tc;
-    cfg.cell_size = cell;
-    cfg.debug = debug;
-    cfg.seed = seed;
-    if (cfg.wall.kind == VG_WALL_SAWTOOTH && alpha == 1.0)
+    *cfg = vg_edmd_config_default();
+    cfg->alpha = a->alpha;
+    cfg->lx = a->lx;
+    cfg->ly = a->delta * a->lx;
+    cfg->wall.kind = cli_wall_kind(a->wall);
+    cfg->wall.v_b = a->vb;
+    cfg->n_particles = a->particles;
+    cfg->nu = a->nu;
+    cfg->tc = a->tc;
+    cfg->cell_size = a->cell;
+    cfg->debug = a->debug;
+    cfg->seed = a->seed;
+    if (cfg->wall.kind == VG_WALL_SAWTOOTH && a->alpha == 1.0)
         cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
+    return VG_EXIT_OK;
+}
 
-    if (!ck && (rc = cli_run_start(ctx, &run, opts, n_opts, argc, argv, &out, VG_CKPT_KIND_EDMD,
-                                   NULL, &ck)) != VG_EXIT_OK)
-        return rc;
-    const int resumed = ck != NULL;
-    vg_engine *eng = NULL;
-    if ((rc = cli_sim_engine(&vg_engine_md, &cfg, ck, 0, &eng)) != VG_EXIT_OK) {
-        vg_ckpt_reader_free(ck);
-        return rc;
-    }
-    if (init_from_dir && !resumed && (rc = init_from(eng, init_from_dir)) != VG_EXIT_OK) {
-        vg_engine_free(eng);
-        return rc;
-    }
-    const vg_edmd *sim = vg_engine_sim(eng);
+/* What the engine resolves (n_bar, lambda_bar, xi_x*) and the schedule in its units. */
+static int md_schedule(const md_args *a, const vg_edmd *sim, md_setup *out, vg_run_config *rc)
+{
     const vg_edmd_config *rc_cfg = vg_edmd_config_get(sim);
-    size_t n = vg_edmd_n_particles(sim);
+    const size_t n = vg_edmd_n_particles(sim);
+    const double alpha = a->alpha, vb = a->vb, t_run = a->t_run, transient = a->transient;
     md_setup su;
     memset(&su, 0, sizeof su);
     su.nbar = (double)n / (rc_cfg->lx * rc_cfg->ly);
@@ -419,29 +400,84 @@ int cmd_md(cli_ctx *ctx, int argc, char **argv)
     su.transient = transient < 0 ? 0.25 * t_run : transient;
     if (!(su.transient < t_run)) {
         cli_error("--transient %g must be shorter than the run (%g)", su.transient, t_run);
-        vg_ckpt_reader_free(ck);
-        vg_engine_free(eng);
         return VG_EXIT_USAGE;
     }
-    su.mx = opts[O_GRID].seen ? grid[0]
-                              : (size_t)fmax(1.0, floor(4.0 * rc_cfg->lx / su.lambda_bar + 0.5));
-    su.my = opts[O_GRID].seen ? grid[1]
-                              : (size_t)fmax(1.0, floor(4.0 * rc_cfg->ly / su.lambda_bar + 0.5));
-    su.sample_every = opts[O_SEVERY].seen ? sample_every : 0.5 * su.lambda_bar;
-    su.series_every = series_every > 0 ? series_every : t_run / 200.0;
-    su.dump_every = dump_every;
-    su.init_from = init_from_dir;
+    su.mx = cli_given(a->opts, a->n_opts, "grid")
+                ? a->grid[0]
+                : (size_t)fmax(1.0, floor(4.0 * rc_cfg->lx / su.lambda_bar + 0.5));
+    su.my = cli_given(a->opts, a->n_opts, "grid")
+                ? a->grid[1]
+                : (size_t)fmax(1.0, floor(4.0 * rc_cfg->ly / su.lambda_bar + 0.5));
+    su.sample_every =
+        cli_given(a->opts, a->n_opts, "sample-every") ? a->sample_every : 0.5 * su.lambda_bar;
+    su.series_every = a->series_every > 0 ? a->series_every : t_run / 200.0;
+    su.dump_every = a->dump_every;
+    su.init_from = a->init_from_dir;
 
-    vg_run_config rcfg = vg_run_config_default();
-    rcfg.t_end = t_run;
-    rcfg.transient = su.transient;
-    rcfg.sample_every = su.sample_every;
-    rcfg.series_every = su.series_every;
-    rcfg.frame_every = dump_every;
-    rcfg.checkpoint_every = run.checkpoint_every;
-    rcfg.mx = su.mx;
-    rcfg.my = su.my;
-    cli_sim cs = {"md", &run, out, opts, n_opts, !quiet && isatty(2), 0, 0, 0};
+    *out = su;
+    *rc = vg_run_config_default();
+    rc->t_end = t_run;
+    rc->transient = su.transient;
+    rc->sample_every = su.sample_every;
+    rc->series_every = su.series_every;
+    rc->frame_every = a->dump_every;
+    rc->checkpoint_every = a->run.checkpoint_every;
+    rc->mx = su.mx;
+    rc->my = su.my;
+    return VG_EXIT_OK;
+}
+
+/* After the run: the TC warning, final.vgck, fields, series and run.json. */
+static int md_results(cli_ctx *ctx, const md_args *a, const md_setup *su, vg_engine *eng, vg_run *r,
+                      int status)
+{
+    const vg_edmd *sim = vg_engine_sim(eng);
+    const vg_edmd_stats mst = vg_edmd_stats_get(sim);
+    if (mst.tc_collisions > 0)
+        cli_warn("TC model made %.3g%% of the collisions elastic",
+                 100.0 * (double)mst.tc_collisions / (double)mst.collisions);
+    if (status == VG_EXIT_OK) status = cli_write_final(a->out, eng); /* what --init-from reads */
+    if (status == VG_EXIT_OK) {
+        md_report rp = {ctx, sim, su, r, vg_run_sample(r)};
+        status = cli_write_results(a->out, vg_run_sample(r), 1.0 / su->lambda_bar, vg_run_series(r),
+                                   write_run_json, &rp);
+    }
+    if (status == VG_EXIT_OK && vg_run_summary_get(r).stopped) return VG_EXIT_SIGNAL;
+    return status;
+}
+
+/* Options parsed: resume or start, engine (and --init-from), schedule, run, results. */
+static int md_run(cli_ctx *ctx, md_args *a, int argc, char **argv)
+{
+    vg_ckpt_reader *ck = NULL;
+    int rc;
+    if (a->run.resume) {
+        static const char *const may_change[] = {"quiet", "checkpoint-every", NULL};
+        rc = cli_run_start(ctx, &a->run, a->opts, a->n_opts, argc, argv, &a->out, VG_CKPT_KIND_EDMD,
+                           may_change, &ck);
+        if (rc != VG_EXIT_OK) return rc;
+    }
+    vg_edmd_config cfg;
+    if ((rc = md_config(a, &cfg)) != VG_EXIT_OK ||
+        (!ck && (rc = cli_run_start(ctx, &a->run, a->opts, a->n_opts, argc, argv, &a->out,
+                                    VG_CKPT_KIND_EDMD, NULL, &ck)) != VG_EXIT_OK)) {
+        vg_ckpt_reader_free(ck);
+        return rc;
+    }
+    const int resumed = ck != NULL;
+    vg_engine *eng = NULL;
+    if ((rc = cli_sim_engine(&vg_engine_md, &cfg, ck, 0, &eng)) == VG_EXIT_OK && a->init_from_dir &&
+        !resumed)
+        rc = init_from(eng, a->init_from_dir);
+    md_setup su;
+    vg_run_config rcfg;
+    if (rc == VG_EXIT_OK) rc = md_schedule(a, vg_engine_sim(eng), &su, &rcfg);
+    if (rc != VG_EXIT_OK) {
+        vg_ckpt_reader_free(ck);
+        vg_engine_free(eng);
+        return rc;
+    }
+    cli_sim cs = {"md", &a->run, a->out, a->opts, a->n_opts, !a->quiet && isatty(2), 0, 0, 0};
     cli_sim_hooks(&cs, &rcfg.hooks);
     rcfg.hooks.frame = frame_hook;
     vg_run *r = NULL;
@@ -456,20 +492,45 @@ int cmd_md(cli_ctx *ctx, int argc, char **argv)
         vg_engine_free(eng);
         return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
     }
-    int status = cli_sim_execute(&cs, r);
-    const vg_edmd_stats mst = vg_edmd_stats_get(sim);
-    if (mst.tc_collisions > 0)
-        cli_warn("TC model made %.3g%% of the collisions elastic",
-                 100.0 * (double)mst.tc_collisions / (double)mst.collisions);
-    if (status == VG_EXIT_OK) status = cli_write_final(out, eng); /* what --init-from reads */
-    if (status == VG_EXIT_OK) {
-        md_report rp = {ctx, sim, &su, r, vg_run_sample(r)};
-        status = cli_write_results(out, vg_run_sample(r), 1.0 / su.lambda_bar, vg_run_series(r),
-                                   write_run_json, &rp);
-    }
-    const int stopped = vg_run_summary_get(r).stopped;
+    rc = md_results(ctx, a, &su, eng, r, cli_sim_execute(&cs, r));
     vg_run_free(r);
     vg_engine_free(eng);
-    if (status == VG_EXIT_OK && stopped) return VG_EXIT_SIGNAL;
-    return status;
+    return rc;
+}
+
+int cmd_md(cli_ctx *ctx, int argc, char **argv)
+{
+    md_args *a = malloc(sizeof *a);
+    if (!a) {
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    md_options(a);
+    static const char *const about =
+        "Event-driven MD of smooth inelastic hard disks (docs/md.md): exact\n"
+        "collisions with constant restitution alpha (or the TC model), a sawtooth (v_b = 1) or\n"
+        "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
+        "or a periodic box. The box is L_x x (Delta L_x) sigma, wall to wall, with N = round(4 nu\n"
+        "L_x L_y / pi) disks or --particles N. Code units sigma = m = 1, velocities in v_b,\n"
+        "sqrt(T_w/m) or the initial sqrt(T/m). Writes DIR/fields.csv (x, y in lambda_bar; "
+        "n/n_bar;\n"
+        "T, Tx, Ty, ux, uy), DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,\n"
+        "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
+        "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
+        "was\n"
+        "sampled, then exit 130; --resume DIR continues bit-identically.";
+    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(
+            stdout, "md",
+            "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
+            "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
+            "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
+            about, a->opts, a->n_opts);
+        free(a);
+        return VG_EXIT_OK;
+    }
+    rc = rc == CLI_PARSE_OK ? md_run(ctx, a, argc, argv) : VG_EXIT_USAGE;
+    free(a);
+    return rc;
 }
