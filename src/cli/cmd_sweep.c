@@ -169,203 +169,210 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
     return vg_afile_commit(af);
 }
 
-int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
-{
-    vg_sweep_plan p = vg_sweep_plan_default();
-    vg_sweep_case *c = &p.base;
-    int engine = VG_SWEEP_DSMC;
-    double xi = 0.0;
-    cli_range delta = {0};
-    const char *out = NULL, *deltas = NULL;
-    int quiet = 0;
+/* The options of vibrogas sweep: a plan and what resolves it. */
+typedef struct sweep_args {
+    vg_sweep_plan p;
+    int engine, quiet, force;
+    double xi;
+    cli_range delta;
+    const char *out, *deltas;
     double list[256];
-    int force = 0;
-    cli_opt opts[] = {
-        {"engine", 'e', CLI_CHOICE, &engine, "dsmc|md", "particle method (default dsmc)", CLI_ANY,
-         0, 0, engine_names, 0},
-        {"alpha", 'a', CLI_DOUBLE, &c->alpha, "A", "restitution coefficient (default 0.95)",
+    cli_opt opts[48];
+    size_t n_opts;
+} sweep_args;
+
+/* The option table (pointing into @p a) with its defaults. */
+static void sweep_options(sweep_args *a)
+{
+    memset(a, 0, sizeof *a);
+    a->p = vg_sweep_plan_default();
+    a->engine = VG_SWEEP_DSMC;
+    const cli_opt t[] = {
+        {"engine", 'e', CLI_CHOICE, &a->engine, "dsmc|md", "particle method (default dsmc)",
+         CLI_ANY, 0, 0, engine_names, 0},
+        {"alpha", 'a', CLI_DOUBLE, &a->p.base.alpha, "A", "restitution coefficient (default 0.95)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
-        {"xi", 'x', CLI_DOUBLE, &xi, "X",
+        {"xi", 'x', CLI_DOUBLE, &a->xi, "X",
          "xi_x* = sqrt(a) Lx/lambda_bar; sets Lx (DSMC) or Lx at the given --nu (MD)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 20.0, NULL, 0},
-        {"lx", 0, CLI_DOUBLE, &c->lx, "LX", "Lx in lambda_bar (DSMC, default 10) or sigma (MD)",
-         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"nu", 0, CLI_DOUBLE, &c->nu, "NU", "MD area fraction (default 0.01)",
+        {"lx", 0, CLI_DOUBLE, &a->p.base.lx, "LX",
+         "Lx in lambda_bar (DSMC, default 10) or sigma (MD)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"nu", 0, CLI_DOUBLE, &a->p.base.nu, "NU", "MD area fraction (default 0.01)",
          CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.9, NULL, 0},
-        {"delta", 'd', CLI_STEPS, &delta, "MIN:MAX:STEP", "aspect ratios Ly/Lx (required)",
+        {"delta", 'd', CLI_STEPS, &a->delta, "MIN:MAX:STEP", "aspect ratios Ly/Lx (required)",
          CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"deltas", 0, CLI_STRING, &deltas, "D1,D2,...",
+        {"deltas", 0, CLI_STRING, &a->deltas, "D1,D2,...",
          "explicit aspect ratios instead of --delta (at most 256)", CLI_ANY, 0, 0, NULL, 0},
-        {"seeds", 0, CLI_SIZE, &p.n_seeds, "K", "independent runs per Delta (default 1)",
+        {"seeds", 0, CLI_SIZE, &a->p.n_seeds, "K", "independent runs per Delta (default 1)",
          CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
-        {"seed", 0, CLI_U64, &p.seed, "S", "base seed; case seeds derive from it (default 1)",
+        {"seed", 0, CLI_U64, &a->p.seed, "S", "base seed; case seeds derive from it (default 1)",
          CLI_ANY, 0, 0, NULL, 0},
-        {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
+        {"out", 'o', CLI_STRING, &a->out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
-        {"particles", 'N', CLI_SIZE, &c->n_particles, "N",
+        {"particles", 'N', CLI_SIZE, &a->p.base.n_particles, "N",
          "DSMC simulated particles (default: ppc x cells)", CLI_ANY, 0, 0, NULL, 0},
-        {"ppc", 0, CLI_DOUBLE, &c->ppc, "P", "DSMC particles per cell (default: engine's, 20)",
-         CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
-        {"dt-frac", 0, CLI_DOUBLE, &c->dt_frac, "F",
+        {"ppc", 0, CLI_DOUBLE, &a->p.base.ppc, "P",
+         "DSMC particles per cell (default: engine's, 20)", CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"dt-frac", 0, CLI_DOUBLE, &a->p.base.dt_frac, "F",
          "DSMC dt / smallest mean free time (default: engine's, 0.2)", CLI_LO_CLOSED, 0.0, 0.0,
          NULL, 0},
-        {"cell-frac", 0, CLI_DOUBLE, &c->cell_frac, "F",
+        {"cell-frac", 0, CLI_DOUBLE, &a->p.base.cell_frac, "F",
          "DSMC cell / smallest mean free path (default: engine's, 1/3)", CLI_LO_CLOSED, 0.0, 0.0,
          NULL, 0},
-        {"bins", 0, CLI_SIZE, &c->mx, "MX",
+        {"bins", 0, CLI_SIZE, &a->p.base.mx, "MX",
          "sampling bins along x (default 20); along y round(MX Delta)", CLI_LO_CLOSED, 4.0, 0.0,
          NULL, 0},
-        {"strip-lo", 0, CLI_DOUBLE, &c->strip_lo, "F",
+        {"strip-lo", 0, CLI_DOUBLE, &a->p.base.strip_lo, "F",
          "rho_bar strip start, fraction of Lx (default 0.75)", CLI_LO_CLOSED | CLI_HI_OPEN, 0.0,
          1.0, NULL, 0},
-        {"strip-hi", 0, CLI_DOUBLE, &c->strip_hi, "F", "rho_bar strip end (default 1)",
+        {"strip-hi", 0, CLI_DOUBLE, &a->p.base.strip_hi, "F", "rho_bar strip end (default 1)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1.0, NULL, 0},
-        {"t-max", 0, CLI_DOUBLE, &c->t_max, "T", "time cap per case, lambda_bar/v_b (default 2000)",
-         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"t-block", 0, CLI_DOUBLE, &c->t_block, "T", "block length, lambda_bar/v_b (default 25)",
-         CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"t-sample", 0, CLI_DOUBLE, &c->t_sample, "T",
+        {"t-max", 0, CLI_DOUBLE, &a->p.base.t_max, "T",
+         "time cap per case, lambda_bar/v_b (default 2000)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"t-block", 0, CLI_DOUBLE, &a->p.base.t_block, "T",
+         "block length, lambda_bar/v_b (default 25)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
+        {"t-sample", 0, CLI_DOUBLE, &a->p.base.t_sample, "T",
          "sampling interval, lambda_bar/v_b (default 0.5)", CLI_LO_OPEN, 0.0, 0.0, NULL, 0},
-        {"until-steady", 0, CLI_FLAG, &c->until_steady, NULL,
+        {"until-steady", 0, CLI_FLAG, &a->p.base.until_steady, NULL,
          "stop each case when steady with enough samples (cap --t-max)", CLI_ANY, 0, 0, NULL, 0},
-        {"min-blocks", 0, CLI_SIZE, &c->min_blocks, "B",
+        {"min-blocks", 0, CLI_SIZE, &a->p.base.min_blocks, "B",
          "--until-steady: blocks needed after the transient (default 20)", CLI_LO_CLOSED, 2.0, 0.0,
          NULL, 0},
-        {"target-err", 0, CLI_DOUBLE, &c->target_err, "E",
+        {"target-err", 0, CLI_DOUBLE, &a->p.base.target_err, "E",
          "--until-steady: stop when f1_err <= E (default 1e-3) or |f1| >= 5 f1_err", CLI_LO_OPEN,
          0.0, 0.0, NULL, 0},
-        {"bisect", 0, CLI_SIZE, &p.bisect_rounds, "R",
+        {"bisect", 0, CLI_SIZE, &a->p.bisect_rounds, "R",
          "refine Delta_c: R rounds inside the 10x-floor bracket (default 0)", CLI_ANY, 0, 0, NULL,
          0},
-        {"bisect-points", 0, CLI_SIZE, &p.bisect_points, "P",
+        {"bisect-points", 0, CLI_SIZE, &a->p.bisect_points, "P",
          "new Delta values per refinement round (default 2)", CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
-        {"init", 0, CLI_CHOICE, &c->init_refstate, "uniform|refstate",
+        {"init", 0, CLI_CHOICE, &a->p.base.init_refstate, "uniform|refstate",
          "DSMC initial state: uniform gas (default) or the NS reference state", CLI_ANY, 0, 0,
          init_names, 0},
-        {"stop-f1", 0, CLI_DOUBLE, &c->stop_f1, "F",
+        {"stop-f1", 0, CLI_DOUBLE, &a->p.base.stop_f1, "F",
          "stop a case once 3 consecutive blocks have |f1| >= F and >= 5x their noise (default 0: "
          "never)",
          CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 1.0, NULL, 0},
-        {"rates", 0, CLI_FLAG, &c->rates, NULL,
+        {"rates", 0, CLI_FLAG, &a->p.base.rates, NULL,
          "measure the q = 1 rate per case (growth through [3 noise, --stop-f1 or 0.1], else "
          "autocorrelation damping) and its zero Delta_lin; writes DIR/rates.csv",
          CLI_ANY, 0, 0, NULL, 0},
-        {"series", 0, CLI_FLAG, &c->series, NULL,
+        {"series", 0, CLI_FLAG, &a->p.base.series, NULL,
          "write the f1 block series of every case to DIR/series.csv", CLI_ANY, 0, 0, NULL, 0},
-        {"quiet", 'q', CLI_FLAG, &quiet, NULL, "no progress line on the terminal", CLI_ANY, 0, 0,
+        {"quiet", 'q', CLI_FLAG, &a->quiet, NULL, "no progress line on the terminal", CLI_ANY, 0, 0,
          NULL, 0},
-        {"force", 0, CLI_FLAG, &force, NULL, "overwrite the results of a previous run in DIR",
+        {"force", 0, CLI_FLAG, &a->force, NULL, "overwrite the results of a previous run in DIR",
          CLI_ANY, 0, 0, NULL, 0},
-        {"case-dirs", 0, CLI_FLAG, &p.case_dirs, NULL,
+        {"case-dirs", 0, CLI_FLAG, &a->p.case_dirs, NULL,
          "keep DIR/cases/d<Delta>_s<k>/ (fields.csv, blocks.csv, rhobar.csv; with checkpoints, "
          "so that --resume can continue)",
          CLI_ANY, 0, 0, NULL, 0},
-        {"resume", 0, CLI_FLAG, &c->resume, NULL,
+        {"resume", 0, CLI_FLAG, &a->p.base.resume, NULL,
          "continue the sweep in -o DIR (run with --case-dirs and the same options): finished "
          "cases are read back, interrupted ones continue from their checkpoint",
          CLI_ANY, 0, 0, NULL, 0},
     };
-    const size_t n_opts = sizeof opts / sizeof opts[0];
-    const char *about =
-        "Runs one DSMC or MD case per aspect ratio Delta = Ly/Lx (and per seed), all cases in\n"
-        "parallel (OpenMP, one engine per case), measures |f1| of rho_bar(y) after the detected\n"
-        "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by "
-        "the\n"
-        "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
-        "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
-        "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "sweep",
-                 "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
-                 "[--seeds K] -o DIR",
-                 about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    if (cli_find(opts, n_opts, "delta")->seen == (deltas != NULL) || !out) {
+    _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "sweep options");
+    memcpy(a->opts, t, sizeof t);
+    a->n_opts = sizeof t / sizeof t[0];
+}
+
+/* The plan from the options: Delta values, box, checks, the output (or resumed) directory. */
+static int sweep_resolve(cli_ctx *ctx, sweep_args *a)
+{
+    int rc;
+    if (cli_given(a->opts, a->n_opts, "delta") == (a->deltas != NULL) || !a->out) {
         cli_error("one of --delta and --deltas, and -o DIR, are required (see 'vibrogas sweep "
                   "--help')");
         return VG_EXIT_USAGE;
     }
-    if (deltas) {
+    if (a->deltas) {
         size_t n = 0;
-        const char *q = deltas;
+        const char *q = a->deltas;
         for (;;) {
             char *end;
             double v = strtod(q, &end);
             if (end == q || !(v > 0.0 && isfinite(v)) || n == 256 || (*end && *end != ',')) {
                 cli_error("--deltas expects up to 256 positive numbers separated by commas, got "
                           "'%s'",
-                          deltas);
+                          a->deltas);
                 return VG_EXIT_USAGE;
             }
-            list[n++] = v;
+            a->list[n++] = v;
             if (!*end) break;
             q = end + 1;
         }
-        p.deltas = list;
-        p.n_deltas = n;
+        a->p.deltas = a->list;
+        a->p.n_deltas = n;
     }
-    int xi_seen = cli_find(opts, n_opts, "xi")->seen, lx_seen = cli_find(opts, n_opts, "lx")->seen;
+    int xi_seen = cli_given(a->opts, a->n_opts, "xi"),
+        lx_seen = cli_given(a->opts, a->n_opts, "lx");
     if (xi_seen && lx_seen) {
         cli_error("give --xi or --lx, not both");
         return VG_EXIT_USAGE;
     }
-    c->engine = (vg_sweep_engine)engine;
-    if (engine == VG_SWEEP_MD && c->init_refstate) {
+    a->p.base.engine = (vg_sweep_engine)a->engine;
+    if (a->engine == VG_SWEEP_MD && a->p.base.init_refstate) {
         cli_error("--init refstate is a DSMC option");
         return VG_EXIT_USAGE;
     }
-    if (engine == VG_SWEEP_MD && !xi_seen && !lx_seen) c->lx = 100.0;
+    if (a->engine == VG_SWEEP_MD && !xi_seen && !lx_seen) a->p.base.lx = 100.0;
     if (xi_seen) {
-        c->lx = vg_sweep_lx_for_xi((vg_sweep_engine)engine, c->alpha, xi, c->nu);
-        if (!isfinite(c->lx)) {
-            cli_error("no reference state at alpha = %g (a(alpha) <= 0)", c->alpha);
+        a->p.base.lx =
+            vg_sweep_lx_for_xi((vg_sweep_engine)a->engine, a->p.base.alpha, a->xi, a->p.base.nu);
+        if (!isfinite(a->p.base.lx)) {
+            cli_error("no reference state at alpha = %g (a(alpha) <= 0)", a->p.base.alpha);
             return VG_EXIT_USAGE;
         }
     }
-    if (!(c->strip_lo < c->strip_hi)) {
-        cli_error("--strip-lo must be below --strip-hi, got %g and %g", c->strip_lo, c->strip_hi);
+    if (!(a->p.base.strip_lo < a->p.base.strip_hi)) {
+        cli_error("--strip-lo must be below --strip-hi, got %g and %g", a->p.base.strip_lo,
+                  a->p.base.strip_hi);
         return VG_EXIT_USAGE;
     }
-    p.delta_min = delta.min;
-    p.delta_max = delta.max;
-    p.delta_step = delta.n > 1 ? delta.step : 1.0;
-    p.dir = out;
-    if (c->resume) {
+    a->p.delta_min = a->delta.min;
+    a->p.delta_max = a->delta.max;
+    a->p.delta_step = a->delta.n > 1 ? a->delta.step : 1.0;
+    a->p.dir = a->out;
+    if (a->p.base.resume) {
         /* The directory of an earlier run of the same sweep: its cases are reused. */
-        if (force) {
+        if (a->force) {
             cli_error("--force and --resume exclude each other");
             return VG_EXIT_USAGE;
         }
-        p.case_dirs = 1;
-        if ((rc = cli_prepare_resume(out)) != VG_EXIT_OK) return rc;
-    } else if ((rc = cli_prepare_outdir(ctx, out, force)) != VG_EXIT_OK) {
+        a->p.case_dirs = 1;
+        if ((rc = cli_prepare_resume(a->out)) != VG_EXIT_OK) return rc;
+    } else if ((rc = cli_prepare_outdir(ctx, a->out, a->force)) != VG_EXIT_OK) {
         return rc;
     }
-    double xs = vg_sweep_case_xi(c);
-    if (cli_sweep_write_runjson(ctx, out, &p, xs) != VG_OK) {
+    return VG_EXIT_OK;
+}
+
+/* Runs the resolved plan and prints its table. */
+static int sweep_execute(cli_ctx *ctx, sweep_args *a)
+{
+    double xs = vg_sweep_case_xi(&a->p.base);
+    if (cli_sweep_write_runjson(ctx, a->out, &a->p, xs) != VG_OK) {
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
     /* SIGINT/SIGTERM: every running case checkpoints at the end of its current block and
      * stops; cases not started are left for --resume. */
     cli_signals_install();
-    p.base.stop = &cli_signal_flag;
+    a->p.base.stop = &cli_signal_flag;
     cli_sweep_progress_ctx pc = {NULL, 0};
-    if (!quiet && isatty(2)) {
-        p.monitor = cli_sweep_progress;
-        p.monitor_ctx = &pc;
+    if (!a->quiet && isatty(2)) {
+        a->p.monitor = cli_sweep_progress;
+        a->p.monitor_ctx = &pc;
     }
     vg_sweep_summary *s = NULL;
-    vg_status st = vg_sweep_plan_run(&p, &s);
+    vg_status st = vg_sweep_plan_run(&a->p, &s);
     cli_sweep_progress_end(&pc);
     if (st == VG_EINTR) {
-        if (p.case_dirs)
+        if (a->p.case_dirs)
             cli_error("interrupted: finished cases and checkpoints are in '%s'; continue with "
                       "the same command and --resume",
-                      out);
+                      a->out);
         else
             cli_error("interrupted (without --case-dirs nothing can be resumed)");
         vg_sweep_summary_free(s);
@@ -382,8 +389,41 @@ int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
         bad += s->results[i].status != VG_OK;
     vg_sweep_summary_free(s);
     if (bad) {
-        cli_error("%zu of the cases failed (status in %s/cases.csv)", bad, out);
+        cli_error("%zu of the cases failed (status in %s/cases.csv)", bad, a->out);
         return VG_EXIT_RUNTIME;
     }
     return VG_EXIT_OK;
+}
+
+int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
+{
+    sweep_args *a = malloc(sizeof *a);
+    if (!a) {
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    sweep_options(a);
+    static const char *const about =
+        "Runs one DSMC or MD case per aspect ratio Delta = Ly/Lx (and per seed), all cases in\n"
+        "parallel (OpenMP, one engine per case), measures |f1| of rho_bar(y) after the detected\n"
+        "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by "
+        "the\n"
+        "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
+        "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
+        "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
+    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, "sweep",
+                 "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
+                 "[--seeds K] -o DIR",
+                 about, a->opts, a->n_opts);
+        free(a);
+        return VG_EXIT_OK;
+    }
+    if (rc == CLI_PARSE_OK && (rc = sweep_resolve(ctx, a)) == VG_EXIT_OK)
+        rc = sweep_execute(ctx, a);
+    else if (rc == CLI_PARSE_ERROR)
+        rc = VG_EXIT_USAGE;
+    free(a);
+    return rc;
 }
