@@ -119,8 +119,117 @@ static int split_colon(const char *value, char parts[3][64])
     return n;
 }
 
+/* CLI_CHOICE: the index of @p value among the choices. */
+static int set_choice(cli_opt *o, const char *value, const char *origin)
+{
+    for (int i = 0; o->choices[i]; ++i) {
+        if (value && !strcmp(value, o->choices[i])) {
+            *(int *)o->dest = i;
+            return 0;
+        }
+    }
+    char list[256] = "";
+    for (int i = 0; o->choices[i]; ++i) {
+        strncat(list, i ? "|" : "", sizeof list - strlen(list) - 1);
+        strncat(list, o->choices[i], sizeof list - strlen(list) - 1);
+    }
+    cli_error("%s must be one of %s, got '%s'", origin, list, value ? value : "");
+    return -1;
+}
+
+/* CLI_RANGE, CLI_STEPS: "X", "MIN:MAX:N" or "MIN:MAX:STEP". */
+static int set_range(cli_opt *o, const char *value, const char *origin)
+{
+    char parts[3][64];
+    int n = value ? split_colon(value, parts) : -1;
+    cli_range r = {0};
+    const char *form = o->type == CLI_RANGE ? "X or MIN:MAX:N" : "X or MIN:MAX:STEP";
+    if (n == 1) {
+        if (!parse_double(parts[0], &r.min)) {
+            cli_error("%s expects %s, got '%s'", origin, form, value);
+            return -1;
+        }
+        r.max = r.min;
+        r.n = 1;
+    } else if (n == 3) {
+        if (!parse_double(parts[0], &r.min) || !parse_double(parts[1], &r.max)) {
+            cli_error("%s expects %s, got '%s'", origin, form, value);
+            return -1;
+        }
+        if (!(r.max >= r.min)) {
+            cli_error("%s: MAX must not be below MIN, got '%s'", origin, value);
+            return -1;
+        }
+        if (o->type == CLI_RANGE) {
+            size_t np;
+            if (!parse_size(parts[2], &np) || np < 1 || np > 1000000 ||
+                (np == 1 && r.max != r.min)) {
+                cli_error("%s: N must be an integer in [1, 1e6] (and > 1 when MAX > MIN), "
+                          "got '%s'",
+                          origin, parts[2]);
+                return -1;
+            }
+            r.n = np;
+        } else {
+            if (!parse_double(parts[2], &r.step) || !(r.step > 0)) {
+                cli_error("%s: STEP must be a positive number, got '%s'", origin, parts[2]);
+                return -1;
+            }
+            double cnt = floor((r.max - r.min) / r.step + 1e-9) + 1.0;
+            if (cnt > 1e6) {
+                cli_error("%s: more than 1e6 points in '%s'", origin, value);
+                return -1;
+            }
+            r.n = (size_t)cnt;
+        }
+    } else {
+        cli_error("%s expects %s, got '%s'", origin, form, value ? value : "");
+        return -1;
+    }
+    if (!check_value(o, r.min, origin, value) || !check_value(o, r.max, origin, value)) return -1;
+    *(cli_range *)o->dest = r;
+    return 0;
+}
+
+/* CLI_GRID: "MX:MY". */
+static int set_grid(cli_opt *o, const char *value, const char *origin)
+{
+    char parts[3][64];
+    int n = value ? split_colon(value, parts) : -1;
+    size_t g[2];
+    if (n != 2 || !parse_size(parts[0], &g[0]) || !parse_size(parts[1], &g[1])) {
+        cli_error("%s expects MX:MY (two positive integers), got '%s'", origin, value ? value : "");
+        return -1;
+    }
+    if (!check_value(o, (double)g[0], origin, value) ||
+        !check_value(o, (double)g[1], origin, value))
+        return -1;
+    ((size_t *)o->dest)[0] = g[0];
+    ((size_t *)o->dest)[1] = g[1];
+    return 0;
+}
+
+/* CLI_U64: a non-negative integer (decimal, 0x hex or 0 octal). */
+static int set_u64(cli_opt *o, const char *value, const char *origin)
+{
+    char *end = NULL;
+    errno = 0;
+    if (!value || !*value || value[0] == '-') {
+        cli_error("%s expects a non-negative integer, got '%s'", origin, value ? value : "");
+        return -1;
+    }
+    unsigned long long v = strtoull(value, &end, 0);
+    if (*end != '\0' || errno == ERANGE) {
+        cli_error("%s expects a non-negative integer, got '%s'", origin, value);
+        return -1;
+    }
+    *(uint64_t *)o->dest = (uint64_t)v;
+    return 0;
+}
+
 int cli_set(cli_opt *o, const char *value, const char *origin)
 {
+    int rc = 0;
     switch (o->type) {
     case CLI_FLAG:
         *(int *)o->dest = 1;
@@ -152,109 +261,22 @@ int cli_set(cli_opt *o, const char *value, const char *origin)
         *(size_t *)o->dest = v;
         break;
     }
-    case CLI_U64: {
-        char *end = NULL;
-        errno = 0;
-        if (!value || !*value || value[0] == '-') {
-            cli_error("%s expects a non-negative integer, got '%s'", origin, value ? value : "");
-            return -1;
-        }
-        unsigned long long v = strtoull(value, &end, 0);
-        if (*end != '\0' || errno == ERANGE) {
-            cli_error("%s expects a non-negative integer, got '%s'", origin, value);
-            return -1;
-        }
-        *(uint64_t *)o->dest = (uint64_t)v;
+    case CLI_U64:
+        rc = set_u64(o, value, origin);
         break;
-    }
-    case CLI_CHOICE: {
-        for (int i = 0; o->choices[i]; ++i) {
-            if (value && !strcmp(value, o->choices[i])) {
-                *(int *)o->dest = i;
-                o->seen = 1;
-                return 0;
-            }
-        }
-        char list[256] = "";
-        for (int i = 0; o->choices[i]; ++i) {
-            strncat(list, i ? "|" : "", sizeof list - strlen(list) - 1);
-            strncat(list, o->choices[i], sizeof list - strlen(list) - 1);
-        }
-        cli_error("%s must be one of %s, got '%s'", origin, list, value ? value : "");
-        return -1;
-    }
+    case CLI_CHOICE:
+        rc = set_choice(o, value, origin);
+        break;
     case CLI_RANGE:
-    case CLI_STEPS: {
-        char parts[3][64];
-        int n = value ? split_colon(value, parts) : -1;
-        cli_range r = {0};
-        const char *form = o->type == CLI_RANGE ? "X or MIN:MAX:N" : "X or MIN:MAX:STEP";
-        if (n == 1) {
-            if (!parse_double(parts[0], &r.min)) {
-                cli_error("%s expects %s, got '%s'", origin, form, value);
-                return -1;
-            }
-            r.max = r.min;
-            r.n = 1;
-        } else if (n == 3) {
-            if (!parse_double(parts[0], &r.min) || !parse_double(parts[1], &r.max)) {
-                cli_error("%s expects %s, got '%s'", origin, form, value);
-                return -1;
-            }
-            if (!(r.max >= r.min)) {
-                cli_error("%s: MAX must not be below MIN, got '%s'", origin, value);
-                return -1;
-            }
-            if (o->type == CLI_RANGE) {
-                size_t np;
-                if (!parse_size(parts[2], &np) || np < 1 || np > 1000000 ||
-                    (np == 1 && r.max != r.min)) {
-                    cli_error("%s: N must be an integer in [1, 1e6] (and > 1 when MAX > MIN), "
-                              "got '%s'",
-                              origin, parts[2]);
-                    return -1;
-                }
-                r.n = np;
-            } else {
-                if (!parse_double(parts[2], &r.step) || !(r.step > 0)) {
-                    cli_error("%s: STEP must be a positive number, got '%s'", origin, parts[2]);
-                    return -1;
-                }
-                double cnt = floor((r.max - r.min) / r.step + 1e-9) + 1.0;
-                if (cnt > 1e6) {
-                    cli_error("%s: more than 1e6 points in '%s'", origin, value);
-                    return -1;
-                }
-                r.n = (size_t)cnt;
-            }
-        } else {
-            cli_error("%s expects %s, got '%s'", origin, form, value ? value : "");
-            return -1;
-        }
-        if (!check_value(o, r.min, origin, value) || !check_value(o, r.max, origin, value))
-            return -1;
-        *(cli_range *)o->dest = r;
+    case CLI_STEPS:
+        rc = set_range(o, value, origin);
+        break;
+    case CLI_GRID:
+        rc = set_grid(o, value, origin);
         break;
     }
-    case CLI_GRID: {
-        char parts[3][64];
-        int n = value ? split_colon(value, parts) : -1;
-        size_t g[2];
-        if (n != 2 || !parse_size(parts[0], &g[0]) || !parse_size(parts[1], &g[1])) {
-            cli_error("%s expects MX:MY (two positive integers), got '%s'", origin,
-                      value ? value : "");
-            return -1;
-        }
-        if (!check_value(o, (double)g[0], origin, value) ||
-            !check_value(o, (double)g[1], origin, value))
-            return -1;
-        ((size_t *)o->dest)[0] = g[0];
-        ((size_t *)o->dest)[1] = g[1];
-        break;
-    }
-    }
-    o->seen = 1;
-    return 0;
+    if (rc == 0) o->seen = 1;
+    return rc;
 }
 
 /* One option occurrence on the command line, applied after the config file. */
