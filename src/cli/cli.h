@@ -167,6 +167,14 @@ void cli_signals_install(void);
 /* Non-zero once SIGINT or SIGTERM arrived (the signal number). */
 int cli_interrupted(void);
 
+/*
+ * The start every command shares: parses argv (and --config), prints the help for --help.
+ * Returns -1 when the command should go on, else its exit status (0 after the help, 2 after a
+ * usage error, whose one line cli_parse printed).
+ */
+int cli_start(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv,
+              const char *synopsis, const char *about);
+
 /* Prints "usage: vibrogas COMMAND SYNOPSIS", @p about, and the option table. */
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts);

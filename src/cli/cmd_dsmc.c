@@ -532,17 +532,12 @@ int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
         "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
         "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
         "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
-    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "dsmc",
-                 "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
-                 "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
-                 "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
-                 about, a->opts, a->n_opts);
-        free(a);
-        return VG_EXIT_OK;
-    }
-    rc = rc == CLI_PARSE_OK ? dsmc_run(ctx, a, argc, argv) : VG_EXIT_USAGE;
+    int rc = cli_start(ctx, a->opts, a->n_opts, argc, argv,
+                       "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
+                       "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
+                       "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
+                       about);
+    if (rc < 0) rc = dsmc_run(ctx, a, argc, argv);
     free(a);
     return rc;
 }

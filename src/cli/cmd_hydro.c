@@ -559,22 +559,18 @@ int cmd_hydro(cli_ctx *ctx, int argc, char **argv)
         HY_COMMON_OPTS(c),
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "hydro",
-                 "[--alpha A] (--xi X | --lx LX) --delta D [--wall vibrating|thermal]\n"
-                 "       [--grid NX:NY] [--stretch-x B] [--stretch-y B] [--uniform] -o DIR",
-                 "One steady hydrostatic state of the 2D granular Navier-Stokes equations\n"
-                 "(uniform pressure, no flow; docs/hydro.md). Below the branch point of the\n"
-                 "q = 1 mode it is the 1D reference state. Above it the state on the\n"
-                 "nonuniform branch (cluster at y = 0), found by continuation from the branch\n"
-                 "point; where that branch crosses D twice (subcritical) the stable one. Writes\n"
-                 "fields.csv (the engines' format and bins), nodes.csv (the solver's nodes) and\n"
-                 "run.json (observables, units).",
-                 opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
+    int rc =
+        cli_start(ctx, opts, n_opts, argc, argv,
+                  "[--alpha A] (--xi X | --lx LX) --delta D [--wall vibrating|thermal]\n"
+                  "       [--grid NX:NY] [--stretch-x B] [--stretch-y B] [--uniform] -o DIR",
+                  "One steady hydrostatic state of the 2D granular Navier-Stokes equations\n"
+                  "(uniform pressure, no flow; docs/hydro.md). Below the branch point of the\n"
+                  "q = 1 mode it is the 1D reference state. Above it the state on the\n"
+                  "nonuniform branch (cluster at y = 0), found by continuation from the branch\n"
+                  "point; where that branch crosses D twice (subcritical) the stable one. Writes\n"
+                  "fields.csv (the engines' format and bins), nodes.csv (the solver's nodes) and\n"
+                  "run.json (observables, units).");
+    if (rc >= 0) return rc;
     if (!cli_find(opts, n_opts, "delta")->seen) {
         cli_error("--delta D is required");
         return VG_EXIT_USAGE;
@@ -742,23 +738,19 @@ int cmd_bifurcation(cli_ctx *ctx, int argc, char **argv)
         HY_COMMON_OPTS(c),
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "bifurcation",
-                 "[--alpha A] (--xi X | --lx LX) --delta MIN:MAX [--wall vibrating|thermal]\n"
-                 "       [--grid NX:NY] [--stretch-x B] [--stretch-y B] [--max-states M]\n"
-                 "       [--max-density N] [--states D1,D2,...] [--eigen] [--quiet] -o DIR",
-                 "Bifurcation diagram of the hydrostatic states (docs/hydro.md): the uniform\n"
-                 "branch (0) with its stability, the branch point of the q = 1 mode, and the\n"
-                 "nonuniform branch (1) followed by pseudo-arclength continuation through\n"
-                 "folds. bifurcation.csv: delta, f1, max_n_over_nbar, p, branch, stable (1/0),\n"
-                 "kind (state, branch_point, fold), n_unstable, sigma, L, min_T,\n"
-                 "nodes_per_half_width (resolution of the densest region). run.json: the branch\n"
-                 "point, super- or subcritical, the fold, d|f1|^2/dDelta, units.",
-                 opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
+    int rc =
+        cli_start(ctx, opts, n_opts, argc, argv,
+                  "[--alpha A] (--xi X | --lx LX) --delta MIN:MAX [--wall vibrating|thermal]\n"
+                  "       [--grid NX:NY] [--stretch-x B] [--stretch-y B] [--max-states M]\n"
+                  "       [--max-density N] [--states D1,D2,...] [--eigen] [--quiet] -o DIR",
+                  "Bifurcation diagram of the hydrostatic states (docs/hydro.md): the uniform\n"
+                  "branch (0) with its stability, the branch point of the q = 1 mode, and the\n"
+                  "nonuniform branch (1) followed by pseudo-arclength continuation through\n"
+                  "folds. bifurcation.csv: delta, f1, max_n_over_nbar, p, branch, stable (1/0),\n"
+                  "kind (state, branch_point, fold), n_unstable, sigma, L, min_T,\n"
+                  "nodes_per_half_width (resolution of the densest region). run.json: the branch\n"
+                  "point, super- or subcritical, the fold, d|f1|^2/dDelta, units.");
+    if (rc >= 0) return rc;
     char *end;
     if (!dr || (range[0] = strtod(dr, &end), *end != ':') ||
         (range[1] = strtod(end + 1, &end), *end) || !(range[0] > 0.0) || !(range[1] > range[0]) ||

@@ -120,20 +120,16 @@ int cmd_marginal(cli_ctx *ctx, int argc, char **argv)
          0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "marginal",
-                 "[--wall vibrating|thermal] [--method wkb|exact|chebyshev] "
-                 "(--xi X | --xi-range MIN:MAX:N | --landmarks) [-o FILE]",
-                 "Critical aspect ratio Delta_c = xi_y*/xi_x* of the transversal instability\n"
-                 "(paper Sec. 3). CSV columns: xi_x_star, k_c (1/xi_y), xi_y_star, delta_c\n"
-                 "(dimensionless), case (a, b, c: WKB case; exact; none: no instability,\n"
-                 "numeric fields empty).",
-                 opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    int have_xi = opts[2].seen, have_range = opts[3].seen;
+    int rc =
+        cli_start(ctx, opts, n_opts, argc, argv,
+                  "[--wall vibrating|thermal] [--method wkb|exact|chebyshev] "
+                  "(--xi X | --xi-range MIN:MAX:N | --landmarks) [-o FILE]",
+                  "Critical aspect ratio Delta_c = xi_y*/xi_x* of the transversal instability\n"
+                  "(paper Sec. 3). CSV columns: xi_x_star, k_c (1/xi_y), xi_y_star, delta_c\n"
+                  "(dimensionless), case (a, b, c: WKB case; exact; none: no instability,\n"
+                  "numeric fields empty).");
+    if (rc >= 0) return rc;
+    int have_xi = cli_given(opts, n_opts, "xi"), have_range = cli_given(opts, n_opts, "xi-range");
     if (landmarks && (have_xi || have_range)) {
         cli_error("--landmarks takes no --xi or --xi-range");
         return VG_EXIT_USAGE;

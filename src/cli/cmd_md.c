@@ -519,18 +519,13 @@ int cmd_md(cli_ctx *ctx, int argc, char **argv)
         "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
         "was\n"
         "sampled, then exit 130; --resume DIR continues bit-identically.";
-    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(
-            stdout, "md",
-            "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
-            "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
-            "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
-            about, a->opts, a->n_opts);
-        free(a);
-        return VG_EXIT_OK;
-    }
-    rc = rc == CLI_PARSE_OK ? md_run(ctx, a, argc, argv) : VG_EXIT_USAGE;
+    int rc = cli_start(
+        ctx, a->opts, a->n_opts, argc, argv,
+        "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
+        "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
+        "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
+        about);
+    if (rc < 0) rc = md_run(ctx, a, argc, argv);
     free(a);
     return rc;
 }

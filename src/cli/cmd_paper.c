@@ -231,12 +231,8 @@ int cmd_paper(cli_ctx *ctx, int argc, char **argv)
         "MD sweeps at alpha = 0.925, Lx = 100 sigma (Figs. 8-10). Writes DIR/<series>/ (sweep\n"
         "outputs), DIR/data/*.csv (figure data), DIR/figNN.png (gnuplot, if installed),\n"
         "DIR/table.csv, and prints the Delta_c table. docs/reproduction.md discusses the results.";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "paper", "[--quick | --full] -o DIR", about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
+    int rc = cli_start(ctx, opts, n_opts, argc, argv, "[--quick | --full] -o DIR", about);
+    if (rc >= 0) return rc;
     if (!out) {
         cli_error("-o DIR is required (see 'vibrogas paper --help')");
         return VG_EXIT_USAGE;

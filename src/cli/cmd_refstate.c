@@ -66,16 +66,13 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
         "the same for both walls (T_0R is (e/tanh xi*)^2 m v_b^2 for the vibrating wall, T_w\n"
         "for the thermal one). At alpha = 1, a = 0, so no box has xi_x* > 0: --xi still prints\n"
         "the shapes (with a warning), --lx-over-lambda is an error.";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "refstate",
-                 "(--xi XI | --lx-over-lambda L) [--alpha A] [--wall vibrating|thermal] "
-                 "[--points N] [-o FILE]",
-                 about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    const int have_xi = opts[1].seen, have_l = opts[2].seen;
+    int rc = cli_start(ctx, opts, n_opts, argc, argv,
+                       "(--xi XI | --lx-over-lambda L) [--alpha A] [--wall vibrating|thermal] "
+                       "[--points N] [-o FILE]",
+                       about);
+    if (rc >= 0) return rc;
+    const int have_xi = cli_given(opts, n_opts, "xi"),
+              have_l = cli_given(opts, n_opts, "lx-over-lambda");
     if (have_xi == have_l) {
         cli_error("give exactly one of --xi and --lx-over-lambda (see 'vibrogas refstate --help')");
         return VG_EXIT_USAGE;
@@ -100,7 +97,7 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
         cli_warn("alpha = 1 gives a = 0 and %s, so no box has xi_x* = %g; printing the shape "
                  "functions of xi_x* only",
                  wall == 2 ? "a uniform state" : "no steady state", xi);
-    } else if (opts[0].seen && !(a > 0.0)) {
+    } else if (cli_given(opts, n_opts, "alpha") && !(a > 0.0)) {
         cli_warn("a(alpha = %g) = %g <= 0: no box has this reference state; printing the shape "
                  "functions of xi_x* only",
                  alpha, a);

@@ -178,26 +178,21 @@ int cmd_spectrum(cli_ctx *ctx, int argc, char **argv)
         {"out", 'o', CLI_STRING, &out, "FILE", "output CSV (default - = stdout)", 0, 0, 0, NULL, 0},
     };
     const size_t n_opts = sizeof opts / sizeof opts[0];
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(
-            stdout, "spectrum",
-            "[--alpha A] (--xi X | --lx LX) (--delta D | --delta-range MIN:MAX:N | --threshold)\n"
-            "       [--wall vibrating|thermal] [--power p|pxx] [--q Q1:Q2] [--modes K]\n"
-            "       [--points N] [--eigenfunctions FILE] [-o FILE]",
-            "Growth rates s of the 2D granular Navier-Stokes equations linearized about the 1D\n"
-            "reference state; perturbations ~ cos(k y) exp(s t), k = q pi / L_y. Units of the\n"
-            "DSMC engine: lambda_bar = m = 1, v_b = 1 (vibrating) or T_w = 1 (thermal); s in\n"
-            "v_b/lambda_bar. CSV columns: xi_star, delta, q, rank (1 = largest Re s), re_s,\n"
-            "im_s (>= 0: a complex pair once), max_u_over_n (max|du| / (max|dn|/n_bar): the\n"
-            "flow a mode carries, in v_b), kind (mode, or continuum: the upper end of the\n"
-            "continuous spectrum). Only eigenvalues resolved by the collocation are listed.\n"
-            "--threshold: xi_star, q, delta_lin, ds_ddelta, im_s, max_u_over_n of the mode at\n"
-            "the crossing, delta_exact (q times the exact marginal Delta_c); empty if none.",
-            opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
+    int rc = cli_start(
+        ctx, opts, n_opts, argc, argv,
+        "[--alpha A] (--xi X | --lx LX) (--delta D | --delta-range MIN:MAX:N | --threshold)\n"
+        "       [--wall vibrating|thermal] [--power p|pxx] [--q Q1:Q2] [--modes K]\n"
+        "       [--points N] [--eigenfunctions FILE] [-o FILE]",
+        "Growth rates s of the 2D granular Navier-Stokes equations linearized about the 1D\n"
+        "reference state; perturbations ~ cos(k y) exp(s t), k = q pi / L_y. Units of the\n"
+        "DSMC engine: lambda_bar = m = 1, v_b = 1 (vibrating) or T_w = 1 (thermal); s in\n"
+        "v_b/lambda_bar. CSV columns: xi_star, delta, q, rank (1 = largest Re s), re_s,\n"
+        "im_s (>= 0: a complex pair once), max_u_over_n (max|du| / (max|dn|/n_bar): the\n"
+        "flow a mode carries, in v_b), kind (mode, or continuum: the upper end of the\n"
+        "continuous spectrum). Only eigenvalues resolved by the collocation are listed.\n"
+        "--threshold: xi_star, q, delta_lin, ds_ddelta, im_s, max_u_over_n of the mode at\n"
+        "the crossing, delta_exact (q times the exact marginal Delta_c); empty if none.");
+    if (rc >= 0) return rc;
     int have_d = cli_find(opts, n_opts, "delta")->seen;
     int have_r = cli_find(opts, n_opts, "delta-range")->seen;
     int have_xi = cli_find(opts, n_opts, "xi")->seen, have_lx = cli_find(opts, n_opts, "lx")->seen;

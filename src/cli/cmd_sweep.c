@@ -411,19 +411,12 @@ int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
         "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
         "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
         "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
-    int rc = cli_parse(ctx, a->opts, a->n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "sweep",
-                 "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
-                 "[--seeds K] -o DIR",
-                 about, a->opts, a->n_opts);
-        free(a);
-        return VG_EXIT_OK;
-    }
-    if (rc == CLI_PARSE_OK && (rc = sweep_resolve(ctx, a)) == VG_EXIT_OK)
-        rc = sweep_execute(ctx, a);
-    else if (rc == CLI_PARSE_ERROR)
-        rc = VG_EXIT_USAGE;
+    int rc =
+        cli_start(ctx, a->opts, a->n_opts, argc, argv,
+                  "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
+                  "[--seeds K] -o DIR",
+                  about);
+    if (rc < 0 && (rc = sweep_resolve(ctx, a)) == VG_EXIT_OK) rc = sweep_execute(ctx, a);
     free(a);
     return rc;
 }

@@ -49,14 +49,10 @@ int cmd_transport(cli_ctx *ctx, int argc, char **argv)
         "a = pi zeta*/(16 (kappa* - mu*)) (Eq. 2.17) and e = sqrt(2a/pi)/zeta* (Eq. 2.20, in\n"
         "units of sqrt(m) v_b; inf at alpha = 1). One CSV row per alpha. a < 0 (e = nan) below\n"
         "alpha = 0.3186 (full) or 0.2 (maxwell): kappa* < mu* there and no reference state exists.";
-    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
-    if (rc == CLI_PARSE_HELP) {
-        cli_help(stdout, "transport", "--alpha A|MIN:MAX:N [--sonine full|maxwell] [-o FILE]",
-                 about, opts, n_opts);
-        return VG_EXIT_OK;
-    }
-    if (rc != CLI_PARSE_OK) return VG_EXIT_USAGE;
-    if (!opts[0].seen) {
+    int rc = cli_start(ctx, opts, n_opts, argc, argv,
+                       "--alpha A|MIN:MAX:N [--sonine full|maxwell] [-o FILE]", about);
+    if (rc >= 0) return rc;
+    if (!cli_given(opts, n_opts, "alpha")) {
         cli_error("--alpha is required (see 'vibrogas transport --help')");
         return VG_EXIT_USAGE;
     }

@@ -395,6 +395,17 @@ int cli_parse(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv)
     return rc;
 }
 
+int cli_start(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv,
+              const char *synopsis, const char *about)
+{
+    int rc = cli_parse(ctx, opts, n_opts, argc, argv);
+    if (rc == CLI_PARSE_HELP) {
+        cli_help(stdout, ctx->command, synopsis, about, opts, n_opts);
+        return VG_EXIT_OK;
+    }
+    return rc == CLI_PARSE_OK ? -1 : VG_EXIT_USAGE;
+}
+
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts)
 {
