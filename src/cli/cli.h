@@ -3,9 +3,17 @@
 #ifndef VIBROGAS_CLI_H
 #define VIBROGAS_CLI_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+
+#include "vibrogas/checkpoint.h"
+#include "vibrogas/engine.h"
+#include "vibrogas/io.h"
+#include "vibrogas/run.h"
+#include "vibrogas/sample.h"
+#include "vibrogas/walls.h"
 
 /* Exit statuses of every command. */
 enum { VG_EXIT_OK = 0, VG_EXIT_RUNTIME = 1, VG_EXIT_USAGE = 2, VG_EXIT_SIGNAL = 130 };
@@ -161,7 +169,6 @@ int cli_prepare_resume(const char *dir);
  * cli_interrupted() between steps, write a checkpoint and return
  * VG_EXIT_SIGNAL (130). The library itself installs no handlers.
  */
-#include <signal.h>
 extern volatile sig_atomic_t cli_signal_flag;
 void cli_signals_install(void);
 /* Non-zero once SIGINT or SIGTERM arrived (the signal number). */
@@ -195,7 +202,6 @@ void cli_help(FILE *fp, const char *command, const char *synopsis, const char *a
  * The checkpoint (DIR/checkpoint.vgck) holds the resolved options (record 'ARGV',
  * "--name=value" strings) so --resume needs no other input.
  */
-#include "vibrogas/checkpoint.h"
 
 typedef struct cli_run {
     double checkpoint_every; /* simulated time between checkpoints; 0 = only on signals */
@@ -271,9 +277,6 @@ char **cli_opts_dump(const cli_opt *opts, size_t n_opts, size_t *n);
 /*
  * What the two simulation commands (dsmc, md) share besides run control (src/cli/runout.c).
  */
-#include "vibrogas/io.h"
-#include "vibrogas/sample.h"
-#include "vibrogas/walls.h"
 
 /* Monotonic wall-clock seconds, for progress lines only. */
 double cli_wall_clock(void);
@@ -290,8 +293,6 @@ const char *cli_velocity_unit(vg_wall_kind kind);
  * OUT/checkpoint.vgck with the options (cli_run_save), the stop request of SIGINT/SIGTERM, the
  * fault injection of the reliability tests, and a progress line on a terminal.
  */
-#include "vibrogas/engine.h"
-#include "vibrogas/run.h"
 
 typedef struct cli_sim {
     const char *command; /* "dsmc", "md" */
