@@ -16,7 +16,6 @@
 #include "vibrogas/checkpoint.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
-#include "vibrogas/restart.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerInitialize(int *argc, char ***argv);

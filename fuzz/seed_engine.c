@@ -8,7 +8,6 @@
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
-#include "vibrogas/restart.h"
 
 static int dsmc_seed(const char *dir, const char *name, vg_wall_kind kind)
 {

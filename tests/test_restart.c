@@ -19,8 +19,8 @@
 
 #include "dsmc/dsmc_impl.h"
 #include "vg_test.h"
+#include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
-#include "vibrogas/restart.h"
 #include "vibrogas/sweep.h"
 
 static unsigned char *slurp(const char *path, size_t *n)

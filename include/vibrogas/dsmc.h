@@ -22,6 +22,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "vibrogas/checkpoint.h"
 #include "vibrogas/core.h"
 #include "vibrogas/walls.h"
 
@@ -239,6 +240,24 @@ VG_API vg_status vg_dsmc_profile(vg_dsmc *sim, vg_dsmc_phase_times *buf, size_t 
 
 /** Records written since the last vg_dsmc_profile call: min(cap, steps since x n_threads). */
 VG_API size_t vg_dsmc_profile_count(const vg_dsmc *sim);
+
+/**
+ * Exact restarts (checkpoint.h container, kind VG_CKPT_KIND_DSMC, tags 'D...'): everything the
+ * simulation needs to continue bit for bit (the seed-keyed streams, particle order, per-cell
+ * state and counters). vg_dsmc_save_to adds its records to a writer the caller owns, so a
+ * caller can add its own records (sampler sums, series, options) to the same file; loading
+ * validates sizes and re-checks the invariants (VG_EFORMAT names the problem; *out = NULL).
+ */
+#define VG_CKPT_KIND_DSMC VG_CKPT_TAG('D', 'S', 'M', 'C')
+/** Adds the complete state of @p sim to @p w (VG_EIO, VG_ENOMEM, VG_EINVAL on a tag clash). */
+VG_API vg_status vg_dsmc_save_to(const vg_dsmc *sim, vg_ckpt_writer *w);
+/** Rebuilds a simulation from the records vg_dsmc_save_to() wrote. @p n_threads overrides the
+ *  saved thread count when > 0 (results do not depend on it). VG_EFORMAT, VG_ENOMEM. */
+VG_API vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out);
+/** Writes a checkpoint file holding only @p sim (kind DSMC), atomically. */
+VG_API vg_status vg_dsmc_save(const vg_dsmc *sim, const char *path);
+/** Reads a checkpoint written by vg_dsmc_save() (or any DSMC checkpoint). */
+VG_API vg_status vg_dsmc_load(const char *path, vg_dsmc **out);
 
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
  *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (docs/dsmc.md). */

@@ -171,6 +171,9 @@ VG_API vg_status vg_edmd_check(const vg_edmd *sim);
  */
 VG_API vg_status vg_edmd_inject_fault(vg_edmd *sim, size_t i);
 
+/** Checkpoint kind of a file holding an EDMD simulation. */
+#define VG_CKPT_KIND_EDMD VG_CKPT_TAG('E', 'D', 'M', 'D')
+
 /**
  * Exact restarts (checkpoint.h container, kind VG_CKPT_KIND_EDMD, tags 'M...').
  * vg_edmd_save_to adds the complete state (configuration, clocks, counters,

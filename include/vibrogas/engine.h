@@ -67,7 +67,8 @@ typedef struct vg_engine_units {
  */
 typedef struct vg_engine_type {
     const char *name;   /**< "dsmc", "md" */
-    uint32_t ckpt_kind; /**< checkpoint kind of a file holding this engine (restart.h) */
+    uint32_t ckpt_kind; /**< checkpoint kind of a file holding this engine (VG_CKPT_KIND_DSMC,
+                           VG_CKPT_KIND_EDMD) */
     /** Builds a simulation from the engine's configuration (vg_dsmc_config, vg_edmd_config). */
     vg_status (*create)(const void *config, void **sim);
     void (*destroy)(void *sim);

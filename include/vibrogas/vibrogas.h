@@ -26,7 +26,6 @@
 #include "vibrogas/order.h"
 #include "vibrogas/refstate.h"
 #include "vibrogas/repro.h"
-#include "vibrogas/restart.h"
 #include "vibrogas/rng.h"
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"

@@ -10,7 +10,6 @@
 #include "vibrogas/dsmc.h"
 #include "vibrogas/engine.h"
 #include "vibrogas/io.h"
-#include "vibrogas/restart.h"
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"
 #include "vibrogas/transport.h"

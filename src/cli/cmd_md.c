@@ -8,10 +8,10 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
 #include "vibrogas/io.h"
 #include "vibrogas/refstate.h"
-#include "vibrogas/restart.h"
 #include "vibrogas/rng.h"
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"

@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "dsmc_impl.h"
-#include "vibrogas/restart.h"
 
 #define T_CFGD VG_CKPT_TAG('D', 'C', 'F', 'D') /* config doubles */
 #define T_CFGU VG_CKPT_TAG('D', 'C', 'F', 'U') /* config integers */

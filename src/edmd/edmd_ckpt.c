@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "edmd_impl.h"
-#include "vibrogas/restart.h"
 
 #define T_CFGD VG_CKPT_TAG('M', 'C', 'F', 'D') /* config doubles */
 #define T_CFGU VG_CKPT_TAG('M', 'C', 'F', 'U') /* config integers */

@@ -7,7 +7,6 @@
 
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
-#include "vibrogas/restart.h"
 
 struct vg_engine {
     const vg_engine_type *type;
