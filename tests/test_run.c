@@ -353,6 +353,14 @@ int main(void)
         vg_test(m.window_started && m.window_start == 11.0 * u.dt,
                 "DSMC: the averaging window starts at the first snapshot");
         energy_balance(r, "DSMC");
+        const vg_dsmc *ds = vg_engine_sim(e);
+        const vg_dsmc_stats dst = vg_dsmc_stats_get(ds);
+        const vg_engine_stats est = vg_engine_stats_get(e);
+        vg_test(dst.steps == 100 && dst.collisions == vg_dsmc_collisions(ds) &&
+                    dst.candidates == vg_dsmc_candidates(ds) && dst.collisions > 0 &&
+                    est.collisions == dst.collisions && est.dissipated == dst.dissipated &&
+                    est.wall.energy == dst.drive.energy && dst.drive.hits > 0,
+                "DSMC stats: one struct as the getters, and as the engine interface's");
         rc.frame_every = 0;
         rc.checkpoint_every = 0;
         vg_run_free(r);

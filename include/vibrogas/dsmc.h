@@ -171,6 +171,18 @@ VG_API vg_wall_ledger vg_dsmc_wall_ledger(const vg_dsmc *sim);
 /** Cumulative energy lost in collisions, sum of (m/4)(1 - alpha^2)(g.sigma)^2. */
 VG_API double vg_dsmc_dissipated(const vg_dsmc *sim);
 
+/** Counters and sums since creation, as vg_edmd_stats for the MD engine. */
+typedef struct vg_dsmc_stats {
+    uint64_t steps;       /**< Time steps done. */
+    uint64_t collisions;  /**< Accepted collisions. */
+    uint64_t candidates;  /**< Collision candidates tested. */
+    double dissipated;    /**< Energy lost in collisions. */
+    vg_wall_ledger drive; /**< What the wall at x = 0 delivered. */
+} vg_dsmc_stats;
+
+/** The counters (the getters above, in one call). */
+VG_API vg_dsmc_stats vg_dsmc_stats_get(const vg_dsmc *sim);
+
 /**
  * Borrowed pointers to the particle arrays (positions, velocities), in the
  * current (cell-sorted) order, valid until the next mutating call. Any output

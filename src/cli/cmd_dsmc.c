@@ -137,12 +137,13 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_object(&j, "results");
     cli_json_order(&j, rp->smp);
     vg_json_num(&j, "t_end", sum.t);
-    vg_json_u64(&j, "steps", vg_dsmc_steps(sim));
+    const vg_dsmc_stats st = vg_dsmc_stats_get(sim);
+    vg_json_u64(&j, "steps", st.steps);
     vg_json_u64(&j, "snapshots", sum.snapshots);
-    vg_json_u64(&j, "collisions", vg_dsmc_collisions(sim));
-    vg_json_u64(&j, "candidates", vg_dsmc_candidates(sim));
+    vg_json_u64(&j, "collisions", st.collisions);
+    vg_json_u64(&j, "candidates", st.candidates);
     vg_json_num(&j, "collisions_per_particle",
-                2.0 * (double)vg_dsmc_collisions(sim) / (double)in.n_particles);
+                2.0 * (double)st.collisions / (double)in.n_particles);
     cli_json_run_energy(&j, rp->run,
                         1.0 / cfg->ly / ((double)in.n_particles / (cfg->lx * cfg->ly)));
     vg_json_num(&j, "max_n_over_nbar", rt->max_n);

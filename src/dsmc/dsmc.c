@@ -533,6 +533,13 @@ vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *s)
     return s->info;
 }
 
+vg_dsmc_stats vg_dsmc_stats_get(const vg_dsmc *s)
+{
+    vg_dsmc_stats st = {vg_dsmc_steps(s), vg_dsmc_collisions(s), vg_dsmc_candidates(s),
+                        vg_dsmc_dissipated(s), vg_dsmc_wall_ledger(s)};
+    return st;
+}
+
 double vg_dsmc_time(const vg_dsmc *s)
 {
     return (double)s->step * s->dt;

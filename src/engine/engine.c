@@ -44,8 +44,8 @@ static void dsmc_view(const void *sim, double *buf, vg_engine_view *v)
 }
 static vg_engine_stats dsmc_stats(const void *sim)
 {
-    vg_engine_stats s = {vg_dsmc_kinetic_energy(sim), vg_dsmc_dissipated(sim),
-                         vg_dsmc_collisions(sim), vg_dsmc_wall_ledger(sim)};
+    const vg_dsmc_stats st = vg_dsmc_stats_get(sim);
+    vg_engine_stats s = {vg_dsmc_kinetic_energy(sim), st.dissipated, st.collisions, st.drive};
     return s;
 }
 static vg_status dsmc_check(const void *sim)
