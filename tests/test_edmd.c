@@ -7,6 +7,7 @@
 
 #include "vg_test.h"
 #include "vibrogas/edmd.h"
+#include "vibrogas/refstate.h"
 
 static vg_edmd *make(const vg_edmd_config *c)
 {
@@ -289,9 +290,75 @@ static void test_determinism(void)
     vg_edmd_free(b);
 }
 
+/* The reference-state start: no overlaps, density and temperature profiles as n_R(x) and
+ * T_R(x) within their counting errors. */
+static void test_init_refstate(void)
+{
+    vg_edmd_config c = vg_edmd_config_default();
+    c.alpha = 0.9;
+    c.lx = 120.0;
+    c.ly = 2000.0;
+    c.nu = 0.02;
+    c.seed = 21;
+    c.init = VG_EDMD_INIT_REFSTATE;
+    vg_edmd *s = NULL;
+    vg_test_int(vg_edmd_new(&c, &s), VG_OK, "reference-state start accepted");
+    if (!s) return;
+    const size_t n = vg_edmd_n_particles(s);
+    double *x = malloc(4 * n * sizeof *x);
+    if (!x) return;
+    double *y = x + n, *vx = x + 2 * n, *vy = x + 3 * n, md = 0;
+    vg_edmd_state(s, x, y, vx, vy);
+    vg_test(vg_edmd_check_overlaps(s, 1e-12, &md) == VG_OK && md >= 1.0,
+            "no overlaps (closest pair %.4f sigma)", md);
+    vg_test_int(vg_edmd_check(s), VG_OK, "invariants hold");
+    vg_phys_params pp;
+    memset(&pp, 0, sizeof pp);
+    pp.alpha = 0.9;
+    pp.n_part = (double)n;
+    pp.sigma = pp.m = pp.v_b = pp.t_wall = 1.0;
+    pp.lx = c.lx;
+    pp.ly = c.ly;
+    pp.wall = VG_WALL_SAWTOOTH;
+    pp.sonine = VG_SONINE_FULL;
+    vg_refstate ref;
+    vg_refstate_new(&pp, &ref);
+    /* 6 bins in x over [1/2, L_x - 1/2]: counts against the fraction of xi in each. */
+    double cnt[6] = {0}, e[6] = {0}, worst = 0, worst_t = 0;
+    for (size_t i = 0; i < n; ++i) {
+        int b = (int)(6.0 * (x[i] - 0.5) / (c.lx - 1.0));
+        b = b < 0 ? 0 : b > 5 ? 5 : b;
+        cnt[b] += 1;
+        e[b] += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
+    }
+    for (int b = 0; b < 6; ++b) {
+        const double x0 = b / 6.0, x1 = (b + 1) / 6.0;
+        const double p =
+            (vg_ref_xi_of_x(ref.xi_star, x1) - vg_ref_xi_of_x(ref.xi_star, x0)) / ref.xi_star;
+        worst = fmax(worst, fabs(cnt[b] - p * n) / sqrt(p * n * (1 - p)));
+        /* mean T of the disks in the bin: n T = p_R, so sum T = p_R L_y dx over N p of them */
+        const double tr = ref.p * c.ly * (x1 - x0) * c.lx / (p * (double)n);
+        /* 2D Maxwellian: a disk's kinetic energy has mean and deviation T */
+        worst_t = fmax(worst_t, fabs(e[b] / cnt[b] / tr - 1.0) * sqrt(cnt[b]));
+    }
+    vg_test(worst < 4.0, "disks per x bin as n_R(x) within 4 sigma (worst %.2f, N = %zu)", worst,
+            n);
+    vg_test(worst_t < 4.0, "bin temperatures as p_R / n_R within 4 sigma (worst %.2f)", worst_t);
+    free(x);
+    vg_edmd_free(s);
+    c.wall.kind = VG_WALL_PERIODIC;
+    vg_test_int(vg_edmd_new(&c, &s), VG_EINVAL, "the reference-state start needs a wall");
+    c.wall.kind = VG_WALL_SAWTOOTH;
+    c.nu = 0.5;
+    c.lx = c.ly = 40.0;
+    vg_test_int(vg_edmd_new(&c, &s), VG_EINVAL, "too dense to place at random: refused (%s)",
+                vg_errmsg());
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
+    test_init_refstate();
     test_config();
     test_eos(0.3, 2000, 1000000, 1);
     test_eos(0.1, 2000, 600000, 0);

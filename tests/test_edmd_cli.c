@@ -60,6 +60,18 @@ static void init_from(void)
     vg_test_int(md(cmd, out, sizeof out), 2, "--init-from a run with fewer disks is refused");
     vg_test(strstr(out, "fewer than this run's") && strchr(out, '\n') == out + strlen(out) - 1,
             "one-line error: %s", out);
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --nu 0.02 --lx 60 --delta 1 --time 20 --init refstate -q -o %s/r", a);
+    vg_test_int(md(cmd, out, sizeof out), 0, "--init refstate runs");
+    snprintf(p, sizeof p, "%s/r/run.json", a);
+    char *jr = vg_test_slurp(p, NULL);
+    vg_test(jr && strstr(jr, "\"init\": \"refstate\""), "run.json names the reference-state start");
+    free(jr);
+    snprintf(cmd, sizeof cmd,
+             "--alpha 0.9 --nu 0.02 --lx 60 --delta 1 --wall periodic --time 20 --init refstate -q "
+             "-o %s/rp",
+             a);
+    vg_test_int(md(cmd, out, sizeof out), 2, "--init refstate in a periodic box is a usage error");
 }
 
 int main(void)

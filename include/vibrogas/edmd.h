@@ -40,6 +40,18 @@ extern "C" {
 /** Simulation handle (opaque). */
 typedef struct vg_edmd vg_edmd;
 
+/** Initial state of a run. */
+typedef enum vg_edmd_init {
+    VG_EDMD_INIT_LATTICE = 0, /**< Square lattice, random occupation and jitter, Gaussian
+                                   velocities at t_init (default). */
+    VG_EDMD_INIT_REFSTATE = 1 /**< The NS reference state (Eqs. 2.14, 2.19, 2.20; homogeneous in
+                                   y): the fraction of disks left of x is xi_x/xi_x* (Eq. 2.18),
+                                   centres mapped onto [sigma/2, L_x - sigma/2], y uniform,
+                                   placed at random without overlap; Gaussian velocities at
+                                   T_R(x). Needs a sawtooth or thermal wall and alpha < 1; t_init
+                                   is not used. */
+} vg_edmd_init;
+
 /** Configuration. Lengths in sigma, times in sigma / (velocity unit). */
 typedef struct vg_edmd_config {
     size_t n_particles; /**< Number of disks N; 0 = derive from nu. Default 0. */
@@ -50,6 +62,8 @@ typedef struct vg_edmd_config {
     vg_wall_config wall; /**< Wall at x = 0 (sawtooth, thermal) or a fully periodic box. Default
                             sawtooth, v_b = 1. */
     double t_init;       /**< Initial temperature (Gaussian velocities, m v^2 units). Default 1. */
+    vg_edmd_init init;   /**< Initial state. Default VG_EDMD_INIT_LATTICE. Not part of a
+                              checkpoint (only the initial state depends on it). */
     double tc;           /**< TC model contact time: a collision within tc of either partner's
                               previous collision is elastic. 0 = off (default). */
     double cell_size;    /**< Minimum cell side (>= 1); 0 = automatic (1/sqrt(n_bar): one disk per

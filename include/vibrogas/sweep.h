@@ -65,8 +65,9 @@ typedef struct vg_sweep_case {
     size_t min_blocks; /**< Blocks required after the transient. Default 20. */
     double target_err; /**< Absolute target for f1_err (until_steady). Default 1e-3. */
     uint64_t seed;     /**< Seed of the case (derive one per case). Default 1. */
-    int init_refstate; /**< DSMC: start from the NS reference state (VG_DSMC_INIT_REFSTATE)
-                            instead of a uniform gas. Default 0. */
+    int init_refstate; /**< Start from the NS reference state (VG_DSMC_INIT_REFSTATE,
+                            VG_EDMD_INIT_REFSTATE) instead of a uniform gas (DSMC) or a lattice
+                            (MD). Default 0. */
     double stop_f1;    /**< > 0: stop once three consecutive blocks have |f_1| >= stop_f1 and
                             >= 5 x their noise (the growth criterion; a growth run then ends
                             before the cluster forms). Default 0. */

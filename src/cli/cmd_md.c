@@ -214,7 +214,10 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "tc", c->tc);
     vg_json_num(&j, "t_init", c->t_init);
     vg_json_num(&j, "cell_size", c->cell_size);
-    vg_json_str(&j, "init", rp->su->init_from ? "particles" : "lattice");
+    vg_json_str(&j, "init",
+                rp->su->init_from                  ? "particles"
+                : c->init == VG_EDMD_INIT_REFSTATE ? "refstate"
+                                                   : "lattice");
     vg_json_num(&j, "time", su->t_run);
     vg_json_num(&j, "transient", su->transient);
     vg_json_int(&j, "grid_x", (long long)su->mx);
@@ -248,13 +251,15 @@ static int write_run_json(const char *path, void *ctx)
     return VG_EXIT_OK;
 }
 
+static const char *const init_names[] = {"lattice", "refstate", NULL};
+
 /* The options of vibrogas md. */
 typedef struct md_args {
     double alpha, nu, lx, delta, vb, t_run, transient, tc, cell, sample_every, series_every,
         dump_every;
     size_t particles, grid[2];
     uint64_t seed;
-    int wall, quiet, debug;
+    int wall, quiet, debug, init;
     const char *out, *init_from_dir;
     cli_run run;
     cli_opt opts[32];
@@ -312,6 +317,10 @@ static void md_options(md_args *a)
         {"dump-every", 0, CLI_DOUBLE, &a->dump_every, "DT",
          "write DIR/snapshot_NNNNNN.xyz (extended XYZ, OVITO) every DT (default 0: none)",
          CLI_LO_CLOSED, 0.0, 0.0, NULL, 0},
+        {"init", 0, CLI_CHOICE, &a->init, "lattice|refstate",
+         "initial state: disks on a lattice (default) or the NS reference state (walls, alpha < "
+         "1)",
+         CLI_ANY, 0, 0, init_names, 0},
         {"init-from", 0, CLI_STRING, &a->init_from_dir, "DIR",
          "initial state: the final particles of the dsmc or md run in DIR (DIR/final.vgck), "
          "mapped onto this box (a random subset when it holds more)",
@@ -359,6 +368,11 @@ static int md_config(const md_args *a, vg_edmd_config *cfg)
     cfg->cell_size = a->cell;
     cfg->debug = a->debug;
     cfg->seed = a->seed;
+    cfg->init = (vg_edmd_init)a->init;
+    if (a->init && a->init_from_dir) {
+        cli_error("--init-from sets the initial state: no --init");
+        return VG_EXIT_USAGE;
+    }
     if (cfg->wall.kind == VG_WALL_SAWTOOTH && a->alpha == 1.0)
         cli_warn("elastic disks with a sawtooth wall heat up without bound (no steady state)");
     return VG_EXIT_OK;

@@ -247,8 +247,8 @@ static void sweep_options(sweep_args *a)
         {"bisect-points", 0, CLI_SIZE, &a->p.bisect_points, "P",
          "new Delta values per refinement round (default 2)", CLI_LO_CLOSED, 1.0, 0.0, NULL, 0},
         {"init", 0, CLI_CHOICE, &a->p.base.init_refstate, "uniform|refstate",
-         "DSMC initial state: uniform gas (default) or the NS reference state", CLI_ANY, 0, 0,
-         init_names, 0},
+         "initial state: uniform gas (DSMC; MD: a lattice; default) or the NS reference state",
+         CLI_ANY, 0, 0, init_names, 0},
         {"stop-f1", 0, CLI_DOUBLE, &a->p.base.stop_f1, "F",
          "stop a case once 3 consecutive blocks have |f1| >= F and >= 5x their noise (default 0: "
          "never)",
@@ -312,10 +312,6 @@ static int sweep_resolve(cli_ctx *ctx, sweep_args *a)
         return VG_EXIT_USAGE;
     }
     a->p.base.engine = (vg_sweep_engine)a->engine;
-    if (a->engine == VG_SWEEP_MD && a->p.base.init_refstate) {
-        cli_error("--init refstate is a DSMC option");
-        return VG_EXIT_USAGE;
-    }
     if (a->engine == VG_SWEEP_MD && !xi_seen && !lx_seen) a->p.base.lx = 100.0;
     if (xi_seen) {
         a->p.base.lx =

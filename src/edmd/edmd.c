@@ -7,6 +7,7 @@
 
 #include "../rng/rng_inline.h"
 #include "edmd_impl.h"
+#include "vibrogas/refstate.h"
 
 #define NONE UINT32_MAX
 
@@ -549,7 +550,94 @@ static vg_status check_config(const vg_edmd_config *c)
         return VG_FAIL(VG_EINVAL, "cell size %g sigma, need 0 (automatic) or >= 1", c->cell_size);
     if (!(c->collapse_dt >= 0 && isfinite(c->collapse_dt)))
         return VG_FAIL(VG_EINVAL, "collapse_dt = %g, need >= 0", c->collapse_dt);
+    if (c->init != VG_EDMD_INIT_LATTICE && c->init != VG_EDMD_INIT_REFSTATE)
+        return VG_FAIL(VG_EINVAL, "init = %d, need lattice (0) or refstate (1)", (int)c->init);
+    if (c->init == VG_EDMD_INIT_REFSTATE && (periodic || !(c->alpha < 1.0)))
+        return VG_FAIL(VG_EINVAL, "the reference-state start needs a sawtooth or thermal wall "
+                                  "and alpha < 1");
     return VG_OK;
+}
+
+/*
+ * The NS reference state (VG_EDMD_INIT_REFSTATE): xi = u xi*, the centre at the fraction
+ * x(xi)/L_x of [1/2, L_x - 1/2], y uniform, drawn again while it overlaps a disk placed before
+ * (a grid of cells of side >= sigma finds the neighbours); velocities Gaussian at T_R(xi).
+ */
+static vg_status place_refstate(vg_edmd *s, vg_rng *rng)
+{
+    const vg_edmd_config *c = &s->cfg;
+    vg_phys_params pp;
+    memset(&pp, 0, sizeof pp);
+    pp.alpha = c->alpha;
+    pp.n_part = (double)s->n;
+    pp.sigma = 1.0;
+    pp.m = 1.0;
+    pp.lx = c->lx;
+    pp.ly = c->ly;
+    pp.v_b = c->wall.v_b;
+    pp.t_wall = c->wall.t_wall;
+    pp.wall = c->wall.kind;
+    pp.sonine = VG_SONINE_FULL;
+    vg_refstate ref;
+    vg_status rc = vg_refstate_new(&pp, &ref);
+    if (rc != VG_OK) return rc;
+    const double wx = c->lx - 1.0, wy = c->ly - 1.0;
+    const uint32_t gx = (uint32_t)fmax(1.0, floor(wx)), gy = (uint32_t)fmax(1.0, floor(wy));
+    const double cx = wx / gx, cy = wy / gy;
+    if ((double)gx * gy > 4.0 * s->n + 1e6)
+        return VG_FAIL(VG_EINVAL, "reference-state start: box too large for its placement grid");
+    uint32_t *head = malloc((size_t)gx * gy * sizeof *head), *next = malloc(s->n * sizeof *next);
+    if (!head || !next) {
+        free(head);
+        free(next);
+        return VG_FAIL(VG_ENOMEM, "placement of %u disks", (unsigned)s->n);
+    }
+    for (size_t k = 0; k < (size_t)gx * gy; ++k)
+        head[k] = NONE;
+    rc = VG_OK;
+    for (uint32_t i = 0; i < s->n && rc == VG_OK; ++i) {
+        edmd_particle *p = &s->p[i];
+        int placed = 0;
+        double xi = 0.0;
+        for (int tries = 0; tries < 10000 && !placed; ++tries) {
+            xi = ref.xi_star * vg_rng_uniform_i(rng);
+            p->x = 0.5 + wx * vg_ref_x_over_lx(ref.xi_star, xi);
+            p->y = 0.5 + wy * vg_rng_uniform_i(rng);
+            const int ix = (int)fmin(gx - 1, floor((p->x - 0.5) / cx));
+            const int iy = (int)fmin(gy - 1, floor((p->y - 0.5) / cy));
+            placed = 1;
+            for (int dy = -1; dy <= 1 && placed; ++dy)
+                for (int dx = -1; dx <= 1 && placed; ++dx) {
+                    const int jx = ix + dx, jy = iy + dy;
+                    if (jx < 0 || jy < 0 || jx >= (int)gx || jy >= (int)gy) continue;
+                    for (uint32_t j = head[(size_t)jy * gx + jx]; j != NONE; j = next[j]) {
+                        const double ddx = s->p[j].x - p->x, ddy = s->p[j].y - p->y;
+                        if (ddx * ddx + ddy * ddy < 1.0) {
+                            placed = 0;
+                            break;
+                        }
+                    }
+                }
+            if (placed) {
+                const size_t k = (size_t)iy * gx + ix;
+                next[i] = head[k];
+                head[k] = i;
+            }
+        }
+        if (!placed) {
+            rc = VG_FAIL(VG_EINVAL,
+                         "reference-state start: no room for disk %u of %u (too dense near "
+                         "x = L_x)",
+                         (unsigned)i, (unsigned)s->n);
+            break;
+        }
+        const double sd = sqrt(vg_refstate_T(&ref, xi));
+        p->vx = sd * vg_rng_normal_i(rng);
+        p->vy = sd * vg_rng_normal_i(rng);
+    }
+    free(head);
+    free(next);
+    return rc;
 }
 
 /* Places disks on a square lattice, random occupation and jitter: no overlaps by construction. */
@@ -705,12 +793,15 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     vg_rng init;
     vg_rng_init(&init, c.seed, 0);
     vg_rng_init(&s->rng_wall, c.seed, 1);
-    rc = place_disks(s, &init);
+    if (c.init == VG_EDMD_INIT_REFSTATE) {
+        rc = place_refstate(s, &init);
+    } else if ((rc = place_disks(s, &init)) == VG_OK) {
+        draw_velocities(s, &init);
+    }
     if (rc) {
         vg_edmd_free(s);
         return rc;
     }
-    draw_velocities(s, &init);
     for (uint32_t i = 0; i < s->n; ++i) {
         edmd_particle *p = &s->p[i];
         p->t = 0;

@@ -16,8 +16,6 @@ vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out)
         return VG_FAIL(VG_EINVAL, "sweep case: alpha = %g, need 0 < alpha <= 1", c->alpha);
     if (!(c->lx > 0.0 && c->delta > 0.0))
         return VG_FAIL(VG_EINVAL, "sweep case: need lx > 0 and delta > 0");
-    if (c->engine == VG_SWEEP_MD && c->init_refstate)
-        return VG_FAIL(VG_EINVAL, "sweep case: the reference-state start is a DSMC option");
     if (c->engine == VG_SWEEP_MD) {
         vg_edmd_config mc = vg_edmd_config_default();
         mc.lx = c->lx;
@@ -26,6 +24,7 @@ vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out)
         mc.n_particles = 0;
         mc.alpha = c->alpha;
         mc.seed = c->seed;
+        mc.init = c->init_refstate ? VG_EDMD_INIT_REFSTATE : VG_EDMD_INIT_LATTICE;
         return vg_engine_new(&vg_engine_md, &mc, out);
     }
     vg_dsmc_config dc = vg_dsmc_config_default();
