@@ -311,6 +311,11 @@ int cli_sim_engine(const vg_engine_type *type, const void *cfg, vg_ckpt_reader *
                    vg_engine **out);
 /* The hooks of @p s into @p h. */
 vg_status cli_sim_hooks(cli_sim *s, vg_run_hooks *h);
+/* The run of @p eng with the hooks of @p s (and @p frame, may be NULL), resumed from @p ck when
+ * given (freed here): VG_EXIT_OK and the run in *out, or an exit status after a one-line
+ * error. */
+int cli_sim_start(cli_sim *s, vg_engine *eng, vg_run_config *rc, vg_ckpt_reader *ck,
+                  vg_status (*frame)(void *, vg_run *, uint64_t), vg_run **out);
 /* vg_run_execute, then the end of the progress line: VG_EXIT_OK (also when stopped by a
  * signal: vg_run_summary_get().stopped says so), or VG_EXIT_RUNTIME after a one-line error. */
 int cli_sim_execute(cli_sim *s, vg_run *r);

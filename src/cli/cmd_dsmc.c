@@ -483,7 +483,6 @@ static int dsmc_run(cli_ctx *ctx, dsmc_args *a, int argc, char **argv)
         vg_ckpt_reader_free(ck);
         return rc;
     }
-    const int resumed = ck != NULL;
     vg_engine *eng = NULL;
     rc = cli_sim_engine(&vg_engine_dsmc, &cfg, ck, (int)a->threads, &eng);
     cli_field_free(&fld);
@@ -500,13 +499,9 @@ static int dsmc_run(cli_ctx *ctx, dsmc_args *a, int argc, char **argv)
     }
     cli_sim cs = {"dsmc", &a->run, a->out, a->opts, a->n_opts, !a->quiet && isatty(2), 0, 0, 0};
     vg_run *r = NULL;
-    vg_status st = cli_sim_hooks(&cs, &rcfg.hooks);
-    if (st == VG_OK) st = vg_run_new(eng, &rcfg, ck, &r);
-    vg_ckpt_reader_free(ck);
-    if (st != VG_OK) {
-        cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+    if ((rc = cli_sim_start(&cs, eng, &rcfg, ck, NULL, &r)) != VG_EXIT_OK) {
         vg_engine_free(eng);
-        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+        return rc;
     }
     rc = dsmc_results(ctx, a, &cfg, eng, r, dimless, cli_sim_execute(&cs, r));
     vg_run_free(r);

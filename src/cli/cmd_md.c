@@ -492,19 +492,10 @@ static int md_run(cli_ctx *ctx, md_args *a, int argc, char **argv)
         return rc;
     }
     cli_sim cs = {"md", &a->run, a->out, a->opts, a->n_opts, !a->quiet && isatty(2), 0, 0, 0};
-    cli_sim_hooks(&cs, &rcfg.hooks);
-    rcfg.hooks.frame = frame_hook;
     vg_run *r = NULL;
-    vg_status st = vg_run_new(eng, &rcfg, ck, &r);
-    vg_ckpt_reader_free(ck);
-    if (st != VG_OK) {
-        /* A grid that does not fit (VG_EINVAL) is a parameter out of range: exit 2, as dsmc. */
-        if (st == VG_EINVAL)
-            cli_error("--grid %zu:%zu: %s", su.mx, su.my, vg_errmsg());
-        else
-            cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+    if ((rc = cli_sim_start(&cs, eng, &rcfg, ck, frame_hook, &r)) != VG_EXIT_OK) {
         vg_engine_free(eng);
-        return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+        return rc;
     }
     rc = md_results(ctx, a, &su, eng, r, cli_sim_execute(&cs, r));
     vg_run_free(r);

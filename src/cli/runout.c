@@ -108,6 +108,24 @@ vg_status cli_sim_hooks(cli_sim *s, vg_run_hooks *h)
     return VG_OK;
 }
 
+int cli_sim_start(cli_sim *s, vg_engine *eng, vg_run_config *rc, vg_ckpt_reader *ck,
+                  vg_status (*frame)(void *, vg_run *, uint64_t), vg_run **out)
+{
+    *out = NULL;
+    cli_sim_hooks(s, &rc->hooks);
+    rc->hooks.frame = frame;
+    const int resumed = ck != NULL;
+    vg_status st = vg_run_new(eng, rc, ck, out);
+    vg_ckpt_reader_free(ck);
+    if (st == VG_OK) return VG_EXIT_OK;
+    /* The schedule was checked already: VG_EINVAL is a sampling grid that does not fit. */
+    if (st == VG_EINVAL)
+        cli_error("--grid %zu:%zu: %s", rc->mx, rc->my, vg_errmsg());
+    else
+        cli_error("%s%s", resumed ? "cannot resume: " : "", vg_errmsg());
+    return st == VG_EINVAL ? VG_EXIT_USAGE : VG_EXIT_RUNTIME;
+}
+
 int cli_sim_execute(cli_sim *s, vg_run *r)
 {
     vg_status st = vg_run_execute(r);
