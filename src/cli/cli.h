@@ -182,6 +182,19 @@ int cli_interrupted(void);
 int cli_start(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv,
               const char *synopsis, const char *about);
 
+/*
+ * A command whose option values live in a struct of @p size bytes (allocated and freed here):
+ * @p options sets the defaults and returns the table (pointing into the struct) and its
+ * length; after cli_start, @p run does the work. Returns the command's exit status.
+ */
+typedef struct cli_spec {
+    size_t size;
+    cli_opt *(*options)(void *args, size_t *n_opts);
+    int (*run)(cli_ctx *ctx, void *args, int argc, char **argv);
+    const char *synopsis, *about;
+} cli_spec;
+int cli_main(cli_ctx *ctx, const cli_spec *spec, int argc, char **argv);
+
 /* Prints "usage: vibrogas COMMAND SYNOPSIS", @p about, and the option table. */
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts);

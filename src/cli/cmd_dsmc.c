@@ -204,8 +204,9 @@ typedef struct dsmc_args {
 } dsmc_args;
 
 /* The option table (pointing into @p a) with its defaults. */
-static void dsmc_options(dsmc_args *a)
+static cli_opt *dsmc_options(void *args, size_t *n_opts)
 {
+    dsmc_args *a = args;
     const vg_dsmc_config d = vg_dsmc_config_default();
     memset(a, 0, sizeof *a);
     a->alpha = 0.95;
@@ -286,6 +287,8 @@ static void dsmc_options(dsmc_args *a)
     _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "dsmc options");
     memcpy(a->opts, t, sizeof t);
     a->n_opts = sizeof t / sizeof t[0];
+    *n_opts = a->n_opts;
+    return a->opts;
 }
 
 static int given(const dsmc_args *a, const char *name)
@@ -460,8 +463,9 @@ static int dsmc_results(cli_ctx *ctx, dsmc_args *a, const vg_dsmc_config *cfg, v
 }
 
 /* Options parsed: resume or start, engine, schedule, run, results. */
-static int dsmc_run(cli_ctx *ctx, dsmc_args *a, int argc, char **argv)
+static int dsmc_run(cli_ctx *ctx, void *args, int argc, char **argv)
 {
+    dsmc_args *a = args;
     /* --resume DIR: the options come back from the checkpoint, the run continues in DIR. */
     vg_ckpt_reader *ck = NULL;
     int rc, dimless = 0;
@@ -511,13 +515,11 @@ static int dsmc_run(cli_ctx *ctx, dsmc_args *a, int argc, char **argv)
 
 int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
 {
-    dsmc_args *a = malloc(sizeof *a);
-    if (!a) {
-        cli_error("out of memory");
-        return VG_EXIT_RUNTIME;
-    }
-    dsmc_options(a);
-    static const char *const about =
+    static const cli_spec spec = {
+        sizeof(dsmc_args), dsmc_options, dsmc_run,
+        "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
+        "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
+        "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
         "DSMC of the inelastic Boltzmann equation for smooth hard disks (docs/dsmc.md)\n"
         "in an L_x x L_y box: NTC collisions with constant restitution alpha,\n"
         "a sawtooth (v_b = 1) or thermal (T_w = 1) wall at x = 0 and specular walls elsewhere,\n"
@@ -526,13 +528,6 @@ int cmd_dsmc(cli_ctx *ctx, int argc, char **argv)
         "Units: lambda_bar = m = 1, velocities in v_b, sqrt(T_w/m) or the initial sqrt(T/m).\n"
         "Writes DIR/fields.csv (x,y,n,T,Tx,Ty,ux,uy: time averages after --transient),\n"
         "DIR/timeseries.csv (t,kinetic_energy,wall_power,dissipation,collisions) and\n"
-        "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130).";
-    int rc = cli_start(ctx, a->opts, a->n_opts, argc, argv,
-                       "--alpha A (--xi X --delta D | --lx LX --ly LY) [--wall sawtooth|thermal|"
-                       "periodic] [--particles N] [--time T | --steps S] [--transient T0] "
-                       "[--grid MX:MY] [--seed S] [--threads T] -o DIR",
-                       about);
-    if (rc < 0) rc = dsmc_run(ctx, a, argc, argv);
-    free(a);
-    return rc;
+        "DIR/run.json. SIGINT/SIGTERM stop the run and write what was sampled (exit 130)."};
+    return cli_main(ctx, &spec, argc, argv);
 }

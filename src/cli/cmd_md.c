@@ -267,8 +267,9 @@ typedef struct md_args {
 } md_args;
 
 /* The option table (pointing into @p a) with its defaults. */
-static void md_options(md_args *a)
+static cli_opt *md_options(void *args, size_t *n_opts)
 {
+    md_args *a = args;
     memset(a, 0, sizeof *a);
     a->alpha = 0.925;
     a->nu = 0.01;
@@ -339,6 +340,8 @@ static void md_options(md_args *a)
     _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "md options");
     memcpy(a->opts, t, sizeof t);
     a->n_opts = sizeof t / sizeof t[0];
+    *n_opts = a->n_opts;
+    return a->opts;
 }
 
 /* The engine's configuration from the options, after the checks that need no engine. */
@@ -461,8 +464,9 @@ static int md_results(cli_ctx *ctx, const md_args *a, const md_setup *su, vg_eng
 }
 
 /* Options parsed: resume or start, engine (and --init-from), schedule, run, results. */
-static int md_run(cli_ctx *ctx, md_args *a, int argc, char **argv)
+static int md_run(cli_ctx *ctx, void *args, int argc, char **argv)
 {
+    md_args *a = args;
     vg_ckpt_reader *ck = NULL;
     int rc;
     if (a->run.resume) {
@@ -505,13 +509,11 @@ static int md_run(cli_ctx *ctx, md_args *a, int argc, char **argv)
 
 int cmd_md(cli_ctx *ctx, int argc, char **argv)
 {
-    md_args *a = malloc(sizeof *a);
-    if (!a) {
-        cli_error("out of memory");
-        return VG_EXIT_RUNTIME;
-    }
-    md_options(a);
-    static const char *const about =
+    static const cli_spec spec = {
+        sizeof(md_args), md_options, md_run,
+        "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
+        "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
+        "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
         "Event-driven MD of smooth inelastic hard disks (docs/md.md): exact\n"
         "collisions with constant restitution alpha (or the TC model), a sawtooth (v_b = 1) or\n"
         "thermal (T_w = 1) wall at x = 0 with the contact at sigma/2, specular walls elsewhere,\n"
@@ -523,14 +525,6 @@ int cmd_md(cli_ctx *ctx, int argc, char **argv)
         "collisions, first row t = 0) and DIR/run.json (with xi_x*). Stops with exit 1 on\n"
         "inelastic collapse (then try --tc). SIGINT/SIGTERM write DIR/checkpoint.vgck and what "
         "was\n"
-        "sampled, then exit 130; --resume DIR continues bit-identically.";
-    int rc = cli_start(
-        ctx, a->opts, a->n_opts, argc, argv,
-        "--alpha A (--nu NU | --particles N) --lx LX --delta D [--wall sawtooth|thermal|"
-        "periodic] [--vb V] [--time T] [--transient T0] [--grid MX:MY] [--tc TC] [--seed S] "
-        "[--dump-every DT] [--checkpoint-every T] -o DIR | --resume DIR",
-        about);
-    if (rc < 0) rc = md_run(ctx, a, argc, argv);
-    free(a);
-    return rc;
+        "sampled, then exit 130; --resume DIR continues bit-identically."};
+    return cli_main(ctx, &spec, argc, argv);
 }

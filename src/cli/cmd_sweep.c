@@ -182,8 +182,9 @@ typedef struct sweep_args {
 } sweep_args;
 
 /* The option table (pointing into @p a) with its defaults. */
-static void sweep_options(sweep_args *a)
+static cli_opt *sweep_options(void *args, size_t *n_opts)
 {
+    sweep_args *a = args;
     memset(a, 0, sizeof *a);
     a->p = vg_sweep_plan_default();
     a->engine = VG_SWEEP_DSMC;
@@ -275,6 +276,8 @@ static void sweep_options(sweep_args *a)
     _Static_assert(sizeof t / sizeof t[0] <= sizeof a->opts / sizeof a->opts[0], "sweep options");
     memcpy(a->opts, t, sizeof t);
     a->n_opts = sizeof t / sizeof t[0];
+    *n_opts = a->n_opts;
+    return a->opts;
 }
 
 /* The plan from the options: Delta values, box, checks, the output (or resumed) directory. */
@@ -391,28 +394,27 @@ static int sweep_execute(cli_ctx *ctx, sweep_args *a)
     return VG_EXIT_OK;
 }
 
+static int sweep_main(cli_ctx *ctx, void *args, int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    sweep_args *a = args;
+    int rc = sweep_resolve(ctx, a);
+    return rc == VG_EXIT_OK ? sweep_execute(ctx, a) : rc;
+}
+
 int cmd_sweep(cli_ctx *ctx, int argc, char **argv)
 {
-    sweep_args *a = malloc(sizeof *a);
-    if (!a) {
-        cli_error("out of memory");
-        return VG_EXIT_RUNTIME;
-    }
-    sweep_options(a);
-    static const char *const about =
+    static const cli_spec spec = {
+        sizeof(sweep_args), sweep_options, sweep_main,
+        "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
+        "[--seeds K] -o DIR",
         "Runs one DSMC or MD case per aspect ratio Delta = Ly/Lx (and per seed), all cases in\n"
         "parallel (OpenMP, one engine per case), measures |f1| of rho_bar(y) after the detected\n"
         "transient, its error and noise floor (docs/reproduction.md), and estimates Delta_c by "
         "the\n"
         "paper's criterion (|f1| = 10x floor; 5x and 20x too) and by a pitchfork fit\n"
         "|f1|^2 ~ (Delta - Delta_c). Times are in lambda_bar/v_b for both engines. Writes\n"
-        "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json.";
-    int rc =
-        cli_start(ctx, a->opts, a->n_opts, argc, argv,
-                  "--engine dsmc|md --alpha A (--xi X | --lx LX [--nu NU]) --delta MIN:MAX:STEP "
-                  "[--seeds K] -o DIR",
-                  about);
-    if (rc < 0 && (rc = sweep_resolve(ctx, a)) == VG_EXIT_OK) rc = sweep_execute(ctx, a);
-    free(a);
-    return rc;
+        "DIR/sweep.csv, DIR/cases.csv, DIR/delta_c.json and DIR/run.json."};
+    return cli_main(ctx, &spec, argc, argv);
 }

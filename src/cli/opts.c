@@ -406,6 +406,21 @@ int cli_start(cli_ctx *ctx, cli_opt *opts, size_t n_opts, int argc, char **argv,
     return rc == CLI_PARSE_OK ? -1 : VG_EXIT_USAGE;
 }
 
+int cli_main(cli_ctx *ctx, const cli_spec *spec, int argc, char **argv)
+{
+    void *args = calloc(1, spec->size);
+    if (!args) {
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    size_t n = 0;
+    cli_opt *opts = spec->options(args, &n);
+    int rc = cli_start(ctx, opts, n, argc, argv, spec->synopsis, spec->about);
+    if (rc < 0) rc = spec->run(ctx, args, argc, argv);
+    free(args);
+    return rc;
+}
+
 void cli_help(FILE *fp, const char *command, const char *synopsis, const char *about,
               const cli_opt *opts, size_t n_opts)
 {
