@@ -172,6 +172,18 @@ VG_API vg_status vg_edmd_set_state(vg_edmd *sim, const double *x, const double *
                                    const double *vy);
 
 /**
+ * Replaces the state with given particles (@p n of them: positions in a box @p lx x @p ly of
+ * any length unit whose centres stay @p margin from its walls, velocities in the velocity
+ * unit), e.g. the final state of another run: all of them in order when n equals this run's N,
+ * else the first N of a shuffle seeded by this run's seed; positions mapped linearly onto this
+ * box's reachable range, velocities kept. VG_EINVAL (state unchanged) if n < N or a box is
+ * empty; as vg_edmd_set_state otherwise (VG_EPHYS if the mapped disks overlap).
+ */
+VG_API vg_status vg_edmd_set_from(vg_edmd *sim, size_t n, const double *x, const double *y,
+                                  const double *vx, const double *vy, double lx, double ly,
+                                  double margin);
+
+/**
  * Invariant check: finite states, every centre inside the box, consistent cell
  * lists and partner indices. VG_EPHYS names the first violation.
  */

@@ -104,6 +104,9 @@ VG_API vg_status vg_engine_adopt(const vg_engine_type *type, void *sim, vg_engin
 /** Rebuilds an engine of @p type from checkpoint records (VG_EFORMAT etc. as the engine's). */
 VG_API vg_status vg_engine_load(const vg_engine_type *type, vg_ckpt_reader *r, int n_threads,
                                 vg_engine **out);
+/** The simulation in the checkpoint file @p path, of whichever engine wrote it (a DSMC or EDMD
+ *  checkpoint, e.g. a run's final.vgck). VG_EFORMAT if it holds neither. */
+VG_API vg_status vg_engine_load_file(const char *path, vg_engine **out);
 /** Frees the engine and its simulation; NULL is a no-op. */
 VG_API void vg_engine_free(vg_engine *e);
 

@@ -105,54 +105,18 @@ static int dump_file(const char *dir, uint64_t k, vg_engine *e)
  */
 static int init_from(vg_engine *eng, const char *dir)
 {
-    vg_edmd *sim = vg_engine_sim(eng);
     cli_state st;
     int rc = cli_read_state(dir, &st);
     if (rc != VG_EXIT_OK) return rc;
-    const size_t n = vg_edmd_n_particles(sim);
-    if (st.n < n) {
-        cli_error("--init-from %s: its %zu particles are fewer than this run's %zu disks (give "
-                  "--particles or a lower --nu)",
-                  dir, st.n, n);
-        cli_state_free(&st);
-        return VG_EXIT_USAGE;
-    }
-    size_t *idx = malloc(st.n * sizeof *idx);
-    double *v = malloc(4 * n * sizeof *v);
-    if (!idx || !v) {
-        free(idx);
-        free(v);
-        cli_state_free(&st);
-        cli_error("out of memory");
-        return VG_EXIT_RUNTIME;
-    }
-    /* The first n of a seeded shuffle (Fisher-Yates; all of them, in order, when n = st.n). */
-    vg_rng r;
-    vg_rng_init(&r, vg_edmd_seed(sim), 0x1417u);
-    for (size_t i = 0; i < st.n; ++i)
-        idx[i] = i;
-    for (size_t i = 0; n < st.n && i < n; ++i) {
-        size_t j = i + (size_t)vg_rng_below(&r, (uint32_t)(st.n - i));
-        size_t t = idx[i];
-        idx[i] = idx[j];
-        idx[j] = t;
-    }
-    const vg_engine_units u = vg_engine_units_get(eng);
-    const double sx = (u.lx - 2.0 * u.margin) / (st.lx - 2.0 * st.margin);
-    const double sy = (u.ly - 2.0 * u.margin) / (st.ly - 2.0 * st.margin);
-    for (size_t i = 0; i < n; ++i) {
-        const size_t j = idx[i];
-        v[i] = u.margin + (st.xyv[j] - st.margin) * sx;
-        v[n + i] = u.margin + (st.xyv[st.n + j] - st.margin) * sy;
-        v[2 * n + i] = st.xyv[2 * st.n + j];
-        v[3 * n + i] = st.xyv[3 * st.n + j];
-    }
-    vg_status s = vg_edmd_set_state(sim, v, v + n, v + 2 * n, v + 3 * n);
-    free(idx);
-    free(v);
+    vg_status s = vg_edmd_set_from(vg_engine_sim(eng), st.n, st.xyv, st.xyv + st.n,
+                                   st.xyv + 2 * st.n, st.xyv + 3 * st.n, st.lx, st.ly, st.margin);
     cli_state_free(&st);
     if (s == VG_OK) return VG_EXIT_OK;
-    cli_error("--init-from %s: the state scaled to this box is not valid: %s", dir, vg_errmsg());
+    if (s == VG_EINVAL && strstr(vg_errmsg(), "fewer than"))
+        cli_error("--init-from %s: %s (give --particles or a lower --nu)", dir, vg_errmsg());
+    else
+        cli_error("--init-from %s: the state mapped onto this box is not valid: %s", dir,
+                  vg_errmsg());
     return VG_EXIT_USAGE;
 }
 

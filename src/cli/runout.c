@@ -329,7 +329,6 @@ void cli_state_free(cli_state *s)
 
 int cli_read_state(const char *dir, cli_state *s)
 {
-    static const vg_engine_type *const types[] = {&vg_engine_dsmc, &vg_engine_md};
     memset(s, 0, sizeof *s);
     char p[4096];
     if (vg_io_join(p, sizeof p, dir, FINAL_NAME) != VG_OK) {
@@ -342,14 +341,8 @@ int cli_read_state(const char *dir, cli_state *s)
         return VG_EXIT_USAGE;
     }
     vg_engine *e = NULL;
-    for (size_t k = 0; k < 2 && !e; ++k) {
-        vg_ckpt_reader *r = NULL;
-        if (vg_ckpt_reader_open(p, types[k]->ckpt_kind, &r) != VG_OK) continue;
-        if (vg_engine_load(types[k], r, 1, &e) != VG_OK) e = NULL;
-        vg_ckpt_reader_free(r);
-    }
-    if (!e) {
-        cli_error("--init-from %s: %s is not a readable DSMC or MD state", dir, p);
+    if (vg_engine_load_file(p, &e) != VG_OK) {
+        cli_error("--init-from %s: %s", dir, vg_errmsg());
         return VG_EXIT_USAGE;
     }
     const vg_engine_units u = vg_engine_units_get(e);

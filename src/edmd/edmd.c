@@ -8,6 +8,7 @@
 #include "../rng/rng_inline.h"
 #include "edmd_impl.h"
 #include "vibrogas/refstate.h"
+#include "vibrogas/rng.h"
 
 #define NONE UINT32_MAX
 
@@ -946,6 +947,49 @@ vg_status vg_edmd_set_velocities(vg_edmd *s, const double *vx, const double *vy)
     }
     predict_everything(s);
     return VG_OK;
+}
+
+vg_status vg_edmd_set_from(vg_edmd *s, size_t n0, const double *x, const double *y,
+                           const double *vx, const double *vy, double lx, double ly, double margin)
+{
+    const size_t n = s->n;
+    if (n0 < n)
+        return VG_FAIL(VG_EINVAL, "%zu particles are fewer than this run's %zu disks", n0, n);
+    if (!(lx > 2.0 * margin && ly > 2.0 * margin))
+        return VG_FAIL(VG_EINVAL, "the particles' box %g x %g (margin %g) is empty", lx, ly,
+                       margin);
+    size_t *idx = malloc(n0 * sizeof *idx);
+    double *v = malloc(4 * n * sizeof *v);
+    if (!idx || !v) {
+        free(idx);
+        free(v);
+        return VG_FAIL(VG_ENOMEM, "state of %zu disks", n);
+    }
+    /* The first n of a seeded shuffle (Fisher-Yates; all of them, in order, when n = n0). */
+    vg_rng r;
+    vg_rng_init(&r, s->cfg.seed, 0x1417u);
+    for (size_t i = 0; i < n0; ++i)
+        idx[i] = i;
+    for (size_t i = 0; n < n0 && i < n; ++i) {
+        size_t j = i + (size_t)vg_rng_below(&r, (uint32_t)(n0 - i));
+        size_t t = idx[i];
+        idx[i] = idx[j];
+        idx[j] = t;
+    }
+    const double m = s->periodic ? 0.0 : 0.5;
+    const double sx = (s->lx - 2.0 * m) / (lx - 2.0 * margin);
+    const double sy = (s->ly - 2.0 * m) / (ly - 2.0 * margin);
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = idx[i];
+        v[i] = m + (x[j] - margin) * sx;
+        v[n + i] = m + (y[j] - margin) * sy;
+        v[2 * n + i] = vx[j];
+        v[3 * n + i] = vy[j];
+    }
+    vg_status st = vg_edmd_set_state(s, v, v + n, v + 2 * n, v + 3 * n);
+    free(idx);
+    free(v);
+    return st;
 }
 
 vg_status vg_edmd_set_state(vg_edmd *s, const double *x, const double *y, const double *vx,

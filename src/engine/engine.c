@@ -192,6 +192,20 @@ vg_status vg_engine_load(const vg_engine_type *type, vg_ckpt_reader *r, int n_th
     return vg_engine_adopt(type, sim, out);
 }
 
+vg_status vg_engine_load_file(const char *path, vg_engine **out)
+{
+    static const vg_engine_type *const types[] = {&vg_engine_dsmc, &vg_engine_md};
+    *out = NULL;
+    for (size_t k = 0; k < sizeof types / sizeof types[0]; ++k) {
+        vg_ckpt_reader *r = NULL;
+        if (vg_ckpt_reader_open(path, types[k]->ckpt_kind, &r) != VG_OK) continue;
+        vg_status st = vg_engine_load(types[k], r, 1, out);
+        vg_ckpt_reader_free(r);
+        if (st == VG_OK) return VG_OK;
+    }
+    return VG_FAIL(VG_EFORMAT, "'%s' is not a readable DSMC or MD state", path);
+}
+
 void vg_engine_free(vg_engine *e)
 {
     if (!e) return;
