@@ -402,7 +402,7 @@ static void cli_sweep_resume(const char *dir)
  * while the stop flag and the resume flag, which are not parameters, change nothing.
  */
 #if UINTPTR_MAX == UINT64_MAX
-_Static_assert(sizeof(vg_sweep_case) == 192,
+_Static_assert(sizeof(vg_sweep_case) == 208,
                "vg_sweep_case changed: add the new field to the table in sweep_case_identity "
                "and to case_pack in src/sweep/resume.c");
 #endif
@@ -427,8 +427,8 @@ static void sweep_case_identity(const char *dir)
     vg_test_int(vg_sweep_run_case(&c, d, &r1), VG_OK, "identity: the same case is read back");
     vg_test(r1.order.f1_abs == r0.order.f1_abs && r1.t_end == r0.t_end && r1.samples == r0.samples,
             "identity: read-back result equals the run's");
-    vg_sweep_case m[23];
-    const char *name[23];
+    vg_sweep_case m[25];
+    const char *name[25];
     size_t k = 0;
 #define MUT(f, val)                                                                                \
     do {                                                                                           \
@@ -459,6 +459,8 @@ static void sweep_case_identity(const char *dir)
     MUT(stop_f1, 0.2);
     MUT(rates, 1);
     MUT(series, 1);
+    MUT(init_from, "elsewhere/final.vgck");
+    MUT(save_final, 1);
 #undef MUT
     for (size_t i = 0; i < k; ++i) {
         vg_sweep_result r;

@@ -13,8 +13,67 @@
 #endif
 
 #include "vg_test.h"
+#include "vibrogas/io.h"
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
+
+/* A hysteresis chain down in Delta: each case starts from the final state of the one before
+ * it, as a case given that state by hand does, bit for bit. */
+static void hysteresis(void)
+{
+    vg_sweep_plan p = vg_sweep_plan_default();
+    p.base.alpha = 0.8;
+    p.base.lx = 5.0;
+    p.base.ppc = 5.0;
+    p.base.t_max = 60.0;
+    p.base.t_block = 10.0;
+    const double d[3] = {2.0, 3.2, 2.6};
+    p.deltas = d;
+    p.n_deltas = 3;
+    p.seed = 99;
+    p.hysteresis = -1;
+    char dir[4096], one[4096];
+    snprintf(dir, sizeof dir, "%s", vg_test_tmpdir("sweep_hys"));
+    snprintf(one, sizeof one, "%s", vg_test_tmpdir("sweep_hys_one"));
+    p.dir = dir;
+    vg_sweep_summary *s = NULL;
+    vg_test_int(vg_sweep_plan_run(&p, &s), VG_EINVAL, "a chain without case directories: refused");
+    p.case_dirs = 1;
+    p.bisect_rounds = 1;
+    vg_test_int(vg_sweep_plan_run(&p, &s), VG_EINVAL, "a chain with refinement: refused");
+    p.bisect_rounds = 0;
+    vg_test_int(vg_sweep_plan_run(&p, &s), VG_OK, "a chain down from Delta = 3.2 runs");
+    if (!s) return;
+    char f[4200], g[4200];
+    int finals = 0;
+    for (int i = 0; i < 3; ++i) {
+        vg_sweep_case_dir(f, sizeof f, dir, d[i], 0);
+        strcat(f, "/final.vgck");
+        finals += vg_io_exists(f);
+    }
+    vg_test_int(finals, 3, "every case of the chain leaves its final state");
+    /* The case at 2.6 by hand, from the state at 3.2 (the chain's order: 3.2, 2.6, 2.0). */
+    const vg_sweep_result *chain = NULL;
+    for (size_t i = 0; i < s->n_cases; ++i)
+        if (s->cases[i].delta == 2.6) chain = &s->results[i];
+    vg_sweep_case c = s->cases[0];
+    for (size_t i = 0; i < s->n_cases; ++i)
+        if (s->cases[i].delta == 2.6) c = s->cases[i];
+    vg_sweep_case_dir(g, sizeof g, dir, 3.2, 0);
+    strcat(g, "/final.vgck");
+    c.init_from = g;
+    c.save_final = 1;
+    c.resume = 0;
+    vg_sweep_result r, r0;
+    vg_test(chain && vg_sweep_run_case(&c, one, &r) == VG_OK &&
+                r.order.f1_abs == chain->order.f1_abs && r.samples == chain->samples &&
+                r.ke_mean == chain->ke_mean,
+            "the chain's Delta = 2.6 case is the case started from Delta = 3.2's final state");
+    c.init_from = NULL;
+    vg_test(chain && vg_sweep_run_case(&c, NULL, &r0) == VG_OK && r0.ke_mean != chain->ke_mean,
+            "and not the same case from the uniform start");
+    vg_sweep_summary_free(s);
+}
 
 int main(void)
 {
@@ -48,7 +107,7 @@ int main(void)
     if (!s) return vg_test_summary("test_sweep");
     vg_test_int((long long)s->n_points, 2, "two Delta points");
     vg_test_abs(s->xi_star, 1.0904, 1e-3,
-                "xi_x* = sqrt(a(0.8)) * 5 = 1.0904 (physics.md 1.5 table)");
+                "xi_x* = sqrt(a(0.8)) * 5 = 1.0904 (docs/theory.md table)");
     const vg_sweep_point *lo = &s->points[0], *hi = &s->points[1];
     vg_test(lo->f1 < 5.0 * lo->noise_floor, "Delta = 1.2: |f1| = %g below 5x floor %g", lo->f1,
             lo->noise_floor);
@@ -98,5 +157,6 @@ int main(void)
     snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --alpha 1.5 -o '%s' 2>&1", VG_CLI, dir2);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "alpha out of range exits 2");
     vg_test(strstr(out, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
+    hysteresis();
     return vg_test_summary("test_sweep");
 }

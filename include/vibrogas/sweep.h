@@ -83,6 +83,13 @@ typedef struct vg_sweep_case {
                             written every 4 blocks, at least 100 lambda_bar/v_b apart) when the
                             file holds this very case; 0 = start
                             afresh. Default 0. Not a physical parameter. */
+    const char *init_from; /**< Not NULL: the case starts from the particles of this state file
+                            (a DSMC or MD checkpoint, e.g. the final.vgck of the previous case
+                            of a hysteresis chain): positions scaled to the case's box, DSMC
+                            resampled to its particle count, MD a seeded subset (an error if
+                            the file holds fewer disks). Default NULL. */
+    int save_final;        /**< With a directory: write dir/final.vgck (the engine at the end) as
+                                the start of the next case of a chain. Default 0. */
     const volatile sig_atomic_t *stop; /**< Not NULL: polled after every block; once *stop is
                             non-zero the case writes dir/case.vgck (with a directory), stops
                             and returns VG_EINTR, so that resume continues it. A case not yet
@@ -227,6 +234,12 @@ typedef struct vg_sweep_plan {
     size_t bisect_rounds; /**< Refinement rounds after the grid (0 = none). Default 0. */
     size_t bisect_points; /**< New Delta values per round, equally spaced inside the current
                                10x-floor bracket. Default 2. */
+    int hysteresis;       /**< +1 (-1): run the Delta values in increasing (decreasing) order as
+                               one chain per seed, each case starting from the final state of
+                               the one before it (vg_sweep_case.init_from; the first from the
+                               base case's start): the branch followed up (down) in Delta, for
+                               hysteresis. Needs a directory with case_dirs and no refinement.
+                               Default 0 (independent cases). */
     const char *dir;      /**< Output directory (created); NULL = write nothing. */
     int case_dirs;        /**< 1 = keep DIR/cases/d<Delta>_s<k>/ with each case's outputs. */
     vg_sweep_monitor monitor; /**< Progress of every case (NULL = none). Default NULL. */

@@ -9,9 +9,30 @@
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
 
+/* The case's engine built from its configuration (and, with init_from, the given state). */
+static vg_status engine_from(const vg_sweep_case *c, vg_engine *from, vg_engine **out);
+
 vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out)
 {
     *out = NULL;
+    if (c->init_from) {
+        vg_engine *from = NULL;
+        vg_status st = vg_engine_load_file(c->init_from, &from);
+        if (st == VG_OK) st = engine_from(c, from, out);
+        vg_engine_free(from);
+        return st;
+    }
+    return engine_from(c, NULL, out);
+}
+
+static vg_status engine_from(const vg_sweep_case *c, vg_engine *from, vg_engine **out)
+{
+    vg_engine_view v = {0, NULL, NULL, NULL, NULL};
+    vg_engine_units fu = {0, 0, 0, 0, 0, 0, VG_WALL_SAWTOOTH, ""};
+    if (from) {
+        v = vg_engine_view_get(from);
+        fu = vg_engine_units_get(from);
+    }
     if (!(c->alpha > 0.0 && c->alpha <= 1.0))
         return VG_FAIL(VG_EINVAL, "sweep case: alpha = %g, need 0 < alpha <= 1", c->alpha);
     if (!(c->lx > 0.0 && c->delta > 0.0))
@@ -25,7 +46,14 @@ vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out)
         mc.alpha = c->alpha;
         mc.seed = c->seed;
         mc.init = c->init_refstate ? VG_EDMD_INIT_REFSTATE : VG_EDMD_INIT_LATTICE;
-        return vg_engine_new(&vg_engine_md, &mc, out);
+        vg_status st = vg_engine_new(&vg_engine_md, &mc, out);
+        if (st == VG_OK && from &&
+            (st = vg_edmd_set_from(vg_engine_sim(*out), v.n, v.x, v.y, v.vx, v.vy, fu.lx, fu.ly,
+                                   fu.margin)) != VG_OK) {
+            vg_engine_free(*out);
+            *out = NULL;
+        }
+        return st;
     }
     vg_dsmc_config dc = vg_dsmc_config_default();
     dc.alpha = c->alpha;
@@ -37,6 +65,16 @@ vg_status sweep_engine_new(const vg_sweep_case *c, vg_engine **out)
     if (c->cell_frac > 0.0) dc.cell_frac = c->cell_frac;
     dc.seed = c->seed;
     dc.init = c->init_refstate ? VG_DSMC_INIT_REFSTATE : VG_DSMC_INIT_UNIFORM;
+    if (from) {
+        dc.init = VG_DSMC_INIT_PARTICLES;
+        dc.init_np = v.n;
+        dc.init_x = v.x;
+        dc.init_y = v.y;
+        dc.init_vx = v.vx;
+        dc.init_vy = v.vy;
+        dc.init_lx = fu.lx;
+        dc.init_ly = fu.ly;
+    }
     return vg_engine_new(&vg_engine_dsmc, &dc, out);
 }
 

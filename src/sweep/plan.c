@@ -50,8 +50,10 @@ typedef struct plan_state {
     size_t n, cap;
 } plan_state;
 
+/* Runs the cases at @p deltas (every seed). With @p prev (a hysteresis chain) the case of
+ * seed k starts from the final state of the case at *prev of the same seed. */
 static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd,
-                           size_t batch)
+                           size_t batch, const double *prev)
 {
     size_t add = nd * p->n_seeds;
     if (ps->n + add > ps->cap) {
@@ -67,7 +69,12 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
         ps->cap = cap;
     }
     char **dirs = calloc(add, sizeof *dirs);
-    if (!dirs) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    char **from = calloc(add, sizeof *from);
+    if (!dirs || !from) {
+        free(dirs);
+        free(from);
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    }
     vg_status st = VG_OK;
     for (size_t i = 0; i < nd; ++i)
         for (size_t k = 0; k < p->n_seeds; ++k) {
@@ -86,13 +93,29 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
                     (st = vg_io_mkdir_p(sub)) == VG_OK)
                     memcpy(dirs[i * p->n_seeds + k], sub, strlen(sub) + 1);
             }
+            if (p->hysteresis && st == VG_OK) {
+                ps->cases[j].save_final = 1;
+                char *f = prev ? malloc(4200) : NULL;
+                if (prev && !f) {
+                    st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+                    break;
+                }
+                if (f && (st = vg_sweep_case_dir(f, 4096, p->dir, *prev, k)) == VG_OK)
+                    strcat(f, "/final.vgck");
+                from[i * p->n_seeds + k] = f;
+                ps->cases[j].init_from = f;
+            }
         }
     if (st == VG_OK)
         st = vg_sweep_run_monitored(ps->cases + ps->n, add, (const char *const *)dirs,
                                     ps->res + ps->n, batch, p->monitor, p->monitor_ctx);
-    for (size_t i = 0; i < add; ++i)
+    for (size_t i = 0; i < add; ++i) {
         free(dirs[i]);
+        free(from[i]);
+        ps->cases[ps->n + i].init_from = NULL; /* the summary keeps no pointer to the paths */
+    }
     free(dirs);
+    free(from);
     if (st == VG_OK) ps->n += add;
     return st;
 }
@@ -423,6 +446,10 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     if (nd > 100000) return VG_FAIL(VG_EINVAL, "sweep plan: %zu Delta values is too many", nd);
     if (p->bisect_rounds && p->bisect_points < 1)
         return VG_FAIL(VG_EINVAL, "sweep plan: bisect_points = 0");
+    if (p->hysteresis &&
+        (p->hysteresis * p->hysteresis != 1 || !p->dir || !p->case_dirs || p->bisect_rounds))
+        return VG_FAIL(VG_EINVAL, "sweep plan: a hysteresis chain (+1 or -1) needs a directory "
+                                  "with case directories and no refinement rounds");
     vg_status st;
     if (p->dir && (st = vg_io_mkdir_p(p->dir)) != VG_OK) return st;
     vg_sweep_summary *s = calloc(1, sizeof *s);
@@ -436,7 +463,21 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     for (size_t i = 0; i < nd; ++i)
         grid[i] = p->deltas ? p->deltas[i] : p->delta_min + (double)i * p->delta_step;
     if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max) grid[nd - 1] = p->delta_max;
-    st = run_batch(p, &ps, grid, nd, 0);
+    if (p->hysteresis) {
+        /* One case per seed at a time, in the chain's order of Delta. */
+        qsort(grid, nd, sizeof *grid, cmp_double);
+        if (p->hysteresis < 0)
+            for (size_t i = 0; i < nd / 2; ++i) {
+                double t = grid[i];
+                grid[i] = grid[nd - 1 - i];
+                grid[nd - 1 - i] = t;
+            }
+        st = VG_OK;
+        for (size_t i = 0; i < nd && st == VG_OK; ++i)
+            st = run_batch(p, &ps, grid + i, 1, 0, i ? grid + i - 1 : NULL);
+    } else {
+        st = run_batch(p, &ps, grid, nd, 0, NULL);
+    }
     free(grid);
     if (st == VG_OK) st = aggregate(&ps, s);
     for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
@@ -451,7 +492,7 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
         for (size_t i = 0; i < np; ++i)
             nd_[i] = b.lo + (b.hi - b.lo) * (double)(i + 1) / (double)(np + 1);
         vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
-        st = run_batch(p, &ps, nd_, np, r + 1);
+        st = run_batch(p, &ps, nd_, np, r + 1, NULL);
         free(nd_);
         if (st == VG_OK) st = aggregate(&ps, s);
     }

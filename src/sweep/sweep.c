@@ -242,6 +242,21 @@ static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
 #define SWEEP_CKPT_BLOCKS 4
 #define SWEEP_CKPT_TIME   100.0
 
+/* DIR/final.vgck: the engine at the end of a case, the start of the next case of a chain. */
+static vg_status save_final(const char *dir, const vg_engine *e)
+{
+    char path[4096];
+    vg_ckpt_writer *w = NULL;
+    vg_status st = vg_io_join(path, sizeof path, dir, "final.vgck");
+    if (st == VG_OK) st = vg_ckpt_writer_open(path, vg_engine_type_of(e)->ckpt_kind, &w);
+    if (st != VG_OK) return st;
+    if ((st = vg_engine_save_to(e, w)) != VG_OK) {
+        vg_ckpt_writer_abort(w);
+        return st;
+    }
+    return vg_ckpt_writer_commit(w);
+}
+
 /* A case's blocks, filled by the run driver's sample hook (below). */
 typedef struct case_loop {
     const vg_sweep_case *c;
@@ -446,6 +461,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
         free(sum);
         if (st == VG_OK) st = write_outputs(dir, c, ord, first, acc, lambda, mx, my, ly);
     }
+    if (dir && st == VG_OK && c->save_final) st = save_final(dir, e);
     if (dir && st == VG_OK) {
         res->cpu_seconds = thread_cpu() - cpu0;
         res->status = VG_OK;
