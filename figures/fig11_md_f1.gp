@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Extra figure: MD |f1| vs Delta at nu = 0.01 (xi_x* = 0.457) and nu = 0.00617 (xi_x* = 0.281), physics.md 2.3,
+# Extra figure: MD |f1| vs Delta at nu = 0.01 (xi_x* = 0.457) and nu = 0.00617 (xi_x* = 0.281), docs/theory.md,
 # with the WKB and exact NS thresholds of each.
 # Usage: gnuplot -c figures/fig11_md_f1.gp PAPER_DIR   (reads DIR/data/fig11_md_f1_nu*.csv; a missing file is skipped)
 if (ARGC < 1) { print "usage: gnuplot -c fig11_md_f1.gp PAPER_DIR"; exit status 2 }

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Extra figure (physics.md 4.6): x-profile of the q = 1 density modulation, exact neutral mode phi/cosh^2(xi*-xi)
+# Extra figure (docs/stability.md): x-profile of the q = 1 density modulation, exact neutral mode phi/cosh^2(xi*-xi)
 # vs f1 of each bin column of the DSMC Delta = 2.65 field, both normalised to their value next to x = Lx.
 # Usage: gnuplot -c figures/fig12_mode_shape.gp PAPER_DIR
 if (ARGC < 1) { print "usage: gnuplot -c fig12_mode_shape.gp PAPER_DIR"; exit status 2 }

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* The transport and refstate commands: CSV layout, values against physics.md [CHECK] numbers,
- * atomic -o output, and one-line errors with exit status 2 for out-of-range input. */
+/* The transport and refstate commands: CSV layout, values against the check values of
+ * docs/theory.md, atomic -o output, and one-line errors with exit status 2 for out-of-range input.
+ */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,7 +57,7 @@ int main(void)
 {
     gsl_set_error_handler_off();
 
-    /* transport: one alpha; values against the physics.md 1.6 table (6 decimals). */
+    /* transport: one alpha; values against the docs/theory.md table (6 decimals). */
     vg_test_int(run("transport --alpha 0.95", 0), 0, "transport --alpha 0.95 exits 0");
     vg_test(strncmp(out, "alpha,kappa_star,mu_star,zeta_star,a2,a,e\n", 42) == 0,
             "transport header");
@@ -115,8 +116,8 @@ int main(void)
     vg_test_abs(field(1, 2), 1.0, 0.0, "T_over_T0(0) = 1");
     vg_test_rel(field(101, 3) / field(1, 3), cosh(1.015) * cosh(1.015), 1e-13,
                 "n(L_x)/n(0) = cosh^2 xi*");
-    vg_test_abs(field(26, 3), 0.7449, 5e-5, "n/n_bar(L_x/4) = 0.7449 (physics.md 3.3)");
-    vg_test_abs(field(26, 1), 0.1672, 5e-5, "xi(L_x/4) = 0.1672 (physics.md 3.4)");
+    vg_test_abs(field(26, 3), 0.7449, 5e-5, "n/n_bar(L_x/4) = 0.7449 (docs/theory.md)");
+    vg_test_abs(field(26, 1), 0.1672, 5e-5, "xi(L_x/4) = 0.1672 (docs/theory.md)");
     vg_test_rel(field(51, 4) * field(51, 3), 1.0, 1e-15, "lambda/lambda_bar = n_bar/n");
     {
         /* Walls give identical shapes; "sawtooth" is an alias of "vibrating". */
@@ -129,7 +130,7 @@ int main(void)
         vg_test(strcmp(out, ref) == 0, "--wall thermal gives the same shapes");
         vg_test_int((long long)count_lines(ref), 10, "--points 9 gives 9 rows");
     }
-    /* --lx-over-lambda 10 at alpha = 0.95: xi* = 1.0221 (physics.md 2.2). */
+    /* --lx-over-lambda 10 at alpha = 0.95: xi* = 1.0221 (docs/theory.md). */
     vg_test_int(run("refstate --alpha 0.95 --lx-over-lambda 10 --points 2", 0), 0,
                 "--lx-over-lambda");
     vg_test_abs(field(2, 1), 1.0221, 5e-5, "xi_x*(0.95, 10 lambda_bar) = 1.0221");

@@ -60,7 +60,7 @@ static void test_validation(void)
 }
 
 /* Resolved parameters against independent formulas: the reference state of refstate
- * (lambda(L_x) = lambda_bar n_bar / n_R(L_x), p_R / n_bar) and physics.md 5.1. */
+ * (lambda(L_x) = lambda_bar n_bar / n_R(L_x), p_R / n_bar) and docs/dsmc.md */
 static void test_resolved(void)
 {
     vg_dsmc_config cfg = vg_dsmc_config_default();
@@ -171,7 +171,7 @@ static void test_elastic_conservation(void)
 }
 
 /* Driven boxes: E(t) - E(0) = wall input - dissipation (exact energy bookkeeping), and for
- * the sawtooth wall energy / momentum delivered = v_b for every hit (physics.md 3.5). */
+ * the sawtooth wall energy / momentum delivered = v_b for every hit (docs/theory.md). */
 static void test_ledger(vg_wall_kind kind)
 {
     vg_dsmc_config cfg = vg_dsmc_config_default();

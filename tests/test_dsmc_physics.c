@@ -47,7 +47,7 @@ static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n,
 
 /*
  * Test 1. Elastic gas started on a ring |v| = sqrt(2) (T = 1, <v^4>/<v^2>^2 = 1). Expected
- * (physics.md 0): the 2D Maxwellian has <v^4>/<v^2>^2 = 2 (|v|^2 is exponential), and the
+ * (docs/theory.md): the 2D Maxwellian has <v^4>/<v^2>^2 = 2 (|v|^2 is exponential), and the
  * collision rate per particle is nu = 2 sigma n sqrt(pi T/m) = sqrt(pi T / 2) when
  * lambda_bar = 1 (n sigma = 1/(2 sqrt 2)); the pair-collision count grows as N nu / 2.
  * Statistics: the ratio estimator has sd 2/sqrt(N_samples); 40 snapshots of 24000 particles
@@ -96,7 +96,7 @@ static void test_maxwellian(void)
 
 /*
  * Test 2. Homogeneous cooling state. In the HCS dT/dt = -zeta T with zeta = zeta* nu0,
- * nu0 = 2 sqrt(pi) n sigma sqrt(T/m) = sqrt(pi T / 2) here (physics.md 1.3, 5.3), hence
+ * nu0 = 2 sqrt(pi) n sigma sqrt(T/m) = sqrt(pi T / 2) here (docs/theory.md), hence
  * T^(-1/2) is linear in t with slope zeta* sqrt(pi/2) / 2 (Haff's law). The slope is fitted
  * by least squares after a transient of about 6 collisions per particle (a2 relaxes from
  * the Maxwellian value 0 in a few collisions) and compared with zeta*(alpha) of transport
@@ -104,7 +104,7 @@ static void test_maxwellian(void)
  * (relative noise about 0.2%). The box (4 lambda_bar) is well below the size where the
  * HCS shear instability sets in at these alpha (tens of lambda_bar), so it stays homogeneous.
  *
- * a2 = <c^4>/2 - 1 = <v^4>/(2 <v^2>^2) - 1 against the first Sonine value of physics.md 1.5.
+ * a2 = <c^4>/2 - 1 = <v^4>/(2 <v^2>^2) - 1 against the first Sonine value of docs/theory.md
  * The first Sonine a2 of hard disks differs from simulation and from higher-order Sonine
  * estimates by a few 1e-3 in 0.7 <= alpha <= 0.9 (Santos & Montanero, Granular Matter 11,
  * 157 (2009); Brilliantov & Poeschel, EPL 74, 424 (2006)). Measured here over 16 seeds of

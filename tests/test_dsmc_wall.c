@@ -38,7 +38,8 @@ int main(void)
     if (!smp) return vg_test_summary("test_dsmc_wall");
 
     /* Transient: the temperature profile relaxes in a heat-diffusion time, about
-     * (L_x/lambda)^2 = 100 collision times (physics.md 5.4), i.e. about 30 time units here. */
+     * (L_x/lambda)^2 = 100 collision times (docs/validation-dsmc.md), i.e. about 30 time units
+     * here. */
     const double t_trans = 40.0, t_end = 120.0;
     const double e0 = vg_dsmc_kinetic_energy(sim);
     vg_dsmc_run_until(sim, t_trans);
@@ -70,7 +71,7 @@ int main(void)
     vg_test_rel(pw, pd, 0.01, "steady state: wall power %.6g = dissipation %.6g", pw, pd);
 
     /* Momentum balance: in a flowless steady state d P_xx / dx = 0, and P_xx at x = 0 is the
-     * wall's momentum flux (physics.md 3.5), so n T_x in every column equals it. Sampled
+     * wall's momentum flux (docs/dsmc.md), so n T_x in every column equals it. Sampled
      * kinetic P_xx carries the DSMC nonlocal-collision error O(cell/lambda) (measured 0.7% at
      * cells of lambda/3, 0.35% at lambda/6, docs/validation-dsmc.md): tolerance 2%. */
     double *nn = malloc(mx * sizeof *nn), *tt = malloc(mx * sizeof *tt),

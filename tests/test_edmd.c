@@ -50,7 +50,7 @@ static void test_config(void)
     c = vg_edmd_config_default();
     c.wall.v_b = -1;
     vg_test_int(vg_edmd_new(&c, &s), VG_EINVAL, "negative v_b rejected");
-    /* N from nu: N = round(4 nu Lx Ly / pi) = 815 for the paper's Delta = 6.4 box (physics.md 2.3).
+    /* N from nu: N = round(4 nu Lx Ly / pi) = 815 for the paper's Delta = 6.4 box (docs/theory.md).
      */
     c = vg_edmd_config_default();
     c.seed = 3;
@@ -213,7 +213,7 @@ static void test_thermal_equilibrium(void)
 }
 
 /*
- * Inelastic collapse (physics.md 6.4): a dense, strongly inelastic homogeneous cooling state
+ * Inelastic collapse (docs/md.md): a dense, strongly inelastic homogeneous cooling state
  * (nu = 0.3, alpha = 0.3, N = 500) forms clusters in which collisions pile up in vanishing
  * time within a few collisions per disk. The engine must stop with VG_EPHYS and suggest the
  * TC model. With TC (t_c = 1e-4) the same run goes on and the TC collisions are counted.

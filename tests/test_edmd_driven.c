@@ -27,7 +27,7 @@ static void fill(const vg_sample *s, profile *p)
 
 /*
  * alpha = 0.925, nu = 0.01, L_x = 100 sigma, Delta = 2 (N = 255; L_x/lambda_bar = 3.60,
- * xi_x* = 0.457; physics.md 2.3), sawtooth wall v_b = 1, t = 1e5 sigma/v_b after a transient
+ * xi_x* = 0.457; docs/theory.md), sawtooth wall v_b = 1, t = 1e5 sigma/v_b after a transient
  * of 1e4 (relaxation ~ 1e3). DSMC of the Boltzmann equation in the same box (3.60 x 7.20
  * lambda_bar, 2e4 particles). Checks:
  *  1. steady state: mean wall power = mean dissipation within 1 %;

@@ -10,7 +10,7 @@
 /*
  * Homogeneous cooling state at nu = 0.01, alpha = 0.9 (periodic box, N = 20000, L = 1253
  * sigma = 45 mean free paths). Theory: dT/dt = -zeta T with zeta = zeta*(alpha) chi nu0,
- * nu0 = 2 sqrt(pi) n sigma sqrt(T/m) (physics.md 0, 5.3), zeta* from the first Sonine
+ * nu0 = 2 sqrt(pi) n sigma sqrt(T/m) (docs/theory.md), zeta* from the first Sonine
  * approximation (vg_transport_eval: (1 - alpha^2)(1 + 3 a2/16)/2) and chi = (1 - 7 nu/16) /
  * (1 - nu)^2 (Henderson's contact value). Then 1/sqrt(T) grows linearly in time with slope
  * zeta* chi sqrt(pi) n sigma / sqrt(m). The slope is fitted between 3 collisions per disk

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make install's layout: installs into a fresh prefix, then builds examples/theory_minimal.c
-# against it with pkg-config only and checks its output against physics.md 1.6 / 4.6
+# against it with pkg-config only and checks its output against docs/theory.md and docs/stability.md
 # (a(0.95) = 1.044729e-02, Delta_c(1.015) exact = 2.9409).
 set -euo pipefail
 build=$1 src=$2

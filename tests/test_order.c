@@ -86,7 +86,7 @@ static void test_noise_floor(gsl_rng *r)
     /* Homogeneous Poisson field: the mean |f1| over realisations is the true floor.
        The estimator sqrt(2/pi) rms(f_q, q >= 4) of each realisation must match it
        within 20 % (the issue's calibration target), and so must the closed form
-       1.128/sqrt(N_strip) (physics.md 7.3). */
+       1.128/sqrt(N_strip) (docs/reproduction.md). */
     const size_t R = 400;
     const double c = 50.0;
     double cnt[MX * MY], rb[MY];

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Reference state: the closed form against the NS balance equation and boundary conditions
  * (finite differences in physical x), particle-number conservation (GSL quadrature), the x <-> xi
- * mapping, parameter round trips and the [CHECK] numbers of physics.md 2.2-2.3 and 3.3-3.4. */
+ * mapping, parameter round trips and the check values of docs/theory.md. */
 #include <math.h>
 #include <stdio.h>
 
@@ -12,7 +12,7 @@
 
 #define SQRT2 1.41421356237309504880168872420969808
 
-/* d = 2 elastic coefficients (Eqs. 2.6, 2.8; physics.md 1.2), written out here independently. */
+/* d = 2 elastic coefficients (Eqs. 2.6, 2.8; docs/theory.md), written out here independently. */
 static double eta0(double T, double m, double sigma)
 {
     return sqrt(m * T / VG_PI) / (2.0 * sigma);
@@ -131,7 +131,7 @@ static void check_physics(double alpha, double xi_x, vg_wall_kind wall)
     vg_test_rel(res, p.n_part / p.ly, 1e-10, "int n_R dx = N/L_y (%s, xi* %g)",
                 vg_wall_kind_name(wall), xi_x);
 
-    /* Eq. (2.19) (p_R from n_bar) against the closed x(xi) of physics.md 3.4: x(xi*) = L_x. */
+    /* Eq. (2.19) (p_R from n_bar) against the closed x(xi) of docs/theory.md: x(xi*) = L_x. */
     vg_test_rel(vg_refstate_x(&r, r.xi_star), L, 1e-13, "x(xi*) = L_x (Eq. 2.19 consistency)");
     vg_test_abs(vg_refstate_x(&r, 0.0), 0.0, 0.0, "x(0) = 0");
     /* dx/dxi = lambda_R/sqrt(a) (definition of xi, Eq. 2.15), by central differences. */
@@ -156,14 +156,15 @@ int main(void)
     check_physics(0.7, 2.7, VG_WALL_SAWTOOTH);
     check_physics(0.9, 0.31, VG_WALL_THERMAL);
 
-    /* [CHECK] physics.md 3.3: cosh^2(1.015) = 2.4364 = n_R(L_x)/n_R(0), to the 4 decimals given. */
+    /* Check value (docs/theory.md): cosh^2(1.015) = 2.4364 = n_R(L_x)/n_R(0), to the 4 decimals
+     * given. */
     const double xs = 1.015;
     vg_test_abs(vg_ref_n_over_nbar(xs, xs) / vg_ref_n_over_nbar(xs, 0.0), 2.4364, 5e-5,
                 "n_R(L_x)/n_R(0) = 2.4364 at xi* = 1.015");
     vg_test_rel(vg_ref_T_over_T0(xs, 0.0) / vg_ref_T_over_T0(xs, xs), cosh(xs) * cosh(xs), 1e-15,
                 "T_R(0)/T_R(L_x) = cosh^2 xi*");
     vg_test_abs(vg_ref_T_over_T0(xs, 0.0), 1.0, 0.0, "T_R(0)/T_0R = 1");
-    /* [CHECK] n_R/n_bar at x/L_x = 0, 1/4, 1/2, 3/4, 7/8, 1 and xi there (physics.md 3.3-3.4). */
+    /* [CHECK] n_R/n_bar at x/L_x = 0, 1/4, 1/2, 3/4, 7/8, 1 and xi there (docs/theory.md). */
     const double xl[] = {0.0, 0.25, 0.5, 0.75, 0.875, 1.0};
     const double n_chk[] = {0.5835, 0.7449, 0.9779, 1.2636, 1.3772, 1.4215};
     const double xi_chk[] = {0.0, 0.1672, 0.3842, 0.6685, 0.8366, 1.015};
@@ -202,9 +203,9 @@ int main(void)
         vg_test_abs(vg_ref_x_over_lx(xstars[k], xstars[k]), 1.0, 1e-15, "x(xi*)/L_x = 1");
     }
 
-    /* [CHECK] physics.md 3.3: alpha = 0.95, m = v_b = 1: e = 1.67875; T_0R = 4.780 at xi* = 1.015
-     * (the value of e of alpha = 0.95 with xi* = 1.015 inserted, i.e. not self-consistent), and
-     * 4.744 at the self-consistent xi* = 1.0221 of L_x = 10 lambda_bar (physics.md 2.2). */
+    /* Check value (docs/theory.md): alpha = 0.95, m = v_b = 1: e = 1.67875; T_0R = 4.780 at xi*
+     * = 1.015 (the value of e of alpha = 0.95 with xi* = 1.015 inserted, i.e. not self-consistent),
+     * and 4.744 at the self-consistent xi* = 1.0221 of L_x = 10 lambda_bar (docs/theory.md). */
     vg_test_abs(vg_transport_e(0.95, VG_SONINE_FULL, 1.0, 1.0), 1.67875, 5e-6, "e(0.95) = 1.67875");
     {
         vg_phys_params p = box(0.95, 1.015, 3.0, VG_WALL_SAWTOOTH);
@@ -236,16 +237,17 @@ int main(void)
         vg_refstate r;
         vg_test_int(vg_params_to_dimless(&p, &d), VG_OK, "to_dimless ok");
         vg_test_rel(d.lx_over_lambda, 10.0, 1e-14, "L_x = 10 lambda_bar");
-        vg_test_abs(d.xi_x, 1.0221, 5e-5, "xi_x*(0.95, 10 lambda_bar) = 1.0221 (physics.md 2.2)");
+        vg_test_abs(d.xi_x, 1.0221, 5e-5, "xi_x*(0.95, 10 lambda_bar) = 1.0221 (docs/theory.md)");
         vg_test_rel(d.xi_y, 4.0 * d.xi_x, 1e-14, "xi_y* = Delta xi_x*");
         vg_refstate_new(&p, &r);
         vg_test_abs(r.t0, 4.744, 5e-4, "T_0R at the self-consistent xi* = 4.744");
         p.sonine = VG_SONINE_MAXWELL;
         vg_params_to_dimless(&p, &d);
-        vg_test_abs(d.xi_x, 1.0099, 5e-5, "a2 = 0: xi_x* = 1.0099 (physics.md 2.2)");
+        vg_test_abs(d.xi_x, 1.0099, 5e-5, "a2 = 0: xi_x* = 1.0099 (docs/theory.md)");
     }
 
-    /* [CHECK] physics.md 2.3: MD alpha = 0.925, nu = 0.01, L_x = 100 sigma. */
+    /* Check value (docs/theory.md, docs/reproduction.md): MD alpha = 0.925, nu = 0.01, L_x = 100
+     * sigma. */
     {
         const double L = vg_lx_over_lambda_md(0.01, 100.0);
         vg_test_abs(L, 3.6013, 5e-5, "L_x/lambda_bar(nu 0.01, 100 sigma) = 3.6013");

@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Marginal stability: closed forms, the physics.md 4.7 table, landmarks, two exact methods, mode
+/* Marginal stability: closed forms, the docs/stability.md, landmarks, two exact methods, mode
  * shape. */
 #include <math.h>
 #include <stdio.h>
@@ -48,7 +48,7 @@ static void check_entry(vg_stability_wall w, vg_stability_method m, double xs, c
                 want);
 }
 
-/* physics.md 4.7 [CHECK]: computed there independently (Python); "-" = no instability. */
+/* docs/stability.md [CHECK]: computed there independently (Python); "-" = no instability. */
 static void table_47(void)
 {
     static const struct {
@@ -135,7 +135,7 @@ static void closed_forms(void)
             }
         }
     }
-    /* Small xi*: k0, k1 -> sqrt 2 (physics.md 4.2). */
+    /* Small xi*: k0, k1 -> sqrt 2 (docs/stability.md). */
     vg_test_rel(vg_stability_k0(1e-4), sqrt(2.0), 1e-7, "k0 -> sqrt2");
     vg_test_rel(vg_stability_k1(1e-4), sqrt(2.0), 1e-7, "k1 -> sqrt2");
 }
@@ -166,18 +166,18 @@ static void landmarks(void)
 {
     vg_stability_landmarks L;
     vg_test_int(vg_stability_landmarks_eval(&L), VG_OK, "landmarks computed");
-    /* Paper, after Eq. 3.30: 0.555; physics.md 4.4: 0.5547. */
+    /* Paper, after Eq. 3.30: 0.555; docs/stability.md: 0.5547. */
     vg_test_abs(L.xi_bc, 0.555, 0.01, "b/c junction within 0.01 of the paper's 0.555");
-    vg_test_abs(L.xi_bc, 0.5547, 5e-5, "b/c junction = 0.5547 (physics.md 4.4)");
-    /* Case b at the junction has k = k1 exactly; case c there gives 3.821 (physics.md 4.4). */
+    vg_test_abs(L.xi_bc, 0.5547, 5e-5, "b/c junction = 0.5547 (docs/stability.md)");
+    /* Case b at the junction has k = k1 exactly; case c there gives 3.821 (docs/stability.md). */
     vg_test_rel(L.delta_b_at_bc, VG_PI / (vg_stability_k1(L.xi_bc) * L.xi_bc), 1e-12,
                 "case b at the junction: k = k1");
     vg_test_abs(L.delta_c_at_bc, 3.821, 5e-4, "case c at the junction = 3.821");
     vg_test(L.delta_c_at_bc > L.delta_b_at_bc * 1.05,
             "WKB curve steps up by > 5%% at the junction");
-    /* Paper, end of Sec. 3: thermal WKB threshold 1.181; physics.md: 1.182, k = 0.402. */
+    /* Paper, end of Sec. 3: thermal WKB threshold 1.181; docs/theory.md: 1.182, k = 0.402. */
     vg_test_abs(L.xi_th_wkb, 1.181, 0.01, "thermal WKB threshold within 0.01 of 1.181");
-    vg_test_abs(L.xi_th_wkb, 1.182, 5e-4, "thermal WKB threshold = 1.182 (physics.md)");
+    vg_test_abs(L.xi_th_wkb, 1.182, 5e-4, "thermal WKB threshold = 1.182 (docs/theory.md)");
     vg_test_abs(L.k_th_wkb, 0.402, 5e-4, "k at the thermal WKB threshold = 0.402");
     /* The first thermal solution appears at the c/a border: k = k0 there. */
     vg_test_rel(L.k_th_wkb, vg_stability_k0(L.xi_th_wkb), 1e-6, "threshold k = k0(xi*)");
@@ -187,7 +187,7 @@ static void landmarks(void)
     /* Exact thermal threshold: k = 0 mode u tanh u - 1 vanishes at the wall: xi tanh xi = 1. */
     vg_test_rel(L.xi_th_exact, root_xtanhx(), 1e-9, "exact thermal threshold: xi tanh xi = 1");
     vg_test_abs(L.xi_th_exact, 1.199679, 5e-7, "exact thermal threshold = 1.199679");
-    /* physics.md 4.5 item 4: the exact vibrating mode leaves case a at 0.560. */
+    /* docs/stability.md item 4: the exact vibrating mode leaves case a at 0.560. */
     vg_test_abs(L.xi_exact_ac, 0.560, 5e-4, "exact vibrating a -> c at 0.560");
     /* Small xi*: WKB 1.63 (paper), pi/sqrt(2+sqrt3) (h^4 = 3); exact pi (f = 1). */
     vg_test_abs(L.wkb_small_xi, 1.63, 0.005, "WKB Delta_c xi* -> 1.63 (two digits)");
@@ -218,7 +218,7 @@ static void monotone_and_thresholds(void)
                     bad_i);
         }
     /* Vibrating wall, exact: no threshold. Rayleigh quotient with phi = 1 gives
-     * E0 <= -(int 2 sech^2 + tanh xi*) / int K^2 < 0 for every xi* > 0 (physics.md 4.5). */
+     * E0 <= -(int 2 sech^2 + tanh xi*) / int K^2 < 0 for every xi* > 0 (docs/stability.md). */
     int all = 1;
     for (double xs = 0.001; xs < 20.0; xs *= 1.5)
         if (pt(VIB, EXA, xs).kase != VG_STABILITY_CASE_EXACT) all = 0;
@@ -312,14 +312,14 @@ static double xi_of_x(double xs, double xl)
     return xl >= 1.0 ? xs : 0.5 * (lo + hi);
 }
 
-/* Mode at xi* = 1.015 (physics.md 4.6) plus ODE and boundary residuals and node structure. */
+/* Mode at xi* = 1.015 (docs/stability.md) plus ODE and boundary residuals and node structure. */
 static void mode_shape(void)
 {
     vg_stability_point p = pt(VIB, EXA, 1.015);
     vg_test_abs(p.k_c, 1.05245, 5e-6, "k_max(1.015) = 1.05245");
     vg_test_abs(p.delta_c, 2.9409, 5e-5, "Delta_c(1.015) = 2.9409");
     const double xs = 1.015;
-    /* The table's xi column is rounded: recompute xi from x/Lx (physics.md 3.4 mapping). */
+    /* The table's xi column is rounded: recompute xi from x/Lx (docs/theory.md mapping). */
     const double xl[6] = {0.0, 0.25, 0.5, 0.75, 0.875, 1.0};
     double xi[6];
     for (int i = 0; i < 6; ++i)

@@ -21,7 +21,7 @@ int main(void)
     vg_test_int(run("--help", out, sizeof out), 0, "--help exits 0");
     vg_test(strstr(out, "usage: vibrogas marginal") != NULL, "help has usage");
 
-    /* physics.md 4.6: exact vibrating k_max(1.015) = 1.05245, Delta_c = 2.9409. */
+    /* docs/stability.md: exact vibrating k_max(1.015) = 1.05245, Delta_c = 2.9409. */
     vg_test_int(run("--xi 1.015 --method exact", out, sizeof out), 0, "exact point exits 0");
     vg_test(!strncmp(out, "xi_x_star,k_c,xi_y_star,delta_c,case\n", 37), "CSV header");
     double xs, k, xy, d;

@@ -1,13 +1,13 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
-/* Transport coefficients against the [CHECK] tables of physics.md 1.6, the exact elastic limit,
- * the near-elastic expansions of physics.md 1.5 and the d = 3 sanity values. */
+/* Transport coefficients against the check tables of docs/theory.md, the exact elastic limit,
+ * the near-elastic expansions of docs/theory.md and the d = 3 sanity values. */
 #include <math.h>
 #include <stdio.h>
 
 #include "vg_test.h"
 #include "vibrogas/transport.h"
 
-/* physics.md 1.6, full first Sonine: alpha, a2, zeta*, kappa*, mu*, kappa*-mu*, eta*, a, sqrt(a),
+/* docs/theory.md, full first Sonine: alpha, a2, zeta*, kappa*, mu*, kappa*-mu*, eta*, a, sqrt(a),
  * e. Values from the independent Python reference implementation quoted there. */
 static const double full[][10] = {
     {0.50, 0.082902, 0.380829, 1.834161, 1.415196, 0.418965, 1.193084, 1.784770e-1, 0.422465,
@@ -27,7 +27,7 @@ static const double full[][10] = {
     {0.99, -0.004721, 0.009941, 0.998145, 0.017444, 0.980700, 1.002366, 1.990362e-3, 0.044613,
      3.58070},
 };
-/* physics.md 1.6, a2 = 0: alpha, zeta*, kappa*, mu*, a, sqrt(a), e. */
+/* docs/theory.md, a2 = 0: alpha, zeta*, kappa*, mu*, a, sqrt(a), e. */
 static const double maxw[][7] = {
     {0.50, 0.375000, 1.523810, 1.108225, 1.771748e-1, 0.420921, 0.89559},
     {0.70, 0.255000, 1.271860, 0.622952, 7.715904e-2, 0.277775, 0.86915},
@@ -90,11 +90,11 @@ int main(void)
         check_digits(sqrt(t.a), r[5], 5e-7, "sqrt(a)_M", r[0]);
         check_digits(t.e, r[6], 5e-6, "e_M", r[0]);
         vg_test_rel(vg_transport_a(r[0], VG_SONINE_MAXWELL), t.a, 0.0, "a_M(%g) = eval", r[0]);
-        /* Maxwellian closed forms: zeta* = (1 - alpha^2)/2 exactly (physics.md 1.5 with a2 = 0). */
+        /* Maxwellian closed forms: zeta* = (1 - alpha^2)/2 exactly (docs/theory.md with a2 = 0). */
         vg_test_rel(t.zeta_star, 0.5 * (1.0 - r[0] * r[0]), 1e-14, "zeta*_M(%g) closed form", r[0]);
     }
 
-    /* Elastic limit alpha = 1 is exact (physics.md 1.1 item 1). */
+    /* Elastic limit alpha = 1 is exact (docs/theory.md item 1). */
     for (int s = 0; s < 2; ++s) {
         vg_test_int(vg_transport_eval(1.0, (vg_sonine)s, &t), VG_OK, "eval(1) ok");
         vg_test_abs(t.kappa_star, 1.0, 1e-15, "kappa*(1) = 1 (sonine %d)", s);
@@ -107,12 +107,12 @@ int main(void)
     }
 
     /* Near-elastic expansions at eps = 1e-4, derived by hand from the d = 2 formulas of
-     * physics.md 1.5 to first order in eps (alpha = 1 - eps):
+     * docs/theory.md to first order in eps (alpha = 1 - eps):
      *   a2 = 16 eps (1 - 2 alpha^2)/(57 - 25 alpha + ...) = -eps/2,   zeta* = eps,
      *   nu_kappa* = (1 - eps/2)(1/2 + 15 eps/8 - eps/128) = 1/2 + 207 eps/128,
      *   kappa* = (1 - eps)/(1 - 49 eps/64) = 1 - 15 eps/64,
      *   mu* = (2 eps - eps/4)/1 = 7 eps/4.
-     * physics.md 1.5 rounds these to 1 - eps/4 and 3 eps/2; the table there (mu*(0.99) = 0.017444,
+     * docs/theory.md rounds these to 1 - eps/4 and 3 eps/2; the table there (mu*(0.99) = 0.017444,
      * kappa*(0.99) = 0.998145) follows 7/4 and 15/64, not 3/2 and 1/4. Each is checked with an
      * O(eps^2) remainder bound of 10 eps^2. */
     {
@@ -123,14 +123,14 @@ int main(void)
         vg_test_abs(t.kappa_star, 1.0 - 15.0 * eps / 64.0, tol,
                     "kappa*(1-eps) = 1 - 15 eps/64 + O(eps^2)");
         vg_test_abs(t.mu_star, 1.75 * eps, tol, "mu*(1-eps) = 7 eps/4 + O(eps^2)");
-        vg_test(t.kappa_star < 1.0, "kappa* < 1 for weak inelasticity with a2 (physics.md 1.5)");
+        vg_test(t.kappa_star < 1.0, "kappa* < 1 for weak inelasticity with a2 (docs/theory.md)");
         /* Leading order a = pi eps/16 (Eq. 2.17 with kappa* - mu* = 1 + O(eps)). */
         vg_test_rel(t.a, VG_PI * eps / 16.0, 10.0 * eps, "a(1-eps) = pi eps/16 (1 + O(eps))");
-        /* Without a2, kappa* ~ 1 + 3 eps/4 (physics.md 1.5). */
+        /* Without a2, kappa* ~ 1 + 3 eps/4 (docs/theory.md). */
         vg_transport_eval(1.0 - eps, VG_SONINE_MAXWELL, &t);
         vg_test_abs(t.kappa_star, 1.0 + 0.75 * eps, tol, "kappa*_M(1-eps) = 1 + 3eps/4");
     }
-    /* a(0.99) = 1.990e-3 vs pi 0.01/16 = 1.963e-3 (physics.md 1.6): the relative gap is O(eps),
+    /* a(0.99) = 1.990e-3 vs pi 0.01/16 = 1.963e-3 (docs/theory.md): the relative gap is O(eps),
      * here 1.4 %; require it below 3 eps and above 0.5 eps (it is a genuine first-order term). */
     {
         const double a99 = vg_transport_a(0.99, VG_SONINE_FULL), lo = VG_PI * 0.01 / 16.0;
@@ -139,7 +139,7 @@ int main(void)
     }
 
     /* kappa* - mu* > 0, so a(alpha) > 0 and the reference state exists, only above a threshold
-     * alpha_c: physics.md 1.6 says "for all alpha in (0, 1]", which these formulas do not give.
+     * alpha_c: docs/theory.md says "for all alpha in (0, 1]", which these formulas do not give.
      * With a2 = 0 the threshold is exact: kappa* - mu* = kappa* (2 nu_kappa* - 5 zeta*)/(2
      * nu_kappa*
      * - 3 zeta*) and 2 nu_kappa* - 5 zeta* = (1 + alpha)(1/2 - 5(1 - alpha)/8) vanishes at
@@ -181,7 +181,7 @@ int main(void)
         vg_test(hi > 0.31 && hi < 0.33, "full: threshold alpha_c = %.6f lies in (0.31, 0.33)", hi);
     }
 
-    /* d = 3 sanity values at alpha = 0.9 (physics.md 1.6; BDKS structure), to 6 decimals. */
+    /* d = 3 sanity values at alpha = 0.9 (docs/theory.md; BDKS structure), to 6 decimals. */
     vg_test_int(vg_transport_eval_dim(0.9, 3, VG_SONINE_FULL, &t), VG_OK, "eval_dim(0.9, 3) ok");
     check_digits(t.a2, -0.014560, 5e-7, "a2_3d", 0.9);
     check_digits(t.zeta_star, 0.078951, 5e-7, "zeta*_3d", 0.9);

@@ -17,7 +17,7 @@ int main(void)
     w.v_b = NAN;
     vg_test_int(vg_wall_config_check(&w), VG_EINVAL, "NaN v_b rejected");
 
-    /* Sawtooth (physics.md 3.5): v_x' = 2 v_b - v_x, v_y unchanged, and for every single
+    /* Sawtooth (docs/dsmc.md): v_x' = 2 v_b - v_x, v_y unchanged, and for every single
      * hit the energy gain equals v_b times the momentum transfer, so the ledger ratio is v_b
      * to rounding. v_b = 0.731 and m = 1.37 are arbitrary non-trivial values. */
     w.kind = VG_WALL_SAWTOOTH;
