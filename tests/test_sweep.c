@@ -73,6 +73,19 @@ static void hysteresis(void)
     vg_test(chain && vg_sweep_run_case(&c, NULL, &r0) == VG_OK && r0.ke_mean != chain->ke_mean,
             "and not the same case from the uniform start");
     vg_sweep_summary_free(s);
+    /* Through the tool: --hysteresis down keeps the case directories and says so in run.json. */
+    char cmd[8192], out[4096];
+    snprintf(cmd, sizeof cmd,
+             "'%s' sweep --engine dsmc --alpha 0.8 --lx 5 --deltas 2.0,2.6 --hysteresis down "
+             "--t-max 30 --t-block 10 --ppc 5 -q -o '%s/cli' 2>&1",
+             VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "sweep --hysteresis down runs");
+    snprintf(f, sizeof f, "%s/cli/run.json", dir);
+    char *js = vg_test_slurp(f, NULL);
+    vg_test(js && strstr(js, "\"hysteresis\": \"down\"") != NULL, "run.json records the chain");
+    free(js);
+    snprintf(f, sizeof f, "%s/cli/cases/d2.000000_s0/final.vgck", dir);
+    vg_test(vg_io_exists(f), "the chain's cases leave their final states");
 }
 
 int main(void)

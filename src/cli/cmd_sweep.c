@@ -14,6 +14,7 @@
 
 static const char *const engine_names[] = {"dsmc", "md", NULL};
 static const char *const init_names[] = {"uniform", "refstate", NULL};
+static const char *const hysteresis_names[] = {"none", "up", "down", NULL};
 
 void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
 {
@@ -130,6 +131,7 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
     vg_json_u64(&j, "seed", p->seed);
     vg_json_int(&j, "bisect_rounds", (long long)p->bisect_rounds);
     vg_json_int(&j, "bisect_points", (long long)p->bisect_points);
+    if (p->hysteresis) vg_json_str(&j, "hysteresis", p->hysteresis > 0 ? "up" : "down");
     vg_json_int(&j, "particles", (long long)c->n_particles);
     vg_json_num(&j, "ppc", c->ppc);
     vg_json_num(&j, "dt_frac", c->dt_frac);
@@ -172,7 +174,7 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
 /* The options of vibrogas sweep: a plan and what resolves it. */
 typedef struct sweep_args {
     vg_sweep_plan p;
-    int engine, quiet, force;
+    int engine, quiet, force, hysteresis;
     double xi;
     cli_range delta;
     const char *out, *deltas;
@@ -258,6 +260,10 @@ static cli_opt *sweep_options(void *args, size_t *n_opts)
          "measure the q = 1 rate per case (growth through [3 noise, --stop-f1 or 0.1], else "
          "autocorrelation damping) and its zero Delta_lin; writes DIR/rates.csv",
          CLI_ANY, 0, 0, NULL, 0},
+        {"hysteresis", 0, CLI_CHOICE, &a->hysteresis, "none|up|down",
+         "run the Delta values in increasing (up) or decreasing (down) order, one chain per seed, "
+         "each case from the final state of the one before it (implies --case-dirs)",
+         CLI_ANY, 0, 0, hysteresis_names, 0},
         {"series", 0, CLI_FLAG, &a->p.base.series, NULL,
          "write the f1 block series of every case to DIR/series.csv", CLI_ANY, 0, 0, NULL, 0},
         {"quiet", 'q', CLI_FLAG, &a->quiet, NULL, "no progress line on the terminal", CLI_ANY, 0, 0,
@@ -328,6 +334,14 @@ static int sweep_resolve(cli_ctx *ctx, sweep_args *a)
         cli_error("--strip-lo must be below --strip-hi, got %g and %g", a->p.base.strip_lo,
                   a->p.base.strip_hi);
         return VG_EXIT_USAGE;
+    }
+    a->p.hysteresis = a->hysteresis == 1 ? 1 : a->hysteresis == 2 ? -1 : 0;
+    if (a->p.hysteresis) {
+        if (a->p.bisect_rounds) {
+            cli_error("--hysteresis follows one branch: no --bisect");
+            return VG_EXIT_USAGE;
+        }
+        a->p.case_dirs = 1;
     }
     a->p.delta_min = a->delta.min;
     a->p.delta_max = a->delta.max;
