@@ -78,6 +78,15 @@ if [[ $what == all || $what == knudsen ]]; then
       --deltas 3.0,3.4,3.8,4.2
   done
 fi
+# The two larger boxes of the Knudsen series (docs/stability.md 8.5; 4 seeds per Delta).
+if [[ $what == all || $what == knudsen2 ]]; then
+  for at in 0.98:6000 0.99:10000; do
+    a=${at%%:*} t=${at##*:}
+    run "growth_a$a" --engine dsmc --alpha "$a" --xi 1.0221 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max "$t" --seeds 4 --seed 606 \
+      --deltas 3.0,3.4,3.8,4.2
+  done
+fi
 # The damping side at the other two box sizes (for the zero crossing at each Knudsen number).
 if [[ $what == all || $what == knudsen_damp ]]; then
   for ad in 0.90:2.0 0.97:2.4 0.90:2.4 0.97:2.6; do
