@@ -103,7 +103,8 @@ add_library(vibrogas-clicore STATIC ${VG_CLI_CORE_SOURCES})
 target_include_directories(vibrogas-clicore PUBLIC ${CMAKE_SOURCE_DIR}/src/cli)
 target_link_libraries(vibrogas-clicore PUBLIC vibrogas PkgConfig::INIH m PRIVATE vg_flags)
 file(GLOB VG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/cmd_*.c)
-add_executable(vibrogas-cli ${CMAKE_SOURCE_DIR}/src/cli/main.c ${VG_CLI_SOURCES})
+add_executable(vibrogas-cli ${CMAKE_SOURCE_DIR}/src/cli/main.c ${CMAKE_SOURCE_DIR}/src/cli/mpi.c
+  ${VG_CLI_SOURCES})
 set_target_properties(vibrogas-cli PROPERTIES OUTPUT_NAME vibrogas
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 target_include_directories(vibrogas-cli PRIVATE ${CMAKE_SOURCE_DIR}/src/cli ${RANDOM123_INCLUDE_DIR})
@@ -116,6 +117,21 @@ target_compile_definitions(vibrogas-cli PRIVATE
   VG_FIGURES_INSTALLED="${CMAKE_INSTALL_FULL_DATADIR}/vibrogas/figures")
 if(VG_OPENMP)
   target_link_libraries(vibrogas-cli PRIVATE OpenMP::OpenMP_C)
+endif()
+
+# Distributed sweeps (src/cli/mpi.c): Open MPI from Debian (libopenmpi-dev, openmpi-bin). Off,
+# or MPI not found: the tool runs as one process, as always.
+option(VG_MPI "Distribute sweeps over MPI ranks (vibrogas sweep / paper under mpirun)" OFF)
+set(VG_HAVE_MPI OFF)
+if(VG_MPI)
+  find_package(MPI COMPONENTS C)
+  if(MPI_C_FOUND)
+    set(VG_HAVE_MPI ON)
+    target_link_libraries(vibrogas-cli PRIVATE MPI::MPI_C)
+    target_compile_definitions(vibrogas-cli PRIVATE VG_HAVE_MPI)
+  else()
+    message(WARNING "VG_MPI=ON but no MPI found: building without MPI")
+  endif()
 endif()
 
 if(VG_BUILD_TESTS)

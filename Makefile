@@ -8,7 +8,7 @@ JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 OUT       ?= out
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test check asan tsan serial fuzz memcheck bench validate symbols install clean format format-check
+.PHONY: all deps configure build run test check asan tsan serial mpi fuzz memcheck bench validate symbols install clean format format-check
 
 all: build
 
@@ -34,6 +34,14 @@ asan: deps
 	cmake -S . -B $(ASAN_BUILD) -DCMAKE_BUILD_TYPE=Debug -DVG_SANITIZE=ON -DVG_WERROR=ON -DVG_BUILD_BENCH=OFF $(CMAKE_FLAGS)
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS) -LE slow
+
+# The build with distributed sweeps (VG_MPI=ON, Open MPI from Debian) and its MPI tests.
+MPI_BUILD ?= build-mpi
+mpi:
+	VG_EXTRA_PACKAGES="libopenmpi-dev openmpi-bin" scripts/install-deps.sh
+	cmake -S . -B $(MPI_BUILD) -DCMAKE_BUILD_TYPE=Release -DVG_MPI=ON -DVG_WERROR=ON -DVG_BUILD_BENCH=OFF $(CMAKE_FLAGS)
+	cmake --build $(MPI_BUILD) -j $(JOBS)
+	cd $(MPI_BUILD) && ctest --output-on-failure -L mpi
 
 # ThreadSanitizer (clang, LLVM OpenMP + Archer) over the tests labelled threads or restart.
 tsan: deps

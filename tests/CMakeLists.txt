@@ -81,6 +81,14 @@ add_test(NAME test_identity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_identi
   $<TARGET_FILE:vibrogas-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/identity.sha256)
 set_tests_properties(test_identity PROPERTIES LABELS "regression;cli" TIMEOUT 120)
 
+# Distributed sweeps (VG_MPI with MPI found): 1, 2 and 3 ranks and a SIGTERM/--resume give the
+# same bytes (test_mpi.sh).
+if(VG_HAVE_MPI)
+  add_test(NAME test_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_mpi.sh
+    $<TARGET_FILE:vibrogas-cli> ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(test_mpi PROPERTIES LABELS "mpi;cli" TIMEOUT 300)
+endif()
+
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
 foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation)

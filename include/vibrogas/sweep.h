@@ -222,6 +222,15 @@ VG_API vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double
 VG_API vg_status vg_sweep_dc_rate_zero(const double *delta, const double *s, const double *err,
                                        size_t n, vg_sweep_dc *out);
 
+/**
+ * Runs a batch of cases somewhere else than this process's threads (the tool's MPI runner):
+ * fills res[i] as vg_sweep_run_case(&cases[i], dirs[i], &res[i]) would (dirs may be NULL or hold
+ * NULL entries), in any order and on any machine; returns as vg_sweep_run_monitored does
+ * (VG_EINTR if cases were left unfinished by a stop request).
+ */
+typedef vg_status (*vg_sweep_runner)(void *ctx, const vg_sweep_case *cases, size_t n,
+                                     const char *const *dirs, vg_sweep_result *res, size_t batch);
+
 /** A whole sweep: a Delta grid, seeds per point, optional refinement of Delta_c. */
 typedef struct vg_sweep_plan {
     vg_sweep_case base;                      /**< Every case copies it and sets delta and seed. */
@@ -244,6 +253,9 @@ typedef struct vg_sweep_plan {
     int case_dirs;        /**< 1 = keep DIR/cases/d<Delta>_s<k>/ with each case's outputs. */
     vg_sweep_monitor monitor; /**< Progress of every case (NULL = none). Default NULL. */
     void *monitor_ctx;        /**< Passed to monitor. */
+    vg_sweep_runner runner;   /**< Runs the batches (NULL = this process, OpenMP over the
+                                   cases). Results do not depend on it. Default NULL. */
+    void *runner_ctx;         /**< Passed to runner. */
 } vg_sweep_plan;
 
 /** Defaults of a plan (base = vg_sweep_case_default()). */

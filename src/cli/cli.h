@@ -13,6 +13,7 @@
 #include "vibrogas/io.h"
 #include "vibrogas/run.h"
 #include "vibrogas/sample.h"
+#include "vibrogas/sweep.h"
 #include "vibrogas/walls.h"
 
 /* Exit statuses of every command. */
@@ -39,10 +40,24 @@ struct cli_ctx {
     const char *command; /* the running command's name */
     char **store;        /* blocks kept until cli_ctx_free (cli_keep) */
     size_t n_store, cap_store;
-    char made[4096]; /* the directory the last cli_prepare_outdir made ... */
-    size_t made_top; /* ... and the length of its prefix that existed before */
+    char made[4096];          /* the directory the last cli_prepare_outdir made ... */
+    size_t made_top;          /* ... and the length of its prefix that existed before */
+    int mpi_rank, mpi_size;   /* under mpirun (VG_MPI): this rank and the ranks; else 0, 1 */
+    vg_sweep_monitor monitor; /* the distributed sweep's progress (src/cli/mpi.c) */
+    void *monitor_ctx;
 };
 void cli_ctx_init(cli_ctx *c, int argc, char **argv, const cli_command *commands, size_t n);
+
+/*
+ * Distributed sweeps (src/cli/mpi.c; with VG_MPI, else one process). cli_mpi_init starts MPI
+ * and sets the rank and size (0 on success); rank 0 runs the command, and cli_mpi_plan makes a
+ * sweep plan hand its cases to the other ranks, which run cli_mpi_worker until rank 0's
+ * cli_mpi_finish (every rank calls it at the end) tells them to stop.
+ */
+int cli_mpi_init(cli_ctx *ctx, int *argc, char ***argv);
+void cli_mpi_finish(cli_ctx *ctx);
+int cli_mpi_worker(cli_ctx *ctx);
+void cli_mpi_plan(cli_ctx *ctx, vg_sweep_plan *p);
 /* Frees the kept blocks (option strings pointing into them become invalid). */
 void cli_ctx_free(cli_ctx *c);
 

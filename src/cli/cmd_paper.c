@@ -84,9 +84,9 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
 
 /* One series: its sweep, its progress and table lines, its figure data. 0, or 1 if the sweep
  * failed (message printed); the Delta_c row is added to rows unless it is the rates series. */
-static int run_series(const cli_ctx *ctx, const vg_repro_profile *pr, size_t i,
-                      const vg_repro_options *o, const char *out, const char *data, int quiet,
-                      double t0, vg_repro_row *rows, size_t *n_rows, vg_sweep_dc *lin, int *missing)
+static int run_series(cli_ctx *ctx, const vg_repro_profile *pr, size_t i, const vg_repro_options *o,
+                      const char *out, const char *data, int quiet, double t0, vg_repro_row *rows,
+                      size_t *n_rows, vg_sweep_dc *lin, int *missing)
 {
     const vg_repro_series *se = &pr->series[i];
     char sdir[4096];
@@ -114,6 +114,7 @@ static int run_series(const cli_ctx *ctx, const vg_repro_profile *pr, size_t i,
         p.monitor_ctx = &pc;
     }
     vg_sweep_summary *s = NULL;
+    cli_mpi_plan(ctx, &p);
     vg_status st = vg_sweep_plan_run(&p, &s);
     cli_sweep_progress_end(&pc);
     if (st != VG_OK) {

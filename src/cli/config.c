@@ -16,6 +16,7 @@ void cli_ctx_init(cli_ctx *c, int argc, char **argv, const cli_command *commands
     c->commands = commands;
     c->n_commands = n;
     c->command = "vibrogas";
+    c->mpi_size = 1;
 }
 
 void cli_ctx_free(cli_ctx *c)

@@ -47,6 +47,44 @@ static void usage(FILE *fp)
     fprintf(fp, "\nRun 'vibrogas COMMAND --help' for the options of a command.\n");
 }
 
+/* Runs one command in @p ctx. */
+static int run_command(cli_ctx *ctx, int argc, char **argv)
+{
+    const char *name = argv[1];
+    if (!strcmp(name, "--help") || !strcmp(name, "-h") || !strcmp(name, "help")) {
+        usage(stdout);
+        return VG_EXIT_OK;
+    }
+    if (!strcmp(name, "--version") || !strcmp(name, "-V")) {
+        printf("vibrogas %s (git %s, %s, max threads %d%s)\n", vg_version(), vg_githash(),
+#ifdef _OPENMP
+               "OpenMP",
+#else
+               "no OpenMP",
+#endif
+               vg_max_threads(),
+#ifdef VG_HAVE_MPI
+               ", MPI"
+#else
+               ""
+#endif
+        );
+        return VG_EXIT_OK;
+    }
+    for (size_t i = 0; i < n_commands; ++i)
+        if (!strcmp(name, commands[i].name)) {
+            ctx->command = commands[i].name;
+            int rc = commands[i].run(ctx, argc - 1, argv + 1);
+            if (rc != VG_EXIT_OK) cli_outdir_abandon(ctx);
+            return rc;
+        }
+    if (name[0] == '-')
+        cli_error("unknown option '%s' (see 'vibrogas --help')", name);
+    else
+        cli_error("unknown command '%s' (see 'vibrogas --help')", name);
+    return VG_EXIT_USAGE;
+}
+
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
@@ -55,34 +93,16 @@ int main(int argc, char **argv)
         usage(stderr);
         return VG_EXIT_USAGE;
     }
-    const char *name = argv[1];
-    if (!strcmp(name, "--help") || !strcmp(name, "-h") || !strcmp(name, "help")) {
-        usage(stdout);
-        return VG_EXIT_OK;
+    cli_ctx ctx;
+    cli_ctx_init(&ctx, argc, argv, commands, n_commands);
+    if (cli_mpi_init(&ctx, &argc, &argv) != 0) {
+        cli_error("MPI could not be started");
+        return VG_EXIT_RUNTIME;
     }
-    if (!strcmp(name, "--version") || !strcmp(name, "-V")) {
-        printf("vibrogas %s (git %s, %s, max threads %d)\n", vg_version(), vg_githash(),
-#ifdef _OPENMP
-               "OpenMP",
-#else
-               "no OpenMP",
-#endif
-               vg_max_threads());
-        return VG_EXIT_OK;
-    }
-    for (size_t i = 0; i < n_commands; ++i)
-        if (!strcmp(name, commands[i].name)) {
-            cli_ctx ctx;
-            cli_ctx_init(&ctx, argc, argv, commands, n_commands);
-            ctx.command = commands[i].name;
-            int rc = commands[i].run(&ctx, argc - 1, argv + 1);
-            if (rc != VG_EXIT_OK) cli_outdir_abandon(&ctx);
-            cli_ctx_free(&ctx);
-            return rc;
-        }
-    if (name[0] == '-')
-        cli_error("unknown option '%s' (see 'vibrogas --help')", name);
-    else
-        cli_error("unknown command '%s' (see 'vibrogas --help')", name);
-    return VG_EXIT_USAGE;
+    /* Under mpirun the other ranks run the cases rank 0 hands them (sweep, paper) and
+     * nothing else. */
+    int rc = ctx.mpi_rank == 0 ? run_command(&ctx, argc, argv) : cli_mpi_worker(&ctx);
+    cli_mpi_finish(&ctx);
+    cli_ctx_free(&ctx);
+    return rc;
 }

@@ -106,7 +106,10 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
                 ps->cases[j].init_from = f;
             }
         }
-    if (st == VG_OK)
+    if (st == VG_OK && p->runner)
+        st = p->runner(p->runner_ctx, ps->cases + ps->n, add, (const char *const *)dirs,
+                       ps->res + ps->n, batch);
+    else if (st == VG_OK)
         st = vg_sweep_run_monitored(ps->cases + ps->n, add, (const char *const *)dirs,
                                     ps->res + ps->n, batch, p->monitor, p->monitor_ctx);
     for (size_t i = 0; i < add; ++i) {

@@ -1,0 +1,70 @@
+#!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Distributed sweeps (VG_MPI): the same sweep as one process and under mpirun with 2 and 3 ranks
+# gives the same sweep.csv, cases.csv (but for its CPU-time column) and case files byte for
+# byte; a job stopped by SIGTERM (what Slurm sends) and resumed with another rank count gives
+# them too. Ranks run as root in CI, so the test (not the tool) allows it.
+# usage: test_mpi.sh VIBROGAS MPIRUN
+set -euo pipefail
+vg=$(realpath "$1")
+mpirun=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cd "$tmp"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+mpi() { "$mpirun" --oversubscribe -x OMP_NUM_THREADS -n "$@"; }
+sweep="sweep --engine dsmc --alpha 0.9 --xi 1.0 --deltas 1.0,2.5,3.2 --seeds 2 --t-max 150 --ppc 6 --case-dirs -q"
+long="sweep --engine dsmc --alpha 0.9 --xi 1.0 --deltas 1.0,1.5,2.0,2.5,3.0,3.5 --seeds 2 --t-max 400 --t-block 10 --ppc 6 --case-dirs -q"
+
+digest() { # the sweep's outputs that must not depend on the rank count
+    (cd "$1" && {
+        sha256sum sweep.csv delta_c.json
+        cut -d, -f1-17 cases.csv | sha256sum
+        find cases -name '*.csv' | LC_ALL=C sort | xargs sha256sum
+    })
+}
+fail=0
+check() { # name, dir, reference
+    if [ "$(digest "$2")" == "$(digest "$3")" ]; then
+        echo "ok: $1"
+    else
+        echo "FAIL: $1" >&2
+        diff <(digest "$3") <(digest "$2") >&2 || true
+        fail=1
+    fi
+}
+
+"$vg" $sweep -o p1 >/dev/null
+mpi 2 "$vg" $sweep -o p2 >/dev/null
+mpi 3 "$vg" $sweep -o p3 >/dev/null
+check "2 ranks give the one-process bytes" p2 p1
+check "3 ranks give the one-process bytes" p3 p1
+
+# Stopped and resumed: the reference in one process, then 3 ranks stopped by SIGTERM once a
+# case has finished, resumed with 2.
+"$vg" $long -o ref >/dev/null
+"$mpirun" --oversubscribe -x OMP_NUM_THREADS -n 3 "$vg" $long -o stop >/dev/null 2>stop.log &
+pid=$!
+count() { find stop/cases -name "$1" 2>/dev/null | wc -l; }
+for _ in $(seq 1 600); do
+    if [ "$(count result.vgck)" -ge 1 ]; then break; fi
+    sleep 0.05
+done
+kill -TERM $pid 2>/dev/null || true
+set +e
+wait $pid
+rc=$?
+set -e
+done_n=$(count result.vgck)
+if [ "$rc" -eq 0 ] && [ "$done_n" -eq 12 ]; then
+    echo "note: the job finished before the signal (rc 0); resume then reads everything back"
+elif ! grep -q "continue with the same command and --resume" stop.log; then
+    echo "FAIL: the stopped job did not say how to continue (rc $rc):" >&2
+    cat stop.log >&2
+    fail=1
+else
+    echo "ok: SIGTERM stopped the job (exit $rc, $done_n of 12 cases finished)"
+fi
+mpi 2 "$vg" $long --resume -o stop >/dev/null
+check "stopped with 3 ranks, resumed with 2: the one-process bytes" stop ref
+exit $fail
