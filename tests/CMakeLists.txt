@@ -91,7 +91,7 @@ endif()
 
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
-foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation)
+foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation engine_run)
   add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
   target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
   if(VG_OPENMP)
