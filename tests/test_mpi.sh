@@ -40,6 +40,17 @@ mpi 3 "$vg" $sweep -o p3 >/dev/null
 check "2 ranks give the one-process bytes" p2 p1
 check "3 ranks give the one-process bytes" p3 p1
 
+# The atlas, too: its table but for the CPU and wall columns.
+atlas="atlas --alpha 0.9 --xi 0.8,1.2 --points 3 --bisect 1 --seeds 1 --t-max 100 --t-block 10 --ppc 5 -q"
+"$vg" $atlas -o at1 >/dev/null
+mpi 3 "$vg" $atlas -o at3 >/dev/null
+if cmp -s <(cut -d, -f1-10 at1/atlas.csv) <(cut -d, -f1-10 at3/atlas.csv); then
+    echo "ok: the atlas with 3 ranks gives the one-process table"
+else
+    echo "FAIL: atlas tables differ" >&2
+    fail=1
+fi
+
 # Stopped and resumed: the reference in one process, then 3 ranks stopped by SIGTERM once a
 # case has finished, resumed with 2.
 "$vg" $long -o ref >/dev/null

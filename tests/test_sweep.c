@@ -16,6 +16,7 @@
 #include "vibrogas/io.h"
 #include "vibrogas/stability.h"
 #include "vibrogas/sweep.h"
+#include "vibrogas/transport.h"
 
 /* A hysteresis chain down in Delta: each case starts from the final state of the one before
  * it, as a case given that state by hand does, bit for bit. */
@@ -86,6 +87,41 @@ static void hysteresis(void)
     free(js);
     snprintf(f, sizeof f, "%s/cli/cases/d2.000000_s0/final.vgck", dir);
     vg_test(vg_io_exists(f), "the chain's cases leave their final states");
+}
+
+/* vibrogas atlas: one row per point, with the theory values of the point and its sweep. */
+static void atlas(void)
+{
+    char dir[4096], cmd[8192], out[8192], f[4200];
+    snprintf(dir, sizeof dir, "%s", vg_test_tmpdir("atlas"));
+    snprintf(cmd, sizeof cmd,
+             "'%s' atlas --alpha 0.9 --xi 0.8,1.2 --points 3 --bisect 0 --seeds 1 --t-max 100 "
+             "--t-block 10 --ppc 5 -q --force -o '%s/a' 2>&1",
+             VG_CLI, dir);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 0, "atlas runs");
+    snprintf(f, sizeof f, "%s/a/atlas.csv", dir);
+    FILE *fp = fopen(f, "r");
+    char line[2048];
+    int rows = 0, good = 0;
+    if (fp && fgets(line, sizeof line, fp))
+        while (fgets(line, sizeof line, fp)) {
+            double al, xi, lx, wkb, ex;
+            if (sscanf(line, "%lf,%lf,%lf,%lf,%lf", &al, &xi, &lx, &wkb, &ex) != 5) continue;
+            ++rows;
+            vg_stability_point w, e;
+            vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_WKB, xi, &w);
+            vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, xi, &e);
+            const double a = vg_transport_a(al, VG_SONINE_FULL);
+            good += fabs(wkb - w.delta_c) < 1e-12 * w.delta_c &&
+                    fabs(ex - e.delta_c) < 1e-12 * e.delta_c && fabs(sqrt(a) * lx - xi) < 1e-12 &&
+                    strstr(line, ",3,") != NULL;
+        }
+    if (fp) fclose(fp);
+    vg_test(rows == 2 && good == 2,
+            "atlas.csv: two points with their L_x, WKB and exact values and 3 cases each (%d, %d)",
+            rows, good);
+    snprintf(f, sizeof f, "%s/a/a0.9000_xi1.2000/sweep.csv", dir);
+    vg_test(vg_io_exists(f), "each point keeps its sweep");
 }
 
 int main(void)
@@ -171,5 +207,6 @@ int main(void)
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "alpha out of range exits 2");
     vg_test(strstr(out, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
     hysteresis();
+    atlas();
     return vg_test_summary("test_sweep");
 }

@@ -420,5 +420,6 @@ int cmd_dsmc(cli_ctx *ctx, int argc, char **argv);
 int cmd_md(cli_ctx *ctx, int argc, char **argv);
 int cmd_sweep(cli_ctx *ctx, int argc, char **argv);
 int cmd_paper(cli_ctx *ctx, int argc, char **argv);
+int cmd_atlas(cli_ctx *ctx, int argc, char **argv);
 
 #endif

@@ -34,6 +34,7 @@ static const cli_command commands[] = {
     {"md", cmd_md, "event-driven MD of inelastic hard disks in the box"},
     {"sweep", cmd_sweep, "sweep Delta, measure |f1| and locate Delta_c"},
     {"paper", cmd_paper, "regenerate the data and figures of the paper"},
+    {"atlas", cmd_atlas, "the marginal curve from simulation: Delta_c at many (alpha, xi*)"},
 };
 static const size_t n_commands = sizeof commands / sizeof commands[0];
 
