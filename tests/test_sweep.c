@@ -89,6 +89,57 @@ static void hysteresis(void)
     vg_test(vg_io_exists(f), "the chain's cases leave their final states");
 }
 
+/* Two plans run as one job give each plan's own outputs. */
+static void plans_together(void)
+{
+    char base[4096], a[4200], b[4200], c[4200], d[4200], fa[4300], fc[4300];
+    snprintf(base, sizeof base, "%s", vg_test_tmpdir("plans"));
+    vg_sweep_plan p[2];
+    const double dl[2] = {1.5, 3.0};
+    for (int k = 0; k < 2; ++k) {
+        p[k] = vg_sweep_plan_default();
+        p[k].base.alpha = k ? 0.85 : 0.8;
+        p[k].base.lx = 5.0;
+        p[k].base.ppc = 5.0;
+        p[k].base.t_max = 80.0;
+        p[k].base.t_block = 10.0;
+        p[k].deltas = dl;
+        p[k].n_deltas = 2;
+        p[k].n_seeds = 2;
+        p[k].bisect_rounds = 1;
+        p[k].seed = 5 + (uint64_t)k;
+    }
+    snprintf(a, sizeof a, "%s/a", base);
+    snprintf(b, sizeof b, "%s/b", base);
+    snprintf(c, sizeof c, "%s/c", base);
+    snprintf(d, sizeof d, "%s/d", base);
+    vg_sweep_summary *s1 = NULL, *s2 = NULL, *t[2] = {NULL, NULL};
+    p[0].dir = a;
+    p[1].dir = b;
+    vg_test(vg_sweep_plan_run(&p[0], &s1) == VG_OK && vg_sweep_plan_run(&p[1], &s2) == VG_OK,
+            "two plans, one after the other");
+    p[0].dir = c;
+    p[1].dir = d;
+    vg_test_int(vg_sweep_plans_run(p, 2, t), VG_OK, "the same two plans as one job");
+    int same =
+        t[0] && t[1] && s1 && s2 && t[0]->n_cases == s1->n_cases && t[1]->n_cases == s2->n_cases;
+    const char *pairs[2][2] = {{a, c}, {b, d}};
+    for (int k = 0; k < 2 && same; ++k) {
+        snprintf(fa, sizeof fa, "%s/sweep.csv", pairs[k][0]);
+        snprintf(fc, sizeof fc, "%s/sweep.csv", pairs[k][1]);
+        size_t la = 0, lc = 0;
+        char *x = vg_test_slurp(fa, &la), *y = vg_test_slurp(fc, &lc);
+        same = x && y && la == lc && !memcmp(x, y, la);
+        free(x);
+        free(y);
+    }
+    vg_test(same, "each plan's sweep.csv and case count as when run alone (with its refinement)");
+    vg_sweep_summary_free(s1);
+    vg_sweep_summary_free(s2);
+    vg_sweep_summary_free(t[0]);
+    vg_sweep_summary_free(t[1]);
+}
+
 /* vibrogas atlas: one row per point, with the theory values of the point and its sweep. */
 static void atlas(void)
 {
@@ -208,5 +259,6 @@ int main(void)
     vg_test(strstr(out, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
     hysteresis();
     atlas();
+    plans_together();
     return vg_test_summary("test_sweep");
 }

@@ -301,6 +301,15 @@ typedef struct vg_sweep_summary {
  */
 VG_API vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out);
 
+/**
+ * Runs @p n plans as one job: the grids of all of them as one batch, then refinement round r of
+ * every plan that has one as one batch, so that the cases of many plans keep many workers busy
+ * (the atlas on MPI). Each plan's outputs and summary (@p out[i]) are those of
+ * vg_sweep_plan_run(&plans[i]); the runner and monitor of plans[0] run every batch. No
+ * hysteresis chains. On failure every out[i] is NULL.
+ */
+VG_API vg_status vg_sweep_plans_run(const vg_sweep_plan *plans, size_t n, vg_sweep_summary **out);
+
 /** Frees a summary; NULL is a no-op. */
 VG_API void vg_sweep_summary_free(vg_sweep_summary *s);
 

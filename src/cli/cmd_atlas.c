@@ -124,9 +124,11 @@ typedef struct atlas_row {
     int ok;
 } atlas_row;
 
-/* The sweep of one point: plan, run (on the ranks under mpirun), its row. */
-static int atlas_point(cli_ctx *ctx, atlas_args *a, double alpha, double xi, size_t k,
-                       size_t n_points, double t0, atlas_row *row)
+/* The sweep plan of one point (its directory in @p dir, its grid in @p grid), and the theory
+ * part of its row; 0 if the point has no marginal point in theory (skipped), 1 if planned, or
+ * -1 after an error. */
+static int atlas_plan(cli_ctx *ctx, atlas_args *a, double alpha, double xi, size_t k,
+                      vg_sweep_plan *p, double *grid, char *dir, atlas_row *row)
 {
     memset(row, 0, sizeof *row);
     row->alpha = alpha;
@@ -137,12 +139,12 @@ static int atlas_point(cli_ctx *ctx, atlas_args *a, double alpha, double xi, siz
         vg_stability_point_eval(VG_STABILITY_VIBRATING, VG_STABILITY_EXACT, xi, &e) != VG_OK ||
         w.kase == VG_STABILITY_NONE || e.kase == VG_STABILITY_NONE) {
         cli_warn("alpha = %g, xi* = %g: no marginal point in theory; skipped", alpha, xi);
-        return VG_EXIT_OK;
+        return 0;
     }
     row->wkb = w.delta_c;
     row->exact = e.delta_c;
-    vg_sweep_plan p = vg_sweep_plan_default();
-    vg_sweep_case *c = &p.base;
+    *p = vg_sweep_plan_default();
+    vg_sweep_case *c = &p->base;
     c->engine = (vg_sweep_engine)a->engine;
     c->alpha = alpha;
     c->nu = a->nu;
@@ -150,7 +152,7 @@ static int atlas_point(cli_ctx *ctx, atlas_args *a, double alpha, double xi, siz
     row->lx = c->lx;
     if (!isfinite(c->lx)) {
         cli_warn("alpha = %g: no reference state (a(alpha) <= 0); skipped", alpha);
-        return VG_EXIT_OK;
+        return 0;
     }
     c->t_max = a->t_max;
     c->t_block = a->t_block;
@@ -159,55 +161,85 @@ static int atlas_point(cli_ctx *ctx, atlas_args *a, double alpha, double xi, siz
     c->until_steady = 1;
     c->resume = a->resume;
     c->stop = &cli_signal_flag;
-    double grid[64];
     const double lo = 0.8 * fmin(w.delta_c, e.delta_c), hi = 1.05 * fmax(w.delta_c, e.delta_c);
     for (size_t i = 0; i < a->points; ++i)
         grid[i] = lo + (hi - lo) * (double)i / (double)(a->points - 1);
-    p.deltas = grid;
-    p.n_deltas = a->points;
-    p.n_seeds = a->seeds;
-    p.seed = a->seed + 7919 * k;
-    p.bisect_rounds = a->bisect;
-    p.case_dirs = 1;
-    char name[128], dir[4096];
+    p->deltas = grid;
+    p->n_deltas = a->points;
+    p->n_seeds = a->seeds;
+    p->seed = a->seed + 7919 * k;
+    p->bisect_rounds = a->bisect;
+    p->case_dirs = 1;
+    char name[128];
     snprintf(name, sizeof name, "a%.4f_xi%.4f", alpha, xi);
-    if (vg_io_join(dir, sizeof dir, a->out, name) != VG_OK || vg_io_mkdir_p(dir) != VG_OK ||
-        cli_sweep_write_runjson(ctx, dir, &p, xi) != VG_OK) {
+    if (vg_io_join(dir, 4096, a->out, name) != VG_OK || vg_io_mkdir_p(dir) != VG_OK ||
+        cli_sweep_write_runjson(ctx, dir, p, xi) != VG_OK) {
         cli_error("%s", vg_errmsg());
-        return VG_EXIT_RUNTIME;
+        return -1;
     }
-    p.dir = dir;
-    if (!a->quiet)
-        fprintf(stderr,
-                "vibrogas atlas: point %zu of %zu, alpha = %g, xi* = %g (%s), %.0f s so far\n",
-                k + 1, n_points, alpha, xi, name, now() - t0);
-    cli_sweep_progress_ctx pc = {name, 0};
-    if (!a->quiet && isatty(2)) {
-        p.monitor = cli_sweep_progress;
-        p.monitor_ctx = &pc;
+    p->dir = dir;
+    return 1;
+}
+
+/* Every point's sweep as one job (vg_sweep_plans_run: the grids together, then each round of
+ * bisection together, so that many ranks stay busy), then the rows. */
+static int atlas_points(cli_ctx *ctx, atlas_args *a, atlas_row *rows, size_t n)
+{
+    vg_sweep_plan *plans = calloc(n, sizeof *plans);
+    size_t *of = calloc(n, sizeof *of);
+    double *grids = calloc(n * 64, sizeof *grids);
+    char *dirs = calloc(n, 4096);
+    vg_sweep_summary **s = calloc(n, sizeof *s);
+    int rc = plans && of && grids && dirs && s ? VG_EXIT_OK : VG_EXIT_RUNTIME;
+    size_t m = 0;
+    for (size_t i = 0; i < n && rc == VG_EXIT_OK; ++i) {
+        int k = atlas_plan(ctx, a, a->alpha[i / a->n_xi], a->xi[i % a->n_xi], i, &plans[m],
+                           grids + 64 * m, dirs + 4096 * m, &rows[i]);
+        if (k < 0) rc = VG_EXIT_RUNTIME;
+        if (k > 0) of[m++] = i;
     }
-    cli_mpi_plan(ctx, &p);
-    const double ts = now();
-    vg_sweep_summary *s = NULL;
-    vg_status st = vg_sweep_plan_run(&p, &s);
-    cli_sweep_progress_end(&pc);
-    if (st == VG_EINTR) {
-        vg_sweep_summary_free(s);
-        return VG_EXIT_SIGNAL;
+    cli_sweep_progress_ctx pc = {"atlas", 0};
+    if (rc == VG_EXIT_OK && m > 0) {
+        if (!a->quiet)
+            fprintf(stderr,
+                    "vibrogas atlas: %zu points, %zu Delta values x %zu seeds each, then "
+                    "%zu bisection round(s)\n",
+                    m, a->points, a->seeds, a->bisect);
+        if (!a->quiet && isatty(2)) {
+            plans[0].monitor = cli_sweep_progress;
+            plans[0].monitor_ctx = &pc;
+        }
+        cli_mpi_plan(ctx, &plans[0]);
+        const double ts = now();
+        vg_status st = vg_sweep_plans_run(plans, m, s);
+        cli_sweep_progress_end(&pc);
+        if (st == VG_EINTR)
+            rc = VG_EXIT_SIGNAL;
+        else if (st != VG_OK) {
+            cli_error("atlas: %s", vg_errmsg());
+            rc = VG_EXIT_RUNTIME;
+        }
+        for (size_t q = 0; q < m && rc == VG_EXIT_OK; ++q) {
+            atlas_row *row = &rows[of[q]];
+            row->thr = s[q]->thr[1];
+            row->fit = s[q]->pitchfork;
+            row->cases = s[q]->n_cases;
+            for (size_t i = 0; i < s[q]->n_cases; ++i)
+                row->cpu += s[q]->results[i].cpu_seconds;
+            row->wall = now() - ts;
+            row->ok = 1;
+        }
+    } else if (rc != VG_EXIT_OK) {
+        cli_error("out of memory");
     }
-    if (st != VG_OK) {
-        cli_error("point alpha = %g, xi* = %g: %s", alpha, xi, vg_errmsg());
-        return VG_EXIT_RUNTIME;
-    }
-    row->thr = s->thr[1];
-    row->fit = s->pitchfork;
-    row->cases = s->n_cases;
-    for (size_t i = 0; i < s->n_cases; ++i)
-        row->cpu += s->results[i].cpu_seconds;
-    row->wall = now() - ts;
-    row->ok = 1;
-    vg_sweep_summary_free(s);
-    return VG_EXIT_OK;
+    for (size_t q = 0; s && q < m; ++q)
+        vg_sweep_summary_free(s[q]);
+    free(plans);
+    free(of);
+    free(grids);
+    free(dirs);
+    free(s);
+    return rc;
 }
 
 /* atlas.csv: one row per point; Delta_c empty where the sweep did not bracket it. */
@@ -328,8 +360,7 @@ static int atlas_run(cli_ctx *ctx, void *args, int argc, char **argv)
         return VG_EXIT_RUNTIME;
     }
     const double t0 = now();
-    for (size_t i = 0; i < n && rc == VG_EXIT_OK; ++i)
-        rc = atlas_point(ctx, a, a->alpha[i / a->n_xi], a->xi[i % a->n_xi], i, n, t0, &rows[i]);
+    rc = atlas_points(ctx, a, rows, n);
     if (rc == VG_EXIT_SIGNAL)
         cli_error("interrupted: finished cases and checkpoints are in '%s'; continue with the "
                   "same command and --resume",
@@ -359,7 +390,7 @@ int cmd_atlas(cli_ctx *ctx, int argc, char **argv)
         "inside the 10x-floor bracket, cases stopped when steady, locates Delta_c\n"
         "(docs/reproduction.md). Writes DIR/a<alpha>_xi<xi>/ (each point's sweep),\n"
         "DIR/atlas.csv (alpha, xi*, L_x, WKB, exact, Delta_c and its error, pitchfork fit,\n"
-        "cases, CPU and wall seconds) and DIR/atlas.png. Under mpirun the cases of each sweep\n"
-        "run on the ranks."};
+        "cases, CPU seconds; wall seconds of the whole job) and DIR/atlas.png. The grids of all\n"
+        "points run as one batch, then each bisection round; under mpirun on the ranks."};
     return cli_main(ctx, &spec, argc, argv);
 }

@@ -50,11 +50,18 @@ typedef struct plan_state {
     size_t n, cap;
 } plan_state;
 
-/* Runs the cases at @p deltas (every seed). With @p prev (a hysteresis chain) the case of
- * seed k starts from the final state of the case at *prev of the same seed. */
-static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd,
-                           size_t batch, const double *prev)
+/* A batch of a plan being prepared or run: its cases are ps->cases[ps->n .. ps->n + add). */
+typedef struct batch_state {
+    size_t add;
+    char **dirs, **from; /* per case: its directory, the state file it starts from */
+} batch_state;
+
+/* Appends the cases at @p deltas (every seed) to @p ps without running them. With @p prev (a
+ * hysteresis chain) the case of seed k starts from the final state of the case at *prev. */
+static vg_status prepare_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas,
+                               size_t nd, const double *prev, batch_state *b)
 {
+    memset(b, 0, sizeof *b);
     size_t add = nd * p->n_seeds;
     if (ps->n + add > ps->cap) {
         size_t cap = ps->cap ? ps->cap : 16;
@@ -68,30 +75,26 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
         ps->res = r;
         ps->cap = cap;
     }
-    char **dirs = calloc(add, sizeof *dirs);
-    char **from = calloc(add, sizeof *from);
-    if (!dirs || !from) {
-        free(dirs);
-        free(from);
-        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
-    }
+    b->dirs = calloc(add ? add : 1, sizeof *b->dirs);
+    b->from = calloc(add ? add : 1, sizeof *b->from);
+    b->add = add;
+    if (!b->dirs || !b->from) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     vg_status st = VG_OK;
-    for (size_t i = 0; i < nd; ++i)
-        for (size_t k = 0; k < p->n_seeds; ++k) {
-            size_t j = ps->n + i * p->n_seeds + k;
+    for (size_t i = 0; i < nd && st == VG_OK; ++i)
+        for (size_t k = 0; k < p->n_seeds && st == VG_OK; ++k) {
+            const size_t q = i * p->n_seeds + k, j = ps->n + q;
             ps->cases[j] = p->base;
             ps->cases[j].delta = deltas[i];
             ps->cases[j].seed = case_seed(p->seed, deltas[i], k);
-            if (p->dir && p->case_dirs && st == VG_OK) {
+            if (p->dir && p->case_dirs) {
                 char sub[4096];
-                dirs[i * p->n_seeds + k] = malloc(4096);
-                if (!dirs[i * p->n_seeds + k]) {
+                if (!(b->dirs[q] = malloc(4096))) {
                     st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
                     break;
                 }
                 if ((st = vg_sweep_case_dir(sub, sizeof sub, p->dir, deltas[i], k)) == VG_OK &&
                     (st = vg_io_mkdir_p(sub)) == VG_OK)
-                    memcpy(dirs[i * p->n_seeds + k], sub, strlen(sub) + 1);
+                    memcpy(b->dirs[q], sub, strlen(sub) + 1);
             }
             if (p->hysteresis && st == VG_OK) {
                 ps->cases[j].save_final = 1;
@@ -102,24 +105,45 @@ static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double 
                 }
                 if (f && (st = vg_sweep_case_dir(f, 4096, p->dir, *prev, k)) == VG_OK)
                     strcat(f, "/final.vgck");
-                from[i * p->n_seeds + k] = f;
+                b->from[q] = f;
                 ps->cases[j].init_from = f;
             }
         }
-    if (st == VG_OK && p->runner)
-        st = p->runner(p->runner_ctx, ps->cases + ps->n, add, (const char *const *)dirs,
-                       ps->res + ps->n, batch);
-    else if (st == VG_OK)
-        st = vg_sweep_run_monitored(ps->cases + ps->n, add, (const char *const *)dirs,
-                                    ps->res + ps->n, batch, p->monitor, p->monitor_ctx);
-    for (size_t i = 0; i < add; ++i) {
-        free(dirs[i]);
-        free(from[i]);
+    return st;
+}
+
+/* Runs @p n cases with the plan's runner, or on this process's threads. */
+static vg_status execute(const vg_sweep_plan *p, const vg_sweep_case *cases, size_t n,
+                         const char *const *dirs, vg_sweep_result *res, size_t batch)
+{
+    if (p->runner) return p->runner(p->runner_ctx, cases, n, dirs, res, batch);
+    return vg_sweep_run_monitored(cases, n, dirs, res, batch, p->monitor, p->monitor_ctx);
+}
+
+/* Frees a batch's paths; with @p st VG_OK its cases count as the plan's. */
+static void finish_batch(plan_state *ps, batch_state *b, vg_status st)
+{
+    for (size_t i = 0; i < b->add; ++i) {
+        if (b->dirs) free(b->dirs[i]);
+        if (b->from) free(b->from[i]);
         ps->cases[ps->n + i].init_from = NULL; /* the summary keeps no pointer to the paths */
     }
-    free(dirs);
-    free(from);
-    if (st == VG_OK) ps->n += add;
+    free(b->dirs);
+    free(b->from);
+    if (st == VG_OK) ps->n += b->add;
+    memset(b, 0, sizeof *b);
+}
+
+/* Runs the cases at @p deltas (every seed): prepare, execute, finish. */
+static vg_status run_batch(const vg_sweep_plan *p, plan_state *ps, const double *deltas, size_t nd,
+                           size_t batch, const double *prev)
+{
+    batch_state b;
+    vg_status st = prepare_batch(p, ps, deltas, nd, prev, &b);
+    if (st == VG_OK)
+        st = execute(p, ps->cases + ps->n, b.add, (const char *const *)b.dirs, ps->res + ps->n,
+                     batch);
+    finish_batch(ps, &b, st);
     return st;
 }
 
@@ -426,10 +450,10 @@ static vg_status write_plan(const vg_sweep_plan *p, const vg_sweep_summary *s)
     return vg_afile_commit(af);
 }
 
-vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
+/* Checks a plan and makes its Delta grid (malloc'd, *nd values). */
+static vg_status plan_grid(const vg_sweep_plan *p, double **grid_out, size_t *nd_out)
 {
-    if (!p || !out) return VG_FAIL(VG_EINVAL, "sweep plan: NULL argument");
-    *out = NULL;
+    *grid_out = NULL;
     if (p->n_seeds < 1) return VG_FAIL(VG_EINVAL, "sweep plan: n_seeds = 0");
     size_t nd = 1;
     if (p->deltas) {
@@ -455,14 +479,8 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
                                   "with case directories and no refinement rounds");
     vg_status st;
     if (p->dir && (st = vg_io_mkdir_p(p->dir)) != VG_OK) return st;
-    vg_sweep_summary *s = calloc(1, sizeof *s);
     double *grid = malloc(nd * sizeof *grid);
-    plan_state ps = {0};
-    if (!s || !grid) {
-        free(s);
-        free(grid);
-        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
-    }
+    if (!grid) return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
     for (size_t i = 0; i < nd; ++i)
         grid[i] = p->deltas ? p->deltas[i] : p->delta_min + (double)i * p->delta_step;
     if (!p->deltas && nd > 1 && grid[nd - 1] > p->delta_max) grid[nd - 1] = p->delta_max;
@@ -475,33 +493,40 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
                 grid[i] = grid[nd - 1 - i];
                 grid[nd - 1 - i] = t;
             }
-        st = VG_OK;
-        for (size_t i = 0; i < nd && st == VG_OK; ++i)
-            st = run_batch(p, &ps, grid + i, 1, 0, i ? grid + i - 1 : NULL);
-    } else {
-        st = run_batch(p, &ps, grid, nd, 0, NULL);
     }
-    free(grid);
-    if (st == VG_OK) st = aggregate(&ps, s);
-    for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
-        if ((st = estimate(s)) != VG_OK || !s->thr[1].found) break;
-        vg_sweep_dc b = s->thr[1];
-        size_t np = p->bisect_points;
-        double *nd_ = malloc(np * sizeof *nd_);
-        if (!nd_) {
-            st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
-            break;
-        }
-        for (size_t i = 0; i < np; ++i)
-            nd_[i] = b.lo + (b.hi - b.lo) * (double)(i + 1) / (double)(np + 1);
-        vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
-        st = run_batch(p, &ps, nd_, np, r + 1, NULL);
-        free(nd_);
-        if (st == VG_OK) st = aggregate(&ps, s);
+    *grid_out = grid;
+    *nd_out = nd;
+    return VG_OK;
+}
+
+/* The Delta values of refinement round r + 1 (p->bisect_points inside the 10x-floor bracket),
+ * or 0 when there is none to refine. */
+static size_t round_deltas(const vg_sweep_plan *p, vg_sweep_summary *s, size_t r, double **out,
+                           vg_status *st)
+{
+    *out = NULL;
+    if ((*st = estimate(s)) != VG_OK || !s->thr[1].found) return 0;
+    const vg_sweep_dc b = s->thr[1];
+    const size_t np = p->bisect_points;
+    double *d = malloc(np * sizeof *d);
+    if (!d) {
+        *st = VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+        return 0;
     }
-    s->n_cases = ps.n;
-    s->cases = ps.cases;
-    s->results = ps.res;
+    for (size_t i = 0; i < np; ++i)
+        d[i] = b.lo + (b.hi - b.lo) * (double)(i + 1) / (double)(np + 1);
+    vg_log(VG_LOG_INFO, "sweep: refinement round %zu in [%g, %g]", r + 1, b.lo, b.hi);
+    *out = d;
+    return np;
+}
+
+/* The summary's cases, theory values and estimates, and the plan's files. */
+static vg_status finalize(const vg_sweep_plan *p, plan_state *ps, vg_sweep_summary *s, vg_status st,
+                          vg_sweep_summary **out)
+{
+    s->n_cases = ps->n;
+    s->cases = ps->cases;
+    s->results = ps->res;
     if (st != VG_OK) {
         vg_sweep_summary_free(s);
         return st;
@@ -524,6 +549,138 @@ vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
     }
     *out = s;
     return VG_OK;
+}
+
+vg_status vg_sweep_plan_run(const vg_sweep_plan *p, vg_sweep_summary **out)
+{
+    if (!p || !out) return VG_FAIL(VG_EINVAL, "sweep plan: NULL argument");
+    *out = NULL;
+    double *grid = NULL;
+    size_t nd = 0;
+    vg_status st = plan_grid(p, &grid, &nd);
+    if (st != VG_OK) return st;
+    vg_sweep_summary *s = calloc(1, sizeof *s);
+    plan_state ps = {0};
+    if (!s) {
+        free(grid);
+        return VG_FAIL(VG_ENOMEM, "sweep plan: allocation");
+    }
+    if (p->hysteresis) {
+        for (size_t i = 0; i < nd && st == VG_OK; ++i)
+            st = run_batch(p, &ps, grid + i, 1, 0, i ? grid + i - 1 : NULL);
+    } else {
+        st = run_batch(p, &ps, grid, nd, 0, NULL);
+    }
+    free(grid);
+    if (st == VG_OK) st = aggregate(&ps, s);
+    for (size_t r = 0; st == VG_OK && r < p->bisect_rounds; ++r) {
+        double *d = NULL;
+        const size_t np = round_deltas(p, s, r, &d, &st);
+        if (!np) break;
+        st = run_batch(p, &ps, d, np, r + 1, NULL);
+        free(d);
+        if (st == VG_OK) st = aggregate(&ps, s);
+    }
+    return finalize(p, &ps, s, st, out);
+}
+
+/* One plan of vg_sweep_plans_run. */
+typedef struct plan_job {
+    const vg_sweep_plan *p;
+    plan_state ps;
+    vg_sweep_summary *s;
+    batch_state b;
+    int active;
+} plan_job;
+
+/* The prepared batches of every job as one batch: run, results back to each plan. */
+static vg_status execute_jobs(const vg_sweep_plan *p0, plan_job *job, size_t n, size_t batch)
+{
+    size_t total = 0;
+    for (size_t j = 0; j < n; ++j)
+        total += job[j].b.add;
+    vg_sweep_case *cases = malloc((total ? total : 1) * sizeof *cases);
+    vg_sweep_result *res = malloc((total ? total : 1) * sizeof *res);
+    const char **dirs = malloc((total ? total : 1) * sizeof *dirs);
+    if (!cases || !res || !dirs) {
+        free(cases);
+        free(res);
+        free(dirs);
+        return VG_FAIL(VG_ENOMEM, "sweep plans: allocation");
+    }
+    size_t k = 0;
+    for (size_t j = 0; j < n; ++j)
+        for (size_t i = 0; i < job[j].b.add; ++i, ++k) {
+            cases[k] = job[j].ps.cases[job[j].ps.n + i];
+            dirs[k] = job[j].b.dirs[i];
+        }
+    vg_status st = execute(p0, cases, total, dirs, res, batch);
+    k = 0;
+    for (size_t j = 0; j < n; ++j)
+        for (size_t i = 0; i < job[j].b.add; ++i, ++k)
+            job[j].ps.res[job[j].ps.n + i] = res[k];
+    free(cases);
+    free(res);
+    free(dirs);
+    return st;
+}
+
+vg_status vg_sweep_plans_run(const vg_sweep_plan *plans, size_t n, vg_sweep_summary **out)
+{
+    if (!plans || !out || n == 0) return VG_FAIL(VG_EINVAL, "sweep plans: NULL argument");
+    for (size_t j = 0; j < n; ++j)
+        out[j] = NULL;
+    plan_job *job = calloc(n, sizeof *job);
+    if (!job) return VG_FAIL(VG_ENOMEM, "sweep plans: allocation");
+    vg_status st = VG_OK;
+    size_t rounds = 0;
+    for (size_t j = 0; j < n && st == VG_OK; ++j) {
+        double *grid = NULL;
+        size_t nd = 0;
+        job[j].p = &plans[j];
+        if (plans[j].hysteresis) st = VG_FAIL(VG_EINVAL, "sweep plans: no hysteresis chains");
+        if (st == VG_OK) st = plan_grid(&plans[j], &grid, &nd);
+        if (st == VG_OK && !(job[j].s = calloc(1, sizeof *job[j].s)))
+            st = VG_FAIL(VG_ENOMEM, "sweep plans: allocation");
+        if (st == VG_OK) st = prepare_batch(&plans[j], &job[j].ps, grid, nd, NULL, &job[j].b);
+        free(grid);
+        job[j].active = 1;
+        if (plans[j].bisect_rounds > rounds) rounds = plans[j].bisect_rounds;
+    }
+    /* Batch r of every plan at once: the grids, then each refinement round. */
+    for (size_t r = 0; st == VG_OK; ++r) {
+        st = execute_jobs(&plans[0], job, n, r);
+        for (size_t j = 0; j < n; ++j) {
+            finish_batch(&job[j].ps, &job[j].b, st);
+            if (st == VG_OK && job[j].active) st = aggregate(&job[j].ps, job[j].s);
+        }
+        if (st != VG_OK || r >= rounds) break;
+        size_t pending = 0;
+        for (size_t j = 0; j < n && st == VG_OK; ++j) {
+            double *d = NULL;
+            size_t np = 0;
+            if (job[j].active && r < job[j].p->bisect_rounds)
+                np = round_deltas(job[j].p, job[j].s, r, &d, &st);
+            job[j].active = np > 0;
+            if (np && st == VG_OK) st = prepare_batch(job[j].p, &job[j].ps, d, np, NULL, &job[j].b);
+            free(d);
+            pending += np;
+        }
+        if (!pending) break;
+    }
+    vg_status first = st;
+    for (size_t j = 0; j < n; ++j) {
+        if (job[j].b.dirs) finish_batch(&job[j].ps, &job[j].b, VG_EINVAL);
+        if (!job[j].s) {
+            free(job[j].ps.cases);
+            free(job[j].ps.res);
+            continue;
+        }
+        vg_status sj = finalize(job[j].p, &job[j].ps, job[j].s, st, &out[j]);
+        if (first == VG_OK) first = sj;
+    }
+    free(job);
+    return first;
 }
 
 void vg_sweep_summary_free(vg_sweep_summary *s)
