@@ -51,6 +51,20 @@ else
     fail=1
 fi
 
+# vibrogas paper (all series as one job under mpirun): the figure data and the table.
+srcdir=$(cd "$(dirname "$0")/.." && pwd)
+"$vg" paper --quick --time-factor 0.02 --figures "$srcdir/figures" -q -o pa1 >/dev/null 2>&1
+mpi 3 "$vg" paper --quick --time-factor 0.02 --figures "$srcdir/figures" -q -o pa3 >/dev/null 2>&1
+same=1
+for f in pa1/data/*.csv; do cmp -s "$f" "pa3/data/$(basename "$f")" || same=0; done
+cmp -s <(cut -d, -f1-12 pa1/table.csv) <(cut -d, -f1-12 pa3/table.csv) || same=0
+if [ $same = 1 ]; then
+    echo "ok: paper with 3 ranks gives the one-process figure data and table"
+else
+    echo "FAIL: paper data differ between 1 process and 3 ranks" >&2
+    fail=1
+fi
+
 # Stopped and resumed: the reference in one process, then 3 ranks stopped by SIGTERM once a
 # case has finished, resumed with 2.
 "$vg" $long -o ref >/dev/null

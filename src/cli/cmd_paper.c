@@ -84,6 +84,45 @@ static int render(const char *figdir, const char *dir, int *have_gnuplot)
 
 /* One series: its sweep, its progress and table lines, its figure data. 0, or 1 if the sweep
  * failed (message printed); the Delta_c row is added to rows unless it is the rates series. */
+/* The plan of series @p i in its directory @p sdir (4096 bytes) and its run.json; 0, or 1
+ * after a one-line error. */
+static int plan_series(const cli_ctx *ctx, const vg_repro_profile *pr, size_t i,
+                       const vg_repro_options *o, const char *out, char *sdir, double *grid,
+                       vg_sweep_plan *p)
+{
+    const vg_repro_series *se = &pr->series[i];
+    if (path_in(sdir, 4096, out, se->name)) return 1;
+    if (vg_repro_plan(pr, i, o, sdir, grid, p) != VG_OK) {
+        cli_error("series %s: %s", se->name, vg_errmsg());
+        return 1;
+    }
+    if (vg_io_mkdir_p(sdir) != VG_OK ||
+        cli_sweep_write_runjson(ctx, sdir, p, vg_sweep_case_xi(&p->base)) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        return 1;
+    }
+    return 0;
+}
+
+/* A finished series: its table on stderr, its Delta_c row, its figure data. */
+static void series_done(const vg_repro_profile *pr, size_t i, const vg_sweep_plan *p,
+                        const vg_sweep_summary *s, const char *data, int quiet, double wall,
+                        vg_repro_row *rows, size_t *n_rows, vg_sweep_dc *lin, int *missing)
+{
+    const vg_repro_series *se = &pr->series[i];
+    if (!quiet) cli_sweep_print(stderr, s);
+    if (se->role == VG_REPRO_RATES)
+        *lin = s->lin;
+    else
+        rows[(*n_rows)++] = vg_repro_row_of(se, p, s, wall);
+    int m = 0;
+    if (vg_repro_figures(pr, i, p, s, data, &m) != VG_OK)
+        cli_warn("series %s: %d figure file(s) not made: %s", se->name, m, vg_errmsg());
+    *missing += m;
+}
+
+/* One series: its sweep, its progress and table lines, its figure data. 0, or 1 if the sweep
+ * failed (message printed). */
 static int run_series(cli_ctx *ctx, const vg_repro_profile *pr, size_t i, const vg_repro_options *o,
                       const char *out, const char *data, int quiet, double t0, vg_repro_row *rows,
                       size_t *n_rows, vg_sweep_dc *lin, int *missing)
@@ -92,46 +131,73 @@ static int run_series(cli_ctx *ctx, const vg_repro_profile *pr, size_t i, const 
     char sdir[4096];
     double grid[VG_REPRO_MAX_DELTAS];
     vg_sweep_plan p;
-    if (path_in(sdir, sizeof sdir, out, se->name)) return 1;
-    if (vg_repro_plan(pr, i, o, sdir, grid, &p) != VG_OK) {
-        cli_error("series %s: %s", se->name, vg_errmsg());
-        return 1;
-    }
-    const double xi = vg_sweep_case_xi(&p.base);
-    if (vg_io_mkdir_p(sdir) != VG_OK || cli_sweep_write_runjson(ctx, sdir, &p, xi) != VG_OK) {
-        cli_error("%s", vg_errmsg());
-        return 1;
-    }
+    if (plan_series(ctx, pr, i, o, out, sdir, grid, &p)) return 1;
     const double ts = now();
     if (!quiet)
         fprintf(stderr,
                 "vibrogas paper: series %zu of %zu, %s (xi_x* = %.4f, %zu Delta values x %zu "
                 "seeds), %.0f s so far\n",
-                i + 1, pr->n_series, se->name, xi, p.n_deltas, p.n_seeds, now() - t0);
+                i + 1, pr->n_series, se->name, vg_sweep_case_xi(&p.base), p.n_deltas, p.n_seeds,
+                now() - t0);
     cli_sweep_progress_ctx pc = {se->name, 0};
     if (!quiet && isatty(2)) {
         p.monitor = cli_sweep_progress;
         p.monitor_ctx = &pc;
     }
     vg_sweep_summary *s = NULL;
-    cli_mpi_plan(ctx, &p);
     vg_status st = vg_sweep_plan_run(&p, &s);
     cli_sweep_progress_end(&pc);
     if (st != VG_OK) {
         cli_error("series %s: %s", se->name, vg_errmsg());
         return 1;
     }
-    if (!quiet) cli_sweep_print(stderr, s);
-    if (se->role == VG_REPRO_RATES)
-        *lin = s->lin;
-    else
-        rows[(*n_rows)++] = vg_repro_row_of(se, &p, s, now() - ts);
-    int m = 0;
-    if (vg_repro_figures(pr, i, &p, s, data, &m) != VG_OK)
-        cli_warn("series %s: %d figure file(s) not made: %s", se->name, m, vg_errmsg());
-    *missing += m;
+    series_done(pr, i, &p, s, data, quiet, now() - ts, rows, n_rows, lin, missing);
     vg_sweep_summary_free(s);
     return 0;
+}
+
+/* Under mpirun: every series as one job (vg_sweep_plans_run: all grids at once, then each
+ * refinement round), so that the ranks stay busy; the rows' wall time is the job's. */
+static int run_together(cli_ctx *ctx, const vg_repro_profile *pr, const vg_repro_options *o,
+                        const char *out, const char *data, int quiet, vg_repro_row *rows,
+                        size_t *n_rows, vg_sweep_dc *lin, int *missing)
+{
+    const size_t n = pr->n_series;
+    vg_sweep_plan *p = calloc(n, sizeof *p);
+    char *dirs = calloc(n, 4096);
+    double *grids = calloc(n * VG_REPRO_MAX_DELTAS, sizeof *grids);
+    vg_sweep_summary **s = calloc(n, sizeof *s);
+    int failed = !p || !dirs || !grids || !s;
+    for (size_t i = 0; i < n && !failed; ++i)
+        failed = plan_series(ctx, pr, i, o, out, dirs + 4096 * i, grids + VG_REPRO_MAX_DELTAS * i,
+                             &p[i]);
+    if (!failed) {
+        if (!quiet)
+            fprintf(stderr, "vibrogas paper: %zu series as one job on %d ranks\n", n,
+                    ctx->mpi_size);
+        cli_sweep_progress_ctx pc = {"paper", 0};
+        if (!quiet && isatty(2)) {
+            p[0].monitor = cli_sweep_progress;
+            p[0].monitor_ctx = &pc;
+        }
+        cli_mpi_plan(ctx, &p[0]);
+        const double ts = now();
+        vg_status st = vg_sweep_plans_run(p, n, s);
+        cli_sweep_progress_end(&pc);
+        if (st != VG_OK) {
+            cli_error("paper: %s", vg_errmsg());
+            failed = 1;
+        }
+        for (size_t i = 0; i < n && !failed; ++i)
+            series_done(pr, i, &p[i], s[i], data, quiet, now() - ts, rows, n_rows, lin, missing);
+    }
+    for (size_t i = 0; s && i < n; ++i)
+        vg_sweep_summary_free(s[i]);
+    free(p);
+    free(dirs);
+    free(grids);
+    free(s);
+    return failed;
 }
 
 /* DIR/run.json of the reproduction. */
@@ -270,8 +336,12 @@ int cmd_paper(cli_ctx *ctx, int argc, char **argv)
     size_t n_rows = 0;
     vg_sweep_dc lin = {0};
     int failed = 0, missing = 0;
-    for (size_t si = 0; si < pr->n_series && si < 32; ++si)
-        failed |= run_series(ctx, pr, si, &o, out, data, quiet, t0, rows, &n_rows, &lin, &missing);
+    if (ctx->mpi_size > 1)
+        failed = run_together(ctx, pr, &o, out, data, quiet, rows, &n_rows, &lin, &missing);
+    else
+        for (size_t si = 0; si < pr->n_series && si < 32; ++si)
+            failed |=
+                run_series(ctx, pr, si, &o, out, data, quiet, t0, rows, &n_rows, &lin, &missing);
     if (path_in(path, sizeof path, data, "fig01_points.csv") ||
         vg_repro_points_write(path, rows, n_rows) != VG_OK) {
         cli_error("%s", vg_errmsg());
