@@ -11,7 +11,7 @@
  * other commands are skipped), running "dsmc". */
 static const cli_command tcommands[] = {
     {"dsmc", NULL, ""}, {"md", NULL, ""}, {"hydro", NULL, ""}, {"bifurcation", NULL, ""}};
-static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0, 0, 1, NULL, NULL};
+static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0, 0, 1, NULL, NULL, NULL};
 
 int cli_argc;
 char **cli_argv;

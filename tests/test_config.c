@@ -17,7 +17,7 @@
  * other commands are skipped), running "dsmc". */
 static const cli_command tcommands[] = {
     {"dsmc", NULL, ""}, {"md", NULL, ""}, {"hydro", NULL, ""}, {"bifurcation", NULL, ""}};
-static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0, 0, 1, NULL, NULL};
+static cli_ctx tctx = {0, NULL, tcommands, 4, "dsmc", NULL, 0, 0, {0}, 0, 0, 1, NULL, NULL, NULL};
 
 /* The tool's globals live in main.c, which this test does not link. */
 int cli_argc;

@@ -8,6 +8,7 @@
 set -euo pipefail
 vg=$(realpath "$1")
 mpirun=$2
+srcdir=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 cd "$tmp"
@@ -52,7 +53,6 @@ else
 fi
 
 # vibrogas paper (all series as one job under mpirun): the figure data and the table.
-srcdir=$(cd "$(dirname "$0")/.." && pwd)
 "$vg" paper --quick --time-factor 0.02 --figures "$srcdir/figures" -q -o pa1 >/dev/null 2>&1
 mpi 3 "$vg" paper --quick --time-factor 0.02 --figures "$srcdir/figures" -q -o pa3 >/dev/null 2>&1
 same=1
@@ -92,4 +92,35 @@ else
 fi
 mpi 2 "$vg" $long --resume -o stop >/dev/null
 check "stopped with 3 ranks, resumed with 2: the one-process bytes" stop ref
+
+# A rank that dies (SIGKILL to rank 1): the job ends with an error, running.txt names the case
+# it ran, nothing finished is lost, and --resume finishes with the one-process bytes.
+"$mpirun" --oversubscribe -x OMP_NUM_THREADS -n 3 "$vg" $long -o dead >/dev/null 2>dead.log &
+pid=$!
+for _ in $(seq 1 600); do
+    if [ "$(find dead/cases -name result.vgck 2>/dev/null | wc -l)" -ge 1 ]; then break; fi
+    sleep 0.05
+done
+victim=""
+for p in $(pgrep -f "vibrogas $long -o dead" || true); do
+    if tr '\0' '\n' <"/proc/$p/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then
+        victim=$p
+    fi
+done
+[ -n "$victim" ] && kill -KILL "$victim"
+set +e
+wait $pid
+rc=$?
+set -e
+if [ -n "$victim" ] && [ "$rc" -ne 0 ] && grep -q "^rank 1: Delta = " dead/running.txt; then
+    echo "ok: a dead rank ends the job (exit $rc); running.txt: $(grep '^rank 1' dead/running.txt)"
+elif [ -z "$victim" ]; then
+    echo "note: rank 1 was not found (the job finished first?)"
+else
+    echo "FAIL: a dead rank: exit $rc, running.txt:" >&2
+    cat dead/running.txt >&2 || true
+    fail=1
+fi
+mpi 2 "$vg" $long --resume -o dead >/dev/null
+check "a rank killed, resumed with 2: the one-process bytes" dead ref
 exit $fail

@@ -45,6 +45,7 @@ struct cli_ctx {
     int mpi_rank, mpi_size;   /* under mpirun (VG_MPI): this rank and the ranks; else 0, 1 */
     vg_sweep_monitor monitor; /* the distributed sweep's progress (src/cli/mpi.c) */
     void *monitor_ctx;
+    const char *mpi_dir; /* where rank 0 keeps running.txt (the cases in flight) */
 };
 void cli_ctx_init(cli_ctx *c, int argc, char **argv, const cli_command *commands, size_t n);
 

@@ -209,6 +209,7 @@ static int atlas_points(cli_ctx *ctx, atlas_args *a, atlas_row *rows, size_t n)
             plans[0].monitor = cli_sweep_progress;
             plans[0].monitor_ctx = &pc;
         }
+        ctx->mpi_dir = a->out;
         cli_mpi_plan(ctx, &plans[0]);
         const double ts = now();
         vg_status st = vg_sweep_plans_run(plans, m, s);

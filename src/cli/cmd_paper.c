@@ -180,6 +180,7 @@ static int run_together(cli_ctx *ctx, const vg_repro_profile *pr, const vg_repro
             p[0].monitor = cli_sweep_progress;
             p[0].monitor_ctx = &pc;
         }
+        ctx->mpi_dir = out;
         cli_mpi_plan(ctx, &p[0]);
         const double ts = now();
         vg_status st = vg_sweep_plans_run(p, n, s);

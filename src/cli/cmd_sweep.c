@@ -379,6 +379,7 @@ static int sweep_execute(cli_ctx *ctx, sweep_args *a)
         a->p.monitor_ctx = &pc;
     }
     vg_sweep_summary *s = NULL;
+    ctx->mpi_dir = a->out;
     cli_mpi_plan(ctx, &a->p);
     vg_status st = vg_sweep_plan_run(&a->p, &s);
     cli_sweep_progress_end(&pc);

@@ -9,11 +9,13 @@
  */
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
 #include "cli.h"
+#include "vibrogas/io.h"
 #include "vibrogas/sweep.h"
 
 #ifdef VG_HAVE_MPI
@@ -216,6 +218,29 @@ static size_t take_result(const unsigned char *b, size_t size, size_t n, vg_swee
     return (size_t)idx;
 }
 
+/* DIR/running.txt: the cases in flight, one line per rank ("rank R: Delta = D, seed S, case
+ * directory C"), rewritten at every hand-out and return; removed at the end. If a rank dies,
+ * MPI ends the job (mpirun names the rank) and this file names its case. */
+static void note_running(const cli_ctx *ctx, const vg_sweep_case *cases, const char *const *dirs,
+                         const size_t *at, int done)
+{
+    if (!ctx->mpi_dir) return;
+    char path[4096];
+    if (vg_io_join(path, sizeof path, ctx->mpi_dir, "running.txt") != VG_OK) return;
+    if (done) {
+        remove(path);
+        return;
+    }
+    vg_afile *af = NULL;
+    if (vg_afile_open(path, &af) != VG_OK) return;
+    for (int w = 1; w < ctx->mpi_size; ++w)
+        if (at[w] != SIZE_MAX)
+            fprintf(vg_afile_stream(af), "rank %d: Delta = %.17g, seed %llu, case directory %s\n",
+                    w, cases[at[w]].delta, (unsigned long long)cases[at[w]].seed,
+                    dirs && dirs[at[w]] ? dirs[at[w]] : "(none)");
+    vg_afile_commit(af);
+}
+
 static vg_status runner(void *vctx, const vg_sweep_case *cases, size_t n, const char *const *dirs,
                         vg_sweep_result *res, size_t batch)
 {
@@ -233,12 +258,21 @@ static vg_status runner(void *vctx, const vg_sweep_case *cases, size_t n, const 
     }
     qsort(order, n, sizeof *order, by_cost);
     size_t next = 0, running = 0, done = 0;
+    size_t *at = malloc((size_t)ctx->mpi_size * sizeof *at); /* each rank's case */
+    if (!at) {
+        free(order);
+        return VG_FAIL(VG_ENOMEM, "MPI: allocation");
+    }
+    for (int w = 0; w < ctx->mpi_size; ++w)
+        at[w] = SIZE_MAX;
     const double t0 = cli_wall_clock();
     for (int w = 1; w < ctx->mpi_size && next < n; ++w) {
         if (send_case(w, cases, dirs, order[next].i) != 0) break;
+        at[w] = order[next].i;
         ++next;
         ++running;
     }
+    note_running(ctx, cases, dirs, at, 0);
     while (running > 0) {
         int from = 0, tag = 0;
         size_t size = 0;
@@ -247,16 +281,21 @@ static vg_status runner(void *vctx, const vg_sweep_case *cases, size_t n, const 
         free(b);
         --running;
         ++done;
+        at[from] = SIZE_MAX;
         if (ctx->monitor && i != SIZE_MAX) {
             vg_sweep_progress pg = {
                 done, n, running, batch, cases[i].delta, 1, cli_wall_clock() - t0};
             ctx->monitor(&pg, ctx->monitor_ctx);
         }
         if (next < n && !cli_interrupted() && send_case(from, cases, dirs, order[next].i) == 0) {
+            at[from] = order[next].i;
             ++next;
             ++running;
         }
+        note_running(ctx, cases, dirs, at, 0);
     }
+    note_running(ctx, cases, dirs, at, 1);
+    free(at);
     free(order);
     for (size_t i = 0; i < n; ++i)
         if (res[i].status == VG_EINTR)
