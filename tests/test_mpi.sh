@@ -93,8 +93,9 @@ fi
 mpi 2 "$vg" $long --resume -o stop >/dev/null
 check "stopped with 3 ranks, resumed with 2: the one-process bytes" stop ref
 
-# A rank that dies (SIGKILL to rank 1): the job ends with an error, running.txt names the case
-# it ran, nothing finished is lost, and --resume finishes with the one-process bytes.
+# A rank that dies (SIGKILL to rank 1): the job ends, rank 0 names the case it ran (on the
+# SIGTERM with which mpirun ends the job) and so does running.txt, nothing finished is lost,
+# and --resume finishes with the one-process bytes.
 "$mpirun" --oversubscribe -x OMP_NUM_THREADS -n 3 "$vg" $long -o dead >/dev/null 2>dead.log &
 pid=$!
 for _ in $(seq 1 600); do
@@ -112,13 +113,14 @@ set +e
 wait $pid
 rc=$?
 set -e
-if [ -n "$victim" ] && [ "$rc" -ne 0 ] && grep -q "^rank 1: Delta = " dead/running.txt; then
-    echo "ok: a dead rank ends the job (exit $rc); running.txt: $(grep '^rank 1' dead/running.txt)"
+if [ -n "$victim" ] && [ "$rc" -ne 0 ] && grep -q "^rank 1: Delta = " dead/running.txt &&
+    grep -q "stopping: rank 1 runs the case Delta = " dead.log; then
+    echo "ok: a dead rank ends the job (exit $rc) naming its case: $(grep -o 'rank 1 runs.*' dead.log)"
 elif [ -z "$victim" ]; then
     echo "note: rank 1 was not found (the job finished first?)"
 else
-    echo "FAIL: a dead rank: exit $rc, running.txt:" >&2
-    cat dead/running.txt >&2 || true
+    echo "FAIL: a dead rank: exit $rc, running.txt and the job's stderr:" >&2
+    cat dead/running.txt dead.log >&2 || true
     fail=1
 fi
 mpi 2 "$vg" $long --resume -o dead >/dev/null

@@ -273,7 +273,18 @@ static vg_status runner(void *vctx, const vg_sweep_case *cases, size_t n, const 
         ++running;
     }
     note_running(ctx, cases, dirs, at, 0);
+    int told = 0;
     while (running > 0) {
+        if (!told && cli_interrupted()) {
+            /* SIGTERM: from the user or Slurm, or mpirun ending the job because a rank died.
+             * Name the cases in flight now (a dead rank's case is among them). */
+            told = 1;
+            for (int w = 1; w < ctx->mpi_size; ++w)
+                if (at[w] != SIZE_MAX)
+                    cli_warn("stopping: rank %d runs the case Delta = %g, seed %llu (%s)", w,
+                             cases[at[w]].delta, (unsigned long long)cases[at[w]].seed,
+                             dirs && dirs[at[w]] ? dirs[at[w]] : "no case directory");
+        }
         int from = 0, tag = 0;
         size_t size = 0;
         unsigned char *b = receive(MPI_ANY_SOURCE, TAG_RESULT, &from, &tag, &size);
