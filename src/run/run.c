@@ -268,7 +268,8 @@ static vg_status stop_point(vg_run *r, double t, int regular, int due, int stop)
 {
     const vg_run_hooks *h = &r->c.hooks;
     vg_status st = VG_OK;
-    vg_engine_stats es = vg_engine_stats_get(r->e);
+    vg_engine_stats es = {0};
+    if (regular || stop) es = vg_engine_stats_get(r->e); /* O(N): only for a series row */
     if (regular && (st = series_row(r, t, &es)) != VG_OK) return st;
     if ((due || stop || regular) && (st = check(r, t)) != VG_OK) return st;
     if ((due || stop) && h->checkpoint && (st = h->checkpoint(h->ctx, r)) != VG_OK) return st;
