@@ -10,7 +10,10 @@
  * and how much of it is physics (accepted collisions per particle and unit time) and how
  * much is method (candidates per accepted collision).
  *
- *   bench_cluster [--relax T] [--run T] [--runs R]
+ * --subcells runs both cases with transient sub-cells (vg_dsmc_config.subcells), --dt-follow
+ * with sub-steps where the state needs them (dt_follow), --dt F with dt_frac F (default 0.2).
+ *
+ *   bench_cluster [--relax T] [--run T] [--runs R] [--subcells] [--dt-follow] [--dt F]
  */
 #include <math.h>
 #include <stdio.h>
@@ -29,11 +32,14 @@ static double cpu(void)
 }
 
 typedef struct meas {
-    double cost;  /* CPU s per particle per unit time */
-    double coll;  /* accepted collisions per particle per unit time */
-    double cand;  /* candidates per accepted collision */
-    double max_n; /* largest bin density / n_bar at the end (cells of the engine) */
+    double cost; /* CPU s per particle per unit time */
+    double coll; /* accepted collisions per particle per unit time */
+    double cand; /* candidates per accepted collision */
+    double sub;  /* largest number of sub-steps per step (dt_follow) */
 } meas;
+
+static int subcells = 0, dt_follow = 0;
+static double dt_frac = 0.2;
 
 static int run_case(double delta, const vg_hydro *h, double t_relax, double t_run, meas *m)
 {
@@ -45,6 +51,9 @@ static int run_case(double delta, const vg_hydro *h, double t_relax, double t_ru
     c.ppc = 8.0;
     c.seed = 5;
     c.n_threads = 1;
+    c.subcells = subcells;
+    c.dt_follow = dt_follow;
+    c.dt_frac = dt_frac;
     size_t mx = 0, my = 0;
     double *n = NULL, *T = NULL;
     if (h) {
@@ -74,6 +83,7 @@ static int run_case(double delta, const vg_hydro *h, double t_relax, double t_ru
     m->cost = dt / (np * t_run);
     m->coll = (double)dc / (np * t_run);
     m->cand = dc ? (double)dk / (double)dc : NAN;
+    m->sub = (double)vg_dsmc_substeps_max(s);
     vg_dsmc_free(s);
     return 0;
 }
@@ -82,19 +92,32 @@ int main(int argc, char **argv)
 {
     double t_relax = 50.0, t_run = 100.0;
     int runs = 1;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        if (!strcmp(argv[i], "--relax"))
+    for (int i = 1; i < argc; i += 2) {
+        if (!strcmp(argv[i], "--subcells")) {
+            subcells = 1;
+            --i;
+        } else if (!strcmp(argv[i], "--dt-follow")) {
+            dt_follow = 1;
+            --i;
+        } else if (i + 1 >= argc) {
+            fprintf(stderr, "usage: bench_cluster [--relax T] [--run T] [--runs R] [--subcells] "
+                            "[--dt-follow] [--dt F]\n");
+            return 2;
+        } else if (!strcmp(argv[i], "--dt"))
+            dt_frac = atof(argv[i + 1]);
+        else if (!strcmp(argv[i], "--relax"))
             t_relax = atof(argv[i + 1]);
         else if (!strcmp(argv[i], "--run"))
             t_run = atof(argv[i + 1]);
         else if (!strcmp(argv[i], "--runs"))
             runs = atoi(argv[i + 1]);
         else {
-            fprintf(stderr, "usage: bench_cluster [--relax T] [--run T] [--runs R]\n");
+            fprintf(stderr, "usage: bench_cluster [--relax T] [--run T] [--runs R] [--subcells] "
+                            "[--dt-follow] [--dt F]\n");
             return 2;
         }
     }
-    if (!(t_run > 0.0) || !(t_relax >= 0.0) || runs < 1 || runs > 9) return 2;
+    if (!(t_run > 0.0) || !(t_relax >= 0.0) || runs < 1 || runs > 9 || !(dt_frac > 0.0)) return 2;
     vg_hydro_params p = vg_hydro_params_default();
     p.alpha = 0.9;
     p.xi_star = 1.3;
@@ -114,8 +137,9 @@ int main(int argc, char **argv)
     vg_hydro_obs o;
     vg_hydro_observe(h, &o); /* the last state of the branch: the cluster */
     printf("bench_cluster: alpha 0.9, xi* 1.3, ppc 8; start of the clustered case: hydrostatic "
-           "state |f1| %.2f, max n/n_bar %.0f (Delta %.3f, stretched to 2.8)\n",
-           o.f1, o.max_n_over_nbar, o.delta);
+           "state |f1| %.2f, max n/n_bar %.0f (Delta %.3f, stretched to 2.8)%s, dt_frac %g\n",
+           o.f1, o.max_n_over_nbar, o.delta, subcells ? ", sub-cells" : "", dt_frac);
+    if (dt_follow) printf("  with sub-steps that follow the state (dt_follow)\n");
     for (int r = 0; r < runs; ++r) {
         meas hom, clu;
         if (run_case(1.0, NULL, t_relax, t_run, &hom) || run_case(2.8, h, t_relax, t_run, &clu)) {
@@ -127,8 +151,8 @@ int main(int argc, char **argv)
                "particle-time, %.2f candidates per collision\n",
                1.0 / hom.cost, hom.coll, hom.cand);
         printf("  clustered   (Delta 2.8): %.3g particle-time/CPU s, %.3f collisions per "
-               "particle-time, %.2f candidates per collision\n",
-               1.0 / clu.cost, clu.coll, clu.cand);
+               "particle-time, %.2f candidates per collision, sub-steps up to %.0f\n",
+               1.0 / clu.cost, clu.coll, clu.cand, clu.sub);
         printf("  cost ratio %.1f = collisions %.1fx (physics) x the rest %.1fx (candidates "
                "%.1fx)\n",
                clu.cost / hom.cost, clu.coll / hom.coll,

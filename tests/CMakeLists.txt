@@ -64,6 +64,7 @@ vg_add_test(test_repro LABELS unit)
 set_tests_properties(test_repro PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 vg_add_test(test_restart LABELS restart TIMEOUT 300)
 vg_add_test(test_dsmc_physics LABELS invariant slow TIMEOUT 300)
+vg_add_test(test_dsmc_resolve LABELS invariant restart threads TIMEOUT 120)
 vg_add_test(test_calendar LABELS unit)
 vg_add_test(test_edmd LABELS invariant TIMEOUT 120)
 vg_add_test(test_edmd_hcs LABELS invariant)
@@ -91,7 +92,7 @@ endif()
 
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
-foreach(ex spectrum dsmc_run md_run sweep_rates hydro_bifurcation engine_run)
+foreach(ex spectrum dsmc_run dsmc_resolved md_run sweep_rates hydro_bifurcation engine_run)
   add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
   target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
   if(VG_OPENMP)

@@ -75,6 +75,28 @@ typedef struct vg_dsmc_config {
     double dt_frac;          /**< Time step as a fraction of the smallest mean free time expected
                                   (reference state at x = L_x; the initial state for the periodic
                                   box). Default: 0.2. */
+    int subcells;            /**< 1: collision partners from transient sub-cells where a cell is
+                                  wider than half the local mean free path (docs/dsmc.md,
+                                  "Resolution that follows the state"): a cell holding N_c of
+                                  its mean N/n_cells particles, whose local mean free path is
+                                  lambda_c = lambda_bar (N/n_cells) / N_c, is divided into k x k
+                                  sub-cells, k = ceil(2 max(dx, dy) / lambda_c), at most
+                                  floor(sqrt(N_c / 2)) (two particles per sub-cell on average)
+                                  and 64, and each sub-cell with two or more particles runs NTC
+                                  with its own area, particle count and relative-speed bound.
+                                  A cell with k = 1 collides as with 0. 0: whole cells.
+                                  Default: 0. */
+    int dt_follow;           /**< 1: each step of length dt runs as 2^j sub-steps of dt / 2^j
+                                  (docs/dsmc.md, "Resolution that follows the state"), j
+                                  re-chosen every 16 steps from the collisions of the 16 before:
+                                  over the cells with 20 or more of them, the largest number
+                                  of collisions per particle and sub-step p_max = 2 C_c / O_c
+                                  (C_c collisions, O_c the sum of its particle count over the
+                                  sub-steps) must stay <= 2.5 dt_frac (0.5 at the default, the
+                                  accurate range): j rises by ceil(log2(p_max / (2.5
+                                  dt_frac))) when it does not, and falls by one when 2 p_max
+                                  <= (2/3) 2.5 dt_frac. j <= 20; j = 0 is a plain step. The
+                                  time stays a multiple of dt. 0: plain steps. Default: 0. */
     double t_init;           /**< Initial temperature (Gaussian velocities, uniform positions).
                                   0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
                                   state otherwise (its density-weighted mean temperature). Default 0. */
@@ -156,8 +178,11 @@ VG_API vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *sim);
 
 /** Current time (steps x dt). */
 VG_API double vg_dsmc_time(const vg_dsmc *sim);
-/** Steps done. */
+/** Steps done (of length dt: the sub-steps of dt_follow count as one). */
 VG_API uint64_t vg_dsmc_steps(const vg_dsmc *sim);
+/** Sub-steps per step now, 2^j (1 without dt_follow), and the largest 2^j so far. */
+VG_API uint64_t vg_dsmc_substeps_now(const vg_dsmc *sim);
+VG_API uint64_t vg_dsmc_substeps_max(const vg_dsmc *sim);
 /** Number of simulated particles (constant). */
 VG_API size_t vg_dsmc_n_particles(const vg_dsmc *sim);
 /** Total kinetic energy sum (m/2)|v|^2 over all simulated particles (summed in index order). */
@@ -174,6 +199,7 @@ VG_API double vg_dsmc_dissipated(const vg_dsmc *sim);
 /** Counters and sums since creation, as vg_edmd_stats for the MD engine. */
 typedef struct vg_dsmc_stats {
     uint64_t steps;       /**< Time steps done. */
+    uint64_t substeps;    /**< Sub-steps done (= steps without dt_follow). */
     uint64_t collisions;  /**< Accepted collisions. */
     uint64_t candidates;  /**< Collision candidates tested. */
     double dissipated;    /**< Energy lost in collisions. */
@@ -270,6 +296,14 @@ VG_API vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **o
 VG_API vg_status vg_dsmc_save(const vg_dsmc *sim, const char *path);
 /** Reads a checkpoint written by vg_dsmc_save() (or any DSMC checkpoint). */
 VG_API vg_status vg_dsmc_load(const char *path, vg_dsmc **out);
+
+/**
+ * Side of the region collision partners are drawn from where the mean density is
+ * @p n_rel n_bar (a cell that holds n_rel N / n_cells particles): the cell side max(dx, dy)
+ * without sub-cells, that over k with them (vg_dsmc_config.subcells). The mean collision
+ * separation is about 0.52 of it (two uniform points in a square).
+ */
+VG_API double vg_dsmc_partner_side(const vg_dsmc *sim, double n_rel);
 
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
  *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (docs/dsmc.md). */

@@ -55,6 +55,9 @@ typedef struct vg_sweep_case {
     double ppc;     /**< DSMC mean particles per cell when n_particles = 0 (0 = engine default). */
     double dt_frac; /**< DSMC time step / smallest mean free time (0 = engine default). */
     double cell_frac; /**< DSMC cell side / smallest mean free path (0 = engine default). */
+    int subcells;     /**< DSMC transient sub-cells (vg_dsmc_config.subcells). Default 0. */
+    int dt_follow;    /**< DSMC sub-steps that follow the state (vg_dsmc_config.dt_follow).
+                           Default 0. */
     double strip_lo;  /**< Order-parameter strip [strip_lo, strip_hi] Lx. Default 0.75. */
     double strip_hi;  /**< Default 1. */
     size_t mx;      /**< Sampling bins along x; along y my = max(2, round(mx Delta)). Default 20. */

@@ -114,6 +114,10 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "cell_dx", in.cell_dx);
     vg_json_num(&j, "cell_dy", in.cell_dy);
     vg_json_num(&j, "cell_frac", cfg->cell_frac);
+    vg_json_bool(&j, "subcells", cfg->subcells);
+    vg_json_bool(&j, "dt_follow", cfg->dt_follow);
+    vg_json_u64(&j, "substeps_final", vg_dsmc_substeps_now(sim));
+    vg_json_u64(&j, "substeps_max", vg_dsmc_substeps_max(sim));
     vg_json_num(&j, "lambda_min", in.lambda_min);
     vg_json_num(&j, "dt", in.dt);
     vg_json_num(&j, "dt_frac", cfg->dt_frac);
@@ -163,9 +167,11 @@ static int write_run_json(const char *path, void *ctx)
     return VG_EXIT_OK;
 }
 
-/* Local accuracy from the sampled fields: cell side over the local mean free path
- * lambda = lambda_bar n_bar / n and dt over the local mean free time (docs/dsmc.md). */
-static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *rt)
+/* Local accuracy from the sampled fields: the side of the region collision partners come from
+ * (the cell, or its sub-cell at that density) over the local mean free path
+ * lambda = lambda_bar n_bar / n, and dt over the local mean free time (docs/dsmc.md). */
+static void accuracy(const vg_sample *smp, const vg_dsmc *sim, const vg_dsmc_info *in,
+                     run_totals *rt)
 {
     const vg_sample_config *sc = vg_sample_config_get(smp);
     size_t nb = sc->mx * sc->my;
@@ -178,12 +184,13 @@ static void accuracy(const vg_sample *smp, const vg_dsmc_info *in, run_totals *r
         free(n);
         return;
     }
-    double mc = 0, md = 0, mn = 0, cell = fmax(in->cell_dx, in->cell_dy);
+    double mc = 0, md = 0, mn = 0;
     for (size_t b = 0; b < nb; ++b) {
         if (!(n[b] > 0) || !isfinite(t[b])) continue;
         mn = fmax(mn, n[b]);
-        mc = fmax(mc, cell * n[b]);
-        md = fmax(md, in->dt / vg_dsmc_tau(t[b], n[b]));
+        mc = fmax(mc, vg_dsmc_partner_side(sim, n[b]) * n[b]);
+        /* the sub-step at the end of the run (dt_follow) */
+        md = fmax(md, in->dt / (double)vg_dsmc_substeps_now(sim) / vg_dsmc_tau(t[b], n[b]));
     }
     free(n);
     rt->max_n = mn;
@@ -196,7 +203,7 @@ typedef struct dsmc_args {
     double alpha, xi, delta, lx, ly, t_run, transient, cell, dtf, t_init, ppc, series_every;
     size_t particles, steps, grid[2], sample_every, threads;
     uint64_t seed;
-    int wall, sonine, quiet, init;
+    int wall, sonine, quiet, init, subcells, dt_follow;
     const char *out, *init_fields, *init_from;
     cli_run run;
     cli_opt opts[32];
@@ -238,6 +245,13 @@ static cli_opt *dsmc_options(void *args, size_t *n_opts)
         {"cell", 0, CLI_DOUBLE, &a->cell, "F",
          "cell side / smallest expected mean free path (default 1/3)", CLI_LO_OPEN | CLI_HI_CLOSED,
          0.0, 100.0, NULL, 0},
+        {"subcells", 0, CLI_FLAG, &a->subcells, NULL,
+         "collision partners from sub-cells where a cell is wider than half the local mean free "
+         "path (a dense cluster)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"dt-follow", 0, CLI_FLAG, &a->dt_follow, NULL,
+         "run each step as 2^j sub-steps where the densest cells need it (a dense cluster)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"dt", 0, CLI_DOUBLE, &a->dtf, "F",
          "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,
          0.0, 100.0, NULL, 0},
@@ -351,6 +365,8 @@ static int dsmc_config(const dsmc_args *a, int read, vg_dsmc_config *cfg, cli_fi
     cfg->ppc = a->ppc;
     cfg->cell_frac = a->cell;
     cfg->dt_frac = a->dtf;
+    cfg->subcells = a->subcells;
+    cfg->dt_follow = a->dt_follow;
     cfg->t_init = a->t_init;
     cfg->init = (vg_dsmc_init)a->init;
     cfg->seed = a->seed;
@@ -430,15 +446,16 @@ static int dsmc_results(cli_ctx *ctx, dsmc_args *a, const vg_dsmc_config *cfg, v
     a->series_every = vg_run_schedule_get(r).series_every;
     const vg_sample *smp = vg_run_sample(r);
     run_totals rt;
-    accuracy(smp, &in, &rt);
+    accuracy(smp, sim, &in, &rt);
     if (rt.max_cell_over_lambda > 0.5)
-        cli_warn("cells reached %.3g local mean free paths (accurate range <= 0.5); rerun with a "
-                 "smaller --cell",
-                 rt.max_cell_over_lambda);
+        cli_warn("%s reached %.3g local mean free paths (accurate range <= 0.5); rerun with %s",
+                 a->subcells ? "sub-cells" : "cells", rt.max_cell_over_lambda,
+                 a->subcells ? "more particles per cell (--ppc)"
+                             : "--subcells or a smaller --cell");
     if (rt.max_dt_over_tau > 0.5)
-        cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with a "
-                 "smaller --dt",
-                 rt.max_dt_over_tau);
+        cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with %s",
+                 rt.max_dt_over_tau,
+                 a->dt_follow ? "a smaller --dt" : "--dt-follow or a smaller --dt");
     if (status == VG_EXIT_OK) status = cli_write_final(a->out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
         dsmc_report rp = {ctx,

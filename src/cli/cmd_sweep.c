@@ -136,6 +136,8 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
     vg_json_num(&j, "ppc", c->ppc);
     vg_json_num(&j, "dt_frac", c->dt_frac);
     vg_json_num(&j, "cell_frac", c->cell_frac);
+    vg_json_bool(&j, "subcells", c->subcells);
+    vg_json_bool(&j, "dt_follow", c->dt_follow);
     vg_json_int(&j, "bins_x", (long long)c->mx);
     vg_json_num(&j, "strip_lo", c->strip_lo);
     vg_json_num(&j, "strip_hi", c->strip_hi);
@@ -222,6 +224,12 @@ static cli_opt *sweep_options(void *args, size_t *n_opts)
         {"cell-frac", 0, CLI_DOUBLE, &a->p.base.cell_frac, "F",
          "DSMC cell / smallest mean free path (default: engine's, 1/3)", CLI_LO_CLOSED, 0.0, 0.0,
          NULL, 0},
+        {"subcells", 0, CLI_FLAG, &a->p.base.subcells, NULL,
+         "DSMC collision partners from sub-cells where a cell is wider than half the local mean "
+         "free path",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"dt-follow", 0, CLI_FLAG, &a->p.base.dt_follow, NULL,
+         "DSMC sub-steps where the densest cells need them", CLI_ANY, 0, 0, NULL, 0},
         {"bins", 0, CLI_SIZE, &a->p.base.mx, "MX",
          "sampling bins along x (default 20); along y round(MX Delta)", CLI_LO_CLOSED, 4.0, 0.0,
          NULL, 0},

@@ -34,6 +34,13 @@ vg_dsmc_config vg_dsmc_config_default(void)
     return c;
 }
 
+double vg_dsmc_partner_side(const vg_dsmc *s, double n_rel)
+{
+    const double side = fmax(s->info.cell_dx, s->info.cell_dy);
+    if (!(n_rel > 0.0)) return side;
+    return side / (double)vg_dsmc_subcells_(s, n_rel * (double)s->n / (double)s->nc);
+}
+
 double vg_dsmc_tau(double t, double n_rel)
 {
     /* nu_coll = 2 sigma n sqrt(pi T/m) with n sigma = n_rel / (2 sqrt 2) when lambda_bar = 1. */
@@ -151,6 +158,10 @@ static vg_status validate(const vg_dsmc_config *c)
                                   "alpha < 1 and no t_init (it sets T_R(x) itself)");
     if (c->n_threads < 0 || c->n_threads > 1024)
         return VG_FAIL(VG_EINVAL, "n_threads = %d, need 0 <= n_threads <= 1024", c->n_threads);
+    if (c->subcells != 0 && c->subcells != 1)
+        return VG_FAIL(VG_EINVAL, "subcells = %d, need 0 or 1", c->subcells);
+    if (c->dt_follow != 0 && c->dt_follow != 1)
+        return VG_FAIL(VG_EINVAL, "dt_follow = %d, need 0 or 1", c->dt_follow);
     return VG_OK;
 }
 
@@ -214,6 +225,10 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->ranges);
     free(s->gmax);
     free(s->rem);
+    free(s->sub_idx);
+    free(s->sub_cnt);
+    free(s->fol_coll);
+    free(s->fol_occ);
     free(s->blk_diss);
     free(s->blk_wall);
     free(s->blk_coll);
@@ -339,6 +354,8 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->inv_dy = 1.0 / info.cell_dy;
     s->dt = info.dt;
     s->coef = info.fn_sigma * info.dt / (info.cell_dx * info.cell_dy);
+    s->dt0 = s->dt;
+    s->coef0 = s->coef;
     s->half1pa = 0.5 * (1.0 + cfg->alpha);
     s->diss_k = 0.25 * (1.0 - cfg->alpha * cfg->alpha);
     s->seed = info.seed;
@@ -385,7 +402,19 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_wall = alloc_pages(2 * s->n_blocks * sizeof(vg_wall_ledger), 1);
     s->blk_coll = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
     s->blk_cand = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
-    if (!s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
+    s->sub_k = 2.0 * fmax(info.cell_dx, info.cell_dy) * (double)nc / (double)n;
+    int sub_ok = 1;
+    if (cfg->subcells) {
+        s->sub_idx = alloc_pages(nt * n * sizeof(uint32_t), 0);
+        s->sub_cnt = alloc_pages(nt * (VG_DSMC_SUBMAX * VG_DSMC_SUBMAX + 1) * sizeof(uint32_t), 0);
+        sub_ok = s->sub_idx && s->sub_cnt;
+    }
+    if (cfg->dt_follow) {
+        s->fol_coll = alloc_pages(nc * sizeof(uint64_t), 1);
+        s->fol_occ = alloc_pages(nc * sizeof(uint64_t), 1);
+        sub_ok = sub_ok && s->fol_coll && s->fol_occ;
+    }
+    if (!sub_ok || !s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
         !scratch_ok || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
         !s->ranges || !s->gmax || !s->rem || !s->blk_diss || !s->blk_wall || !s->blk_coll ||
         !s->blk_cand) {
@@ -502,13 +531,14 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         s->gmax[c] = g0;
 
     /* Accuracy range (docs/dsmc.md): Bird's cell <= lambda/3 and dt <= tau/5 by default. */
-    double cell_rel = fmax(info.cell_dx, info.cell_dy) / info.lambda_min;
+    /* (with sub-cells, the side of those of a cell at the density where lambda = lambda_min) */
+    double cell_rel = vg_dsmc_partner_side(s, 1.0 / info.lambda_min) / info.lambda_min;
     double ppc = (double)n / (double)nc;
     if (cell_rel > 0.5)
         vg_log(VG_LOG_WARN,
-               "dsmc: cells of %.3g lambda_min are outside the accurate range (<= 0.5; "
+               "dsmc: %s of %.3g lambda_min are outside the accurate range (<= 0.5; "
                "default 1/3)",
-               cell_rel);
+               cfg->subcells ? "sub-cells" : "cells", cell_rel);
     if (info.dt > 0.5 * info.tau_min)
         vg_log(VG_LOG_WARN,
                "dsmc: dt = %.3g tau_min is outside the accurate range (<= 0.5; default 0.2)",
@@ -535,19 +565,30 @@ vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *s)
 
 vg_dsmc_stats vg_dsmc_stats_get(const vg_dsmc *s)
 {
-    vg_dsmc_stats st = {vg_dsmc_steps(s), vg_dsmc_collisions(s), vg_dsmc_candidates(s),
+    vg_dsmc_stats st = {vg_dsmc_steps(s),      s->step,
+                        vg_dsmc_collisions(s), vg_dsmc_candidates(s),
                         vg_dsmc_dissipated(s), vg_dsmc_wall_ledger(s)};
     return st;
 }
 
 double vg_dsmc_time(const vg_dsmc *s)
 {
-    return (double)s->step * s->dt;
+    return (double)s->nominal * s->dt0;
 }
 
 uint64_t vg_dsmc_steps(const vg_dsmc *s)
 {
-    return s->step;
+    return s->nominal;
+}
+
+uint64_t vg_dsmc_substeps_now(const vg_dsmc *s)
+{
+    return (uint64_t)1 << s->level;
+}
+
+uint64_t vg_dsmc_substeps_max(const vg_dsmc *s)
+{
+    return (uint64_t)1 << s->level_max;
 }
 
 size_t vg_dsmc_n_particles(const vg_dsmc *s)
@@ -686,13 +727,14 @@ vg_status vg_dsmc_run_until(vg_dsmc *s, double t)
 {
     /* The first step count k >= step with k dt + dt/2 > t (monotone in k): from an estimate,
      * corrected both ways with the exact test. */
-    const double dt = s->dt, est = t / dt - 0.5;
-    if (!((double)s->step * dt + 0.5 * dt <= t)) return VG_OK; /* also t NaN */
+    const double dt = s->dt0, est = t / dt - 0.5;
+    const uint64_t k0 = s->nominal;
+    if (!((double)k0 * dt + 0.5 * dt <= t)) return VG_OK; /* also t NaN */
     if (!(est < 4294967296.0)) return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
-    uint64_t k = est > (double)s->step ? (uint64_t)est : s->step;
-    while (k > s->step && (double)(k - 1) * dt + 0.5 * dt > t)
+    uint64_t k = est > (double)k0 ? (uint64_t)est : k0;
+    while (k > k0 && (double)(k - 1) * dt + 0.5 * dt > t)
         --k;
     while ((double)k * dt + 0.5 * dt <= t)
         ++k;
-    return vg_dsmc_advance(s, k - s->step);
+    return vg_dsmc_advance(s, k - k0);
 }

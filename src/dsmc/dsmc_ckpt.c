@@ -19,6 +19,11 @@
 #define T_GMAX VG_CKPT_TAG('D', 'G', 'M', 'X')
 #define T_REM  VG_CKPT_TAG('D', 'R', 'E', 'M')
 #define T_STRT VG_CKPT_TAG('D', 'S', 'T', 'A')
+/* Optional: present only when the run uses the options it holds (subcells), so that every
+ * other run's file is what it was before they existed. */
+#define T_RESO VG_CKPT_TAG('D', 'R', 'E', 'S') /* subcells, dt_follow, steps, level, max level */
+#define T_FCOL VG_CKPT_TAG('D', 'F', 'C', 'O') /* dt_follow: collisions per cell in the window */
+#define T_FOCC VG_CKPT_TAG('D', 'F', 'O', 'C') /* dt_follow: particle counts per cell summed */
 
 enum { N_CFGD = 9, N_CFGU = 4, N_GEOM = 4, N_CNTS = 4, N_SUMS = 4 };
 
@@ -33,7 +38,7 @@ vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
     const uint64_t geom[N_GEOM] = {(uint64_t)s->n, (uint64_t)s->ncx, (uint64_t)s->ncy,
                                    (uint64_t)s->n_blocks};
     const uint64_t cnts[N_CNTS] = {s->step, s->collisions, s->candidates, s->ledger.hits};
-    const double sums[N_SUMS] = {s->dissipated, s->ledger.energy, s->ledger.momentum, s->dt};
+    const double sums[N_SUMS] = {s->dissipated, s->ledger.energy, s->ledger.momentum, s->dt0};
     vg_ckpt_add_doubles(w, T_CFGD, cfgd, N_CFGD);
     vg_ckpt_add_u64s(w, T_CFGU, cfgu, N_CFGU);
     vg_ckpt_add_u64s(w, T_GEOM, geom, N_GEOM);
@@ -45,6 +50,15 @@ vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
     vg_ckpt_add_doubles(w, T_VY, s->vy, s->n);
     vg_ckpt_add_doubles(w, T_GMAX, s->gmax, s->nc);
     vg_ckpt_add_doubles(w, T_REM, s->rem, s->nc);
+    if (c->subcells || c->dt_follow) {
+        const uint64_t reso[5] = {(uint64_t)c->subcells, (uint64_t)c->dt_follow, s->nominal,
+                                  s->level, s->level_max};
+        vg_ckpt_add_u64s(w, T_RESO, reso, 5);
+    }
+    if (c->dt_follow) {
+        vg_ckpt_add_u64s(w, T_FCOL, s->fol_coll, s->nc);
+        vg_ckpt_add_u64s(w, T_FOCC, s->fol_occ, s->nc);
+    }
     return vg_ckpt_add(w, T_STRT, s->start, (s->nc + 1) * sizeof *s->start);
 }
 
@@ -77,6 +91,15 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
     c.n_particles = (size_t)cfgu[1];
     c.seed = cfgu[2];
     c.n_threads = n_threads > 0 ? n_threads : (int)cfgu[3];
+    uint64_t reso[5] = {0, 0, cnts[0], 0, 0};
+    if (vg_ckpt_has(r, T_RESO)) {
+        if ((rc = vg_ckpt_get_u64s(r, T_RESO, reso, 5)) != VG_OK) return rc;
+        if (reso[0] > 1 || reso[1] > 1 || reso[3] > 20 || reso[4] > 20 || reso[3] > reso[4] ||
+            reso[2] > cnts[0] || (!reso[1] && reso[2] != cnts[0]))
+            return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: invalid resolution record");
+        c.subcells = (int)reso[0];
+        c.dt_follow = (int)reso[1];
+    }
     /* The simulation is rebuilt from its configuration (sizes, dt, cells), then its state is
      * replaced by the saved one. A different resolved geometry means a different build. The
      * sizes are checked against the records before anything is allocated, so a crafted file
@@ -101,7 +124,7 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
         return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: saved configuration rejected: %s",
                        vg_errmsg());
     if (geom[0] != s->n || geom[1] != s->ncx || geom[2] != s->ncy || geom[3] != s->n_blocks ||
-        memcmp(&sums[3], &s->dt, sizeof s->dt) != 0) {
+        memcmp(&sums[3], &s->dt0, sizeof s->dt0) != 0) {
         vg_dsmc_free(s);
         return VG_FAIL(VG_EFORMAT,
                        "DSMC checkpoint: saved run had %llu particles, %llux%llu cells; this "
@@ -115,11 +138,18 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
         (rc = vg_ckpt_get_doubles(r, T_VY, s->vy, s->n)) != VG_OK ||
         (rc = vg_ckpt_get_doubles(r, T_GMAX, s->gmax, s->nc)) != VG_OK ||
         (rc = vg_ckpt_get_doubles(r, T_REM, s->rem, s->nc)) != VG_OK ||
-        (rc = vg_ckpt_get(r, T_STRT, s->start, (s->nc + 1) * sizeof *s->start)) != VG_OK) {
+        (rc = vg_ckpt_get(r, T_STRT, s->start, (s->nc + 1) * sizeof *s->start)) != VG_OK ||
+        (c.dt_follow && ((rc = vg_ckpt_get_u64s(r, T_FCOL, s->fol_coll, s->nc)) != VG_OK ||
+                         (rc = vg_ckpt_get_u64s(r, T_FOCC, s->fol_occ, s->nc)) != VG_OK))) {
         vg_dsmc_free(s);
         return rc;
     }
     s->step = cnts[0];
+    s->nominal = reso[2];
+    s->level = (uint32_t)reso[3];
+    s->level_max = (uint32_t)reso[4];
+    s->dt = ldexp(s->dt0, -(int)s->level);
+    s->coef = ldexp(s->coef0, -(int)s->level);
     s->collisions = cnts[1];
     s->candidates = cnts[2];
     s->ledger.hits = cnts[3];

@@ -3,6 +3,7 @@
 #ifndef VIBROGAS_DSMC_IMPL_H
 #define VIBROGAS_DSMC_IMPL_H
 
+#include <math.h>
 #include <stdatomic.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -31,6 +32,9 @@
 /* Largest particle count (slot indices and cell counts are 32-bit; the gaps and the sink
  * pages of up to 1024 ranges after the particles need fewer than 2^20 more slots). */
 #define VG_DSMC_MAX_PARTICLES ((size_t)UINT32_MAX - ((size_t)1 << 20))
+
+/* Largest number of sub-cells per side of a cell (vg_dsmc_config.subcells). */
+#define VG_DSMC_SUBMAX 64
 
 /* A particle that leaves the cell range of its thread in a step, copied out by that thread
  * so that the thread owning its new cell reads one packed record instead of six arrays
@@ -86,6 +90,18 @@ struct vg_dsmc {
     double *gmax; /* estimate of the largest relative speed */
     double *rem;  /* fractional remainder of the candidate number, in [0, 1) */
 
+    /* Transient sub-cells (vg_dsmc_config.subcells; NULL when off): per range, the indices of
+     * a cell's particles grouped by sub-cell (n each) and the sub-cell counts
+     * (VG_DSMC_SUBMAX^2 + 1 each). */
+    uint32_t *sub_idx, *sub_cnt;
+    double sub_k; /* 2 max(dx, dy) n_cells / N: k = ceil(sub_k N_c) before the caps */
+
+    /* Sub-steps (vg_dsmc_config.dt_follow; NULL when off): per cell, collisions and summed
+     * particle counts since the last choice of the level j (sub-steps 2^j per step). */
+    uint64_t *fol_coll, *fol_occ;
+    uint32_t level, level_max;
+    double dt0, coef0; /* dt and coef of a plain step (dt = dt0 / 2^level) */
+
     /* Per-block partial sums of one step, 2 x n_blocks (per step parity). */
     double *blk_diss;
     vg_wall_ledger *blk_wall;
@@ -97,7 +113,8 @@ struct vg_dsmc {
     uint64_t prof_step0;
 
     /* Cumulative totals (written by thread 0 every step: a cache line of their own). */
-    _Alignas(64) uint64_t step;
+    _Alignas(64) uint64_t step; /* sub-steps done: the random streams' step counter */
+    uint64_t nominal;           /* steps of length dt0 done (= step without dt_follow) */
     uint64_t collisions, candidates;
     double dissipated;
     vg_wall_ledger ledger;
@@ -114,6 +131,19 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out);
 /* Counting sort of all particles by their cell[] entries into the x2.. arrays,
  * serial (used once at set-up); swaps the buffers. */
 void vg_dsmc_sort_serial_(vg_dsmc *s);
+
+/* Steps of length dt between two choices of the sub-step level (vg_dsmc_config.dt_follow). */
+#define VG_DSMC_FOLLOW 16
+
+/* Sub-cells per side of a cell holding @p nc particles (1: collide the whole cell). */
+static inline uint32_t vg_dsmc_subcells_(const vg_dsmc *s, double nc)
+{
+    if (!s->sub_idx || nc < 8.0) return 1;
+    double k = ceil(s->sub_k * nc), cap = floor(sqrt(0.5 * nc));
+    if (k > cap) k = cap;
+    if (k > VG_DSMC_SUBMAX) k = VG_DSMC_SUBMAX;
+    return k < 2.0 ? 1 : (uint32_t)k;
+}
 
 /* Cell index of a position inside the box. */
 static inline uint32_t vg_dsmc_cell_of_(const vg_dsmc *s, double x, double y)

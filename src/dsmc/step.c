@@ -177,8 +177,85 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
  * each candidate (pair, acceptance), generated in batches so that Philox runs at its
  * throughput rather than its latency, and blocks [2^31, 2^32) for the impact parameters.
  */
+/*
+ * NTC in the k x k transient sub-cells of the cell holding particles [s0, s0 + nc)
+ * (vg_dsmc_config.subcells, docs/dsmc.md): the particles are grouped by sub-cell (counting
+ * sort of their indices into the range's scratch), and each sub-cell with n_s >= 2 draws
+ * coef k^2 n_s (n_s - 1) g_s candidates, g_s the range bound of its own velocities, rounded
+ * up or down at random (the remainder of a transient sub-cell cannot be kept). Random words
+ * come one by one from the cell's stream at this step in sub-cell order (rounding word, then
+ * pair and acceptance words of each candidate); impact parameters from blocks [2^31, 2^32).
+ */
+static void collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
+                        uint32_t k, uint32_t *restrict idx, uint32_t *restrict cnt, block_acc *acc)
+{
+    double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
+    const double *restrict px = w->x + s0, *restrict py = w->y + s0;
+    const double cx = (double)(c % s->ncx), cy = (double)(c / s->ncx), kd = (double)k;
+    const double fx = kd * s->inv_dx, fy = kd * s->inv_dy, ox = kd * cx, oy = kd * cy;
+    const uint32_t ns = k * k;
+    memset(cnt, 0, (ns + 1) * sizeof *cnt);
+#define SUB_OF(p)                                                                                  \
+    do {                                                                                           \
+        int64_t qx_ = (int64_t)(px[p] * fx - ox), qy_ = (int64_t)(py[p] * fy - oy);                \
+        qx_ = qx_ < 0 ? 0 : (qx_ >= (int64_t)k ? (int64_t)k - 1 : qx_);                            \
+        qy_ = qy_ < 0 ? 0 : (qy_ >= (int64_t)k ? (int64_t)k - 1 : qy_);                            \
+        q = (uint32_t)(qy_ * (int64_t)k + qx_);                                                    \
+    } while (0)
+    uint32_t q;
+    for (uint32_t p = 0; p < nc; ++p) {
+        SUB_OF(p);
+        ++cnt[q + 1];
+    }
+    for (uint32_t a = 0; a < ns; ++a)
+        cnt[a + 1] += cnt[a];
+    /* cnt[q] is now the first slot of sub-cell q; place, then shift back */
+    for (uint32_t p = 0; p < nc; ++p) {
+        SUB_OF(p);
+        idx[cnt[q]++] = p;
+    }
+#undef SUB_OF
+    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = w->step << 32;
+    vg_rng r = {s->seed, stream, base, {0, 0, 0, 0}, 4};
+    vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
+    const double coef = s->coef * kd * kd, h = s->half1pa;
+    double diss = 0.0;
+    uint64_t coll = 0, cand = 0;
+    uint32_t lo = 0;
+    for (uint32_t a = 0; a < ns; ++a) {
+        const uint32_t hi = cnt[a], n_s = hi - lo;
+        const uint32_t *restrict l = idx + lo;
+        lo = hi;
+        if (n_s < 2) continue;
+        double xlo = vx[l[0]], xhi = xlo, ylo = vy[l[0]], yhi = ylo;
+        for (uint32_t b = 1; b < n_s; ++b) {
+            const double u = vx[l[b]], v = vy[l[b]];
+            xlo = u < xlo ? u : xlo;
+            xhi = u > xhi ? u : xhi;
+            ylo = v < ylo ? v : ylo;
+            yhi = v > yhi ? v : yhi;
+        }
+        double gm2 = (xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo);
+        if (!(gm2 > 0.0)) continue; /* equal velocities: no pair can collide */
+        const double m = coef * (double)n_s * (double)(n_s - 1) * sqrt(gm2) +
+                         (double)vg_rng_u32_i(&r) * (1.0 / 4294967296.0);
+        const uint64_t mc = (uint64_t)(int64_t)m;
+        for (uint64_t t = 0; t < mc; ++t) {
+            uint32_t i = vg_rng_below_i(&r, n_s);
+            uint32_t j = vg_rng_below_i(&r, n_s - 1);
+            j += (j >= i);
+            uint32_t wu = vg_rng_u32_i(&r);
+            coll += (uint64_t)try_pair(vx, vy, l[i], l[j], wu, &gm2, h, &diss, &rb);
+        }
+        cand += mc;
+    }
+    acc->diss += s->diss_k * diss;
+    acc->coll += coll;
+    acc->cand += cand;
+}
+
 static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
-                                block_acc *acc)
+                                uint32_t *sidx, uint32_t *scnt, block_acc *acc)
 {
     if (nc < 2) return;
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
@@ -197,6 +274,13 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
     double gm = sqrt((xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo));
     if (!(gm > 0.0)) gm = 1e-300; /* all velocities equal: no pair can collide */
     s->gmax[c] = gm;
+    if (sidx) {
+        const uint32_t k = vg_dsmc_subcells_(s, (double)nc);
+        if (k > 1) {
+            collide_sub(s, w, c, s0, nc, k, sidx, scnt, acc);
+            return;
+        }
+    }
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
@@ -325,8 +409,9 @@ typedef struct range_ctx {
     uint32_t *h;
     uint32_t clo, span, end;
     vg_dsmc_emig *emig;
-    uint32_t ne, nlow; /* emigrants so far, and how many of them go to cells before clo */
-    uint32_t shift;    /* gap slots before the range's particles (slot - shift = position) */
+    uint32_t ne, nlow;     /* emigrants so far, and how many of them go to cells before clo */
+    uint32_t shift;        /* gap slots before the range's particles (slot - shift = position) */
+    uint32_t *sidx, *scnt; /* the range's sub-cell scratch (NULL: sub-cells off) */
 } range_ctx;
 
 /* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
@@ -419,7 +504,12 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
     const size_t chi = (size_t)rc->clo + rc->span;
     for (size_t c = c0; c < c1; ++c) {
         const size_t p0 = start[c], p1 = c + 1 < chi ? start[c + 1] : rc->end;
-        collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), &acc);
+        const uint64_t coll0 = acc.coll;
+        collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &acc);
+        if (s->fol_coll) {
+            s->fol_coll[c] += acc.coll - coll0;
+            s->fol_occ[c] += p1 - p0;
+        }
         stream_cell(s, w, rc, p0, p1, &acc);
     }
     s->blk_diss[w->blk + b] = acc.diss;
@@ -753,6 +843,10 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 rc.emig = w.emig + range_first(s, w.start, v);
                 rc.ne = rc.nlow = 0;
                 rc.shift = (uint32_t)v * w.gin;
+                rc.sidx = s->sub_idx ? s->sub_idx + (size_t)v * s->n : NULL;
+                rc.scnt = s->sub_cnt
+                              ? s->sub_cnt + (size_t)v * (VG_DSMC_SUBMAX * VG_DSMC_SUBMAX + 1)
+                              : NULL;
                 for (size_t b = s->thr_block[v]; b < s->thr_block[v + 1]; ++b)
                     block_collide_move(s, &w, b, &rc);
                 rg->ne[w.par] = rc.ne;
@@ -802,14 +896,60 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
     s->step += nsteps;
 }
 
+/* Runs @p n sub-steps at the current level. */
+static void run_substeps(vg_dsmc *s, uint64_t n)
+{
+    /* The partition is renewed every VG_DSMC_CHUNK steps from the time each range took. */
+    while (n > 0) {
+        const uint64_t k = n < VG_DSMC_CHUNK ? n : VG_DSMC_CHUNK;
+        run_chunk(s, k);
+        n -= k;
+    }
+}
+
+/* The sub-step level for the next VG_DSMC_FOLLOW steps, from the collisions of the last ones
+ * (vg_dsmc_config.dt_follow): a serial pass over the cells' counters, which it clears. */
+static void choose_level(vg_dsmc *s)
+{
+    const double target = 2.5 * s->cfg.dt_frac;
+    double pmax = 0.0;
+    for (size_t c = 0; c < s->nc; ++c) {
+        if (s->fol_coll[c] >= 20) {
+            const double p = 2.0 * (double)s->fol_coll[c] / (double)s->fol_occ[c];
+            pmax = p > pmax ? p : pmax;
+        }
+        s->fol_coll[c] = s->fol_occ[c] = 0;
+    }
+    uint32_t lv = s->level;
+    if (pmax > target)
+        lv += (uint32_t)ceil(log2(pmax / target));
+    else if (lv > 0 && 2.0 * pmax <= target * (2.0 / 3.0))
+        --lv;
+    if (lv > 20) lv = 20;
+    s->level = lv;
+    if (lv > s->level_max) s->level_max = lv;
+    s->dt = ldexp(s->dt0, -(int)lv);
+    s->coef = ldexp(s->coef0, -(int)lv);
+}
+
 vg_status vg_dsmc_advance(vg_dsmc *s, uint64_t nsteps)
 {
-    if (nsteps > UINT32_MAX || s->step + nsteps > UINT32_MAX)
-        return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
-    /* The partition is renewed every VG_DSMC_CHUNK steps from the time each range took. */
+    if (!s->fol_coll) {
+        if (nsteps > UINT32_MAX || s->step + nsteps > UINT32_MAX)
+            return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+        run_substeps(s, nsteps);
+        s->nominal += nsteps;
+        return VG_OK;
+    }
     while (nsteps > 0) {
-        const uint64_t k = nsteps < VG_DSMC_CHUNK ? nsteps : VG_DSMC_CHUNK;
-        run_chunk(s, k);
+        /* at each boundary once, before its first step (so also after a restart there) */
+        if (s->nominal % VG_DSMC_FOLLOW == 0 && s->nominal > 0) choose_level(s);
+        const uint64_t left = VG_DSMC_FOLLOW - s->nominal % VG_DSMC_FOLLOW;
+        const uint64_t k = nsteps < left ? nsteps : left, sub = k << s->level;
+        if (s->step + sub > UINT32_MAX)
+            return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached (sub-steps)");
+        run_substeps(s, sub);
+        s->nominal += k;
         nsteps -= k;
     }
     return VG_OK;

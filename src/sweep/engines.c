@@ -63,6 +63,8 @@ static vg_status engine_from(const vg_sweep_case *c, vg_engine *from, vg_engine 
     if (c->ppc > 0.0) dc.ppc = c->ppc;
     if (c->dt_frac > 0.0) dc.dt_frac = c->dt_frac;
     if (c->cell_frac > 0.0) dc.cell_frac = c->cell_frac;
+    dc.subcells = c->subcells;
+    dc.dt_follow = c->dt_follow;
     dc.seed = c->seed;
     dc.init = c->init_refstate ? VG_DSMC_INIT_REFSTATE : VG_DSMC_INIT_UNIFORM;
     if (from) {

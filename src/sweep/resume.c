@@ -54,6 +54,14 @@ static void case_extra(const vg_sweep_case *c, double x[4])
     x[3] = c->series;
 }
 
+/* DSMC resolution options (subcells, dt_follow), present only when one is on. */
+#define T_CASR VG_CKPT_TAG('C', 'A', 'S', 'R')
+static void case_reso(const vg_sweep_case *c, double x[2])
+{
+    x[0] = c->subcells;
+    x[1] = c->dt_follow;
+}
+
 /* The start of a chain case: from another case's state (init_from) and saving its own. */
 #define T_CASI VG_CKPT_TAG('S', 'C', 'S', 'I')
 static void case_chain(const vg_sweep_case *c, double x[2])
@@ -77,6 +85,9 @@ static void case_add(vg_ckpt_writer *w, const vg_sweep_case *c)
     double ch[2];
     case_chain(c, ch);
     if (ch[0] != 0.0 || ch[1] != 0.0) vg_ckpt_add_doubles(w, T_CASI, ch, 2);
+    double rs[2];
+    case_reso(c, rs);
+    if (rs[0] != 0.0 || rs[1] != 0.0) vg_ckpt_add_doubles(w, T_CASR, rs, 2);
 }
 
 static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const char *path)
@@ -94,8 +105,12 @@ static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const cha
     double ch[2], ch2[2] = {0.0, 0.0};
     case_chain(c, ch);
     if (vg_ckpt_has(r, T_CASI) && (st = vg_ckpt_get_doubles(r, T_CASI, ch2, 2)) != VG_OK) return st;
+    double rs[2], rs2[2] = {0.0, 0.0};
+    case_reso(c, rs);
+    if (vg_ckpt_has(r, T_CASR) && (st = vg_ckpt_get_doubles(r, T_CASR, rs2, 2)) != VG_OK) return st;
     if (memcmp(d, d2, sizeof d) != 0 || memcmp(u, u2, sizeof u) != 0 ||
-        memcmp(x, x2, sizeof x) != 0 || memcmp(ch, ch2, sizeof ch) != 0)
+        memcmp(x, x2, sizeof x) != 0 || memcmp(ch, ch2, sizeof ch) != 0 ||
+        memcmp(rs, rs2, sizeof rs) != 0)
         return VG_FAIL(VG_EINVAL,
                        "'%s' belongs to a case with other parameters (Delta = %g, seed %llu); "
                        "use another output directory",
