@@ -37,7 +37,8 @@ int main(void)
         return 1;
     }
     const double e0 = vg_dsmc_kinetic_energy(sim);
-    const double side_gas = vg_dsmc_partner_side(sim, 0.5), side_blob = vg_dsmc_partner_side(sim, 10.7);
+    const double side_gas = vg_dsmc_partner_side(sim, 0.5),
+                 side_blob = vg_dsmc_partner_side(sim, 10.7);
     if (vg_dsmc_run_until(sim, 5.0) != VG_OK) {
         fprintf(stderr, "error: %s\n", vg_errmsg());
         vg_dsmc_free(sim);

@@ -58,7 +58,7 @@ static double strip_collisions(int subcells, double *expect_mean, double *expect
         const vg_dsmc_info in = vg_dsmc_info_get(s);
         if (seed == 1 && subcells)
             vg_test_abs(vg_dsmc_partner_side(s, 1.0), 0.5, 1e-12,
-                          "sub-cells of 0.5 lambda_bar at the mean density (k = 8)");
+                        "sub-cells of 0.5 lambda_bar at the mean density (k = 8)");
         vg_dsmc_step(s);
         sum += (double)vg_dsmc_collisions(s);
         /* N dt / (2 tau(T = 1, n)) pairs, for the mean density and for the strips */
@@ -78,7 +78,7 @@ static void test_subcell_rate(void)
     double em, es;
     double whole = strip_collisions(0, &em, &es);
     vg_test_abs(whole / em, 1.0, 0.04, "whole cells: the collisions of the mean density (%.0f)",
-                  whole);
+                whole);
     double sub = strip_collisions(1, &em, &es);
     vg_test_abs(es / em, 1.25, 1e-12, "strips: closed form 1.25 x the mean density's");
     vg_test_abs(sub / es, 1.0, 0.04, "sub-cells: the collisions of the strips (%.0f)", sub);
@@ -118,7 +118,7 @@ static void test_substeps(void)
     double rate = (double)(vg_dsmc_collisions(s) - c0) / (vg_dsmc_time(s) - t0);
     double expect = (double)in.n_particles / (2.0 * vg_dsmc_tau(49.0, 1.0));
     vg_test_abs(rate / expect, 1.0, 0.02, "collision rate with sub-steps (%.4g per unit time)",
-                  rate);
+                rate);
     vg_test_int((long long)vg_dsmc_substeps_max(s), 4, "no further level");
     vg_dsmc_free(s);
 
