@@ -13,7 +13,7 @@ out=docs/cli.md
   echo '```'
   "$bin" --help
   echo '```'
-  for c in transport refstate marginal spectrum hydro bifurcation dsmc md sweep paper atlas; do
+  for c in transport refstate marginal spectrum effective hydro bifurcation dsmc md sweep paper atlas; do
     echo
     echo "## vibrogas $c"
     echo

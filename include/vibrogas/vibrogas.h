@@ -19,6 +19,7 @@
 #include "vibrogas/core.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/edmd.h"
+#include "vibrogas/effective.h"
 #include "vibrogas/engine.h"
 #include "vibrogas/hydro.h"
 #include "vibrogas/io.h"

@@ -357,7 +357,9 @@ int cli_sim_execute(cli_sim *s, vg_run *r);
  */
 typedef struct cli_field {
     double *n, *T;
+    double *Tx, *Ty; /* NaN where the file has no Tx, Ty columns or the bin is empty */
     size_t mx, my;
+    double x_first; /* x of the first row (the first bin's centre) */
 } cli_field;
 int cli_read_fields(const char *path, cli_field *f);
 void cli_field_free(cli_field *f);
@@ -422,5 +424,6 @@ int cmd_md(cli_ctx *ctx, int argc, char **argv);
 int cmd_sweep(cli_ctx *ctx, int argc, char **argv);
 int cmd_paper(cli_ctx *ctx, int argc, char **argv);
 int cmd_atlas(cli_ctx *ctx, int argc, char **argv);
+int cmd_effective(cli_ctx *ctx, int argc, char **argv);
 
 #endif

@@ -493,7 +493,7 @@ static int dsmc_run(cli_ctx *ctx, void *args, int argc, char **argv)
         if (rc != VG_EXIT_OK) return rc;
     }
     vg_dsmc_config cfg;
-    cli_field fld = {NULL, NULL, 0, 0};
+    cli_field fld = {0};
     cli_state from = {NULL, 0, 0, 0, 0};
     if ((rc = dsmc_box(a, &dimless)) != VG_EXIT_OK ||
         (rc = dsmc_config(a, !ck, &cfg, &fld, &from)) != VG_EXIT_OK ||

@@ -28,6 +28,7 @@ static const cli_command commands[] = {
     {"refstate", cmd_refstate, "closed-form 1D reference state profiles"},
     {"marginal", cmd_marginal, "marginal stability curve Delta_c(xi_x*) (WKB, exact)"},
     {"spectrum", cmd_spectrum, "growth rates of the linearized hydrodynamics"},
+    {"effective", cmd_effective, "the effective NS box of a measured 1D state, and its threshold"},
     {"hydro", cmd_hydro, "one steady 2D hydrostatic state (nonuniform past the threshold)"},
     {"bifurcation", cmd_bifurcation, "bifurcation diagram of the hydrostatic states"},
     {"dsmc", cmd_dsmc, "DSMC of the inelastic Boltzmann equation in the box"},

@@ -190,26 +190,31 @@ void cli_field_free(cli_field *f)
 {
     free(f->n);
     free(f->T);
-    f->n = f->T = NULL;
+    free(f->Tx);
+    free(f->Ty);
+    f->n = f->T = f->Tx = f->Ty = NULL;
     f->mx = f->my = 0;
 }
 
-/* One data row: x, y, n and T (T may be empty or NaN where n = 0). 0 on success. */
-static int field_row(const char *line, double v[4])
+/* One data row: x, y, n, T and, where the file has them, Tx and Ty (a temperature may be empty
+ * or NaN where n = 0). v[4], v[5] are NaN without Tx, Ty. 0 on success. */
+static int field_row(const char *line, double v[6])
 {
     const char *p = line;
-    for (int k = 0; k < 4; ++k) {
+    v[4] = v[5] = NAN;
+    for (int k = 0; k < 6; ++k) {
         char *end;
         v[k] = strtod(p, &end);
         if (end == p) {
-            if (k == 3 && (*p == ',' || *p == '\n' || *p == '\r' || *p == '\0')) {
-                v[3] = NAN; /* empty T of an empty bin */
+            if (k >= 3 && (*p == ',' || *p == '\n' || *p == '\r' || *p == '\0')) {
+                v[k] = NAN; /* empty temperature of an empty bin */
             } else {
                 return -1;
             }
         }
         p = end;
-        if (k < 3) {
+        if (k == 3 && *p != ',') return 0; /* x,y,n,T only */
+        if (k < 5) {
             if (*p != ',') return -1;
             ++p;
         }
@@ -235,28 +240,34 @@ int cli_read_fields(const char *path, cli_field *f)
     }
     while (rc == VG_EXIT_OK && fgets(line, sizeof line, fp)) {
         ++lineno;
-        double v[4];
+        double v[6];
         if (field_row(line, v) != 0 || !(v[2] >= 0.0) || !isfinite(v[2])) {
             cli_error("%s:%zu: malformed row", path, lineno);
             rc = VG_EXIT_USAGE;
             break;
         }
-        if (n == 0) y0 = v[1];
+        if (n == 0) y0 = v[1], f->x_first = v[0];
         if (v[1] == y0) f->mx = n + 1;
         if (n == cap) {
             cap = cap ? 2 * cap : 1024;
-            double *a = realloc(f->n, cap * sizeof *a),
-                   *b = a ? realloc(f->T, cap * sizeof *b) : NULL;
+            double *a = realloc(f->n, cap * sizeof *a);
             if (a) f->n = a;
-            if (!a || !b) {
+            double *b = a ? realloc(f->T, cap * sizeof *b) : NULL;
+            if (b) f->T = b;
+            double *c = b ? realloc(f->Tx, cap * sizeof *c) : NULL;
+            if (c) f->Tx = c;
+            double *d = c ? realloc(f->Ty, cap * sizeof *d) : NULL;
+            if (d) f->Ty = d;
+            if (!d) {
                 cli_error("out of memory reading %s", path);
                 rc = VG_EXIT_RUNTIME;
                 break;
             }
-            f->T = b;
         }
         f->n[n] = v[2];
         f->T[n] = v[2] > 0.0 ? v[3] : 0.0;
+        f->Tx[n] = v[2] > 0.0 ? v[4] : NAN;
+        f->Ty[n] = v[2] > 0.0 ? v[5] : NAN;
         if (++n > 1000000) {
             cli_error("%s: more than 1e6 bins", path);
             rc = VG_EXIT_USAGE;
