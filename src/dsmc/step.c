@@ -186,8 +186,9 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
  * come one by one from the cell's stream at this step in sub-cell order (rounding word, then
  * pair and acceptance words of each candidate); impact parameters from blocks [2^31, 2^32).
  */
-static void collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
-                        uint32_t k, uint32_t *restrict idx, uint32_t *restrict cnt, block_acc *acc)
+static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
+                          uint32_t k, uint32_t *restrict idx, uint32_t *restrict cnt,
+                          block_acc *acc)
 {
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
     const double *restrict px = w->x + s0, *restrict py = w->y + s0;
@@ -222,6 +223,7 @@ static void collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uin
     double diss = 0.0;
     uint64_t coll = 0, cand = 0;
     uint32_t lo = 0;
+    double gbig2 = 0.0;
     for (uint32_t a = 0; a < ns; ++a) {
         const uint32_t hi = cnt[a], n_s = hi - lo;
         const uint32_t *restrict l = idx + lo;
@@ -248,16 +250,26 @@ static void collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uin
             coll += (uint64_t)try_pair(vx, vy, l[i], l[j], wu, &gm2, h, &diss, &rb);
         }
         cand += mc;
+        gbig2 = gm2 > gbig2 ? gm2 : gbig2;
     }
     acc->diss += s->diss_k * diss;
     acc->coll += coll;
     acc->cand += cand;
+    return gbig2 > 0.0 ? sqrt(gbig2) : 1e-300;
 }
 
 static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
                                 uint32_t *sidx, uint32_t *scnt, block_acc *acc)
 {
     if (nc < 2) return;
+    if (sidx) {
+        /* A split cell needs only its sub-cells' own bounds; g_max[c] records the largest. */
+        const uint32_t k = vg_dsmc_subcells_(s, (double)nc);
+        if (k > 1) {
+            s->gmax[c] = collide_sub(s, w, c, s0, nc, k, sidx, scnt, acc);
+            return;
+        }
+    }
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
     /* g_max from the cell's own particles: every relative velocity lies in the box of the
      * component ranges, so |v_i - v_j| <= sqrt((max vx - min vx)^2 + (max vy - min vy)^2).
@@ -274,13 +286,6 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
     double gm = sqrt((xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo));
     if (!(gm > 0.0)) gm = 1e-300; /* all velocities equal: no pair can collide */
     s->gmax[c] = gm;
-    if (sidx) {
-        const uint32_t k = vg_dsmc_subcells_(s, (double)nc);
-        if (k > 1) {
-            collide_sub(s, w, c, s0, nc, k, sidx, scnt, acc);
-            return;
-        }
-    }
     double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
