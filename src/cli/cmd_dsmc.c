@@ -32,6 +32,7 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_str(j, "mass", "m (particle mass) = 1");
     vg_json_str(j, "velocity", v_unit);
     vg_json_str(j, "time", "lambda_bar / velocity unit");
+    vg_json_str(j, "cpu_seconds", "s: CPU time of the process that wrote this file, all threads");
     vg_json_object(j, "fields.csv");
     vg_json_str(j, "x", "lambda_bar (bin centre)");
     vg_json_str(j, "y", "lambda_bar (bin centre)");

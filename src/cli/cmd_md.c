@@ -34,6 +34,7 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_str(j, "mass", "m (disk mass) = 1");
     vg_json_str(j, "velocity", vu);
     vg_json_str(j, "time", time_unit);
+    vg_json_str(j, "cpu_seconds", "s: CPU time of the process that wrote this file, all threads");
     vg_json_object(j, "fields.csv");
     vg_json_str(j, "x",
                 "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");

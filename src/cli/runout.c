@@ -298,6 +298,8 @@ void cli_json_run_energy(vg_json *j, const vg_run *r, double force_scale)
     vg_json_num(j, "wall_momentum", es.wall.momentum);
     vg_json_u64(j, "wall_hits", es.wall.hits);
     vg_json_num(j, "dissipated", es.dissipated);
+    /* CPU time of this process, all threads (a resumed run counts only its own part) */
+    vg_json_num(j, "cpu_seconds", (double)clock() / (double)CLOCKS_PER_SEC);
     vg_json_num(j, "energy_balance_residual",
                 (m.ke_final - m.ke_initial) - (es.wall.energy - es.dissipated));
     vg_json_num(j, "sampled_from", m.window_start);
