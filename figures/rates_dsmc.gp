@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Measured q = 1 rates against the linearized NS ones (docs/stability.md 8): left, alpha = 0.95,
 # L_x = 10 lambda_bar, damping and growth; right, the growth rates at the same xi* = 1.0221 for
-# four (alpha, L_x) pairs, minus the NS rate of the same box.
+# five (alpha, L_x) pairs, minus the NS rate of the same box.
 # Usage: gnuplot -c figures/rates_dsmc.gp DATA_DIR OUT.png   (DATA_DIR = docs/data/rates)
 if (ARGC < 2) { print "usage: gnuplot -c rates_dsmc.gp DATA_DIR OUT.png"; exit status 2 }
 dir = ARG1
@@ -31,5 +31,6 @@ set key top right box opaque
 plot dir."/knudsen_gap.csv" using ($1-0.02):($2 == 0.90 ? $3 : 1/0):4 with yerrorbars pt 7 lc rgb "#c03020" title "{/Symbol a} = 0.90, L_x = 6.90 {/Symbol l}", \
      dir."/knudsen_gap.csv" using 1:($2 == 0.95 ? $3 : 1/0):4 with yerrorbars pt 5 lc rgb "#000000" title "{/Symbol a} = 0.95, L_x = 10.0 {/Symbol l}", \
      dir."/knudsen_gap.csv" using ($1+0.02):($2 == 0.97 ? $3 : 1/0):4 with yerrorbars pt 9 lc rgb "#1f4fbf" title "{/Symbol a} = 0.97, L_x = 13.1 {/Symbol l}", \
-     dir."/knudsen_gap.csv" using ($1+0.04):($2 == 0.98 ? $3 : 1/0):4 with yerrorbars pt 11 lc rgb "#109040" title "{/Symbol a} = 0.98, L_x = 16.1 {/Symbol l}"
+     dir."/knudsen_gap.csv" using ($1+0.04):($2 == 0.98 ? $3 : 1/0):4 with yerrorbars pt 11 lc rgb "#109040" title "{/Symbol a} = 0.98, L_x = 16.1 {/Symbol l}", \
+     dir."/knudsen_gap.csv" using ($1+0.06):($2 == 0.99 ? $3 : 1/0):4 with yerrorbars pt 13 lc rgb "#a000a0" title "{/Symbol a} = 0.99, L_x = 22.9 {/Symbol l}"
 unset multiplot

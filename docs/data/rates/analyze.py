@@ -222,6 +222,7 @@ def shift(theory, paths):
                 best[key] = (c2, dd, aa)
     # zero of the NS curve
     z = next(d0 - s0 * (d1 - d0) / (s1 - s0) for (d0, s0), (d1, s1) in zip(th, th[1:]) if s0 < 0 <= s1)
+    res = {}
     for key in ("shift", "scaled"):
         c2, dd, aa = best[key]
         # 1-sigma interval: chi2 <= min + 1 (profile over the scale)
@@ -241,6 +242,8 @@ def shift(theory, paths):
         print(f"{key}: d = {dd:.3f} [{min(ok):.3f}, {max(ok):.3f}], a = {aa:.3f}, chi2/dof = "
               f"{c2 / dof:.2f} ({len(pts)} points); NS zero {z:.4f} -> measured {z - dd:.3f} "
               f"+ {dd - min(ok):.3f} - {max(ok) - dd:.3f}")
+        res[key] = (z - dd, dd - min(ok), max(ok) - dd, aa, c2 / dof, z)
+    return res
 
 
 def theory(path):

@@ -95,3 +95,21 @@ if [[ $what == all || $what == knudsen_damp ]]; then
       --init refstate --stop-f1 0.1 --t-block 2 --t-max 20000 --seeds 4 --seed 303 --deltas "$d"
   done
 fi
+# The low side of the zero crossing in the two larger boxes: Delta = 2.6, where the NS rate is
+# negative; a case that does not reach |f1| = 0.1 by t_max gives the damping of its autocorrelation.
+if [[ $what == all || $what == knudsen_low ]]; then
+  for a in 0.98 0.99; do
+    run "low_a$a" --engine dsmc --alpha "$a" --xi 1.0221 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max 10000 --seeds 4 --seed 808 --deltas 2.6
+  done
+fi
+# The second xi* of the Knudsen study: xi* = 0.5 (exact NS threshold 6.265) at three alphas,
+# growth from the reference state above the threshold (docs/stability.md 9).
+if [[ $what == all || $what == xi05 ]]; then
+  for at in 0.95:4000 0.97:4000 0.99:6000; do
+    a=${at%%:*} t=${at##*:}
+    run "xi05_a$a" --engine dsmc --alpha "$a" --xi 0.5 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max "$t" --seeds 4 --seed 909 \
+      --deltas 6.4,7.0,7.6,8.2
+  done
+fi
