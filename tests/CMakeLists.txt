@@ -51,6 +51,7 @@ vg_add_test(test_cli_theory LABELS cli)
 vg_add_test(test_sweep_dc LABELS unit)
 vg_add_test(test_stability LABELS unit)
 vg_add_test(test_stability_cli LABELS cli)
+vg_add_test(test_dsmc_enskog LABELS unit)
 vg_add_test(test_effective LABELS unit)
 vg_add_test(test_effective_cli LABELS cli)
 vg_add_test(test_linear LABELS unit)
@@ -95,7 +96,7 @@ endif()
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
 foreach(ex spectrum dsmc_run dsmc_resolved md_run sweep_rates hydro_bifurcation engine_run
-    effective_box)
+    effective_box dsmc_enskog)
   add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
   target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
   if(VG_OPENMP)

@@ -201,5 +201,26 @@ int main(void)
     vg_test_int((long long)lines, 3, "--series-every 1e300: header, t = 0 and the last step");
     free(ts);
     init_from();
+
+    /* --enskog: run.json has sigma and the collisional pressure, Henderson's 2 nu chi n T to
+     * about 3 % in a short elastic periodic run (tests/test_dsmc_enskog.c checks it to 2 %). */
+    snprintf(args, sizeof args,
+             "--wall periodic --alpha 1 --lx 6 --ly 6 --enskog 0.2 --time 5 --seed 3 --quiet "
+             "-o '%s' --force",
+             d2);
+    vg_test_int(run(args, out, sizeof out), 0, "--enskog 0.2 accepted");
+    js = slurp(d2, "run.json", &len);
+    const double chi = (1.0 - 7.0 * 0.2 / 16.0) / 0.64;
+    vg_test_rel(json_num(js, "sigma"), 8.0 * sqrt(2.0) / 3.14159265358979 * 0.2, 1e-12,
+                "run.json: sigma = 8 sqrt 2 nu / pi");
+    vg_test_rel(json_num(js, "collisional_pressure_over_nbar") / json_num(js, "temperature_final"),
+                2.0 * 0.2 * chi, 0.03, "run.json: p_c / (n T) = 2 nu chi");
+    free(js);
+    snprintf(args, sizeof args, "--alpha 0.9 --lx 3 --ly 3 --enskog 0.7 -q -o '%s' --force", d2);
+    vg_test_int(run(args, out, sizeof out), 2, "--enskog 0.7: usage error");
+    snprintf(args, sizeof args,
+             "--alpha 0.9 --lx 3 --ly 3 --enskog 0.1 --subcells -q -o '%s' --force", d2);
+    vg_test(run(args, out, sizeof out) != 0 && strstr(out, "subcells") != NULL,
+            "--enskog with --subcells: error naming both");
     return vg_test_summary("test_dsmc_cli");
 }

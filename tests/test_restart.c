@@ -402,7 +402,7 @@ static void cli_sweep_resume(const char *dir)
  * while the stop flag and the resume flag, which are not parameters, change nothing.
  */
 #if UINTPTR_MAX == UINT64_MAX
-_Static_assert(sizeof(vg_sweep_case) == 216,
+_Static_assert(sizeof(vg_sweep_case) == 224,
                "vg_sweep_case changed: add the new field to the table in sweep_case_identity "
                "and to case_pack in src/sweep/resume.c");
 #endif
@@ -427,8 +427,8 @@ static void sweep_case_identity(const char *dir)
     vg_test_int(vg_sweep_run_case(&c, d, &r1), VG_OK, "identity: the same case is read back");
     vg_test(r1.order.f1_abs == r0.order.f1_abs && r1.t_end == r0.t_end && r1.samples == r0.samples,
             "identity: read-back result equals the run's");
-    vg_sweep_case m[27];
-    const char *name[27];
+    vg_sweep_case m[28];
+    const char *name[28];
     size_t k = 0;
 #define MUT(f, val)                                                                                \
     do {                                                                                           \
@@ -447,6 +447,7 @@ static void sweep_case_identity(const char *dir)
     MUT(cell_frac, 0.25);
     MUT(subcells, 1);
     MUT(dt_follow, 1);
+    MUT(enskog_nu, 0.05);
     MUT(strip_lo, 0.7);
     MUT(strip_hi, 0.99);
     MUT(mx, 21);

@@ -97,6 +97,17 @@ typedef struct vg_dsmc_config {
                                   dt_frac))) when it does not, and falls by one when 2 p_max
                                   <= (2/3) 2.5 dt_frac. j <= 20; j = 0 is a plain step. The
                                   time stays a multiple of dt. 0: plain steps. Default: 0. */
+    double enskog_nu;        /**< > 0: the Enskog equation instead of Boltzmann's (docs/dsmc.md,
+                                  "Excluded volume"): disks of diameter sigma given by the area
+                                  fraction nu of the mean density (sigma = 8 sqrt 2 nu / pi
+                                  lambda_bar), collision partners at contact distance sigma
+                                  in a random direction, the rate scaled by the hard-disk pair
+                                  correlation at contact chi (vg_dsmc_chi) of the density at the
+                                  contact point's midpoint (Montanero and Santos' Enskog
+                                  simulation Monte Carlo). Cells and dt are sized from the
+                                  Enskog mean free path lambda/chi of the densest expected
+                                  point. Runs on one thread; not with subcells. In [0, 0.6].
+                                  0: the Boltzmann equation. Default: 0. */
     double t_init;           /**< Initial temperature (Gaussian velocities, uniform positions).
                                   0 = automatic: 1 for the periodic box, p_R/n_bar of the NS reference
                                   state otherwise (its density-weighted mean temperature). Default 0. */
@@ -138,6 +149,8 @@ typedef struct vg_dsmc_info {
     double t_init;   /**< Initial temperature used. */
     double fn_sigma; /**< Effective F_N sigma = L_x L_y / (N 2 sqrt 2) (docs/dsmc.md). */
     double xi_star;  /**< xi_x* = sqrt(a(alpha)) L_x (0 for the periodic box). */
+    double sigma;    /**< Disk diameter in lambda_bar with enskog_nu > 0 (else 0). */
+    double chi_max;  /**< chi at the densest expected point with enskog_nu > 0 (else 1). */
     uint64_t seed;   /**< Seed actually used. */
     int n_threads;   /**< Threads used. */
 } vg_dsmc_info;
@@ -204,6 +217,10 @@ typedef struct vg_dsmc_stats {
     uint64_t candidates;  /**< Collision candidates tested. */
     double dissipated;    /**< Energy lost in collisions. */
     vg_wall_ledger drive; /**< What the wall at x = 0 delivered. */
+    double virial;        /**< Enskog only (else 0): sum over collisions of r_ij . Delta p_j =
+                               sigma (1 + alpha)/2 |g . sigma_hat|, simulated pairs, so that in
+                               a homogeneous periodic box p / n_bar = (E_kin + virial / (2 t))
+                               / N over a time t (as vg_edmd_stats.virial). */
 } vg_dsmc_stats;
 
 /** The counters (the getters above, in one call). */
@@ -308,6 +325,15 @@ VG_API double vg_dsmc_partner_side(const vg_dsmc *sim, double n_rel);
 /** Mean free time at temperature @p t and density ratio n/n_bar = @p n_rel in DSMC units:
  *  1 / nu_coll with nu_coll = 2 sigma n sqrt(pi T/m) = n_rel sqrt(pi T / 2) (docs/dsmc.md). */
 VG_API double vg_dsmc_tau(double t, double n_rel);
+
+/**
+ * Pair correlation at contact of hard disks at area fraction @p nu, the chi of the Enskog
+ * option: Henderson's (1 - 7 nu/16)/(1 - nu)^2 up to the freezing point nu_f = 0.69, and
+ * beyond it Torquato's continuation chi(nu_f) (nu_c - nu_f)/(nu_c - nu), which diverges at
+ * random close packing nu_c = 0.82 (Torquato, PRE 51, 3170 (1995)). Evaluated at min(nu, 0.8)
+ * (chi(0.8) = 47); 1 for nu <= 0.
+ */
+VG_API double vg_dsmc_chi(double nu);
 
 #ifdef __cplusplus
 }

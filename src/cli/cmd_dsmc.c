@@ -117,6 +117,11 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_num(&j, "cell_frac", cfg->cell_frac);
     vg_json_bool(&j, "subcells", cfg->subcells);
     vg_json_bool(&j, "dt_follow", cfg->dt_follow);
+    vg_json_num(&j, "enskog_nu", cfg->enskog_nu);
+    if (cfg->enskog_nu > 0.0) {
+        vg_json_num(&j, "sigma", in.sigma);
+        vg_json_num(&j, "chi_max", in.chi_max);
+    }
     vg_json_u64(&j, "substeps_final", vg_dsmc_substeps_now(sim));
     vg_json_u64(&j, "substeps_max", vg_dsmc_substeps_max(sim));
     vg_json_num(&j, "lambda_min", in.lambda_min);
@@ -151,6 +156,12 @@ static int write_run_json(const char *path, void *ctx)
                 2.0 * (double)st.collisions / (double)in.n_particles);
     cli_json_run_energy(&j, rp->run,
                         1.0 / cfg->ly / ((double)in.n_particles / (cfg->lx * cfg->ly)));
+    if (cfg->enskog_nu > 0.0) {
+        /* p_c / n_bar over the whole run: p A = E_kin + virial / (2 t), per simulated particle */
+        vg_json_num(&j, "virial", st.virial);
+        vg_json_num(&j, "collisional_pressure_over_nbar",
+                    sum.t > 0.0 ? st.virial / (2.0 * sum.t * (double)in.n_particles) : 0.0);
+    }
     vg_json_num(&j, "max_n_over_nbar", rt->max_n);
     vg_json_num(&j, "max_cell_over_lambda", rt->max_cell_over_lambda);
     vg_json_num(&j, "max_dt_over_tau", rt->max_dt_over_tau);
@@ -186,12 +197,15 @@ static void accuracy(const vg_sample *smp, const vg_dsmc *sim, const vg_dsmc_inf
         return;
     }
     double mc = 0, md = 0, mn = 0;
+    const double nu = vg_dsmc_config_get(sim)->enskog_nu;
     for (size_t b = 0; b < nb; ++b) {
         if (!(n[b] > 0) || !isfinite(t[b])) continue;
         mn = fmax(mn, n[b]);
-        mc = fmax(mc, vg_dsmc_partner_side(sim, n[b]) * n[b]);
+        /* the local mean free path is lambda_bar / n, and with Enskog collisions / chi too */
+        const double ne = n[b] * (nu > 0.0 ? vg_dsmc_chi(nu * n[b]) : 1.0);
+        mc = fmax(mc, vg_dsmc_partner_side(sim, n[b]) * ne);
         /* the sub-step at the end of the run (dt_follow) */
-        md = fmax(md, in->dt / (double)vg_dsmc_substeps_now(sim) / vg_dsmc_tau(t[b], n[b]));
+        md = fmax(md, in->dt / (double)vg_dsmc_substeps_now(sim) / vg_dsmc_tau(t[b], ne));
     }
     free(n);
     rt->max_n = mn;
@@ -201,7 +215,7 @@ static void accuracy(const vg_sample *smp, const vg_dsmc *sim, const vg_dsmc_inf
 
 /* The options of vibrogas dsmc and what the command resolves from them. */
 typedef struct dsmc_args {
-    double alpha, xi, delta, lx, ly, t_run, transient, cell, dtf, t_init, ppc, series_every;
+    double alpha, xi, delta, lx, ly, t_run, transient, cell, dtf, t_init, ppc, series_every, enskog;
     size_t particles, steps, grid[2], sample_every, threads;
     uint64_t seed;
     int wall, sonine, quiet, init, subcells, dt_follow;
@@ -256,6 +270,10 @@ static cli_opt *dsmc_options(void *args, size_t *n_opts)
         {"dt", 0, CLI_DOUBLE, &a->dtf, "F",
          "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,
          0.0, 100.0, NULL, 0},
+        {"enskog", 0, CLI_DOUBLE, &a->enskog, "NU",
+         "the Enskog equation: disks at area fraction NU of the mean density (0 < NU <= 0.6), "
+         "partners at contact distance, the rate times chi (excluded volume; one thread)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 0.6, NULL, 0},
         {"time", 't', CLI_DOUBLE, &a->t_run, "T", "simulated time (default 200)",
          CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 1e12, NULL, 0},
         {"steps", 0, CLI_SIZE, &a->steps, "S", "number of steps (instead of --time)",
@@ -368,6 +386,7 @@ static int dsmc_config(const dsmc_args *a, int read, vg_dsmc_config *cfg, cli_fi
     cfg->dt_frac = a->dtf;
     cfg->subcells = a->subcells;
     cfg->dt_follow = a->dt_follow;
+    cfg->enskog_nu = a->enskog;
     cfg->t_init = a->t_init;
     cfg->init = (vg_dsmc_init)a->init;
     cfg->seed = a->seed;

@@ -204,6 +204,10 @@ static int write_run_json(const char *path, void *ctx)
     vg_json_u64(&j, "crossings", st.crossings);
     vg_json_u64(&j, "specular_wall_hits", st.wall_hits);
     vg_json_u64(&j, "drive_hits", st.drive.hits);
+    /* collisional pressure over the whole run: p A = E_kin + virial / (2 t), per disk */
+    vg_json_num(&j, "virial", st.virial);
+    vg_json_num(&j, "collisional_pressure_over_nbar",
+                sum.t > 0.0 ? st.virial / (2.0 * sum.t * (double)n) : 0.0);
     cli_json_run_energy(&j, rp->run, 1.0 / c->ly / su->nbar);
     if (sum.frames) vg_json_u64(&j, "dump_frames", sum.frames); /* snapshot_NNNNNN.xyz */
     vg_json_close(&j);

@@ -138,6 +138,7 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
     vg_json_num(&j, "cell_frac", c->cell_frac);
     vg_json_bool(&j, "subcells", c->subcells);
     vg_json_bool(&j, "dt_follow", c->dt_follow);
+    vg_json_num(&j, "enskog_nu", c->enskog_nu);
     vg_json_int(&j, "bins_x", (long long)c->mx);
     vg_json_num(&j, "strip_lo", c->strip_lo);
     vg_json_num(&j, "strip_hi", c->strip_hi);
@@ -230,6 +231,10 @@ static cli_opt *sweep_options(void *args, size_t *n_opts)
          CLI_ANY, 0, 0, NULL, 0},
         {"dt-follow", 0, CLI_FLAG, &a->p.base.dt_follow, NULL,
          "DSMC sub-steps where the densest cells need them", CLI_ANY, 0, 0, NULL, 0},
+        {"enskog", 0, CLI_DOUBLE, &a->p.base.enskog_nu, "NU",
+         "DSMC of the Enskog equation, disks at area fraction NU of the mean density (excluded "
+         "volume; one thread per case)",
+         CLI_LO_OPEN | CLI_HI_CLOSED, 0.0, 0.6, NULL, 0},
         {"bins", 0, CLI_SIZE, &a->p.base.mx, "MX",
          "sampling bins along x (default 20); along y round(MX Delta)", CLI_LO_CLOSED, 4.0, 0.0,
          NULL, 0},
@@ -329,6 +334,10 @@ static int sweep_resolve(cli_ctx *ctx, sweep_args *a)
         return VG_EXIT_USAGE;
     }
     a->p.base.engine = (vg_sweep_engine)a->engine;
+    if (a->engine == VG_SWEEP_MD && cli_given(a->opts, a->n_opts, "enskog")) {
+        cli_error("--enskog is a DSMC option (MD disks have their excluded volume already)");
+        return VG_EXIT_USAGE;
+    }
     if (a->engine == VG_SWEEP_MD && !xi_seen && !lx_seen) a->p.base.lx = 100.0;
     if (xi_seen) {
         a->p.base.lx =

@@ -41,6 +41,15 @@ double vg_dsmc_partner_side(const vg_dsmc *s, double n_rel)
     return side / (double)vg_dsmc_subcells_(s, n_rel * (double)s->n / (double)s->nc);
 }
 
+double vg_dsmc_chi(double nu)
+{
+    if (!(nu > 0.0)) return 1.0;
+    const double nf = 0.69, nc = 0.82;
+    if (nu > 0.8) nu = 0.8;
+    if (nu <= nf) return (1.0 - 7.0 * nu / 16.0) / ((1.0 - nu) * (1.0 - nu));
+    return (1.0 - 7.0 * nf / 16.0) / ((1.0 - nf) * (1.0 - nf)) * (nc - nf) / (nc - nu);
+}
+
 double vg_dsmc_tau(double t, double n_rel)
 {
     /* nu_coll = 2 sigma n sqrt(pi T/m) with n sigma = n_rel / (2 sqrt 2) when lambda_bar = 1. */
@@ -162,6 +171,12 @@ static vg_status validate(const vg_dsmc_config *c)
         return VG_FAIL(VG_EINVAL, "subcells = %d, need 0 or 1", c->subcells);
     if (c->dt_follow != 0 && c->dt_follow != 1)
         return VG_FAIL(VG_EINVAL, "dt_follow = %d, need 0 or 1", c->dt_follow);
+    if (!(c->enskog_nu >= 0.0 && c->enskog_nu <= 0.6))
+        return VG_FAIL(VG_EINVAL, "enskog_nu = %g, need 0 <= nu <= 0.6 (0: Boltzmann)",
+                       c->enskog_nu);
+    if (c->enskog_nu > 0.0 && c->subcells)
+        return VG_FAIL(VG_EINVAL, "the Enskog collisions choose partners at contact distance: "
+                                  "no subcells with enskog_nu > 0");
     return VG_OK;
 }
 
@@ -229,6 +244,13 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->sub_cnt);
     free(s->fol_coll);
     free(s->fol_occ);
+    free(s->ens_w);
+    free(s->ens_vb);
+    free(s->ens_rho);
+    free(s->ens_tmp);
+    free(s->ens_diss);
+    free(s->ens_coll);
+    free(s->ens_cand);
     free(s->blk_diss);
     free(s->blk_wall);
     free(s->blk_coll);
@@ -270,6 +292,13 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out)
     double p_over_n = 1.0;
     if ((rc = resolve_reference(cfg, &info, &p_over_n)) != VG_OK) return rc;
     info.t_init = cfg->t_init > 0 ? cfg->t_init : p_over_n;
+    info.chi_max = 1.0;
+    if (cfg->enskog_nu > 0.0) {
+        /* Enskog: lambda / chi at the densest expected point (n / n_bar = 1 / lambda_min) */
+        info.sigma = 8.0 * sqrt(2.0) / VG_PI * cfg->enskog_nu;
+        info.chi_max = vg_dsmc_chi(cfg->enskog_nu / info.lambda_min);
+        info.lambda_min /= info.chi_max;
+    }
     info.tau_min = vg_dsmc_tau(info.t_min, 1.0 / info.lambda_min);
     const double h = cfg->cell_frac * info.lambda_min;
     const double ncx_d = ceil(cfg->lx / h), ncy_d = ceil(cfg->ly / h);
@@ -317,6 +346,7 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out)
     info.n_threads = 1;
 #endif
     if (info.n_threads < 1) info.n_threads = 1;
+    if (cfg->enskog_nu > 0.0) info.n_threads = 1; /* the Enskog pass is serial (step.c) */
     *out = info;
     return VG_OK;
 }
@@ -408,6 +438,19 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         s->sub_idx = alloc_pages(nt * n * sizeof(uint32_t), 0);
         s->sub_cnt = alloc_pages(nt * (VG_DSMC_SUBMAX * VG_DSMC_SUBMAX + 1) * sizeof(uint32_t), 0);
         sub_ok = s->sub_idx && s->sub_cnt;
+    }
+    if (cfg->enskog_nu > 0.0) {
+        s->ens_sigma = info.sigma;
+        s->ens_nu1 = cfg->enskog_nu * (double)nc / (double)n;
+        s->ens_w = alloc_pages(nc * sizeof(uint32_t), 0);
+        s->ens_vb = alloc_pages(5 * nc * sizeof(double), 0);
+        s->ens_rho = alloc_pages(nc * sizeof(double), 0);
+        s->ens_tmp = alloc_pages(12 * nc * sizeof(double), 0);
+        s->ens_diss = alloc_pages(s->n_blocks * sizeof(double), 1);
+        s->ens_coll = alloc_pages(s->n_blocks * sizeof(uint64_t), 1);
+        s->ens_cand = alloc_pages(s->n_blocks * sizeof(uint64_t), 1);
+        sub_ok = s->ens_w && s->ens_vb && s->ens_rho && s->ens_tmp && s->ens_diss && s->ens_coll &&
+                 s->ens_cand;
     }
     if (cfg->dt_follow) {
         s->fol_coll = alloc_pages(nc * sizeof(uint64_t), 1);
@@ -565,9 +608,13 @@ vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *s)
 
 vg_dsmc_stats vg_dsmc_stats_get(const vg_dsmc *s)
 {
-    vg_dsmc_stats st = {vg_dsmc_steps(s),      s->step,
-                        vg_dsmc_collisions(s), vg_dsmc_candidates(s),
-                        vg_dsmc_dissipated(s), vg_dsmc_wall_ledger(s)};
+    vg_dsmc_stats st = {vg_dsmc_steps(s),
+                        s->step,
+                        vg_dsmc_collisions(s),
+                        vg_dsmc_candidates(s),
+                        vg_dsmc_dissipated(s),
+                        vg_dsmc_wall_ledger(s),
+                        s->virial};
     return st;
 }
 

@@ -24,6 +24,7 @@
 #define T_RESO VG_CKPT_TAG('D', 'R', 'E', 'S') /* subcells, dt_follow, steps, level, max level */
 #define T_FCOL VG_CKPT_TAG('D', 'F', 'C', 'O') /* dt_follow: collisions per cell in the window */
 #define T_FOCC VG_CKPT_TAG('D', 'F', 'O', 'C') /* dt_follow: particle counts per cell summed */
+#define T_ENSK VG_CKPT_TAG('D', 'E', 'N', 'S') /* enskog_nu, virial */
 
 enum { N_CFGD = 9, N_CFGU = 4, N_GEOM = 4, N_CNTS = 4, N_SUMS = 4 };
 
@@ -54,6 +55,10 @@ vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
         const uint64_t reso[5] = {(uint64_t)c->subcells, (uint64_t)c->dt_follow, s->nominal,
                                   s->level, s->level_max};
         vg_ckpt_add_u64s(w, T_RESO, reso, 5);
+    }
+    if (c->enskog_nu > 0.0) {
+        const double ens[2] = {c->enskog_nu, s->virial};
+        vg_ckpt_add_doubles(w, T_ENSK, ens, 2);
     }
     if (c->dt_follow) {
         vg_ckpt_add_u64s(w, T_FCOL, s->fol_coll, s->nc);
@@ -99,6 +104,13 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
             return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: invalid resolution record");
         c.subcells = (int)reso[0];
         c.dt_follow = (int)reso[1];
+    }
+    double ens[2] = {0.0, 0.0};
+    if (vg_ckpt_has(r, T_ENSK)) {
+        if ((rc = vg_ckpt_get_doubles(r, T_ENSK, ens, 2)) != VG_OK) return rc;
+        if (!(ens[0] > 0.0 && ens[0] <= 0.6) || !isfinite(ens[1]) || ens[1] < 0.0)
+            return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: invalid Enskog record");
+        c.enskog_nu = ens[0];
     }
     /* The simulation is rebuilt from its configuration (sizes, dt, cells), then its state is
      * replaced by the saved one. A different resolved geometry means a different build. The
@@ -154,6 +166,7 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
     s->candidates = cnts[2];
     s->ledger.hits = cnts[3];
     s->dissipated = sums[0];
+    s->virial = ens[1];
     s->ledger.energy = sums[1];
     s->ledger.momentum = sums[2];
     /* Saved state passed its checksum; its invariants are checked all the same. */

@@ -23,6 +23,7 @@
 #define VG_DSMC_TAG_INIT ((uint64_t)1 << 56)
 #define VG_DSMC_TAG_COLL ((uint64_t)2 << 56)
 #define VG_DSMC_TAG_WALL ((uint64_t)3 << 56)
+#define VG_DSMC_TAG_ENSK ((uint64_t)4 << 56)
 
 /* Free particle slots left between the ranges of two threads inside vg_dsmc_advance (4 KiB of
  * doubles, one page: no cache line and no prefetched page then holds particles of two threads;
@@ -101,6 +102,18 @@ struct vg_dsmc {
     uint64_t *fol_coll, *fol_occ;
     uint32_t level, level_max;
     double dt0, coef0; /* dt and coef of a plain step (dt = dt0 / 2^level) */
+
+    /* Enskog collisions (vg_dsmc_config.enskog_nu > 0; NULL when off; step.c, ens_bounds):
+     * per cell the 3 x 3 mean count (ens_rho), and over the cells a contact point of one of its
+     * particles can fall in the largest count (ens_w) and ens_vb[5 c ..]: the largest ens_rho,
+     * min vx, max vx, min vy, max vy; per block the step's collision sums. */
+    uint32_t *ens_w;
+    double *ens_vb, *ens_rho, *ens_tmp;
+    double *ens_diss;
+    uint64_t *ens_coll, *ens_cand;
+    double ens_sigma; /* disk diameter in lambda_bar */
+    double ens_nu1;   /* area fraction of one particle per cell: nu_bar n_cells / N */
+    double virial;    /* cumulative sum of sigma (1 + alpha)/2 |g . sigma_hat| */
 
     /* Per-block partial sums of one step, 2 x n_blocks (per step parity). */
     double *blk_diss;

@@ -498,11 +498,197 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
 }
 #undef CELL_OF
 
+/*
+ * Enskog collisions (vg_dsmc_config.enskog_nu, docs/dsmc.md "Excluded volume"): Montanero and
+ * Santos' Enskog simulation Monte Carlo. A collision of i with j needs j at contact distance
+ * sigma in the direction sigma_hat from i, approaching (g . sigma_hat > 0, g = v_i - v_j), at
+ * the rate sigma chi n(r_i + sigma sigma_hat) (g . sigma_hat) per unit angle, chi the pair
+ * correlation at contact of the density at the midpoint r_i + sigma sigma_hat / 2. Over all
+ * particles i (each pair found from both ends, hence 1/2), a cell c holding N_c particles draws
+ *     M_c = pi F_N sigma dt / A_c  N_c  W_c chi(W_c) g_c + remainder
+ * candidates, W_c and g_c the largest count and the relative-speed bound (velocity-component
+ * ranges) over the cells a contact point of one of its particles can fall in; a candidate is
+ * i uniform in c, sigma_hat uniform on the circle, j uniform among the N' particles of the
+ * contact point's cell (N_c - 1 and j != i in c itself; none beyond a wall), accepted with
+ * probability chi (g . sigma_hat)^+ N' / (chi(W_c) g_c W_c), and then
+ *     v_i -= (1 + alpha)/2 (g . sigma_hat) sigma_hat,   v_j += (1 + alpha)/2 (g . sigma_hat)
+ * sigma_hat. With sigma -> 0 this is NTC within the cell. A collision faster than the bound is
+ * accepted and raises it for the rest of the cell (Bird). One serial pass over the cells in order,
+ * before the blocks stream, so a pair may lie in two cells (runs with the option use one thread).
+ * Random words: the cell's stream (tag VG_DSMC_TAG_ENSK) at this step, one by one.
+ */
+static inline uint32_t ens_count(const step_view *w, uint32_t c)
+{
+    return w->start[c + 1] - w->start[c];
+}
+
+/* Window maxima over [i - r, i + r] (wrapped if periodic, else clamped) of n rows of length m,
+ * stride 1 along a row: in[row * m + i] -> out, for k arrays at once (k x stride apart). */
+static void ens_filter(const double *in, double *out, size_t m, size_t rows, size_t rstride,
+                       size_t estride, int r, int periodic, int k, const int *take_max)
+{
+    for (int q = 0; q < k; ++q) {
+        const double *a = in + (size_t)q * (rows * m);
+        double *o = out + (size_t)q * (rows * m);
+        for (size_t row = 0; row < rows; ++row)
+            for (size_t i = 0; i < m; ++i) {
+                double v = a[row * rstride + i * estride];
+                for (int d = -r; d <= r; ++d) {
+                    if (d == 0) continue;
+                    long long ii = (long long)i + d;
+                    if (ii < 0 || ii >= (long long)m) {
+                        if (!periodic || (size_t)(2 * r + 1) > m) continue;
+                        ii = ii < 0 ? ii + (long long)m : ii - (long long)m;
+                    }
+                    const double u = a[row * rstride + (size_t)ii * estride];
+                    v = take_max[q] ? (u > v ? u : v) : (u < v ? u : v);
+                }
+                o[row * rstride + i * estride] = v;
+            }
+    }
+}
+
+/* Per cell: the mean count of the 3 x 3 cells around it (s->ens_rho: the density chi sees,
+ * smoothed so that chi of a count fluctuation does not bias the rate; fewer cells at a wall),
+ * and over its contact window the largest count W_c, the largest ens_rho and the velocity
+ * bounds (s->ens_w, s->ens_vb: rho max, min vx, max vx, min vy, max vy). s->ens_tmp holds
+ * 12 nc doubles: six arrays of nc, and the same after the pass along x. */
+static void ens_bounds(vg_dsmc *s, const step_view *w)
+{
+    const size_t nc = s->nc, ncx = s->ncx, ncy = s->ncy;
+    double *raw = s->ens_tmp, *xs = s->ens_tmp + 6 * nc;
+    for (size_t c = 0; c < nc; ++c) {
+        const uint32_t p0 = w->start[c], p1 = w->start[c + 1];
+        double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+        for (uint32_t p = p0; p < p1; ++p) {
+            xlo = w->vx[p] < xlo ? w->vx[p] : xlo;
+            xhi = w->vx[p] > xhi ? w->vx[p] : xhi;
+            ylo = w->vy[p] < ylo ? w->vy[p] : ylo;
+            yhi = w->vy[p] > yhi ? w->vy[p] : yhi;
+        }
+        raw[c] = (double)(p1 - p0);
+        raw[2 * nc + c] = xlo;
+        raw[3 * nc + c] = xhi;
+        raw[4 * nc + c] = ylo;
+        raw[5 * nc + c] = yhi;
+    }
+    for (size_t iy = 0; iy < ncy; ++iy)
+        for (size_t ix = 0; ix < ncx; ++ix) {
+            double sum = 0.0, k = 0.0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    long long jx = (long long)ix + dx, jy = (long long)iy + dy;
+                    if (s->periodic) {
+                        jx = (jx + (long long)ncx) % (long long)ncx;
+                        jy = (jy + (long long)ncy) % (long long)ncy;
+                    } else if (jx < 0 || jy < 0 || jx >= (long long)ncx || jy >= (long long)ncy) {
+                        continue;
+                    }
+                    sum += raw[(size_t)jy * ncx + (size_t)jx];
+                    k += 1.0;
+                }
+            s->ens_rho[iy * ncx + ix] = raw[nc + iy * ncx + ix] = sum / k;
+        }
+    /* a contact point lies within sigma of a point of the cell: 1 + floor(sigma / side) cells */
+    const int rx = 1 + (int)floor(s->ens_sigma * s->inv_dx);
+    const int ry = 1 + (int)floor(s->ens_sigma * s->inv_dy);
+    static const int take[6] = {1, 1, 0, 1, 0, 1};
+    ens_filter(raw, xs, ncx, ncy, ncx, 1, rx, s->periodic, 6, take); /* along x: rows */
+    ens_filter(xs, raw, ncy, ncx, 1, ncx, ry, s->periodic, 6, take); /* along y: columns */
+    for (size_t c = 0; c < nc; ++c) {
+        s->ens_w[c] = (uint32_t)raw[c];
+        for (int q = 0; q < 5; ++q)
+            s->ens_vb[5 * c + (size_t)q] = raw[(size_t)(q + 1) * nc + c];
+    }
+}
+
+/* The step's Enskog collisions, all cells in order; sums per block into s->ens_*. */
+static void ens_pass(vg_dsmc *s, const step_view *w)
+{
+    ens_bounds(s, w);
+    memset(s->ens_diss, 0, s->n_blocks * sizeof *s->ens_diss);
+    memset(s->ens_coll, 0, s->n_blocks * sizeof *s->ens_coll);
+    memset(s->ens_cand, 0, s->n_blocks * sizeof *s->ens_cand);
+    double *restrict X = w->x, *restrict Y = w->y, *restrict VX = w->vx, *restrict VY = w->vy;
+    const double sig = s->ens_sigma, lx = s->lx, ly = s->ly, h = s->half1pa, nu1 = s->ens_nu1;
+    const double coef = VG_PI * s->coef;
+    const int periodic = s->periodic;
+    double vir = 0.0;
+    for (size_t c = 0; c < s->nc; ++c) {
+        const uint32_t n1 = ens_count(w, (uint32_t)c), wn = s->ens_w[c];
+        if (n1 == 0 || wn == 0) continue;
+        const double *vb = s->ens_vb + 5 * c + 1;
+        double gm = sqrt((vb[1] - vb[0]) * (vb[1] - vb[0]) + (vb[3] - vb[2]) * (vb[3] - vb[2]));
+        if (!(gm > 0.0)) continue; /* one particle in the window, or equal velocities */
+        const double chim = vg_dsmc_chi(nu1 * s->ens_vb[5 * c]);
+        double m = coef * (double)n1 * (double)wn * chim * gm + s->rem[c];
+        const uint64_t ncand = (uint64_t)(int64_t)m;
+        s->rem[c] = m - (double)ncand;
+        if (ncand == 0) continue;
+        vg_rng r = stream_at(s->seed, VG_DSMC_TAG_ENSK | (uint64_t)c, w->step);
+        const uint32_t p0 = w->start[c];
+        double bound = chim * gm * (double)wn, diss = 0.0, vc = 0.0;
+        uint64_t coll = 0;
+        for (uint64_t t = 0; t < ncand; ++t) {
+            const uint32_t i = p0 + vg_rng_below_i(&r, n1);
+            const double th = ((double)vg_rng_u32_i(&r) + 0.5) * (2.0 * VG_PI / 4294967296.0);
+            const uint32_t wu = vg_rng_u32_i(&r);
+            const double cs = cos(th), sn = sin(th);
+            double px = X[i] + sig * cs, py = Y[i] + sig * sn;
+            if (periodic) {
+                px = px < 0.0 ? px + lx : (px >= lx ? px - lx : px);
+                py = py < 0.0 ? py + ly : (py >= ly ? py - ly : py);
+            } else if (px < 0.0 || px > lx || py < 0.0 || py > ly) {
+                continue; /* the contact point is beyond a wall: no partner */
+            }
+            const uint32_t c2 = vg_dsmc_cell_of_(s, px, py);
+            const uint32_t n2 = c2 == c ? n1 - 1 : ens_count(w, c2);
+            if (n2 == 0) continue;
+            uint32_t j = w->start[c2] + vg_rng_below_i(&r, n2);
+            if (c2 == c && j >= i) ++j;
+            const double gn = (VX[i] - VX[j]) * cs + (VY[i] - VY[j]) * sn;
+            if (!(gn > 0.0)) continue;
+            double mx = X[i] + 0.5 * sig * cs, my = Y[i] + 0.5 * sig * sn;
+            if (periodic) {
+                mx = mx < 0.0 ? mx + lx : (mx >= lx ? mx - lx : mx);
+                my = my < 0.0 ? my + ly : (my >= ly ? my - ly : my);
+            }
+            const uint32_t cm = vg_dsmc_cell_of_(s, mx, my);
+            const double want = vg_dsmc_chi(nu1 * s->ens_rho[cm]) * gn * (double)n2;
+            if (want > bound)
+                bound = want; /* faster than the bound: accept, raise it (Bird) */
+            else if ((double)wu * (1.0 / 4294967296.0) * bound >= want)
+                continue;
+            const double d = h * gn;
+            VX[i] -= d * cs;
+            VY[i] -= d * sn;
+            VX[j] += d * cs;
+            VY[j] += d * sn;
+            diss += gn * gn;
+            vc += d;
+            ++coll;
+        }
+        const size_t b = c / VG_DSMC_BLOCK;
+        s->ens_diss[b] += s->diss_k * diss;
+        s->ens_coll[b] += coll;
+        s->ens_cand[b] += ncand;
+        if (s->fol_coll) s->fol_coll[c] += coll;
+        vir += vc;
+    }
+    s->virial += sig * vir;
+}
+
 /* Collisions in the cells of block b, then streaming of their particles (stream_cell). */
 VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_t b, range_ctx *rc)
 {
     block_acc acc;
     memset(&acc, 0, sizeof acc);
+    const int ens = s->ens_w != NULL;
+    if (ens) { /* the step's collisions were made by ens_pass */
+        acc.diss = s->ens_diss[b];
+        acc.coll = s->ens_coll[b];
+        acc.cand = s->ens_cand[b];
+    }
     const size_t c0 = b * VG_DSMC_BLOCK;
     const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
     const uint32_t *start = w->start;
@@ -510,7 +696,7 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
     for (size_t c = c0; c < c1; ++c) {
         const size_t p0 = start[c], p1 = c + 1 < chi ? start[c + 1] : rc->end;
         const uint64_t coll0 = acc.coll;
-        collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &acc);
+        if (!ens) collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &acc);
         if (s->fol_coll) {
             s->fol_coll[c] += acc.coll - coll0;
             s->fol_occ[c] += p1 - p0;
@@ -835,6 +1021,8 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
 #endif
         for (uint64_t k = 0; k < nsteps; ++k) {
             const step_view w = view_of(s, k, nsteps, gap);
+            /* Enskog: the step's collisions first, in one pass (one thread, no gaps). */
+            if (s->ens_w && t == 0) ens_pass(s, &w);
             /* Phase 1: collide and stream the blocks of each range, listing its emigrants. */
             for (int v = t; v < nv; v += nt) {
                 vg_dsmc_range *rg = s->ranges + v;

@@ -65,6 +65,7 @@ static vg_status engine_from(const vg_sweep_case *c, vg_engine *from, vg_engine 
     if (c->cell_frac > 0.0) dc.cell_frac = c->cell_frac;
     dc.subcells = c->subcells;
     dc.dt_follow = c->dt_follow;
+    dc.enskog_nu = c->enskog_nu;
     dc.seed = c->seed;
     dc.init = c->init_refstate ? VG_DSMC_INIT_REFSTATE : VG_DSMC_INIT_UNIFORM;
     if (from) {

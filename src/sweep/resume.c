@@ -62,6 +62,9 @@ static void case_reso(const vg_sweep_case *c, double x[2])
     x[1] = c->dt_follow;
 }
 
+/* DSMC excluded volume (enskog_nu), present only when on. */
+#define T_CASE VG_CKPT_TAG('C', 'A', 'S', 'E')
+
 /* The start of a chain case: from another case's state (init_from) and saving its own. */
 #define T_CASI VG_CKPT_TAG('S', 'C', 'S', 'I')
 static void case_chain(const vg_sweep_case *c, double x[2])
@@ -88,6 +91,7 @@ static void case_add(vg_ckpt_writer *w, const vg_sweep_case *c)
     double rs[2];
     case_reso(c, rs);
     if (rs[0] != 0.0 || rs[1] != 0.0) vg_ckpt_add_doubles(w, T_CASR, rs, 2);
+    if (c->enskog_nu != 0.0) vg_ckpt_add_doubles(w, T_CASE, &c->enskog_nu, 1);
 }
 
 static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const char *path)
@@ -108,9 +112,12 @@ static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const cha
     double rs[2], rs2[2] = {0.0, 0.0};
     case_reso(c, rs);
     if (vg_ckpt_has(r, T_CASR) && (st = vg_ckpt_get_doubles(r, T_CASR, rs2, 2)) != VG_OK) return st;
+    double en2 = 0.0;
+    if (vg_ckpt_has(r, T_CASE) && (st = vg_ckpt_get_doubles(r, T_CASE, &en2, 1)) != VG_OK)
+        return st;
     if (memcmp(d, d2, sizeof d) != 0 || memcmp(u, u2, sizeof u) != 0 ||
         memcmp(x, x2, sizeof x) != 0 || memcmp(ch, ch2, sizeof ch) != 0 ||
-        memcmp(rs, rs2, sizeof rs) != 0)
+        memcmp(rs, rs2, sizeof rs) != 0 || memcmp(&c->enskog_nu, &en2, sizeof en2) != 0)
         return VG_FAIL(VG_EINVAL,
                        "'%s' belongs to a case with other parameters (Delta = %g, seed %llu); "
                        "use another output directory",
