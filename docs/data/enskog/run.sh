@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Excluded volume at the paper's MD conditions (alpha = 0.925, nu = 0.01, L_x = 100 sigma =
+# 3.6013 lambda_bar, xi* = 0.4568; docs/dsmc.md "Excluded volume"):
+#   profiles  1D (Delta = 2) profiles of Enskog and Boltzmann DSMC, next to md_nu0.01 of
+#             docs/data/knudsen (NAME/fields.csv.gz, run.json)
+#   sweeps    the onset in Delta with Enskog and with Boltzmann DSMC, as the MD series of
+#             docs/reproduction.md (MD: 6.0 +- 0.25), case directories (--resume continues)
+#   bash docs/data/enskog/run.sh BUILD OUTDIR [profiles|sweeps|all]
+set -euo pipefail
+BUILD=${1:-build}
+OUT=${2:-out/enskog}
+V="$BUILD/vibrogas"
+what=${3:-all}
+mkdir -p "$OUT"
+if [[ $what == all || $what == profiles ]]; then
+  for e in enskog boltz; do
+    [[ -f $OUT/${e}_nu0.01/run.json ]] && continue
+    opt=(); [[ $e == enskog ]] && opt=(--enskog 0.01)
+    "$V" dsmc --alpha 0.925 --lx 3.6013 --ly 7.2026 "${opt[@]}" --ppc 40 --time 6000 \
+      --transient 500 --grid 40:4 --seed 11 -q -o "$OUT/${e}_nu0.01"
+  done
+fi
+if [[ $what == all || $what == sweeps ]]; then
+  for e in boltz enskog; do
+    d="$OUT/sweep_$e"
+    opt=(); [[ $e == enskog ]] && opt=(--enskog 0.01)
+    res=(); [[ -f $d/run.json && ! -f $d/delta_c.json ]] && res=(--resume)
+    [[ -f $d/delta_c.json ]] && continue
+    "$V" sweep --engine dsmc --alpha 0.925 --xi 0.4568 "${opt[@]}" --delta 5:7:0.5 --seeds 2 \
+      --seed 31 --ppc 10 --t-max 4000 --t-block 20 --until-steady --min-blocks 40 \
+      --target-err 3e-3 --case-dirs "${res[@]}" -o "$d"
+  done
+fi
