@@ -14,7 +14,7 @@ out="$here/effective.csv"
 first=1
 for name in dsmc_a0.95_xi0.50 dsmc_a0.95_xi0.75 dsmc_a0.90_xi1.022 dsmc_a0.95_xi1.022 \
   dsmc_a0.97_xi1.022 dsmc_a0.95_xi1.30 dsmc_a0.95_xi1.60 dsmc_a0.98_xi1.022 \
-  dsmc_a0.99_xi1.022 md_nu0.01 md_nu0.00617; do
+  dsmc_a0.99_xi1.022 md_nu0.01 md_nu0.00617 dsmc_a0.97_xi0.50 dsmc_a0.99_xi0.50; do
   if [[ -n $SRC && -f $SRC/$name/fields.csv ]]; then
     mkdir -p "$here/$name"
     gzip -9nc "$SRC/$name/fields.csv" > "$here/$name/fields.csv.gz"
