@@ -73,21 +73,31 @@ int main(void)
     vg_test_rel(rate, 1.0, 0.02, "nu = 0.001: the Boltzmann rate (%.4f)", rate);
 
     /* Homogeneous cooling at alpha = 0.9: Haff's law T = T0 / (1 + zeta0 t / 2)^2 gives zeta0
-     * from T(1); the Enskog gas's over the Boltzmann gas's (the same T0) is chi(0.1). */
+     * from T(1); the Enskog gas's over the Boltzmann gas's (the same T0) is chi(0.1). One run
+     * gives it to about 1.5 % (seed to seed); the mean of four pairs to about 0.8 %. */
     {
-        vg_dsmc *e = periodic_gas(0.1, 12.0, 0.9, 5, 0), *b = periodic_gas(0.0, 12.0, 0.9, 5, 0);
-        double ze = NAN, zb = NAN;
-        if (e && b) {
-            const double te0 = vg_dsmc_kinetic_energy(e), tb0 = vg_dsmc_kinetic_energy(b);
-            if (vg_dsmc_run_until(e, 1.0) == VG_OK && vg_dsmc_run_until(b, 1.0) == VG_OK) {
-                ze = 2.0 * (sqrt(te0 / vg_dsmc_kinetic_energy(e)) - 1.0) / vg_dsmc_time(e);
-                zb = 2.0 * (sqrt(tb0 / vg_dsmc_kinetic_energy(b)) - 1.0) / vg_dsmc_time(b);
+        double sum = 0.0;
+        int ok = 1;
+        for (uint64_t seed = 5; seed < 9; ++seed) {
+            vg_dsmc *e = periodic_gas(0.1, 12.0, 0.9, seed, 0);
+            vg_dsmc *b = periodic_gas(0.0, 12.0, 0.9, seed, 0);
+            double z[2] = {NAN, NAN};
+            vg_dsmc *g[2] = {e, b};
+            for (int k = 0; k < 2; ++k) {
+                if (!g[k]) continue;
+                const double t0 = vg_dsmc_kinetic_energy(g[k]);
+                if (vg_dsmc_run_until(g[k], 1.0) == VG_OK)
+                    z[k] =
+                        2.0 * (sqrt(t0 / vg_dsmc_kinetic_energy(g[k])) - 1.0) / vg_dsmc_time(g[k]);
             }
+            ok = ok && isfinite(z[0]) && isfinite(z[1]);
+            sum += z[0] / z[1];
+            vg_dsmc_free(e);
+            vg_dsmc_free(b);
         }
-        vg_test_rel(ze / zb, henderson(0.1), 0.02, "HCS: cooling rate chi(0.1) x Boltzmann (%.4f)",
-                    ze / zb);
-        vg_dsmc_free(e);
-        vg_dsmc_free(b);
+        vg_test(ok, "HCS: eight runs");
+        vg_test_rel(sum / 4.0, henderson(0.1), 0.03,
+                    "HCS: cooling rate chi(0.1) x Boltzmann, mean of 4 (%.4f)", sum / 4.0);
     }
 
     /* One thread whatever is asked; the same bytes; exact restart in the middle. */

@@ -515,7 +515,8 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
  * sigma_hat. With sigma -> 0 this is NTC within the cell. A collision faster than the bound is
  * accepted and raises it for the rest of the cell (Bird). One serial pass over the cells in order,
  * before the blocks stream, so a pair may lie in two cells (runs with the option use one thread).
- * Random words: the cell's stream (tag VG_DSMC_TAG_ENSK) at this step, one by one.
+ * Random words: the cell's stream (tag VG_DSMC_TAG_ENSK) at this step, one by one (sigma_hat
+ * by rejection from the square, without trigonometric functions).
  */
 static inline uint32_t ens_count(const step_view *w, uint32_t c)
 {
@@ -631,9 +632,18 @@ static void ens_pass(vg_dsmc *s, const step_view *w)
         uint64_t coll = 0;
         for (uint64_t t = 0; t < ncand; ++t) {
             const uint32_t i = p0 + vg_rng_below_i(&r, n1);
-            const double th = ((double)vg_rng_u32_i(&r) + 0.5) * (2.0 * VG_PI / 4294967296.0);
+            /* sigma_hat uniform on the circle: a point of the square [-1, 1]^2 inside the unit
+             * disc (and not at its centre), normalised; no sine or cosine */
+            double cs, sn, r2;
+            do {
+                cs = ((double)vg_rng_u32_i(&r) + 0.5) * (2.0 / 4294967296.0) - 1.0;
+                sn = ((double)vg_rng_u32_i(&r) + 0.5) * (2.0 / 4294967296.0) - 1.0;
+                r2 = cs * cs + sn * sn;
+            } while (r2 > 1.0 || r2 < 1e-12);
+            const double inv = 1.0 / sqrt(r2);
+            cs *= inv;
+            sn *= inv;
             const uint32_t wu = vg_rng_u32_i(&r);
-            const double cs = cos(th), sn = sin(th);
             double px = X[i] + sig * cs, py = Y[i] + sig * sn;
             if (periodic) {
                 px = px < 0.0 ? px + lx : (px >= lx ? px - lx : px);
