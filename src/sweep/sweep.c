@@ -237,8 +237,13 @@ static vg_status case_series(const vg_sweep_case *c, vg_order *o, size_t first,
 }
 
 /* A case in a directory checkpoints every SWEEP_CKPT_BLOCKS blocks, and at least
- * SWEEP_CKPT_TIME lambda_bar/v_b apart (src/sweep/resume.c): a checkpoint holds every block
- * so far, so short blocks (rate measurements) would otherwise write O(n^2) bytes. */
+ * SWEEP_CKPT_TIME lambda_bar/v_b apart (src/sweep/resume.c); a checkpoint holds every block
+ * so far, so beyond that the gap grows with the case: after block n the next one comes
+ * max(gap, n / SWEEP_CKPT_GROWTH) blocks later. The bytes written over a case are then a few
+ * times its last checkpoint instead of growing with the square of its length (a case of 5000
+ * blocks of 2 lambda_bar/v_b writes ~200 MB per checkpoint), and a killed case loses at most
+ * an eighth of its blocks. Where the checkpoints fall does not change any result. */
+#define SWEEP_CKPT_GROWTH 8
 #define SWEEP_CKPT_BLOCKS 4
 #define SWEEP_CKPT_TIME   100.0
 
@@ -267,9 +272,17 @@ typedef struct case_loop {
     double **raw; /* raw sampler sums of every block (to rebuild the post-transient fields) */
     size_t n_raw, cap_raw, raw_len;
     uint64_t per_block;
-    size_t ns, every, j; /* snapshots per block, blocks between checkpoints, in this block */
+    size_t ns, every, j; /* snapshots per block, blocks between checks, in this block */
+    size_t next_ck;      /* blocks done at the next checkpoint */
     double t, ke;        /* end of the last block (lambda_bar/v_b), kinetic energy sum */
 } case_loop;
+
+/* Blocks done at the checkpoint after the one at @p nb blocks (SWEEP_CKPT_GROWTH). */
+static size_t ckpt_next(size_t every, size_t nb)
+{
+    const size_t g = nb / SWEEP_CKPT_GROWTH;
+    return nb + (g > every ? g : every);
+}
 
 /* Keeps a copy of the block's raw sums. */
 static vg_status keep_raw(case_loop *L)
@@ -332,9 +345,10 @@ static vg_status case_sample(void *ctx, vg_run *r, const vg_engine_view *v)
     if ((nb % L->every == 0 || stop) && (st = vg_engine_check(e)) != VG_OK)
         return VG_FAIL(st, "sweep case Delta = %g, t = %g: %s (last checkpoint kept)", c->delta,
                        L->t, vg_errmsg());
-    if (L->dir && (nb % L->every == 0 || stop)) {
+    if (L->dir && (nb >= L->next_ck || stop)) {
         sweep_blocks b = {L->t, L->raw, L->n_raw, L->cap_raw, L->raw_len, L->per_block};
         if ((st = sweep_case_save(L->dir, c, e, L->ord, &b)) != VG_OK) return st;
+        L->next_ck = ckpt_next(L->every, nb);
     }
     if (stop)
         return VG_FAIL(VG_EINTR, "sweep case Delta = %g stopped at t = %g%s", c->delta, L->t,
@@ -376,7 +390,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     oc.strip_hi = c->strip_hi;
     vg_order *ord = NULL;
     vg_run *run = NULL;
-    case_loop L = {c, dir, NULL, NULL, malloc(mx * my * sizeof(double)), NULL, 0, 0, 0, 0, 0,
+    case_loop L = {c, dir, NULL, NULL, malloc(mx * my * sizeof(double)), NULL, 0, 0, 0, 0, 0, 0,
                    0, 0,   0.0,  0.0};
     if (!L.cnt) {
         st = VG_FAIL(VG_ENOMEM, "sweep: allocation");
@@ -414,6 +428,7 @@ vg_status vg_sweep_run_case(const vg_sweep_case *c, const char *dir, vg_sweep_re
     for (double tb = 0.0; tb + 0.5 * c->t_block <= c->t_max; tb += c->t_block)
         ++n_blocks;
     const size_t done_blocks = vg_order_n_blocks(ord);
+    L.next_ck = done_blocks ? ckpt_next(L.every, done_blocks) : L.every;
     if (n_blocks > done_blocks) {
         const double se = c->t_block / (double)L.ns * u.time_scale;
         vg_run_config rc = vg_run_config_default();

@@ -113,3 +113,12 @@ if [[ $what == all || $what == xi05 ]]; then
       --deltas 6.4,7.0,7.6,8.2
   done
 fi
+# Convergence of the growth measurement in the largest box (alpha = 0.99, L_x = 22.9 lambda_bar):
+# N doubled, dt halved, cells halved at the particle number of ppc 10 (base: growth_a0.99 at 3.8).
+if [[ $what == all || $what == conv99 ]]; then
+  c=(--engine dsmc --alpha 0.99 --xi 1.0221 --rates --series --init refstate --stop-f1 0.1
+    --t-block 2 --t-max 10000 --seeds 4 --seed 606 --deltas 3.8)
+  run conv99_ppc20 "${c[@]}" --ppc 20
+  run conv99_dt "${c[@]}" --ppc 10 --dt-frac 0.1
+  run conv99_cell "${c[@]}" --ppc 2.5 --cell-frac 0.1666666667
+fi
