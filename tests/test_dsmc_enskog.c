@@ -129,6 +129,40 @@ int main(void)
         vg_dsmc_free(c);
     }
 
+    /* A closed box (thermal wall at x = 0, T_w = 1, specular elsewhere), elastic, nu = 0.2:
+     * in equilibrium the wall's pressure, which is kinetic only (points reach the wall, and a
+     * particle next to it has no partner beyond it), equals the bulk's kinetic plus collisional
+     * pressure of the virial theorem, p A = E_kin + virial / (2 t): momentum balance across the
+     * contact distance. */
+    {
+        vg_dsmc_config c = vg_dsmc_config_default();
+        c.wall.kind = VG_WALL_THERMAL;
+        c.alpha = 1.0;
+        c.lx = c.ly = 6.0;
+        c.enskog_nu = 0.2;
+        c.seed = 13;
+        vg_dsmc *s = NULL;
+        int ok = vg_dsmc_new(&c, &s) == VG_OK && vg_dsmc_run_until(s, 10.0) == VG_OK;
+        const double m0 = ok ? vg_dsmc_wall_ledger(s).momentum : 0.0;
+        const double v0 = ok ? vg_dsmc_stats_get(s).virial : 0.0, t0 = ok ? vg_dsmc_time(s) : 0.0;
+        double ek = 0.0;
+        for (int k = 1; ok && k <= 30; ++k) {
+            ok = vg_dsmc_run_until(s, 10.0 + k) == VG_OK;
+            ek += ok ? vg_dsmc_kinetic_energy(s) / 30.0 : 0.0;
+        }
+        vg_test(ok, "closed Enskog box runs");
+        if (ok) {
+            const double dt = vg_dsmc_time(s) - t0;
+            const double pw = (vg_dsmc_wall_ledger(s).momentum - m0) / (c.ly * dt);
+            const double pb =
+                (ek + (vg_dsmc_stats_get(s).virial - v0) / (2.0 * dt)) / (c.lx * c.ly);
+            vg_test_rel(pw, pb, 0.015, "closed box: wall pressure = virial pressure (%.4f, %.4f)",
+                        pw, pb);
+            vg_test(pb > 1.3 * ek / (c.lx * c.ly), "closed box: the collisional part is a third");
+        }
+        vg_dsmc_free(s);
+    }
+
     /* The driven box: the wall's energy goes into the gas and the collisions (balance). */
     {
         vg_dsmc_config c = vg_dsmc_config_default();
