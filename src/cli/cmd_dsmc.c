@@ -33,6 +33,12 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_str(j, "velocity", v_unit);
     vg_json_str(j, "time", "lambda_bar / velocity unit");
     vg_json_str(j, "cpu_seconds", "s: CPU time of the process that wrote this file, all threads");
+    vg_json_str(
+        j, "virial",
+        "lambda_bar x velocity unit: sum over pair collisions of sigma (1 + alpha)/2 |g . n| "
+        "(simulated pairs)");
+    vg_json_str(j, "collisional_pressure_over_nbar",
+                "m (velocity unit)^2: virial / (2 t N), the collisional part of p / n_bar");
     vg_json_object(j, "fields.csv");
     vg_json_str(j, "x", "lambda_bar (bin centre)");
     vg_json_str(j, "y", "lambda_bar (bin centre)");

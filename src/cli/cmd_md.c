@@ -35,6 +35,11 @@ static void write_units(vg_json *j, const char *vu)
     vg_json_str(j, "velocity", vu);
     vg_json_str(j, "time", time_unit);
     vg_json_str(j, "cpu_seconds", "s: CPU time of the process that wrote this file, all threads");
+    vg_json_str(j, "virial",
+                "sigma x velocity unit: sum over pair collisions of sigma (1 + alpha)/2 |g . n| "
+                "(simulated pairs)");
+    vg_json_str(j, "collisional_pressure_over_nbar",
+                "m (velocity unit)^2: virial / (2 t N), the collisional part of p / n_bar");
     vg_json_object(j, "fields.csv");
     vg_json_str(j, "x",
                 "lambda_bar = 1/(2 sqrt(2) sigma n_bar) (bin centre; x = 0 is the wall at x = 0)");
