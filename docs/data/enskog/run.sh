@@ -5,7 +5,8 @@
 #             docs/data/knudsen (NAME/fields.csv.gz, run.json)
 #   sweeps    the onset in Delta with Enskog and with Boltzmann DSMC, as the MD series of
 #             docs/reproduction.md (MD: 6.0 +- 0.25), case directories (--resume continues)
-#   bash docs/data/enskog/run.sh BUILD OUTDIR [profiles|sweeps|all]
+#   md7       MD at Delta = 7 on the same bins (the cluster)
+#   bash docs/data/enskog/run.sh BUILD OUTDIR [profiles|sweeps|md7|all]
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-out/enskog}
@@ -30,4 +31,10 @@ if [[ $what == all || $what == sweeps ]]; then
       --seed 31 --ppc 10 --t-max 4000 --t-block 20 --until-steady --min-blocks 40 \
       --target-err 3e-3 --case-dirs "${res[@]}" -o "$d"
   done
+fi
+# MD at Delta = 7 with the sweeps' bins, for the cluster comparison (sweep_md_d7).
+if [[ $what == all || $what == md7 ]]; then
+  [[ -f $OUT/sweep_md_d7/delta_c.json ]] ||
+    "$V" sweep --engine md --alpha 0.925 --lx 100 --nu 0.01 --deltas 7 --seeds 2 --seed 31 \
+      --t-max 1200 --t-block 20 --case-dirs -q -o "$OUT/sweep_md_d7"
 fi
