@@ -72,6 +72,30 @@ int main(void)
     eos(0.001, 8.0, 10.0, &rate, &pc);
     vg_test_rel(rate, 1.0, 0.02, "nu = 0.001: the Boltzmann rate (%.4f)", rate);
 
+    /* A periodic box narrower than the contact window (12 cells across, a window of 13): the
+     * window is the whole row, and the rate is still chi times Boltzmann's. */
+    {
+        vg_dsmc_config c = vg_dsmc_config_default();
+        c.wall.kind = VG_WALL_PERIODIC;
+        c.alpha = 1.0;
+        c.lx = 6.0;
+        c.ly = 2.2;
+        c.enskog_nu = 0.3;
+        c.seed = 17;
+        vg_dsmc *s = NULL;
+        int ok = vg_dsmc_new(&c, &s) == VG_OK;
+        const double n = ok ? (double)vg_dsmc_n_particles(s) : 1.0;
+        const double T = ok ? vg_dsmc_kinetic_energy(s) / n : 1.0;
+        ok = ok && vg_dsmc_info_get(s).n_cy == 12 && vg_dsmc_run_until(s, 10.0) == VG_OK;
+        vg_test(ok, "narrow periodic box: 12 cells across, runs");
+        if (ok) {
+            const double r = 2.0 * (double)vg_dsmc_collisions(s) / n / vg_dsmc_time(s) /
+                             (henderson(0.3) * sqrt(VG_PI * T / 2.0));
+            vg_test_rel(r, 1.0, 0.02, "narrow periodic box: collision rate (%.4f)", r);
+        }
+        vg_dsmc_free(s);
+    }
+
     /* Homogeneous cooling at alpha = 0.9: Haff's law T = T0 / (1 + zeta0 t / 2)^2 gives zeta0
      * from T(1); the Enskog gas's over the Boltzmann gas's (the same T0) is chi(0.1). One run
      * gives it to about 1.5 % (seed to seed); the mean of four pairs to about 0.8 %. */
@@ -194,6 +218,10 @@ int main(void)
     vg_test(vg_dsmc_new(&c, &s) == VG_EINVAL && !s, "enskog_nu = 0.7 refused");
     c.enskog_nu = -0.1;
     vg_test(vg_dsmc_new(&c, &s) == VG_EINVAL && !s, "enskog_nu < 0 refused");
+    c.enskog_nu = 0.5; /* sigma = 1.8 lambda_bar */
+    c.ly = 3.0;
+    vg_test(vg_dsmc_new(&c, &s) == VG_EINVAL && !s, "a box narrower than two diameters refused");
+    c.ly = 5.0;
     c.enskog_nu = 0.1;
     c.subcells = 1;
     vg_test(vg_dsmc_new(&c, &s) == VG_EINVAL && !s, "enskog with subcells refused");

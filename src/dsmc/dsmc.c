@@ -174,6 +174,11 @@ static vg_status validate(const vg_dsmc_config *c)
     if (!(c->enskog_nu >= 0.0 && c->enskog_nu <= 0.6))
         return VG_FAIL(VG_EINVAL, "enskog_nu = %g, need 0 <= nu <= 0.6 (0: Boltzmann)",
                        c->enskog_nu);
+    if (c->enskog_nu > 0.0 && !(fmin(c->lx, c->ly) > 2.0 * 8.0 * sqrt(2.0) / VG_PI * c->enskog_nu))
+        return VG_FAIL(VG_EINVAL,
+                       "enskog_nu = %g: disks of diameter %g lambda_bar need a box wider than "
+                       "two diameters (%g x %g)",
+                       c->enskog_nu, 8.0 * sqrt(2.0) / VG_PI * c->enskog_nu, c->lx, c->ly);
     if (c->enskog_nu > 0.0 && c->subcells)
         return VG_FAIL(VG_EINVAL, "the Enskog collisions choose partners at contact distance: "
                                   "no subcells with enskog_nu > 0");

@@ -523,25 +523,28 @@ static inline uint32_t ens_count(const step_view *w, uint32_t c)
     return w->start[c + 1] - w->start[c];
 }
 
-/* Window maxima over [i - r, i + r] (wrapped if periodic, else clamped) of n rows of length m,
- * stride 1 along a row: in[row * m + i] -> out, for k arrays at once (k x stride apart). */
+/* Window maxima (or minima) over [i - r, i + r] of @p rows rows of length @p m (element i of
+ * row `row` at row rstride + i estride), for k arrays nc = rows m apart: wrapped if periodic,
+ * where a window of 2 r + 1 > m cells is the whole row; clamped at walls. */
 static void ens_filter(const double *in, double *out, size_t m, size_t rows, size_t rstride,
                        size_t estride, int r, int periodic, int k, const int *take_max)
 {
+    const int whole = periodic && (size_t)(2 * r + 1) > m;
     for (int q = 0; q < k; ++q) {
         const double *a = in + (size_t)q * (rows * m);
         double *o = out + (size_t)q * (rows * m);
         for (size_t row = 0; row < rows; ++row)
             for (size_t i = 0; i < m; ++i) {
+                const long long lo = whole ? 0 : (long long)i - r;
+                const long long hi = whole ? (long long)m - 1 : (long long)i + r;
                 double v = a[row * rstride + i * estride];
-                for (int d = -r; d <= r; ++d) {
-                    if (d == 0) continue;
-                    long long ii = (long long)i + d;
-                    if (ii < 0 || ii >= (long long)m) {
-                        if (!periodic || (size_t)(2 * r + 1) > m) continue;
-                        ii = ii < 0 ? ii + (long long)m : ii - (long long)m;
+                for (long long ii = lo; ii <= hi; ++ii) {
+                    long long jj = ii;
+                    if (jj < 0 || jj >= (long long)m) {
+                        if (!periodic) continue;
+                        jj = jj < 0 ? jj + (long long)m : jj - (long long)m;
                     }
-                    const double u = a[row * rstride + (size_t)ii * estride];
+                    const double u = a[row * rstride + (size_t)jj * estride];
                     v = take_max[q] ? (u > v ? u : v) : (u < v ? u : v);
                 }
                 o[row * rstride + i * estride] = v;
