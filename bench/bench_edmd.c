@@ -22,35 +22,30 @@ static double cpu_seconds(void)
 
 static void usage(void)
 {
-    fprintf(
-        stderr,
-        "usage: bench_edmd --particles N --nu NU --alpha A --wall periodic|sawtooth "
-        "--collisions C [--lx LX] [--cell L] [--warmup W] [--sync EVENTS] [--seed S] [--header]\n"
-        "Elastic periodic: square box. Sawtooth: L_x = 100 sigma (0.01/nu) by default, so\n"
-        "that L_x/lambda_bar = 3.6 as in the paper's MD runs, L_y from N. The first W\n"
-        "collisions (default C/5) are not timed.\n");
+    fprintf(stderr,
+            "usage: bench_edmd --particles N --nu NU --alpha A --wall periodic|sawtooth "
+            "--collisions C [--lx LX] [--cell L] [--warmup W] [--sync EVENTS] [--reorder 0|1] "
+            "[--seed S] [--header]\n"
+            "Elastic periodic: square box. Sawtooth: L_x = 100 sigma (0.01/nu) by default, so\n"
+            "that L_x/lambda_bar = 3.6 as in the paper's MD runs, L_y from N. The first W\n"
+            "collisions (default C/5) are not timed.\n");
 }
 
 int main(int argc, char **argv)
 {
     gsl_set_error_handler_off();
     double n = 1e4, nu = 0.01, alpha = 1.0, coll = 1e6, lx = 0, cell = 0, warm = -1, sync = 0;
+    int reorder = -1;
     const char *wall = "periodic";
     unsigned long long seed = 1;
     int header = 0;
-    static const struct option lo[] = {{"particles", 1, 0, 'n'},
-                                       {"nu", 1, 0, 'u'},
-                                       {"alpha", 1, 0, 'a'},
-                                       {"wall", 1, 0, 'w'},
-                                       {"collisions", 1, 0, 'c'},
-                                       {"lx", 1, 0, 'x'},
-                                       {"cell", 1, 0, 'l'},
-                                       {"warmup", 1, 0, 'W'},
-                                       {"seed", 1, 0, 's'},
-                                       {"header", 0, 0, 'H'},
-                                       {"sync", 1, 0, 'S'},
-                                       {"help", 0, 0, 'h'},
-                                       {0, 0, 0, 0}};
+    static const struct option lo[] = {{"particles", 1, 0, 'n'},  {"nu", 1, 0, 'u'},
+                                       {"alpha", 1, 0, 'a'},      {"wall", 1, 0, 'w'},
+                                       {"collisions", 1, 0, 'c'}, {"lx", 1, 0, 'x'},
+                                       {"cell", 1, 0, 'l'},       {"warmup", 1, 0, 'W'},
+                                       {"seed", 1, 0, 's'},       {"header", 0, 0, 'H'},
+                                       {"sync", 1, 0, 'S'},       {"reorder", 1, 0, 'R'},
+                                       {"help", 0, 0, 'h'},       {0, 0, 0, 0}};
     int o;
     while ((o = getopt_long(argc, argv, "", lo, NULL)) != -1) {
         switch (o) {
@@ -87,6 +82,9 @@ int main(int argc, char **argv)
         case 'S':
             sync = atof(optarg);
             break;
+        case 'R':
+            reorder = atoi(optarg);
+            break;
         default:
             usage();
             return o == 'h' ? 0 : 2;
@@ -97,6 +95,7 @@ int main(int argc, char **argv)
     c.seed = seed;
     c.cell_size = cell;
     c.sync_events = (uint64_t)sync;
+    c.reorder = reorder;
     c.n_particles = (size_t)llround(n);
     double area = c.n_particles * 3.14159265358979323846 / (4.0 * nu);
     if (!strcmp(wall, "periodic")) {

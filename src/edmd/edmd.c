@@ -81,7 +81,8 @@ static void predict_own(vg_edmd *s, uint32_t i)
 {
     edmd_particle *p = &s->p[i];
     edmd_cold *pc = &s->c[i];
-    uint32_t cx = p->cell % s->ncx, cy = p->cell / s->ncx;
+    uint32_t cx, cy;
+    cell_xy(s, p->cell, &cx, &cy);
     double tx = INFINITY, ty = INFINITY;
     uint8_t ex = EV_NONE, ey = EV_NONE;
     if (p->vx > 0) {
@@ -134,6 +135,12 @@ static void predict_own(vg_edmd *s, uint32_t i)
 /*
  * Contact time of p (at the current time) with j, whose image is shifted by (sx, sy); INFINITY
  * if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation (docs/md.md).
+ *
+ * Written without early exits: in a dilute gas the receding (b >= 0) and missing (D < 0)
+ * outcomes are about equally likely, and the branches on them were mispredicted about half
+ * the time (+11 % collisions/s at nu = 0.01 without them, docs/validation-md.md). The times
+ * are those of the branching form: receding or missing pairs never meet, and touching or
+ * overlapping (c <= 0) approaching pairs collide now (round-off).
  */
 static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
                                double sx, double sy)
@@ -143,14 +150,13 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
     double ry = p->y - (q->y + q->vy * dtq + sy);
     double vx = p->vx - q->vx, vy = p->vy - q->vy;
     double b = rx * vx + ry * vy;
-    if (b >= 0) return INFINITY;
     double c = rx * rx + ry * ry - 1.0;
-    if (c <= 0)
-        return s->now; /* touching or overlapping by round-off and approaching: collide now */
     double v2 = vx * vx + vy * vy;
     double d = b * b - v2 * c;
-    if (d < 0) return INFINITY;
-    return s->now + c / (sqrt(d) - b);
+    double dt = c / (sqrt(d > 0 ? d : 0.0) - b);
+    dt = c > 0 ? dt : 0.0;
+    int meet = (b < 0) & ((c <= 0) | (d >= 0));
+    return meet ? s->now + dt : INFINITY;
 }
 
 /* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i. */
@@ -158,7 +164,9 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
 {
     edmd_particle *p = &s->p[i];
     edmd_cold *pc = &s->c[i];
-    int cx = (int)(p->cell % s->ncx), cy = (int)(p->cell / s->ncx);
+    uint32_t ucx, ucy;
+    cell_xy(s, p->cell, &ucx, &ucy);
+    int cx = (int)ucx, cy = (int)ucy;
     int ncx = (int)s->ncx, ncy = (int)s->ncy;
     double best = pc->t_cand;
     uint32_t bj = pc->cand;
@@ -288,7 +296,8 @@ static void cross(vg_edmd *s, uint32_t i)
 {
     edmd_particle *p = &s->p[i];
     advance(s, p);
-    uint32_t cx = p->cell % s->ncx, cy = p->cell / s->ncx;
+    uint32_t cx, cy;
+    cell_xy(s, p->cell, &cx, &cy);
     int type = p->own_type;
     cell_remove(s, i);
     switch (type) {
@@ -773,6 +782,7 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->ly = c.ly;
     s->ncx = (uint32_t)ncx_d;
     s->ncy = (uint32_t)ncy_d;
+    edmd_set_cell_inv(s);
     s->cwx = c.lx / s->ncx;
     s->cwy = c.ly / s->ncy;
     s->lo_x = 0.5;

@@ -111,6 +111,7 @@ struct vg_edmd {
     edmd_cold *c;      /* event records */
     uint32_t *head;    /* first particle of each cell */
     uint32_t ncx, ncy; /* cells along x and y */
+    uint64_t ncx_inv;  /* 2^64 / ncx rounded up (cell_xy; 0 when ncx = 1) */
     double cwx, cwy;   /* cell sides */
     double lx, ly;
     double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
@@ -125,5 +126,29 @@ struct vg_edmd {
     vg_edmd_stats st;
     vg_status failed; /* sticky error after collapse or overlap */
 };
+
+/* Sets s->ncx_inv from s->ncx. */
+static inline void edmd_set_cell_inv(struct vg_edmd *s)
+{
+    s->ncx_inv = s->ncx > 1 ? UINT64_MAX / s->ncx + 1 : 0;
+}
+
+/*
+ * Column and row of cell index c (row-major, c = cy ncx + cx) without an integer division,
+ * which cost about a tenth of an event: q = floor(M c / 2^64) with M = ceil(2^64 / ncx) is
+ * exact for every 32-bit c and divisor (Lemire, Kaser and Kurz, Softw. Pract. Exp. 49, 2019).
+ */
+static inline void cell_xy(const struct vg_edmd *s, uint32_t c, uint32_t *cx, uint32_t *cy)
+{
+    if (s->ncx == 1) {
+        *cx = 0;
+        *cy = c;
+        return;
+    }
+    __extension__ typedef unsigned __int128 u128;
+    uint32_t q = (uint32_t)(((u128)s->ncx_inv * c) >> 64);
+    *cy = q;
+    *cx = c - q * s->ncx;
+}
 
 #endif
