@@ -113,6 +113,14 @@ if [[ $what == all || $what == xi05 ]]; then
       --deltas 6.4,7.0,7.6,8.2
   done
 fi
+# The damping side at xi* = 0.5: Delta = 5.6 (NS rate about -0.012 v_b/lambda_bar there, against
+# the threshold 6.265), from the reference state, 4 seeds, as knudsen_low at xi* = 1.0221.
+if [[ $what == all || $what == xi05_low ]]; then
+  for a in 0.95 0.97 0.99; do
+    run "xi05_low_a$a" --engine dsmc --alpha "$a" --xi 0.5 --ppc 10 --rates --series \
+      --init refstate --stop-f1 0.1 --t-block 2 --t-max 6000 --seeds 4 --seed 1010 --deltas 5.6
+  done
+fi
 # Convergence of the growth measurement in the largest box (alpha = 0.99, L_x = 22.9 lambda_bar):
 # N doubled, dt halved, cells halved at the particle number of ppc 10 (base: growth_a0.99 at 3.8).
 if [[ $what == all || $what == conv99 ]]; then
