@@ -38,3 +38,26 @@ if [[ $what == all || $what == md7 ]]; then
     "$V" sweep --engine md --alpha 0.925 --lx 100 --nu 0.01 --deltas 7 --seeds 2 --seed 31 \
       --t-max 1200 --t-block 20 --case-dirs -q -o "$OUT/sweep_md_d7"
 fi
+# |f1| at Delta = 6.5, four seeds each (seed 51): Boltzmann DSMC, Enskog DSMC at nu = 0.01, the
+# Enskog nu scan (1e-4, 0.003: does Enskog DSMC go over to Boltzmann DSMC continuously?) and
+# Enskog at nu = 0.01 with cells three times finer at the same particle number per area (the
+# resolution test of docs/reproduction.md, dense clusters, question 2).
+if [[ $what == all || $what == d65 ]]; then
+  c=(--engine dsmc --alpha 0.925 --xi 0.4568 --deltas 6.5 --seeds 4 --seed 51 --t-max 4000
+    --t-block 20 --until-steady --min-blocks 40 --target-err 3e-3 -q)
+  one() { # name, options
+    local name=$1
+    shift
+    [[ -f $OUT/$name/delta_c.json ]] || "$V" sweep "${c[@]}" "$@" --force -o "$OUT/$name"
+  }
+  one sweep_boltz_d6.5_4s --ppc 10
+  one sweep_enskog_d6.5_4s --ppc 10 --enskog 0.01
+  one sweep_enskog_nu1e-4_d6.5_4s --ppc 10 --enskog 1e-4
+  one sweep_enskog_nu0.003_d6.5_4s --ppc 10 --enskog 0.003
+  one sweep_enskog_fine_d6.5_4s --ppc 3.3333333 --cell-frac 0.1111111 --enskog 0.01
+  one sweep_boltz_fine_d6.5_4s --ppc 3.3333333 --cell-frac 0.1111111
+  # the particle number of the MD box (830 disks at nu = 0.01, Delta = 6.5), so that the
+  # fluctuations that drive the system are those of MD
+  one sweep_boltz_n830_d6.5_16s --particles 830 --seeds 16 --seed 61
+  one sweep_enskog_n830_d6.5_8s --particles 830 --seeds 8 --seed 61 --enskog 0.01
+fi
