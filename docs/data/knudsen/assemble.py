@@ -35,9 +35,9 @@ SERIES = [
      "dsmc_a0.97_xi1.022"),
     (1.0221, 0.98, "dsmc_a0.98_xi1.022", ["growth_a0.98", "low_a0.98"], None),
     (1.0221, 0.99, "dsmc_a0.99_xi1.022", ["growth_a0.99", "low_a0.99"], None),
-    (0.5, 0.95, "dsmc_a0.95_xi0.50", ["xi05_a0.95"], "dsmc_a0.95_xi0.5"),
-    (0.5, 0.97, "dsmc_a0.97_xi0.50", ["xi05_a0.97"], None),
-    (0.5, 0.99, "dsmc_a0.99_xi0.50", ["xi05_a0.99"], None),
+    (0.5, 0.95, "dsmc_a0.95_xi0.50", ["xi05_a0.95", "xi05_low_a0.95"], "dsmc_a0.95_xi0.5"),
+    (0.5, 0.97, "dsmc_a0.97_xi0.50", ["xi05_a0.97", "xi05_low_a0.97"], None),
+    (0.5, 0.99, "dsmc_a0.99_xi0.50", ["xi05_a0.99", "xi05_low_a0.99"], None),
 ]
 THEORY = {(1.0221, a): f"theory_a{a:.2f}.csv" for a in (0.90, 0.95, 0.97, 0.98, 0.99)}
 THEORY.update({(0.5, a): f"theory_xi05_a{a:.2f}.csv" for a in (0.95, 0.97, 0.99)})
