@@ -141,9 +141,9 @@ int main(int argc, char **argv)
         printf("particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_"
                "mb,crossings,stale,wall_events\n");
     const double dx = (double)(s1.crossings - s0.crossings), ds = (double)(s1.stale - s0.stale);
-    printf("%zu,%.17g,%.17g,%s,%.0f,%.0f,%.6g,%.6g,%.6g,%.0f,%.0f,%.0f\n",
-           vg_edmd_n_particles(sim), nu, alpha, wall, dc, de, dc / cpu, de / cpu,
-           ru.ru_maxrss / 1024.0, dx, ds, de - dc - dx - ds);
+    printf("%zu,%.17g,%.17g,%s,%.0f,%.0f,%.6g,%.6g,%.6g,%.0f,%.0f,%.0f\n", vg_edmd_n_particles(sim),
+           nu, alpha, wall, dc, de, dc / cpu, de / cpu, ru.ru_maxrss / 1024.0, dx, ds,
+           de - dc - dx - ds);
     vg_edmd_free(sim);
     return 0;
 }
