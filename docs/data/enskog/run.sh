@@ -61,3 +61,18 @@ if [[ $what == all || $what == d65 ]]; then
   one sweep_boltz_n830_d6.5_16s --particles 830 --seeds 16 --seed 61
   one sweep_enskog_n830_d6.5_8s --particles 830 --seeds 8 --seed 61 --enskog 0.01
 fi
+# The driven 1D state at nu = 0.053 (below the threshold, Delta = 4): MD with 102 disks in
+# 20 x 80 sigma, and DSMC in the box of the disk centres (19 x 79 sigma = 3.652 x 15.184
+# lambda_bar of the centres' density, whose area fraction is 0.05337); gzip the three fields.csv
+# for compare.py.
+if [[ $what == all || $what == dense1d ]]; then
+  d=$OUT/dense1d
+  mkdir -p "$d"
+  [[ -f $d/md/run.json ]] || "$V" md --alpha 0.925 --nu 0.05 --lx 20 --delta 4 --time 3e6 \
+    --transient 3e5 --grid 40:4 --seed 3 -q -o "$d/md"
+  for e in ens boltz; do
+    opt=(); [[ $e == ens ]] && opt=(--enskog 0.0533715)
+    [[ -f $d/$e/run.json ]] || "$V" dsmc --alpha 0.925 --lx 3.6518932 --ly 15.1841877 "${opt[@]}" \
+      --ppc 20 --time 4000 --transient 500 --grid 40:4 --seed 11 -q -o "$d/$e"
+  done
+fi
