@@ -60,6 +60,9 @@ if [[ $what == all || $what == d65 ]]; then
   # fluctuations that drive the system are those of MD
   one sweep_boltz_n830_d6.5_16s --particles 830 --seeds 16 --seed 61
   one sweep_enskog_n830_d6.5_8s --particles 830 --seeds 8 --seed 61 --enskog 0.01
+  # the same with cells of lambda_min (8 per cell): both sets are outside DSMC's accurate range
+  one sweep_boltz_n830_cell1_d6.5_16s --particles 830 --cell-frac 1 --seeds 16 --seed 61
+  one sweep_enskog_n830_cell1_d6.5_8s --particles 830 --cell-frac 1 --seeds 8 --seed 61 --enskog 0.01
 fi
 # The driven 1D state at nu = 0.053 (below the threshold, Delta = 4): MD with 102 disks in
 # 20 x 80 sigma, and DSMC in the box of the disk centres (19 x 79 sigma = 3.652 x 15.184
