@@ -79,3 +79,19 @@ if [[ $what == all || $what == dense1d ]]; then
       --ppc 20 --time 4000 --transient 500 --grid 40:4 --seed 11 -q -o "$d/$e"
   done
 fi
+# The cluster at nu = 0.05 well above the onset (Delta = 7.5, 191 disks in 20 x 150 sigma): MD
+# (8 seeds) against Boltzmann and Enskog DSMC at ppc 10 in the box of the disk centres (19 x 149
+# sigma = 3.6257 lambda_bar x Delta 7.842, area fraction 0.05299), 4 seeds each.
+if [[ $what == all || $what == dense75 ]]; then
+  d=$OUT/dense1d
+  mkdir -p "$d"
+  c=(--alpha 0.925 --t-max 4000 --t-block 20 --until-steady --min-blocks 40 --target-err 3e-3 -q)
+  [[ -f $d/sweep_md_nu0.05_d7.5_8s/delta_c.json ]] || "$V" sweep --engine md --lx 20 --nu 0.05 \
+    --deltas 7.5 --seeds 8 --seed 81 "${c[@]}" -o "$d/sweep_md_nu0.05_d7.5_8s"
+  for e in boltz enskog; do
+    opt=(); [[ $e == enskog ]] && opt=(--enskog 0.0529887)
+    [[ -f $d/sweep_${e}_nu0.05_d7.5_4s/delta_c.json ]] || "$V" sweep --engine dsmc \
+      --lx 3.6257019 --deltas 7.8421053 --ppc 10 --seeds 4 --seed 81 "${opt[@]}" "${c[@]}" \
+      -o "$d/sweep_${e}_nu0.05_d7.5_4s"
+  done
+fi
