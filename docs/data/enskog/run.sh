@@ -95,3 +95,19 @@ if [[ $what == all || $what == dense75 ]]; then
       -o "$d/sweep_${e}_nu0.05_d7.5_4s"
   done
 fi
+# The same at Delta = 6.5 (166 disks in 20 x 130 sigma; DSMC box 3.6397 lambda_bar x Delta
+# 6.789, area fraction 0.05319), seed 91.
+if [[ $what == all || $what == dense65 ]]; then
+  d=$OUT/dense1d
+  mkdir -p "$d"
+  c=(--alpha 0.925 --seed 91 --t-max 4000 --t-block 20 --until-steady --min-blocks 40
+    --target-err 3e-3 -q)
+  [[ -f $d/sweep_md_nu0.05_d6.5_8s/delta_c.json ]] || "$V" sweep --engine md --lx 20 --nu 0.05 \
+    --deltas 6.5 --seeds 8 "${c[@]}" -o "$d/sweep_md_nu0.05_d6.5_8s"
+  for e in boltz enskog; do
+    opt=(); [[ $e == enskog ]] && opt=(--enskog 0.053193)
+    [[ -f $d/sweep_${e}_nu0.05_d6.5_4s/delta_c.json ]] || "$V" sweep --engine dsmc \
+      --lx 3.6396814 --deltas 6.7894737 --ppc 10 --seeds 4 "${opt[@]}" "${c[@]}" \
+      -o "$d/sweep_${e}_nu0.05_d6.5_4s"
+  done
+fi
