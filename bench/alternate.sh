@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Compares benchmark commands on a machine whose speed drifts (a shared VM): runs them in
-# turn, REPEAT rounds, and prints for each the median of the 4th CSV field (the rate of
-# bench_dsmc / bench_edmd) and its ratio to the first command's median. Rounds alternate,
-# so a slow phase of the machine hits every command alike.
-# Usage: REPEAT=10 bench/alternate.sh "cmd A" "cmd B" ...
+# turn, REPEAT rounds, and prints for each the median of CSV field FIELD of its last line
+# (default 4, the rate of bench_dsmc; use FIELD=7 for bench_edmd's collisions/s) and its ratio
+# to the first command's median. Rounds alternate, so a slow phase of the machine hits every
+# command alike.
+# Usage: REPEAT=10 [FIELD=4] bench/alternate.sh "cmd A" "cmd B" ...
 set -euo pipefail
 REPEAT=${REPEAT:-10}
+FIELD=${FIELD:-4}
 if [[ $# -lt 1 ]]; then
   echo "usage: REPEAT=R $0 \"command\" ..." >&2
   exit 2
@@ -15,7 +17,7 @@ trap 'rm -f "$tmp"' EXIT
 echo "# uptime: $(uptime)" >&2
 for ((r = 0; r < REPEAT; ++r)); do
   for ((j = 1; j <= $#; ++j)); do
-    v=$(bash -c "${!j}" | tail -n1 | cut -d, -f4)
+    v=$(bash -c "${!j}" | tail -n1 | cut -d, -f"$FIELD")
     echo "$j $v" >>"$tmp"
   done
 done
