@@ -111,3 +111,16 @@ if [[ $what == all || $what == dense65 ]]; then
       -o "$d/sweep_${e}_nu0.05_d6.5_4s"
   done
 fi
+# The amplitude just above the onset at nu = 0.01: MD at Delta = 6.5, 6.75, 7.0 (8 seeds), Enskog
+# and Boltzmann DSMC at 6.75 and 7.0 (4 seeds, ppc 10), seed 101.
+if [[ $what == all || $what == curve ]]; then
+  c=(--alpha 0.925 --seed 101 --t-max 4000 --t-block 20 --until-steady --min-blocks 40
+    --target-err 3e-3 -q)
+  [[ -f $OUT/sweep_md_curve_8s/delta_c.json ]] || "$V" sweep --engine md --lx 100 --nu 0.01 \
+    --deltas 6.5,6.75,7.0 --seeds 8 "${c[@]}" -o "$OUT/sweep_md_curve_8s"
+  for e in boltz enskog; do
+    opt=(); [[ $e == enskog ]] && opt=(--enskog 0.01)
+    [[ -f $OUT/sweep_${e}_curve_4s/delta_c.json ]] || "$V" sweep --engine dsmc --xi 0.4568 \
+      --ppc 10 --deltas 6.75,7.0 --seeds 4 "${opt[@]}" "${c[@]}" -o "$OUT/sweep_${e}_curve_4s"
+  done
+fi
