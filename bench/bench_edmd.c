@@ -139,7 +139,7 @@ int main(int argc, char **argv)
     double dc = (double)(s1.collisions - s0.collisions), de = (double)(s1.events - s0.events);
     if (header)
         printf("particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_"
-               "mb,crossings,stale,wall_events\n");
+               "mb,crossings,stale,other_events\n");
     const double dx = (double)(s1.crossings - s0.crossings), ds = (double)(s1.stale - s0.stale);
     printf("%zu,%.17g,%.17g,%s,%.0f,%.0f,%.6g,%.6g,%.6g,%.0f,%.0f,%.0f\n", vg_edmd_n_particles(sim),
            nu, alpha, wall, dc, de, dc / cpu, de / cpu, ru.ru_maxrss / 1024.0, dx, ds,

@@ -7,7 +7,7 @@ BUILD=${1:-build}
 REP=${2:-1}
 B="$BUILD/bench_edmd"
 [[ -x $B ]] || { echo "edmd.sh: $B not built" >&2; exit 1; }
-echo "particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_mb,crossings,stale,wall_events"
+echo "particles,nu,alpha,wall,collisions,events,collisions_per_s,events_per_s,peak_rss_mb,crossings,stale,other_events"
 for n in 10000 100000 1000000; do
   c=$(( n < 1000000 ? 2000000 : 4000000 ))
   for nu in 0.01 0.1; do

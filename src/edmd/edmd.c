@@ -138,9 +138,9 @@ static void predict_own(vg_edmd *s, uint32_t i)
  *
  * Written without early exits: in a dilute gas the receding (b >= 0) and missing (D < 0)
  * outcomes are about equally likely, and the branches on them were mispredicted about half
- * the time (+11 % collisions/s at nu = 0.01 without them, docs/validation-md.md). The times
- * are those of the branching form: receding or missing pairs never meet, and touching or
- * overlapping (c <= 0) approaching pairs collide now (round-off).
+ * the time (+12 % collisions/s at nu = 0.01 with the cell_xy change, docs/benchmarks.md).
+ * The times are those of the branching form: receding or missing pairs never meet, and
+ * touching or overlapping (c <= 0) approaching pairs collide now (round-off).
  */
 static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
                                double sx, double sy)

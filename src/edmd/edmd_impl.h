@@ -135,8 +135,9 @@ static inline void edmd_set_cell_inv(struct vg_edmd *s)
 
 /*
  * Column and row of cell index c (row-major, c = cy ncx + cx) without an integer division,
- * which cost about a tenth of an event: q = floor(M c / 2^64) with M = ceil(2^64 / ncx) is
- * exact for every 32-bit c and divisor (Lemire, Kaser and Kurz, Softw. Pract. Exp. 49, 2019).
+ * on every scan and crossing (about 2 % of the run at nu = 0.01): q = floor(M c / 2^64) with M =
+ * ceil(2^64 / ncx) is exact for every 32-bit c and divisor (Lemire, Kaser and Kurz, Softw. Pract.
+ * Exp. 49, 2019).
  */
 static inline void cell_xy(const struct vg_edmd *s, uint32_t c, uint32_t *cx, uint32_t *cy)
 {
