@@ -8,6 +8,8 @@
 #include <string.h>
 
 #include "vg_test.h"
+#include "vibrogas/refstate.h"
+#include "vibrogas/transport.h"
 
 static char out[1 << 18];
 
@@ -150,6 +152,27 @@ int main(void)
     expect_usage_error("refstate --xi 1 --lx-over-lambda 3");
     expect_usage_error("refstate --alpha 0.9");
     expect_usage_error("refstate --lx-over-lambda 0");
+    /* --enskog: the dense gas's absolute profile; NU = 0 is the closed form in the same units. */
+    vg_test_int(run("refstate --alpha 0.925 --lx-over-lambda 3.6518932 --enskog 0 --points 3", 0),
+                0, "refstate --enskog 0");
+    vg_test(strncmp(out, "x_over_lx,x_over_lambda,T,n_over_nbar,nu,p_over_nbar\n", 53) == 0,
+            "refstate --enskog header");
+    {
+        const double xs = sqrt(vg_transport_a(0.925, VG_SONINE_FULL)) * 3.6518932;
+        const double e0 = vg_transport_e(0.925, VG_SONINE_FULL, 1, 1);
+        vg_test_rel(field(1, 2), pow(e0 / tanh(xs), 2), 1e-9, "--enskog 0: T(0) = T_0R");
+        vg_test_rel(field(3, 3), vg_ref_n_over_nbar(xs, xs), 1e-9, "--enskog 0: n(L_x)");
+    }
+    vg_test_int(
+        run("refstate --alpha 0.925 --lx-over-lambda 3.6518932 --enskog 0.05 --points 3", 0), 0,
+        "refstate --enskog 0.05");
+    vg_test_rel(field(3, 4), 0.05 * field(3, 3), 1e-12, "--enskog: nu column = NU n/n_bar");
+    expect_usage_error("refstate --alpha 0.9 --xi 1 --enskog 0.1");
+    expect_usage_error("refstate --alpha 0.9 --lx-over-lambda 3 --enskog 0.8");
+    expect_usage_error("refstate --alpha 0.9 --lx-over-lambda 3 --enskog 0.1 --wall thermal");
+    vg_test_int(run("refstate --alpha 0.7 --lx-over-lambda 60 --enskog 0.6", 1), 1,
+                "refstate --enskog past nu = 0.8 fails at run time");
+    vg_test(strncmp(out, "vibrogas: error: ", 17) == 0, "with a one-line error");
     vg_test_int(run("refstate --help", 0), 0, "refstate --help exits 0");
     {
         /* The option tables also serve --config INI files; the command line wins. */

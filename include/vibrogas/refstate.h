@@ -113,6 +113,38 @@ VG_API double vg_ref_n_over_nbar(double xi_star, double xi);
 /** T_R(xi)/T_0R = [cosh(xi* - xi)/cosh xi*]^2. */
 VG_API double vg_ref_T_over_T0(double xi_star, double xi);
 
+/* ------------------------------------------------------------------ dense (Enskog) 1D state */
+
+/** The driven 1D state of the Enskog gas (docs/theory.md "Dense gas"): parameters. */
+typedef struct vg_dense1d_params {
+    double alpha; /**< Restitution, 0 < alpha < 1. */
+    double lx; /**< L_x / lambda_bar, lambda_bar = 1/(2 sqrt 2 n_bar sigma) of the mean density. */
+    double nu; /**< Mean area fraction pi n_bar sigma^2 / 4 (0: the dilute gas, Eq. 2.14). */
+    vg_sonine sonine;
+} vg_dense1d_params;
+
+/** Its solution (units: m = v_b = 1, lengths lambda_bar, densities n_bar). */
+typedef struct vg_dense1d {
+    double p;       /**< Uniform pressure / (n_bar m v_b^2). */
+    double t0, t1;  /**< T at the vibrating wall x = 0 and at x = L_x. */
+    double nu_max;  /**< Largest local area fraction (at x = L_x). */
+    double xi_star; /**< sqrt(a(alpha)) L_x / lambda_bar, the dilute state's xi_x*. */
+    int steps;      /**< Steps of the continuation in nu from the dilute state it needed. */
+} vg_dense1d;
+
+/**
+ * Solves the steady flow-free 1D Navier-Stokes equations of the Enskog gas between the
+ * sawtooth wall (x = 0, energy input p v_b) and the elastic wall x = L_x, with the particle
+ * number fixed: uniform p = n T p*(nu), d/dx(k_eff kappa0 dT/dx) = zeta n T
+ * (vg_transport_enskog()). Shooting from x = L_x (zero flux) on (p, T(L_x)) with an adaptive
+ * Runge-Kutta integrator; at nu = 0 it is the closed-form reference state. If @p m >= 2 and
+ * @p T, @p n are not NULL they receive T and n/n_bar at x_i = i L_x/(m - 1). VG_EINVAL for bad
+ * parameters, VG_ENOCONV if no state is found (for example where the local area fraction would
+ * pass 0.8, the end of the equation of state's range).
+ */
+VG_API vg_status vg_dense1d_solve(const vg_dense1d_params *p, size_t m, double *T, double *n,
+                                  vg_dense1d *out);
+
 #ifdef __cplusplus
 }
 #endif

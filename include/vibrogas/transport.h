@@ -3,7 +3,8 @@
  * @file transport.h
  * Navier-Stokes transport coefficients of the dilute inelastic hard-disk gas
  * (d = 2) in the first Sonine approximation, in the paper's normalisation
- * (Eqs. 2.5-2.8, 2.17, 2.20; docs/theory.md). Pure functions of alpha.
+ * (Eqs. 2.5-2.8, 2.17, 2.20; docs/theory.md). Pure functions of alpha; and their Enskog
+ * (dense-gas) extension, functions of alpha and the area fraction (vg_transport_enskog()).
  */
 #ifndef VIBROGAS_TRANSPORT_H
 #define VIBROGAS_TRANSPORT_H
@@ -58,6 +59,43 @@ VG_API double vg_transport_a(double alpha, vg_sonine sonine);
  * +inf at alpha = 1 (zeta* = 0: no steady state); NaN for alpha outside (0, 1] or m, v_b <= 0.
  */
 VG_API double vg_transport_e(double alpha, vg_sonine sonine, double m, double v_b);
+
+/**
+ * Pair correlation at contact chi(nu) of hard disks at area fraction @p nu (docs/theory.md
+ * "Dense gas"): Henderson's (1 - 7 nu/16)/(1 - nu)^2 up to the freezing point nu_f = 0.69,
+ * beyond it Torquato's continuation chi(nu_f) (nu_c - nu_f)/(nu_c - nu), nu_c = 0.82, held at
+ * its value at nu = 0.8; 1 for nu <= 0. If @p dchi is not NULL it receives d chi / d nu (0 where
+ * chi is held).
+ */
+VG_API double vg_transport_chi(double nu, double *dchi);
+
+/** Navier-Stokes coefficients of the Enskog gas at one density (vg_transport_enskog()). */
+typedef struct vg_enskog {
+    double nu;         /**< Area (d = 2) or volume (d = 3) fraction. */
+    double chi;        /**< Pair correlation at contact. */
+    double dlnchi;     /**< nu d ln chi / d nu. */
+    double a2;         /**< The HCS cumulant used (that of the dilute gas; 0 for MAXWELL). */
+    double p_star;     /**< p / (n T) = 1 + 2^(d-2) (1 + alpha) nu chi. */
+    double z;          /**< (d ln p / d ln n) at fixed T = 1 + nu d ln p* / d nu. */
+    double zeta_star;  /**< zeta / (n T / eta0) = chi x the dilute zeta*. */
+    double kappa_star; /**< kappa / kappa0 (kinetic and collisional parts). */
+    double mu_star;    /**< mu n / (T kappa0) (kinetic and collisional parts). */
+    double k_eff;      /**< kappa* - mu* / z: q = -k_eff kappa0 grad T where p is uniform. */
+} vg_enskog;
+
+/**
+ * Enskog (dense-gas) coefficients of inelastic hard disks (@p d = 2) or spheres (d = 3) at
+ * restitution @p alpha and packing fraction @p nu (0 <= nu < 0.8 for d = 2 with vg_transport_chi,
+ * 0 <= nu < 0.5 for d = 3 with Carnahan-Starling's chi), first Sonine approximation in the form
+ * of Garzo and Dufty (Phys. Rev. E 59, 5895 (1999)) written for general d; docs/theory.md
+ * "Dense gas" gives the formulas and which of their terms are checked against independent
+ * values. At nu = 0 every coefficient is the dilute one of vg_transport_eval_dim(); at
+ * alpha = 1 they are Enskog's elastic ones. Only what the flow-free (hydrostatic) states need:
+ * the equation of state, the zeroth-order cooling rate and the heat-flux coefficients.
+ * VG_EINVAL for bad arguments.
+ */
+VG_API vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine,
+                                     vg_enskog *out);
 
 #ifdef __cplusplus
 }

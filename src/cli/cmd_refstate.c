@@ -2,6 +2,7 @@
 /* vibrogas refstate: CSV profiles of the closed-form 1D reference state at equally spaced x/L_x. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -10,6 +11,34 @@
 
 static const char *const wall_names[] = {"vibrating", "sawtooth", "thermal", NULL};
 static const char *const sonine_names[] = {"full", "maxwell", NULL};
+
+/* The Enskog gas (--enskog): absolute profiles in units m = v_b = 1, from vg_dense1d_solve(). */
+static int write_dense(FILE *fp, double alpha, double lx, double nu, int sonine, size_t points)
+{
+    double *T = malloc(points * sizeof *T), *n = malloc(points * sizeof *n);
+    if (!T || !n) {
+        free(T);
+        free(n);
+        cli_error("out of memory");
+        return VG_EXIT_RUNTIME;
+    }
+    vg_dense1d_params dp = {alpha, lx, nu, (vg_sonine)sonine};
+    vg_dense1d s;
+    if (vg_dense1d_solve(&dp, points, T, n, &s) != VG_OK) {
+        cli_error("%s", vg_errmsg());
+        free(T);
+        free(n);
+        return VG_EXIT_RUNTIME;
+    }
+    fprintf(fp, "x_over_lx,x_over_lambda,T,n_over_nbar,nu,p_over_nbar\n");
+    for (size_t i = 0; i < points; ++i) {
+        const double x = i + 1 == points ? 1.0 : (double)i / (double)(points - 1);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", x, x * lx, T[i], n[i], nu * n[i], s.p);
+    }
+    free(T);
+    free(n);
+    return VG_EXIT_OK;
+}
 
 static int write_rows(FILE *fp, double xi_star, size_t points)
 {
@@ -30,7 +59,7 @@ static int write_rows(FILE *fp, double xi_star, size_t points)
 
 int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
 {
-    double alpha = 0.95, xi = 0.0, lx_over_lambda = 0.0;
+    double alpha = 0.95, xi = 0.0, lx_over_lambda = 0.0, enskog = -1.0;
     int wall = 0, sonine = VG_SONINE_FULL;
     size_t points = 101;
     const char *out = "-";
@@ -53,6 +82,11 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
         {"sonine", 0, CLI_CHOICE, &sonine, "full|maxwell",
          "a(alpha) with a2 (full, default) or a2 = 0 (used with --lx-over-lambda)", CLI_ANY, 0, 0,
          sonine_names, 0},
+        {"enskog", 0, CLI_DOUBLE, &enskog, "NU",
+         "the dense (Enskog) gas at mean area fraction NU (with --lx-over-lambda; sawtooth wall): "
+         "columns x/L_x, x/lambda_bar, T/(m v_b^2), n/n_bar, local area fraction, p/(n_bar m "
+         "v_b^2); NU = 0 is the dilute state in the same units",
+         CLI_LO_CLOSED | CLI_HI_OPEN, 0.0, 0.8, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "FILE",
          "write the CSV to FILE atomically (default '-': stdout)", CLI_ANY, 0, 0, NULL, 0},
     };
@@ -65,16 +99,23 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
         "xi_x* = sqrt(a(alpha)) L_x/lambda_bar). The shapes depend on xi_x* only: they are\n"
         "the same for both walls (T_0R is (e/tanh xi*)^2 m v_b^2 for the vibrating wall, T_w\n"
         "for the thermal one). At alpha = 1, a = 0, so no box has xi_x* > 0: --xi still prints\n"
-        "the shapes (with a warning), --lx-over-lambda is an error.";
+        "the shapes (with a warning), --lx-over-lambda is an error. With --enskog NU the\n"
+        "state of the dense gas (Enskog equation of state and transport coefficients,\n"
+        "docs/theory.md \"Dense gas\"; no closed form: shooting), in absolute units.";
     int rc = cli_start(ctx, opts, n_opts, argc, argv,
-                       "(--xi XI | --lx-over-lambda L) [--alpha A] [--wall vibrating|thermal] "
-                       "[--points N] [-o FILE]",
+                       "(--xi XI | --lx-over-lambda L [--enskog NU]) [--alpha A] "
+                       "[--wall vibrating|thermal] [--points N] [-o FILE]",
                        about);
     if (rc >= 0) return rc;
     const int have_xi = cli_given(opts, n_opts, "xi"),
               have_l = cli_given(opts, n_opts, "lx-over-lambda");
     if (have_xi == have_l) {
         cli_error("give exactly one of --xi and --lx-over-lambda (see 'vibrogas refstate --help')");
+        return VG_EXIT_USAGE;
+    }
+    const int dense = cli_given(opts, n_opts, "enskog");
+    if (dense && (!have_l || wall == 2 || alpha == 1.0)) {
+        cli_error("--enskog needs --lx-over-lambda, alpha < 1 and the vibrating wall");
         return VG_EXIT_USAGE;
     }
     const double a = vg_transport_a(alpha, (vg_sonine)sonine);
@@ -104,7 +145,8 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
     }
 
     if (!strcmp(out, "-")) {
-        rc = write_rows(stdout, xi, points);
+        rc = dense ? write_dense(stdout, alpha, lx_over_lambda, enskog, sonine, points)
+                   : write_rows(stdout, xi, points);
         if (rc == VG_EXIT_OK && (fflush(stdout) != 0 || ferror(stdout))) {
             cli_error("writing to stdout failed");
             return VG_EXIT_RUNTIME;
@@ -116,7 +158,8 @@ int cmd_refstate(cli_ctx *ctx, int argc, char **argv)
         cli_error("%s", vg_errmsg());
         return VG_EXIT_RUNTIME;
     }
-    rc = write_rows(vg_afile_stream(f), xi, points);
+    rc = dense ? write_dense(vg_afile_stream(f), alpha, lx_over_lambda, enskog, sonine, points)
+               : write_rows(vg_afile_stream(f), xi, points);
     if (rc != VG_EXIT_OK) {
         vg_afile_abort(f);
         return rc;

@@ -43,11 +43,7 @@ double vg_dsmc_partner_side(const vg_dsmc *s, double n_rel)
 
 double vg_dsmc_chi(double nu)
 {
-    if (!(nu > 0.0)) return 1.0;
-    const double nf = 0.69, nc = 0.82;
-    if (nu > 0.8) nu = 0.8;
-    if (nu <= nf) return (1.0 - 7.0 * nu / 16.0) / ((1.0 - nu) * (1.0 - nu));
-    return (1.0 - 7.0 * nf / 16.0) / ((1.0 - nf) * (1.0 - nf)) * (nc - nf) / (nc - nu);
+    return vg_transport_chi(nu, NULL);
 }
 
 double vg_dsmc_tau(double t, double n_rel)

@@ -1,6 +1,7 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* Navier-Stokes transport coefficients of the dilute inelastic hard-sphere gas in the first Sonine
- * approximation, general dimension d, specialised to d = 2 (docs/theory.md). */
+ * approximation, general dimension d, specialised to d = 2 (docs/theory.md); their Enskog
+ * (dense-gas) extension (docs/theory.md "Dense gas"). */
 #include <math.h>
 
 #include "vibrogas/transport.h"
@@ -95,4 +96,97 @@ double vg_transport_e(double alpha, vg_sonine sonine, double m, double v_b)
     eval_dim(alpha, 2, sonine, &t);
     /* Eq. (2.20): e = sqrt(2 a m / pi) v_b / zeta*, i.e. e(1, 1) sqrt(m) v_b. */
     return t.e * sqrt(m) * v_b;
+}
+
+/* ------------------------------------------------------------------------ Enskog (dense) */
+
+double vg_transport_chi(double nu, double *dchi)
+{
+    const double nf = 0.69, nc = 0.82, ncap = 0.8;
+    if (dchi) *dchi = 0.0;
+    if (!(nu > 0.0)) return 1.0;
+    int held = nu > ncap;
+    if (held) nu = ncap;
+    if (nu <= nf) {
+        const double om = 1.0 - nu;
+        if (dchi) *dchi = (25.0 / 16.0 - 7.0 * nu / 16.0) / (om * om * om);
+        return (1.0 - 7.0 * nu / 16.0) / (om * om);
+    }
+    const double cf = (1.0 - 7.0 * nf / 16.0) / ((1.0 - nf) * (1.0 - nf)) * (nc - nf);
+    if (dchi && !held) *dchi = cf / ((nc - nu) * (nc - nu));
+    return cf / (nc - nu);
+}
+
+/* Carnahan-Starling contact value of hard spheres and its derivative. */
+static double chi_cs(double phi, double *dchi)
+{
+    const double om = 1.0 - phi;
+    *dchi = (2.5 - phi) / (om * om * om * om);
+    return (1.0 - 0.5 * phi) / (om * om * om);
+}
+
+vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine, vg_enskog *out)
+{
+    if (!out) return VG_FAIL(VG_EINVAL, "transport: NULL output");
+    if (!alpha_ok(alpha)) return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", alpha);
+    if (d < 2 || d > 3) return VG_FAIL(VG_EINVAL, "dimension d = %d, need 2 or 3", d);
+    if (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL)
+        return VG_FAIL(VG_EINVAL, "unknown Sonine variant %d", (int)sonine);
+    const double nu_max = d == 2 ? 0.8 : 0.5;
+    if (!(nu >= 0.0 && nu < nu_max))
+        return VG_FAIL(VG_EINVAL, "packing fraction %g outside [0, %g)", nu, nu_max);
+    const double dd = (double)d, op = 1.0 + alpha, eps = 1.0 - alpha;
+    const double a2 = sonine == VG_SONINE_MAXWELL ? 0.0 : a2_dim(alpha, d);
+    double dchi, chi;
+    if (d == 2)
+        chi = vg_transport_chi(nu, &dchi);
+    else
+        chi = chi_cs(nu, &dchi);
+    const double pw = d == 2 ? 1.0 : 2.0; /* 2^(d-2) */
+    const double B = pw * op * nu * chi;  /* collisional part of p / (n T) */
+    const double p_star = 1.0 + B;
+    const double dp = pw * op * (chi + nu * dchi); /* d p* / d nu */
+    const double z = 1.0 + nu * dp / p_star;
+    const double dlnchi = nu * dchi / chi;
+    /* Dilute collision frequencies times chi (the Enskog collision operator at zeroth order). */
+    const double zeta = chi * (dd + 2.0) / (4.0 * dd) * eps * op * (1.0 + 3.0 * a2 / 16.0);
+    const double nu_kappa = chi * op / dd *
+                            ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
+                             (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
+    /* Kinetic part of kappa: the dilute 1 + 2 a2 with a2 -> (1 + p*) a2 / 2 x 2, and the
+     * collisional transfer 3 2^(d-3)/(d+2) nu chi (1+alpha)^2 (2 alpha - 1 + ...). */
+    const double ck = 3.0 * pw / (2.0 * (dd + 2.0)); /* 3 2^(d-3) / (d+2) */
+    const double kappa_k =
+        (dd - 1.0) / dd *
+        (1.0 + (1.0 + p_star) * a2 +
+         ck * nu * chi * op * op *
+             (2.0 * alpha - 1.0 + (0.5 * op - (dd + 2.0) / (dd * op)) * 2.0 * a2)) /
+        (nu_kappa - 2.0 * zeta);
+    const double fk =
+        1.0 + 3.0 * pw / (dd + 2.0) * nu * chi * op; /* 1 + 3 2^(d-2)/(d+2) nu chi (1+a) */
+    const double kc = pw * pw * 32.0 * (dd - 1.0) / ((dd + 2.0) * (dd + 2.0) * VG_PI) * nu * nu *
+                      chi * op * (1.0 + 7.0 * a2 / 16.0); /* 2^(2d+1) (d-1) / ((d+2)^2 pi) ... */
+    const double kappa = kappa_k * fk + kc;
+    /* Kinetic part of mu (numerator terms: the density dependence of zeta, the a2 term of the
+     * dilute gas with p* z, and the collisional transfer that vanishes at alpha = 1). */
+    const double cm = 3.0 * pw * (dd - 1.0) / (dd * (dd + 2.0)); /* 3 2^(d-2) (d-1)/(d(d+2)) */
+    const double mu_k =
+        2.0 *
+        ((1.0 + dlnchi) * zeta * kappa_k + (dd - 1.0) / (2.0 * dd) * p_star * z * a2 -
+         cm * nu * chi * (1.0 + 0.5 * dlnchi) * op *
+             (alpha * eps + 0.5 * a2 * (2.0 * (dd - 1.0) / dd + alpha * eps))) /
+        (2.0 * nu_kappa - 3.0 * zeta);
+    const double mu = mu_k * fk;
+
+    out->nu = nu;
+    out->chi = chi;
+    out->dlnchi = dlnchi;
+    out->a2 = a2;
+    out->p_star = p_star;
+    out->z = z;
+    out->zeta_star = zeta;
+    out->kappa_star = kappa;
+    out->mu_star = mu;
+    out->k_eff = kappa - mu / z;
+    return VG_OK;
 }
