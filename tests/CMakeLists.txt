@@ -62,6 +62,8 @@ set_tests_properties(test_linear PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1"
 vg_add_test(test_spectrum_cli LABELS cli)
 vg_add_test(test_hydro LABELS unit)
 vg_add_test(test_hydro_cli LABELS cli)
+vg_add_test(test_hydro_enskog LABELS unit)
+set_tests_properties(test_hydro_enskog PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 set_tests_properties(test_hydro PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 vg_add_test(test_run LABELS unit restart)
 vg_add_test(test_repro LABELS unit)

@@ -156,6 +156,25 @@ int main(void)
     vg_test(fp != NULL, "--states 1.6 wrote fields_1.6.csv");
     if (fp) fclose(fp);
 
+    /* The Enskog gas: run.json records the area fraction; its branch point lies above the dilute
+     * gas's in this box (docs/hydro.md 6: 7.750 against 6.817 on 48 x 64 nodes). */
+    snprintf(cmd, sizeof cmd,
+             "bifurcation --alpha 0.925 --lx 3.6257019 --enskog 0.0529887 --delta 5:8 --grid 32:40 "
+             "--max-states 8 --quiet -o %s/ens",
+             dir);
+    vg_test_int(run(cmd, out, sizeof out), 0, "bifurcation --enskog exits 0");
+    snprintf(path, sizeof path, "%s/ens/run.json", dir);
+    js = vg_test_slurp(path, NULL);
+    vg_test_rel(json_num(js, "\"parameters\"", "enskog_nu"), 0.0529887, 1e-12,
+                "run.json: enskog_nu");
+    vg_test_rel(json_num(js, "\"results\"", "delta_branch"), 7.7503, 2e-3,
+                "Enskog branch point near 7.750");
+    free(js);
+    snprintf(cmd, sizeof cmd, "hydro --lx 10 --delta 2 --enskog 0.1 --wall thermal -o %s/e7", dir);
+    vg_test_int(run(cmd, out, sizeof out), 2, "--enskog with the thermal wall refused");
+    snprintf(cmd, sizeof cmd, "hydro --lx 10 --delta 2 --enskog 0.8 -o %s/e8", dir);
+    vg_test_int(run(cmd, out, sizeof out), 2, "--enskog 0.8 refused");
+
     /* errors: one line, non-zero exit, no output directory left behind */
     snprintf(cmd, sizeof cmd, "hydro --lx 10 -o %s/e1", dir);
     vg_test_int(run(cmd, out, sizeof out), 2, "missing --delta: usage error");

@@ -68,9 +68,14 @@ typedef struct vg_hydro_params {
     double stretch_y;       /**< b_y >= 0 (0 = uniform); refinement toward y = 0 and y = L_y:
                                  eta = (1 + tanh(b_y (2s - 1))/tanh(b_y))/2, end spacing
                                  b_y/(tanh(b_y) cosh^2(b_y)) of the mean. */
+    double enskog_nu;       /**< 0: the dilute gas. > 0: the Enskog gas (docs/hydro.md 6) at this
+                                 mean area fraction (equation of state, cooling rate and heat
+                                 flux of vg_transport_enskog(); lengths still in lambda_bar of
+                                 the mean density); below 0.8. Vibrating wall only. */
 } vg_hydro_params;
 
-/** Defaults: nx = 64, ny = 64, stretch_x = 2, stretch_y = 1.5 (caller sets alpha, xi, wall). */
+/** Defaults: nx = 64, ny = 64, stretch_x = 2, stretch_y = 1.5, enskog_nu = 0 (caller sets alpha,
+ * xi, wall). */
 VG_API vg_hydro_params vg_hydro_params_default(void);
 
 /** Observables of one state. */
@@ -114,8 +119,11 @@ VG_API double vg_hydro_L(const vg_hydro *h);
 /** Nodes in y (vg_hydro_size() / ny in x). */
 VG_API size_t vg_hydro_ny(const vg_hydro *h);
 /** mean(1/theta) = mean(n)/(p/T_s) over the box (fourth-order quadrature): n/n_bar at a node
- * is 1/(theta mean). */
+ * is 1/(theta mean) for the dilute gas (not for the Enskog gas: use vg_hydro_n_over_nbar). */
 VG_API double vg_hydro_mean_inv_theta(const vg_hydro *h);
+/** n / n_bar on the nodes of the current state into @p n (vg_hydro_size() values), for the
+ * dilute and the Enskog gas. */
+VG_API vg_status vg_hydro_n_over_nbar(const vg_hydro *h, double *n);
 /** The current aspect ratio. */
 VG_API double vg_hydro_delta(const vg_hydro *h);
 

@@ -97,6 +97,15 @@ typedef struct vg_enskog {
 VG_API vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine,
                                      vg_enskog *out);
 
+/**
+ * The d = 2 Enskog gas at a given nu p*(nu) = @p target (which is pi sigma^2 p / (4 T), i.e. p/T
+ * in units of 4/(pi sigma^2)): the area fraction (increasing in target, found by safeguarded
+ * Newton) and the coefficients there. VG_EPHYS if the area fraction would reach 0.8 (the end of
+ * vg_transport_chi's range), VG_EINVAL for bad arguments; target = 0 gives nu = 0.
+ */
+VG_API vg_status vg_transport_enskog_at(double alpha, vg_sonine sonine, double target,
+                                        vg_enskog *out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -22,7 +22,7 @@ static const char *const kind_names[] = {"state", "branch_point", "fold"};
 
 /* Options both commands share. */
 typedef struct hy_common {
-    double alpha, xi, lx, bx, by, max_density;
+    double alpha, xi, lx, bx, by, max_density, enskog;
     int wall, sonine, force, quiet;
     size_t grid[2], bins[2];
     const char *out;
@@ -116,6 +116,18 @@ typedef struct hy_common {
          (c).bins, "MX:MY", "bins of fields.csv (default the engines': round(2 L_x):round(2 L_y))", \
          0,        0,       0,                                                                      \
          NULL,     0},                                                                              \
+        {"enskog",                                                                                  \
+         0,                                                                                         \
+         CLI_DOUBLE,                                                                                \
+         &(c).enskog,                                                                               \
+         "NU",                                                                                      \
+         "the Enskog (dense) gas at mean area fraction NU, 0 <= NU < 0.8 (docs/hydro.md 6; "        \
+         "vibrating wall)",                                                                         \
+         CLI_LO_CLOSED | CLI_HI_OPEN,                                                               \
+         0.0,                                                                                       \
+         0.8,                                                                                       \
+         NULL,                                                                                      \
+         0},                                                                                        \
         {"quiet", 'q', CLI_FLAG, &(c).quiet, NULL, "no progress line on the terminal",              \
          0,       0,   0,        NULL,       0},                                                    \
         {"force", 0, CLI_FLAG, &(c).force, NULL, "overwrite a previous run in DIR",                 \
@@ -126,7 +138,7 @@ typedef struct hy_common {
 
 static hy_common common_default(void)
 {
-    hy_common c = {0.95, NAN, NAN, 2.0, 1.5, 200.0, 0, 0, 0, 0, {64, 64}, {0, 0}, NULL, NULL};
+    hy_common c = {0.95, NAN, NAN, 2.0, 1.5, 200.0, 0.0, 0, 0, 0, 0, {64, 64}, {0, 0}, NULL, NULL};
     return c;
 }
 
@@ -175,6 +187,11 @@ static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
     p.ny = c->grid[1];
     p.stretch_x = c->bx;
     p.stretch_y = c->by;
+    p.enskog_nu = c->enskog;
+    if (c->enskog > 0.0 && c->wall != 0) {
+        cli_error("--enskog is implemented for the vibrating wall only");
+        return VG_EXIT_USAGE;
+    }
     if (p.nx < 8 || p.ny < 8 || p.nx > 4000 || p.ny > 4000) {
         cli_error("--grid %zu:%zu: each of NX, NY must be in 8..4000", p.nx, p.ny);
         return VG_EXIT_USAGE;
@@ -198,6 +215,8 @@ static int make_solver(hy_common *c, cli_opt *opts, size_t n_opts, vg_hydro **h)
     }
     if (!cli_find(opts, n_opts, "max-density")->seen) {
         c->max_density = fmax(200.0, 10.0 * o.max_n_over_nbar);
+        /* The Enskog gas cannot pass the area fraction 0.8: stop just below it. */
+        if (c->enskog > 0.0) c->max_density = fmin(c->max_density, 0.78 / c->enskog);
     } else if (!(c->max_density > o.max_n_over_nbar)) {
         cli_error("--max-density %g is below the uniform state's own max n/n_bar = %g at "
                   "xi_x* = %g",
@@ -382,13 +401,20 @@ static int write_nodes(FILE *fp, const void *ctx)
     const vg_hydro *h = jb->h;
     const double *xs = vg_hydro_xnodes(h), *ys = vg_hydro_ynodes(h), *u = vg_hydro_u(h);
     const size_t n = vg_hydro_size(h), nx = n / vg_hydro_ny(h);
-    double lx = vg_hydro_lx(h), ly = lx * vg_hydro_delta(h), mean = vg_hydro_mean_inv_theta(h);
+    double lx = vg_hydro_lx(h), ly = lx * vg_hydro_delta(h);
+    double *nn = malloc(n * sizeof *nn);
+    if (!nn || vg_hydro_n_over_nbar(h, nn) != VG_OK) {
+        free(nn);
+        cli_error("nodes: %s", vg_errmsg());
+        return VG_EXIT_RUNTIME;
+    }
     fprintf(fp, "x,y,n,T\n");
     for (size_t b = 0; b < n; ++b) {
         double th = pow(u[b], 2.0 / 3.0);
-        fprintf(fp, "%.10g,%.10g,%.10g,%.10g\n", xs[b % nx] * lx, ys[b / nx] * ly,
-                1.0 / (th * mean), th * vg_hydro_tscale(h));
+        fprintf(fp, "%.10g,%.10g,%.10g,%.10g\n", xs[b % nx] * lx, ys[b / nx] * ly, nn[b],
+                th * vg_hydro_tscale(h));
     }
+    free(nn);
     return VG_EXIT_OK;
 }
 
@@ -416,6 +442,7 @@ static void json_params(vg_json *j, const hy_common *c, const vg_hydro *h)
     vg_json_num(j, "stretch_x", c->bx);
     vg_json_num(j, "stretch_y", c->by);
     vg_json_num(j, "max_density", c->max_density);
+    vg_json_num(j, "enskog_nu", c->enskog);
     vg_json_close(j);
 }
 

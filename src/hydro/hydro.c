@@ -62,7 +62,8 @@ static int build_dir(hy_dir *d, size_t m, double stretch, int both_ends)
     d->d2_start = malloc(m * sizeof *d->d2_start);
     d->d2_len = malloc(m * sizeof *d->d2_len);
     d->d2 = calloc(m * HY_ST, sizeof *d->d2);
-    if (!d->x || !d->w || !d->d2_start || !d->d2_len || !d->d2) return -1;
+    d->d1 = calloc(m * HY_ST, sizeof *d->d1);
+    if (!d->x || !d->w || !d->d2_start || !d->d2_len || !d->d2 || !d->d1) return -1;
     for (size_t i = 0; i < m; ++i) {
         double s = (double)i / (double)(m - 1), x;
         if (stretch <= 0.0)
@@ -91,8 +92,10 @@ static int build_dir(hy_dir *d, size_t m, double stretch, int both_ends)
         fornberg(d->x + s0, (int)len, d->x[i], c);
         d->d2_start[i] = s0;
         d->d2_len[i] = len;
-        for (size_t k = 0; k < len; ++k)
+        for (size_t k = 0; k < len; ++k) {
             d->d2[i * HY_ST + k] = c[k * 3 + 2];
+            d->d1[i * HY_ST + k] = c[k * 3 + 1];
+        }
     }
     fornberg(d->x, 5, 0.0, c);
     for (int k = 0; k < 5; ++k)
@@ -126,6 +129,7 @@ static void free_dir(hy_dir *d)
     free(d->d2_start);
     free(d->d2_len);
     free(d->d2);
+    free(d->d1);
 }
 
 /* Local cubic (4-node) interpolation weights at t; *s0 receives the first node. */
@@ -170,8 +174,8 @@ static inline int is_pde(const vg_hydro *h, size_t i, size_t j)
 /* Residual F(u, L; delta) into r (n + 1 values) and, if A != NULL, the Jacobian dF/d(u, L)
  * minus shift * B (B = 1/u on the PDE rows, see bmass) and dF/ddelta into fd when
  * fd != NULL. */
-static void assemble_s(const vg_hydro *h, const double *u, double L, double delta, double *r,
-                       hy_mat *A, double *fd, double shift)
+static void assemble_dilute(const vg_hydro *h, const double *u, double L, double delta, double *r,
+                            hy_mat *A, double *fd, double shift)
 {
     const size_t nx = h->gx.m, ny = h->gy.m, n = h->n;
     const double id2 = 1.0 / (delta * delta);
@@ -242,8 +246,162 @@ static void assemble_s(const vg_hydro *h, const double *u, double L, double delt
     if (fd) fd[n] = 0.0;
 }
 
-static void assemble(const vg_hydro *h, const double *u, double L, double delta, double *r,
-                     hy_mat *A, double *fd)
+/* ------------------------------------------------------------------- the Enskog gas */
+
+/*
+ * The Enskog gas (docs/hydro.md 6). With p uniform, n = p/(T p*) and the heat flux
+ * q = -k_eff kappa0 grad T, the energy balance in the variables of the dilute problem reads
+ *     div(k grad u) = 3 L^2 s u^(-1/3),  k = k_eff(nu)/k_eff(0),  s = chi/p*^2
+ * (the cooling rate chi zeta* (nT)^2/eta0 over the dilute zeta* p^2/eta0), the vibrating wall
+ * k du/dx = -3L, and the particle number L mean(u^(-2/3)/p*) = xi*. The local area fraction
+ * solves nu p*(nu) = cnu w with w = L u^(-2/3) (proportional to T_s/T x p), cnu = nu_bar/xi*.
+ * All local functions depend on w only; their w-derivatives are central differences in ln w.
+ */
+static int dense_fn(const vg_hydro *h, double w, double f[3])
+{
+    vg_enskog e;
+    if (vg_transport_enskog_at(h->p.alpha, h->p.sonine, h->cnu * w, &e) != VG_OK) return -1;
+    f[0] = e.k_eff / h->k0;
+    f[1] = e.chi / (e.p_star * e.p_star);
+    f[2] = 1.0 / e.p_star;
+    return 0;
+}
+
+/* Fills h->loc for the state u, L (HY_NLOC values per node); sets h->bad on failure. */
+static void dense_local(vg_hydro *h, const double *u, double L)
+{
+    const double eps = 1e-5;
+    h->bad = 0;
+    for (size_t b = 0; b < h->n; ++b) {
+        const double c = cbrt(u[b]), w = L / (c * c);
+        double f0[3], fp[3], fm[3], *o = h->loc + HY_NLOC * b;
+        if (!(w > 0.0) || dense_fn(h, w, f0) || dense_fn(h, w * exp(eps), fp) ||
+            dense_fn(h, w * exp(-eps), fm)) {
+            h->bad = 1;
+            for (int k = 0; k < HY_NLOC; ++k)
+                o[k] = NAN;
+            continue;
+        }
+        /* d/dw = (1/w) d/dln w; d2/dw2 = (1/w^2)(d2/dln w^2 - d/dln w). */
+        const double d1k = (fp[0] - fm[0]) / (2 * eps),
+                     d2k = (fp[0] - 2 * f0[0] + fm[0]) / (eps * eps);
+        o[0] = f0[0];
+        o[1] = d1k / w;
+        o[2] = (d2k - d1k) / (w * w);
+        o[3] = f0[1];
+        o[4] = (fp[1] - fm[1]) / (2 * eps * w);
+        o[5] = f0[2];
+        o[6] = (fp[2] - fm[2]) / (2 * eps * w);
+    }
+}
+
+static void assemble_dense(vg_hydro *h, const double *u, double L, double delta, double *r,
+                           hy_mat *A, double *fd, double shift)
+{
+    const size_t nx = h->gx.m, ny = h->gy.m, n = h->n;
+    const double id2 = 1.0 / (delta * delta);
+    dense_local(h, u, L);
+    for (size_t j = 0; j < ny; ++j)
+        for (size_t i = 0; i < nx; ++i) {
+            const size_t b = j * nx + i;
+            const double *o = h->loc + HY_NLOC * b;
+            const double c = cbrt(u[b]), w = L / (c * c);
+            const double k = o[0], k_u = o[1] * (-2.0 / 3.0) * w / u[b], k_L = o[1] * w / L;
+            double res = 0.0, dL = 0.0;
+            if (i == 0) {
+                if (h->p.wall == VG_STABILITY_VIBRATING) {
+                    double D = 0.0;
+                    for (size_t q = 0; q < 5; ++q) {
+                        D += h->gx.d1_lo[q] * u[j * nx + q];
+                        if (A) put(A, (int)b, (int)(j * nx + q), k * h->gx.d1_lo[q]);
+                    }
+                    if (A) put(A, (int)b, (int)b, k_u * D);
+                    res = k * D + 3.0 * L;
+                    dL = k_L * D + 3.0;
+                } else {
+                    res = u[b] - 1.0;
+                    if (A) put(A, (int)b, (int)b, 1.0);
+                }
+                if (fd) fd[b] = 0.0;
+            } else if (i + 1 == nx) {
+                for (size_t q = 0; q < 5; ++q) {
+                    res += h->gx.d1_hi[q] * u[j * nx + nx - 5 + q];
+                    if (A) put(A, (int)b, (int)(j * nx + nx - 5 + q), h->gx.d1_hi[q]);
+                }
+                if (fd) fd[b] = 0.0;
+            } else if (j == 0 || j + 1 == ny) {
+                const double *wy = j == 0 ? h->gy.d1_lo : h->gy.d1_hi;
+                size_t s0 = j == 0 ? 0 : ny - 5;
+                for (size_t q = 0; q < 5; ++q) {
+                    res += wy[q] * u[(s0 + q) * nx + i];
+                    if (A) put(A, (int)b, (int)((s0 + q) * nx + i), wy[q]);
+                }
+                if (fd) fd[b] = 0.0;
+            } else {
+                const double *wx = h->gx.d2 + i * HY_ST, *wy = h->gy.d2 + j * HY_ST;
+                const double *vx = h->gx.d1 + i * HY_ST, *vy = h->gy.d1 + j * HY_ST;
+                const size_t sx = h->gx.d2_start[i], lx = h->gx.d2_len[i];
+                const size_t sy = h->gy.d2_start[j], ly = h->gy.d2_len[j];
+                double xx = 0.0, yy = 0.0, dx = 0.0, dy = 0.0;
+                for (size_t q = 0; q < lx; ++q) {
+                    xx += wx[q] * u[j * nx + sx + q];
+                    dx += vx[q] * u[j * nx + sx + q];
+                }
+                for (size_t q = 0; q < ly; ++q) {
+                    yy += wy[q] * u[(sy + q) * nx + i];
+                    dy += vy[q] * u[(sy + q) * nx + i];
+                }
+                const double lap = xx + id2 * yy, g2 = dx * dx + id2 * dy * dy;
+                /* g = dk/du at fixed L; its derivatives from k(w), w = L u^(-2/3). */
+                const double g = k_u;
+                const double g_u = o[2] * (4.0 / 9.0) * w * w / (u[b] * u[b]) +
+                                   o[1] * (10.0 / 9.0) * w / (u[b] * u[b]);
+                const double g_L = -(2.0 / 3.0) * w / (u[b] * L) * (o[2] * w + o[1]);
+                const double sv = o[3], s_u = o[4] * (-2.0 / 3.0) * w / u[b], s_L = o[4] * w / L;
+                res = k * lap + g * g2 - 3.0 * L * L * sv / c;
+                dL = k_L * lap + g_L * g2 - 6.0 * L * sv / c - 3.0 * L * L * s_L / c;
+                if (A) {
+                    for (size_t q = 0; q < lx; ++q)
+                        put(A, (int)b, (int)(j * nx + sx + q), k * wx[q] + 2.0 * g * dx * vx[q]);
+                    for (size_t q = 0; q < ly; ++q)
+                        put(A, (int)b, (int)((sy + q) * nx + i),
+                            id2 * (k * wy[q] + 2.0 * g * dy * vy[q]));
+                    put(A, (int)b, (int)b,
+                        k_u * lap + g_u * g2 -
+                            3.0 * L * L * (s_u / c - sv / (3.0 * c * c * c * c)) - shift / u[b]);
+                }
+                if (fd) fd[b] = -2.0 * id2 / delta * (k * yy + g * dy * dy);
+            }
+            if (A) put(A, (int)b, (int)n, dL);
+            r[b] = res;
+        }
+    double m = 0.0, mL = 0.0;
+    for (size_t b = 0; b < n; ++b) {
+        const double *o = h->loc + HY_NLOC * b;
+        const double c = cbrt(u[b]), w = L / (c * c), wgt = h->W[b];
+        const double ip = o[5], ip_u = o[6] * (-2.0 / 3.0) * w / u[b], ip_L = o[6] * w / L;
+        m += wgt * ip / (c * c);
+        mL += wgt * ip_L / (c * c);
+        if (A)
+            put(A, (int)n, (int)b,
+                L * wgt * (-(2.0 / 3.0) * ip / (c * c * c * c * c) + ip_u / (c * c)));
+    }
+    if (A) put(A, (int)n, (int)n, m + L * mL);
+    r[n] = L * m - h->p.xi_star;
+    if (fd) fd[n] = 0.0;
+}
+
+static void assemble_s(vg_hydro *h, const double *u, double L, double delta, double *r, hy_mat *A,
+                       double *fd, double shift)
+{
+    if (h->loc) /* the Enskog gas, also at the dilute start of its continuation */
+        assemble_dense(h, u, L, delta, r, A, fd, shift);
+    else
+        assemble_dilute(h, u, L, delta, r, A, fd, shift);
+}
+
+static void assemble(vg_hydro *h, const double *u, double L, double delta, double *r, hy_mat *A,
+                     double *fd)
 {
     assemble_s(h, u, L, delta, r, A, fd, 0.0);
 }
@@ -327,6 +485,7 @@ static vg_status jac(vg_hydro *h, const double *u, double L, double delta)
     h->u_b = u;
     h->J.nz = 0;
     assemble(h, u, L, delta, h->r, &h->J, NULL);
+    if (h->bad) return VG_FAIL(VG_EPHYS, "the state's area fraction would pass 0.8 somewhere");
     return factor(&h->J);
 }
 
@@ -380,7 +539,7 @@ static vg_status newton(vg_hydro *h, double *u, double *L, double delta, int max
 
 vg_hydro_params vg_hydro_params_default(void)
 {
-    vg_hydro_params p = {0.95, VG_SONINE_FULL, 1.0, VG_STABILITY_VIBRATING, 64, 64, 2.0, 1.5};
+    vg_hydro_params p = {0.95, VG_SONINE_FULL, 1.0, VG_STABILITY_VIBRATING, 64, 64, 2.0, 1.5, 0.0};
     return p;
 }
 
@@ -403,6 +562,10 @@ static vg_status check_params(const vg_hydro_params *p)
     if (!(p->stretch_x >= 0.0 && p->stretch_x <= 8.0 && p->stretch_y >= 0.0 && p->stretch_y <= 8.0))
         return VG_FAIL(VG_EINVAL, "stretch factors (%g, %g) outside [0, 8]", p->stretch_x,
                        p->stretch_y);
+    if (!(p->enskog_nu >= 0.0 && p->enskog_nu < 0.8))
+        return VG_FAIL(VG_EINVAL, "Enskog area fraction %g outside [0, 0.8)", p->enskog_nu);
+    if (p->enskog_nu > 0.0 && p->wall != VG_STABILITY_VIBRATING)
+        return VG_FAIL(VG_EINVAL, "the Enskog gas is implemented for the vibrating wall only");
     return VG_OK;
 }
 
@@ -429,7 +592,8 @@ vg_status vg_hydro_new(const vg_hydro_params *p, vg_hydro **out)
         !(h->mw = malloc(n * sizeof *h->mw)) || !(h->u = malloc(n * sizeof *h->u)) ||
         !(h->u1d = malloc(n * sizeof *h->u1d)) || !(h->r = malloc((n + 2) * sizeof *h->r)) ||
         !(h->dz = malloc((n + 2) * sizeof *h->dz)) || !(h->v = malloc((n + 2) * sizeof *h->v)) ||
-        !(h->fd = malloc((n + 2) * sizeof *h->fd)) || !(h->wk = malloc((n + 2) * sizeof *h->wk))) {
+        !(h->fd = malloc((n + 2) * sizeof *h->fd)) || !(h->wk = malloc((n + 2) * sizeof *h->wk)) ||
+        (p->enskog_nu > 0.0 && !(h->loc = malloc(HY_NLOC * n * sizeof *h->loc)))) {
         vg_hydro_free(h);
         return VG_FAIL(VG_ENOMEM, "hydro solver (%zu x %zu nodes)", p->nx, p->ny);
     }
@@ -449,8 +613,32 @@ vg_status vg_hydro_new(const vg_hydro_params *p, vg_hydro **out)
     h->delta = 1.0;
     int its;
     /* Any Delta will do for the y-independent state; a small one keeps every q >= 1 mode far
-     * from zero, so J is well conditioned. */
+     * from zero, so J is well conditioned. The Enskog gas: continuation in nu_bar from the
+     * dilute state, the step halved where Newton fails. */
+    const double nu_bar = p->enskog_nu;
+    vg_transport tr;
+    vg_transport_eval(p->alpha, p->sonine, &tr);
+    h->k0 = tr.kappa_star - tr.mu_star;
+    h->p.enskog_nu = 0.0;
     st = newton(h, h->u, &h->L, 0.2, 30, &its);
+    double done = 0.0, step = nu_bar;
+    while (st == VG_OK && done < nu_bar) {
+        memcpy(h->wk, h->u, n * sizeof *h->u);
+        double Lt = h->L;
+        h->p.enskog_nu = fmin(nu_bar, done + step);
+        h->cnu = h->p.enskog_nu / xi;
+        if (newton(h, h->wk, &Lt, 0.2, 30, &its) == VG_OK) {
+            memcpy(h->u, h->wk, n * sizeof *h->u);
+            h->L = Lt;
+            done = h->p.enskog_nu;
+            step *= 2.0;
+        } else if ((step *= 0.25) < 1e-4 * nu_bar) {
+            st = VG_FAIL(VG_ENOCONV, "no 1D state of the Enskog gas at nu = %g (reached %g)",
+                         nu_bar, done);
+        }
+    }
+    h->p.enskog_nu = nu_bar;
+    h->cnu = nu_bar / xi;
     if (st != VG_OK) {
         vg_hydro_free(h);
         return st;
@@ -481,6 +669,7 @@ void vg_hydro_free(vg_hydro *h)
     free(h->v);
     free(h->fd);
     free(h->wk);
+    free(h->loc);
     free(h);
 }
 
@@ -522,6 +711,25 @@ double vg_hydro_mean_inv_theta(const vg_hydro *h)
     }
     return m;
 }
+vg_status vg_hydro_n_over_nbar(const vg_hydro *h, double *n)
+{
+    if (!h || !n) return VG_FAIL(VG_EINVAL, "NULL argument");
+    if (!(h->p.enskog_nu > 0.0)) {
+        const double mean = vg_hydro_mean_inv_theta(h);
+        for (size_t b = 0; b < h->n; ++b)
+            n[b] = 1.0 / (pow(h->u[b], 2.0 / 3.0) * mean);
+        return VG_OK;
+    }
+    for (size_t b = 0; b < h->n; ++b) {
+        vg_enskog e;
+        const double c = cbrt(h->u[b]);
+        vg_status st = vg_transport_enskog_at(h->p.alpha, h->p.sonine, h->cnu * h->L / (c * c), &e);
+        if (st != VG_OK) return st;
+        n[b] = e.nu / h->p.enskog_nu;
+    }
+    return VG_OK;
+}
+
 double vg_hydro_lx(const vg_hydro *h)
 {
     return h->p.xi_star / h->sqrt_a;
@@ -657,16 +865,30 @@ vg_status vg_hydro_bins(const vg_hydro *h, size_t mx, size_t my, double *nb, dou
 {
     if (!h || mx < 1 || my < 1) return VG_FAIL(VG_EINVAL, "empty bin grid");
     const size_t n = h->n;
-    double *lnn = malloc(n * sizeof *lnn);
+    double *lnn = malloc(2 * n * sizeof *lnn);
     if (!lnn) return VG_FAIL(VG_ENOMEM, "bins");
     const double mean = vg_hydro_mean_inv_theta(h);
-    for (size_t b = 0; b < n; ++b)
-        lnn[b] = -(2.0 / 3.0) * log(h->u[b]) - log(mean); /* ln(n / n_bar) */
+    if (h->p.enskog_nu > 0.0) {
+        /* ln(n / n_bar) and ln(n T / (n_bar T_s)) = ln(n/n_bar) + (2/3) ln u, interpolated
+         * separately; T of a bin is the density-weighted mean, as the engines measure it. */
+        vg_status st = vg_hydro_n_over_nbar(h, lnn);
+        if (st != VG_OK) {
+            free(lnn);
+            return st;
+        }
+        for (size_t b = 0; b < n; ++b) {
+            lnn[b] = log(lnn[b]);
+            lnn[n + b] = lnn[b] + (2.0 / 3.0) * log(h->u[b]);
+        }
+    } else {
+        for (size_t b = 0; b < n; ++b)
+            lnn[b] = -(2.0 / 3.0) * log(h->u[b]) - log(mean); /* ln(n / n_bar) */
+    }
     static const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
     static const double gw[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
     for (size_t iy = 0; iy < my; ++iy)
         for (size_t ix = 0; ix < mx; ++ix) {
-            double sn = 0.0, sinv = 0.0; /* bin means of n and of 1/theta */
+            double sn = 0.0, sinv = 0.0, snt = 0.0; /* bin means of n, 1/theta, n T */
             for (int a = 0; a < 3; ++a)
                 for (int c = 0; c < 3; ++c) {
                     double x = ((double)ix + 0.5 + 0.5 * gx[a]) / (double)mx;
@@ -674,18 +896,21 @@ vg_status vg_hydro_bins(const vg_hydro *h, size_t mx, size_t my, double *nb, dou
                     double nv = exp(lnn_at(h, lnn, x, e));
                     sn += gw[a] * gw[c] * nv;
                     sinv += gw[a] * gw[c] * nv * mean;
+                    if (h->p.enskog_nu > 0.0) snt += gw[a] * gw[c] * exp(lnn_at(h, lnn + n, x, e));
                 }
             if (nb) nb[iy * mx + ix] = sn;
             /* T of a bin as the engines measure it: kinetic energy per particle, i.e. the
              * density-weighted mean; with n T = p uniform that is T_s / mean(1/theta). */
-            if (Tb) Tb[iy * mx + ix] = h->tscale / sinv;
+            if (Tb)
+                Tb[iy * mx + ix] = h->p.enskog_nu > 0.0 ? h->tscale * snt / sn : h->tscale / sinv;
         }
     free(lnn);
     return VG_OK;
 }
 
-/* Nodes from the peak (b) along one direction until n falls to half its peak value. */
-static double half_width_nodes(const vg_hydro *h, size_t b, int dir)
+/* Nodes from the peak (b) along one direction until n falls to half its peak value; with
+ * @p nn (n on the nodes, the Enskog gas) from n itself, else from u (n ~ u^(-2/3)). */
+static double half_width_nodes(const vg_hydro *h, const double *nn, size_t b, int dir)
 {
     const size_t nx = h->gx.m, ny = h->gy.m;
     size_t i = b % nx, j = b / nx, best = 0;
@@ -703,7 +928,9 @@ static double half_width_nodes(const vg_hydro *h, size_t b, int dir)
                 break;
             }
             ++k;
-            if (h->u[(size_t)jj * nx + (size_t)ii] >= u_half) break;
+            if (nn ? nn[(size_t)jj * nx + (size_t)ii] <= 0.5 * nn[b]
+                   : h->u[(size_t)jj * nx + (size_t)ii] >= u_half)
+                break;
         }
         if (k != (size_t)-1 && (best == 0 || k < best)) best = k;
     }
@@ -729,7 +956,20 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
     double cmin = cbrt(umin);
     o->max_n_over_nbar = 1.0 / (cmin * cmin * mean);
     o->min_T = h->tscale * cmin * cmin;
-    double wx = half_width_nodes(h, bmin, 0), wy = half_width_nodes(h, bmin, 1);
+    double *nn = NULL;
+    if (h->p.enskog_nu > 0.0) {
+        /* n = p/(T p*): still largest where T is smallest; p/(n_bar T_s) = L/xi*. */
+        if (!(nn = malloc(n * sizeof *nn))) return VG_FAIL(VG_ENOMEM, "observe");
+        vg_status st = vg_hydro_n_over_nbar(h, nn);
+        if (st != VG_OK) {
+            free(nn);
+            return st;
+        }
+        o->p = h->tscale * h->L / h->p.xi_star;
+        o->max_n_over_nbar = nn[bmin];
+    }
+    double wx = half_width_nodes(h, nn, bmin, 0), wy = half_width_nodes(h, nn, bmin, 1);
+    free(nn);
     o->nodes_per_half_width = wx < wy ? wx : wy;
     /* |f1| on the engines' default bins (about lambda_bar/2). */
     double lx = vg_hydro_lx(h);
@@ -793,6 +1033,7 @@ static vg_status build_E(vg_hydro *h, const double *z, const double *t)
     const size_t n = h->n;
     h->E.nz = 0;
     assemble(h, z, z[n], z[n + 1], h->r, &h->E, h->fd);
+    if (h->bad) return VG_FAIL(VG_EPHYS, "the state's area fraction would pass 0.8 somewhere");
     for (size_t b = 0; b <= n; ++b)
         put(&h->E, (int)b, (int)n + 1, h->fd[b]);
     for (size_t k = 0; k < n; ++k)

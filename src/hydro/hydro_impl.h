@@ -17,6 +17,7 @@ typedef struct hy_dir {
     double *w;                 /* quadrature weights (sum 1) */
     size_t *d2_start, *d2_len; /* second-derivative stencil of each interior node */
     double *d2;                /* its weights, HY_ST per node */
+    double *d1;                /* first-derivative weights on the same stencils */
     double d1_lo[5], d1_hi[5]; /* first derivative at x = 0 (nodes 0..4), x = 1 (m-5..m-1) */
 } hy_dir;
 
@@ -44,6 +45,15 @@ struct vg_hydro {
     hy_mat J, K, E;    /* (u, L) Jacobian; J - shift B; extended with Delta and the arclength row */
     const double *u_b; /* the state the last pencil was assembled at (for B = 1/u) */
     double *r, *dz, *v, *fd, *wk;
+    /* The Enskog gas (p.enskog_nu > 0): nu p*(nu) = cnu L u^(-2/3); k0 = dilute kappa* - mu*;
+     * loc holds HY_NLOC local values per node (dense_local); bad is set where a node's area
+     * fraction would pass 0.8. */
+    double cnu, k0;
+    double *loc;
+    int bad;
 };
+
+/** Local values of the Enskog gas per node: k, k_w, k_ww, s, s_w, ip, ip_w (w = L u^(-2/3)). */
+#define HY_NLOC 7
 
 #endif

@@ -20,8 +20,7 @@
 
 #include "vibrogas/refstate.h"
 
-#define SQRT2  1.41421356237309504880168872420969808
-#define NU_TOP 0.8 /* end of vg_transport_chi's range */
+#define SQRT2 1.41421356237309504880168872420969808
 
 typedef struct d1 {
     double alpha, lx, nu;
@@ -29,39 +28,15 @@ typedef struct d1 {
     double P; /* current pressure */
 } d1;
 
-/* Local density r = n/n_bar at pressure P and temperature T: r p*(nu r) = P/T (increasing in r,
- * d(r p*)/dr = p* z > 0). Returns 0 and the coefficients at that density, or -1 past NU_TOP. */
+/* Local density r = n/n_bar at pressure P and temperature T: r p*(nu r) = P/T. Returns 0 and the
+ * coefficients at that density, or -1 past the end of the equation of state's range. */
 static int local(const d1 *c, double T, double *r, vg_enskog *e)
 {
     const double target = c->P / T;
     if (!(target > 0.0) || !isfinite(target)) return -1;
-    if (c->nu == 0.0) {
-        *r = target;
-        return vg_transport_enskog(c->alpha, 0.0, 2, c->sonine, e) == VG_OK ? 0 : -1;
-    }
-    const double rmax = NU_TOP / c->nu;
-    double lo = 0.0, hi = rmax, x = fmin(target, 0.5 * rmax);
-    vg_enskog top;
-    if (vg_transport_enskog(c->alpha, NU_TOP * (1.0 - 1e-12), 2, c->sonine, &top) != VG_OK)
-        return -1;
-    if (target >= rmax * top.p_star) return -1;
-    for (int it = 0; it < 200; ++it) {
-        if (vg_transport_enskog(c->alpha, c->nu * x, 2, c->sonine, e) != VG_OK) return -1;
-        const double g = x * e->p_star - target;
-        if (g > 0.0)
-            hi = x;
-        else
-            lo = x;
-        double nx = x - g / (e->p_star * e->z);
-        if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
-        if (fabs(nx - x) <= 1e-15 * x) {
-            x = nx;
-            break;
-        }
-        x = nx;
-    }
-    *r = x;
-    return vg_transport_enskog(c->alpha, c->nu * x, 2, c->sonine, e) == VG_OK ? 0 : -1;
+    if (vg_transport_enskog_at(c->alpha, c->sonine, c->nu * target, e) != VG_OK) return -1;
+    *r = c->nu > 0.0 ? e->nu / c->nu : target;
+    return 0;
 }
 
 /* y = (T, Q, M) as functions of s = L_x - x. */
@@ -157,8 +132,8 @@ vg_status vg_dense1d_solve(const vg_dense1d_params *p, size_t m, double *T, doub
         return VG_FAIL(VG_EINVAL, "dense1d: alpha = %g, need 0 < alpha < 1", p->alpha);
     if (!(p->lx > 0.0 && p->lx <= 1e4))
         return VG_FAIL(VG_EINVAL, "dense1d: L_x/lambda_bar = %g, need (0, 1e4]", p->lx);
-    if (!(p->nu >= 0.0 && p->nu < NU_TOP))
-        return VG_FAIL(VG_EINVAL, "dense1d: area fraction %g outside [0, %g)", p->nu, NU_TOP);
+    if (!(p->nu >= 0.0 && p->nu < 0.8))
+        return VG_FAIL(VG_EINVAL, "dense1d: area fraction %g outside [0, 0.8)", p->nu);
     if (p->sonine != VG_SONINE_FULL && p->sonine != VG_SONINE_MAXWELL)
         return VG_FAIL(VG_EINVAL, "dense1d: unknown Sonine variant %d", (int)p->sonine);
     const double a = vg_transport_a(p->alpha, p->sonine);

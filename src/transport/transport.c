@@ -190,3 +190,32 @@ vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine, 
     out->k_eff = kappa - mu / z;
     return VG_OK;
 }
+
+vg_status vg_transport_enskog_at(double alpha, vg_sonine sonine, double target, vg_enskog *out)
+{
+    const double top_nu = 0.8 * (1.0 - 1e-12);
+    if (!out || !(target >= 0.0) || !isfinite(target))
+        return VG_FAIL(VG_EINVAL, "enskog_at: target %g must be finite and >= 0", target);
+    vg_status st = vg_transport_enskog(alpha, top_nu, 2, sonine, out);
+    if (st != VG_OK) return st;
+    if (target >= top_nu * out->p_star)
+        return VG_FAIL(VG_EPHYS, "area fraction would pass 0.8 (nu p* = %g)", target);
+    if (target == 0.0) return vg_transport_enskog(alpha, 0.0, 2, sonine, out);
+    /* g(nu) = nu p*(nu) - target, g' = p* z > 0, g convex enough that Newton from the dilute
+     * guess rarely leaves the bracket; bisection where it does. */
+    double lo = 0.0, hi = top_nu, x = fmin(target, 0.5 * top_nu);
+    for (int it = 0; it < 200; ++it) {
+        vg_transport_enskog(alpha, x, 2, sonine, out);
+        const double g = x * out->p_star - target;
+        if (g > 0.0)
+            hi = x;
+        else
+            lo = x;
+        double nx = x - g / (out->p_star * out->z);
+        if (!(nx > lo && nx < hi)) nx = 0.5 * (lo + hi);
+        const int done = fabs(nx - x) <= 4e-16 * x;
+        x = nx;
+        if (done) break;
+    }
+    return vg_transport_enskog(alpha, x, 2, sonine, out);
+}
