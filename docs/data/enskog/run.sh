@@ -6,7 +6,10 @@
 #   sweeps    the onset in Delta with Enskog and with Boltzmann DSMC, as the MD series of
 #             docs/reproduction.md (MD: 6.0 +- 0.25), case directories (--resume continues)
 #   md7       MD at Delta = 7 on the same bins (the cluster)
-#   bash docs/data/enskog/run.sh BUILD OUTDIR [profiles|sweeps|md7|all]
+#   hydro     Navier-Stokes states of the dilute and the Enskog gas next to these (seconds)
+#   ns1d      the 1D state at alpha = 0.99, nu = 0.1, L_x = 64 sigma: MD, Enskog, Boltzmann DSMC
+#   (and dense1d, dense75, dense65, curve: see below)
+#   bash docs/data/enskog/run.sh BUILD OUTDIR [profiles|sweeps|md7|hydro|ns1d|...|all]
 set -euo pipefail
 BUILD=${1:-build}
 OUT=${2:-out/enskog}
@@ -122,5 +125,41 @@ if [[ $what == all || $what == curve ]]; then
     opt=(); [[ $e == enskog ]] && opt=(--enskog 0.01)
     [[ -f $OUT/sweep_${e}_curve_4s/delta_c.json ]] || "$V" sweep --engine dsmc --xi 0.4568 \
       --ppc 10 --deltas 6.75,7.0 --seeds 4 "${opt[@]}" "${c[@]}" -o "$OUT/sweep_${e}_curve_4s"
+  done
+fi
+# The Enskog gas's Navier-Stokes states next to the particle runs (docs/hydro.md 7): the
+# bifurcation diagram of the dilute and of the Enskog gas in the box of the dense75/dense65 runs
+# (nu = 0.053) and at the paper's MD conditions (nu = 0.01, xi* = 0.4568); the 1D states of
+# the ns1d runs below and of dense1d (refstate --enskog).
+if [[ $what == all || $what == hydro ]]; then
+  d=$OUT/hydro
+  mkdir -p "$d"
+  c=(--alpha 0.925 --delta 1:10 --grid 48:64 --states 7.8421053 -q --force)
+  "$V" bifurcation --lx 3.6257019 "${c[@]}" -o "$d/bif_nu0.053_dilute"
+  "$V" bifurcation --lx 3.6257019 --enskog 0.0529887 "${c[@]}" -o "$d/bif_nu0.053_enskog"
+  "$V" bifurcation --xi 0.4568 "${c[@]}" -o "$d/bif_nu0.01_dilute"
+  "$V" bifurcation --xi 0.4568 --enskog 0.01 "${c[@]}" -o "$d/bif_nu0.01_enskog"
+  for nu in 0 0.0533715; do
+    "$V" refstate --alpha 0.925 --lx-over-lambda 3.6518932 --enskog $nu --points 181 \
+      -o "$d/ns1d_dense1d_nu$nu.csv"
+  done
+  for nu in 0 0.104961044878; do
+    "$V" refstate --alpha 0.99 --lx-over-lambda 23.813531598669538 --enskog $nu --points 241 \
+      -o "$d/ns1d_a0.99_nu$nu.csv"
+  done
+fi
+# The 1D driven state where Navier-Stokes should hold (alpha = 0.99, L_x = 64 sigma = 23.8
+# lambda_bar of the centres, Delta = 0.5, nu = 0.1, 261 disks): MD against Enskog and Boltzmann
+# DSMC in the box of the disk centres (63 x 31 sigma, area fraction 0.10496).
+if [[ $what == all || $what == ns1d ]]; then
+  d=$OUT/ns1d
+  mkdir -p "$d"
+  [[ -f $d/md/run.json ]] || "$V" md --alpha 0.99 --nu 0.1 --lx 64 --delta 0.5 --time 4e5 \
+    --transient 4e4 --grid 64:1 --seed 3 -q -o "$d/md"
+  for e in ens boltz; do
+    opt=(); [[ $e == ens ]] && opt=(--enskog 0.104961044878)
+    [[ -f $d/$e/run.json ]] || "$V" dsmc --alpha 0.99 --lx 23.813531598669538 \
+      --ly 11.717769516805646 "${opt[@]}" --ppc 20 --time 3500 --transient 500 --grid 64:1 \
+      --seed 11 -q -o "$d/$e"
   done
 fi
