@@ -99,7 +99,7 @@ endif()
 # Programs of examples/, built and run by the suite; each checks a physical fact itself (exit
 # status) or prints values the docs state.
 foreach(ex spectrum dsmc_run dsmc_resolved md_run sweep_rates hydro_bifurcation engine_run
-    effective_box dsmc_enskog)
+    effective_box dsmc_enskog hydro_enskog)
   add_executable(example_${ex} ${CMAKE_SOURCE_DIR}/examples/${ex}.c)
   target_link_libraries(example_${ex} PRIVATE vibrogas vg_flags m)
   if(VG_OPENMP)
@@ -108,7 +108,8 @@ foreach(ex spectrum dsmc_run dsmc_resolved md_run sweep_rates hydro_bifurcation 
   add_test(NAME example_${ex} COMMAND example_${ex})
   set_tests_properties(example_${ex} PROPERTIES LABELS unit TIMEOUT 120)
 endforeach()
-set_tests_properties(example_hydro_bifurcation PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+set_tests_properties(example_hydro_bifurcation example_hydro_enskog PROPERTIES ENVIRONMENT
+  "OPENBLAS_NUM_THREADS=1")
 # Delta_lin equals the exact marginal point (2.916043, docs/stability.md) at alpha = 0.95.
 set_tests_properties(example_spectrum PROPERTIES
   PASS_REGULAR_EXPRESSION "Delta_lin = 2\\.916043 \\(exact marginal 2\\.916043\\)")
