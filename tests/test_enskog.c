@@ -11,8 +11,9 @@
 #include "vibrogas/transport.h"
 
 /* Garzo and Dufty, PRE 59, 5895 (1999), d = 3, in their variables (c = 2 a2, Carnahan-Starling
- * chi): p*, zeta*, kappa* and, with c = 0, mu* (the a2 term of their printed mu_k differs by a
- * factor 2 from the dilute limit of Brey et al. that docs/theory.md uses; see there). */
+ * chi), written out in their 3D form (as MFiX's gt_pde_gd evaluates them): p*, zeta*, kappa*
+ * and, with c = 0, mu* (the a2 term of that mu_k differs by a factor 2 from the dilute limit of
+ * Brey et al. that docs/theory.md uses; see there). */
 static void gd99(double a, double phi, double c, double *p, double *zeta, double *kappa, double *mu)
 {
     const double chi = (1 - phi / 2) / pow(1 - phi, 3);
