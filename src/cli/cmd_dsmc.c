@@ -476,8 +476,9 @@ static int dsmc_results(cli_ctx *ctx, dsmc_args *a, const vg_dsmc_config *cfg, v
     if (rt.max_cell_over_lambda > 0.5)
         cli_warn("%s reached %.3g local mean free paths (accurate range <= 0.5); rerun with %s",
                  a->subcells ? "sub-cells" : "cells", rt.max_cell_over_lambda,
-                 a->subcells ? "more particles per cell (--ppc)"
-                             : "--subcells or a smaller --cell");
+                 a->subcells            ? "more particles per cell (--ppc)"
+                 : cfg->enskog_nu > 0.0 ? "a smaller --cell (--subcells is not for --enskog)"
+                                        : "--subcells or a smaller --cell");
     if (rt.max_dt_over_tau > 0.5)
         cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with %s",
                  rt.max_dt_over_tau,
