@@ -171,6 +171,29 @@ static inline int is_pde(const vg_hydro *h, size_t i, size_t j)
     return i > 0 && i + 1 < h->gx.m && j > 0 && j + 1 < h->gy.m;
 }
 
+/* Zero normal derivative at a wall node (i, j) that is not on x = 0 (x walls own the corners):
+ * five-point one-sided first derivative; the row's residual, its entries into A. */
+static double neumann_row(const vg_hydro *h, const double *u, size_t i, size_t j, hy_mat *A)
+{
+    const size_t nx = h->gx.m, ny = h->gy.m;
+    const int b = (int)(j * nx + i);
+    double res = 0.0;
+    if (i + 1 == nx) {
+        for (size_t k = 0; k < 5; ++k) {
+            res += h->gx.d1_hi[k] * u[j * nx + nx - 5 + k];
+            if (A) put(A, b, (int)(j * nx + nx - 5 + k), h->gx.d1_hi[k]);
+        }
+        return res;
+    }
+    const double *w = j == 0 ? h->gy.d1_lo : h->gy.d1_hi;
+    const size_t s0 = j == 0 ? 0 : ny - 5;
+    for (size_t k = 0; k < 5; ++k) {
+        res += w[k] * u[(s0 + k) * nx + i];
+        if (A) put(A, b, (int)((s0 + k) * nx + i), w[k]);
+    }
+    return res;
+}
+
 /* Residual F(u, L; delta) into r (n + 1 values) and, if A != NULL, the Jacobian dF/d(u, L)
  * minus shift * B (B = 1/u on the PDE rows, see bmass) and dF/ddelta into fd when
  * fd != NULL. */
@@ -197,19 +220,8 @@ static void assemble_dilute(const vg_hydro *h, const double *u, double L, double
                     if (A) put(A, (int)b, (int)b, 1.0);
                 }
                 if (fd) fd[b] = 0.0;
-            } else if (i + 1 == nx) {
-                for (size_t k = 0; k < 5; ++k) {
-                    res += h->gx.d1_hi[k] * u[j * nx + nx - 5 + k];
-                    if (A) put(A, (int)b, (int)(j * nx + nx - 5 + k), h->gx.d1_hi[k]);
-                }
-                if (fd) fd[b] = 0.0;
-            } else if (j == 0 || j + 1 == ny) {
-                const double *w = j == 0 ? h->gy.d1_lo : h->gy.d1_hi;
-                size_t s0 = j == 0 ? 0 : ny - 5;
-                for (size_t k = 0; k < 5; ++k) {
-                    res += w[k] * u[(s0 + k) * nx + i];
-                    if (A) put(A, (int)b, (int)((s0 + k) * nx + i), w[k]);
-                }
+            } else if (i + 1 == nx || j == 0 || j + 1 == ny) {
+                res = neumann_row(h, u, i, j, A);
                 if (fd) fd[b] = 0.0;
             } else {
                 const double *wx = h->gx.d2 + i * HY_ST, *wy = h->gy.d2 + j * HY_ST;
@@ -308,34 +320,18 @@ static void assemble_dense(vg_hydro *h, const double *u, double L, double delta,
             const double c = cbrt(u[b]), w = L / (c * c);
             const double k = o[0], k_u = o[1] * (-2.0 / 3.0) * w / u[b], k_L = o[1] * w / L;
             double res = 0.0, dL = 0.0;
-            if (i == 0) {
-                if (h->p.wall == VG_STABILITY_VIBRATING) {
-                    double D = 0.0;
-                    for (size_t q = 0; q < 5; ++q) {
-                        D += h->gx.d1_lo[q] * u[j * nx + q];
-                        if (A) put(A, (int)b, (int)(j * nx + q), k * h->gx.d1_lo[q]);
-                    }
-                    if (A) put(A, (int)b, (int)b, k_u * D);
-                    res = k * D + 3.0 * L;
-                    dL = k_L * D + 3.0;
-                } else {
-                    res = u[b] - 1.0;
-                    if (A) put(A, (int)b, (int)b, 1.0);
-                }
-                if (fd) fd[b] = 0.0;
-            } else if (i + 1 == nx) {
+            if (i == 0) { /* the vibrating wall (the only one of the Enskog option) */
+                double D = 0.0;
                 for (size_t q = 0; q < 5; ++q) {
-                    res += h->gx.d1_hi[q] * u[j * nx + nx - 5 + q];
-                    if (A) put(A, (int)b, (int)(j * nx + nx - 5 + q), h->gx.d1_hi[q]);
+                    D += h->gx.d1_lo[q] * u[j * nx + q];
+                    if (A) put(A, (int)b, (int)(j * nx + q), k * h->gx.d1_lo[q]);
                 }
+                if (A) put(A, (int)b, (int)b, k_u * D);
+                res = k * D + 3.0 * L;
+                dL = k_L * D + 3.0;
                 if (fd) fd[b] = 0.0;
-            } else if (j == 0 || j + 1 == ny) {
-                const double *wy = j == 0 ? h->gy.d1_lo : h->gy.d1_hi;
-                size_t s0 = j == 0 ? 0 : ny - 5;
-                for (size_t q = 0; q < 5; ++q) {
-                    res += wy[q] * u[(s0 + q) * nx + i];
-                    if (A) put(A, (int)b, (int)((s0 + q) * nx + i), wy[q]);
-                }
+            } else if (i + 1 == nx || j == 0 || j + 1 == ny) {
+                res = neumann_row(h, u, i, j, A);
                 if (fd) fd[b] = 0.0;
             } else {
                 const double *wx = h->gx.d2 + i * HY_ST, *wy = h->gy.d2 + j * HY_ST;

@@ -16,6 +16,18 @@ static double a2_dim(double alpha, int d)
            (9.0 + 24.0 * dd - alpha * (41.0 - 8.0 * dd) + 30.0 * alpha * alpha * eps);
 }
 
+/* The dilute cooling rate zeta* = (d+2)/(4d) (1 - alpha^2)(1 + 3 a2/16) (1 - alpha^2 written as
+ * eps (1 + alpha)) and heat-flux collision frequency nu_kappa*; the Enskog gas multiplies both
+ * by chi. */
+static void dilute_rates(double alpha, int d, double a2, double *zeta, double *nu_kappa)
+{
+    const double dd = (double)d, eps = 1.0 - alpha;
+    *zeta = (dd + 2.0) / (4.0 * dd) * eps * (1.0 + alpha) * (1.0 + 3.0 * a2 / 16.0);
+    *nu_kappa = (1.0 + alpha) / dd *
+                ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
+                 (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
+}
+
 /* Fills every reduced coefficient at alpha in d dimensions; a2 is set to zero for the Maxwellian
  * variant. a and e (Eqs. 2.17, 2.20) are defined for d = 2 only, NaN otherwise. alpha must be
  * valid. */
@@ -24,16 +36,13 @@ static void eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
     const double dd = (double)d;
     const double eps = 1.0 - alpha;
     const double a2 = sonine == VG_SONINE_MAXWELL ? 0.0 : a2_dim(alpha, d);
-    /* Cooling rate: (d+2)/(4d) (1 - alpha^2)(1 + 3 a2/16); 1 - alpha^2 = eps (1 + alpha). */
-    const double zeta = (dd + 2.0) / (4.0 * dd) * eps * (1.0 + alpha) * (1.0 + 3.0 * a2 / 16.0);
+    double zeta, nu_kappa;
+    dilute_rates(alpha, d, a2, &zeta, &nu_kappa);
     /* Viscosity collision frequency nu_eta and eta = 1/(nu_eta - zeta/2), all reduced. */
     const double nu_eta =
         3.0 / (4.0 * dd) * (eps + 2.0 * dd / 3.0) * (1.0 + alpha) * (1.0 - a2 / 32.0);
     const double eta = 1.0 / (nu_eta - 0.5 * zeta);
-    /* Heat-flux collision frequency, kappa* and mu*. */
-    const double nu_kappa = (1.0 + alpha) / dd *
-                            ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
-                             (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
+    /* kappa* and mu*. */
     const double kappa = (dd - 1.0) / dd * (1.0 + 2.0 * a2) / (nu_kappa - 2.0 * zeta);
     const double mu = (2.0 * zeta * kappa + (dd - 1.0) * a2 / dd) / (2.0 * nu_kappa - 3.0 * zeta);
 
@@ -58,13 +67,20 @@ static int alpha_ok(double alpha)
     return alpha > 0.0 && alpha <= 1.0; /* also rejects NaN */
 }
 
-vg_status vg_transport_eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
+static vg_status check_args(const void *out, double alpha, int d, vg_sonine sonine)
 {
     if (!out) return VG_FAIL(VG_EINVAL, "transport: NULL output");
     if (!alpha_ok(alpha)) return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", alpha);
     if (d < 2 || d > 3) return VG_FAIL(VG_EINVAL, "dimension d = %d, need 2 or 3", d);
     if (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL)
         return VG_FAIL(VG_EINVAL, "unknown Sonine variant %d", (int)sonine);
+    return VG_OK;
+}
+
+vg_status vg_transport_eval_dim(double alpha, int d, vg_sonine sonine, vg_transport *out)
+{
+    vg_status st = check_args(out, alpha, d, sonine);
+    if (st != VG_OK) return st;
     eval_dim(alpha, d, sonine, out);
     return VG_OK;
 }
@@ -127,11 +143,8 @@ static double chi_cs(double phi, double *dchi)
 
 vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine, vg_enskog *out)
 {
-    if (!out) return VG_FAIL(VG_EINVAL, "transport: NULL output");
-    if (!alpha_ok(alpha)) return VG_FAIL(VG_EINVAL, "alpha = %g, need 0 < alpha <= 1", alpha);
-    if (d < 2 || d > 3) return VG_FAIL(VG_EINVAL, "dimension d = %d, need 2 or 3", d);
-    if (sonine != VG_SONINE_FULL && sonine != VG_SONINE_MAXWELL)
-        return VG_FAIL(VG_EINVAL, "unknown Sonine variant %d", (int)sonine);
+    vg_status st = check_args(out, alpha, d, sonine);
+    if (st != VG_OK) return st;
     const double nu_max = d == 2 ? 0.8 : 0.5;
     if (!(nu >= 0.0 && nu < nu_max))
         return VG_FAIL(VG_EINVAL, "packing fraction %g outside [0, %g)", nu, nu_max);
@@ -149,10 +162,10 @@ vg_status vg_transport_enskog(double alpha, double nu, int d, vg_sonine sonine, 
     const double z = 1.0 + nu * dp / p_star;
     const double dlnchi = nu * dchi / chi;
     /* Dilute collision frequencies times chi (the Enskog collision operator at zeroth order). */
-    const double zeta = chi * (dd + 2.0) / (4.0 * dd) * eps * op * (1.0 + 3.0 * a2 / 16.0);
-    const double nu_kappa = chi * op / dd *
-                            ((dd - 1.0) / 2.0 + 3.0 * (dd + 8.0) * eps / 16.0 +
-                             (4.0 + 5.0 * dd - 3.0 * (4.0 - dd) * alpha) * a2 / 512.0);
+    double zeta, nu_kappa;
+    dilute_rates(alpha, d, a2, &zeta, &nu_kappa);
+    zeta *= chi;
+    nu_kappa *= chi;
     /* Kinetic part of kappa: the dilute 1 + 2 a2 with a2 -> (1 + p*) a2 / 2 x 2, and the
      * collisional transfer 3 2^(d-3)/(d+2) nu chi (1+alpha)^2 (2 alpha - 1 + ...). */
     const double ck = 3.0 * pw / (2.0 * (dd + 2.0)); /* 3 2^(d-3) / (d+2) */
