@@ -163,3 +163,15 @@ if [[ $what == all || $what == ns1d ]]; then
       --seed 11 -q -o "$d/$e"
   done
 fi
+# The Enskog DSMC cluster of dense75 converged in the cell size: one seed at the default cells
+# (1/3 of the smallest expected Enskog mean free path, ppc 10) and at half of them (ppc 5, twice
+# the particles), Delta = 7.842 (docs/dsmc.md "Excluded volume").
+if [[ $what == all || $what == cluster_cells ]]; then
+  d=$OUT/dense1d
+  mkdir -p "$d"
+  c=(--alpha 0.925 --lx 3.6257019 --ly 28.433 --enskog 0.0529887 --time 1600 --transient 800
+    --seed 5 -q)
+  [[ -f $d/cluster_d7.84_cell3/run.json ]] || "$V" dsmc "${c[@]}" --ppc 10 -o "$d/cluster_d7.84_cell3"
+  [[ -f $d/cluster_d7.84_cell6/run.json ]] || "$V" dsmc "${c[@]}" --ppc 5 --cell 0.1666667 \
+    -o "$d/cluster_d7.84_cell6"
+fi
