@@ -27,6 +27,11 @@
  * (xi_x*, Delta, wall) only; alpha enters through the length unit
  * (L_x = xi_x* / sqrt(a) lambda_bar) and the temperature unit e^2.
  *
+ * The Enskog gas (enskog_nu > 0, docs/hydro.md 7): p = n T p*(nu), and in the same variables
+ * div(k grad u) = 3 L^2 s u^(-1/3), k du/dx^(0) = -3 L, L int u^(-2/3)/p* = xi_x*, with
+ * k = k_eff(nu)/k_eff(0), s = chi/p*^2 (vg_transport_enskog) and the local area fraction from
+ * nu p*(nu) = (nu_bar/xi_x*) L u^(-2/3); nu_bar and alpha are then parameters of the shape.
+ *
  * Discretisation: nodes x^_i = 1 - sinh(b_x (1 - s))/sinh(b_x) (refined toward the dense
  * wall x = L_x), eta_j uniform or refined symmetrically toward both side walls (b_y), so
  * that the discrete problem keeps the reflection y -> L_y - y of the box; fourth-order
