@@ -151,7 +151,8 @@ vg_status vg_dense1d_solve(const vg_dense1d_params *p, size_t m, double *T, doub
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     d1 c = {p->alpha, p->lx, 0.0, p->sonine, 0.0};
     int rc = -1, steps = 0;
-    /* Continuation in nu from the dilute state, halving the step where a solve fails. */
+    /* Continuation in nu from the dilute state: the step doubled after a success, quartered
+     * after a failure. */
     double nu_done = 0.0, step = p->nu;
     c.nu = 0.0;
     rc = solve_at(&c, u);
