@@ -164,8 +164,8 @@ if [[ $what == all || $what == ns1d ]]; then
   done
 fi
 # The Enskog DSMC cluster of dense75 converged in the cell size: one seed at the default cells
-# (1/3 of the smallest expected Enskog mean free path, ppc 10) and at half of them (ppc 5, twice
-# the particles), Delta = 7.842 (docs/dsmc.md "Excluded volume").
+# (1/3 of the smallest expected Enskog mean free path, ppc 10) and at 1/6 and 1/8 of it (ppc 5),
+# Delta = 7.842 (docs/dsmc.md "Excluded volume").
 if [[ $what == all || $what == cluster_cells ]]; then
   d=$OUT/dense1d
   mkdir -p "$d"
@@ -174,4 +174,6 @@ if [[ $what == all || $what == cluster_cells ]]; then
   [[ -f $d/cluster_d7.84_cell3/run.json ]] || "$V" dsmc "${c[@]}" --ppc 10 -o "$d/cluster_d7.84_cell3"
   [[ -f $d/cluster_d7.84_cell6/run.json ]] || "$V" dsmc "${c[@]}" --ppc 5 --cell 0.1666667 \
     -o "$d/cluster_d7.84_cell6"
+  [[ -f $d/cluster_d7.84_cell8/run.json ]] || "$V" dsmc "${c[@]}" --ppc 5 --cell 0.125 \
+    -o "$d/cluster_d7.84_cell8"
 fi
