@@ -139,6 +139,9 @@ if [[ $what == all || $what == hydro ]]; then
   "$V" bifurcation --lx 3.6257019 --enskog 0.0529887 "${c[@]}" -o "$d/bif_nu0.053_enskog"
   "$V" bifurcation --xi 0.4568 "${c[@]}" -o "$d/bif_nu0.01_dilute"
   "$V" bifurcation --xi 0.4568 --enskog 0.01 "${c[@]}" -o "$d/bif_nu0.01_enskog"
+  # the Enskog NS state with the |f1| of the Enskog DSMC cluster at 7.842 (0.73): shape.py
+  "$V" hydro --alpha 0.925 --lx 3.6257019 --enskog 0.0529887 --delta 8.3952 --grid 48:64 -q \
+    --force -o "$d/state_nu0.053_d8.3952"
   for nu in 0 0.0533715; do
     "$V" refstate --alpha 0.925 --lx-over-lambda 3.6518932 --enskog $nu --points 181 \
       -o "$d/ns1d_dense1d_nu$nu.csv"
