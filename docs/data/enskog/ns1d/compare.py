@@ -45,6 +45,6 @@ for k in ('Enskog DSMC', 'Boltzmann DSMC', 'Enskog NS', 'dilute NS'):
     dt = [interp(x, sets[k], 2) / interp(x, sets['MD'], 2) - 1 for x in inner]
     dn = [interp(x, sets[k], 1) / interp(x, sets['MD'], 1) - 1 for x in inner]
     print(f'{k:15s} vs MD: T rms {rms(dt):.4f} max {max(map(abs, dt)):.4f}; n rms {rms(dn):.4f} max {max(map(abs, dn)):.4f}')
-for a, b in (('Enskog DSMC', 'Boltzmann DSMC'), ('Enskog NS', 'dilute NS')):
+for a, b in (('Enskog DSMC', 'Boltzmann DSMC'), ('Enskog NS', 'dilute NS'), ('MD', 'Enskog NS'), ('Enskog DSMC', 'Enskog NS'), ('Boltzmann DSMC', 'dilute NS')):
     r = [interp(x, sets[a], 2) / interp(x, sets[b], 2) for x in inner]
     print(f'T {a} / {b}: mean {sum(r) / len(r):.4f} (min {min(r):.4f}, max {max(r):.4f})')
