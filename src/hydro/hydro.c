@@ -939,7 +939,6 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
     memset(o, 0, sizeof *o);
     o->delta = h->delta;
     o->L = h->L;
-    const double mean = vg_hydro_mean_inv_theta(h);
     double umin = HUGE_VAL;
     size_t bmin = 0;
     for (size_t b = 0; b < n; ++b) {
@@ -948,9 +947,7 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
             bmin = b;
         }
     }
-    o->p = h->tscale / mean;
     double cmin = cbrt(umin);
-    o->max_n_over_nbar = 1.0 / (cmin * cmin * mean);
     o->min_T = h->tscale * cmin * cmin;
     double *nn = NULL;
     if (h->p.enskog_nu > 0.0) {
@@ -963,6 +960,10 @@ static vg_status observe(vg_hydro *h, vg_hydro_obs *o, int with_sigma)
         }
         o->p = h->tscale * h->L / h->p.xi_star;
         o->max_n_over_nbar = nn[bmin];
+    } else {
+        const double mean = vg_hydro_mean_inv_theta(h);
+        o->p = h->tscale / mean;
+        o->max_n_over_nbar = 1.0 / (cmin * cmin * mean);
     }
     double wx = half_width_nodes(h, nn, bmin, 0), wy = half_width_nodes(h, nn, bmin, 1);
     free(nn);
