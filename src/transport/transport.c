@@ -209,9 +209,10 @@ vg_status vg_transport_enskog_at(double alpha, vg_sonine sonine, double target, 
     const double top_nu = 0.8 * (1.0 - 1e-12);
     if (!out || !(target >= 0.0) || !isfinite(target))
         return VG_FAIL(VG_EINVAL, "enskog_at: target %g must be finite and >= 0", target);
-    vg_status st = vg_transport_enskog(alpha, top_nu, 2, sonine, out);
+    vg_status st = check_args(out, alpha, 2, sonine);
     if (st != VG_OK) return st;
-    if (target >= top_nu * out->p_star)
+    /* nu p* at the end of chi's range: p* = 1 + (1 + alpha) nu chi in d = 2 */
+    if (target >= top_nu * (1.0 + (1.0 + alpha) * top_nu * vg_transport_chi(top_nu, NULL)))
         return VG_FAIL(VG_EPHYS, "area fraction would pass 0.8 (nu p* = %g)", target);
     if (target == 0.0) return vg_transport_enskog(alpha, 0.0, 2, sonine, out);
     /* g(nu) = nu p*(nu) - target, g' = p* z > 0, g convex enough that Newton from the dilute
