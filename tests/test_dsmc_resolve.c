@@ -11,10 +11,12 @@
  *    1.4 collisions per particle and step (dt nu = 0.2 sqrt(49)); the first choice gives
  *    2^j = 4 (ceil(log2(1.4 / 0.5)) = 2), and the collision rate per unit time with sub-steps
  *    is the closed form's within 2 per cent. Where no cell needs them (a driven gas near its
- *    reference state) the run is bit-identical to one without dt_follow.
+ *    reference state) the run is bit-identical to one without dt_follow. Sub-steps are local:
+ *    each cell has its level (the box steps once per step; every cell here is at 4).
  *  - Both on, in a state that uses them (a cold dense blob): 1, 2 and 5 threads and any split
  *    of the calls give the same bytes, and a checkpoint in the middle of a choice window
  *    continues bit for bit.
+ *  - The elastic blob with sub-steps in part of the box conserves energy and momentum.
  */
 #include <math.h>
 #include <stdio.h>
@@ -113,7 +115,10 @@ static void test_substeps(void)
     double t0 = vg_dsmc_time(s);
     vg_dsmc_advance(s, 31);
     vg_test_int((long long)vg_dsmc_steps(s), 48, "48 steps");
-    vg_test_int((long long)vg_dsmc_stats_get(s).substeps, 16 + 32 * 4, "16 + 32 x 4 sub-steps");
+    /* the cells sub-step, the box steps once per step (local sub-steps) */
+    vg_test_int((long long)vg_dsmc_stats_get(s).substeps, 48, "48 box steps");
+    vg_test_int((long long)vg_dsmc_substeps_in(s, 0.0, 0.0, 12.0, 12.0), 4,
+                "every cell at 4 sub-steps");
     vg_test_abs(vg_dsmc_time(s), 48.0 * in.dt, 1e-12, "time = steps x dt");
     double rate = (double)(vg_dsmc_collisions(s) - c0) / (vg_dsmc_time(s) - t0);
     double expect = (double)in.n_particles / (2.0 * vg_dsmc_tau(49.0, 1.0));
@@ -242,11 +247,50 @@ done:
         vg_dsmc_free(s[k]);
 }
 
+/* Kinetic energy and momentum of all particles. */
+static void totals(const vg_dsmc *s, double *e, double *px, double *py)
+{
+    const double *x, *y, *vx, *vy;
+    vg_dsmc_particles(s, &x, &y, &vx, &vy);
+    *e = *px = *py = 0.0;
+    for (size_t i = 0; i < vg_dsmc_n_particles(s); ++i) {
+        *e += 0.5 * (vx[i] * vx[i] + vy[i] * vy[i]);
+        *px += vx[i];
+        *py += vy[i];
+    }
+}
+
+/* The blob with elastic collisions and no sub-cells: the cells that sub-step, and the particles
+ * that cross between them and the others, conserve energy and momentum to rounding. */
+static void test_conservation(void)
+{
+    double n[64], t[64];
+    vg_dsmc_config c = blob(n, t, 2);
+    c.alpha = 1.0;
+    c.subcells = 0;
+    vg_dsmc *s = NULL;
+    vg_test_int(vg_dsmc_new(&c, &s), VG_OK, "elastic blob: %s", vg_errmsg());
+    if (!s) return;
+    double e0, px0, py0, e1, px1, py1;
+    totals(s, &e0, &px0, &py0);
+    vg_dsmc_advance(s, 96);
+    totals(s, &e1, &px1, &py1);
+    vg_test(vg_dsmc_substeps_max(s) >= 2, "the elastic blob sub-steps (up to %llu)",
+            (unsigned long long)vg_dsmc_substeps_max(s));
+    vg_test_rel(e1, e0, 1e-12, "energy conserved with local sub-steps");
+    const double p = sqrt(2.0 * e0 * (double)vg_dsmc_n_particles(s));
+    vg_test_abs(px1 - px0, 0.0, 1e-12 * p, "x momentum conserved");
+    vg_test_abs(py1 - py0, 0.0, 1e-12 * p, "y momentum conserved");
+    vg_test_int(vg_dsmc_check(s), VG_OK, "invariants after 96 steps");
+    vg_dsmc_free(s);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : ".";
     test_subcell_rate();
     test_substeps();
     test_exact(dir);
+    test_conservation();
     return vg_test_summary("test_dsmc_resolve");
 }

@@ -157,7 +157,7 @@ int main(void)
     if (fp) fclose(fp);
 
     /* The Enskog gas: run.json records the area fraction; its branch point lies above the dilute
-     * gas's in this box (docs/hydro.md 6: 7.750 against 6.817 on 48 x 64 nodes). */
+     * gas's in this box (docs/hydro.md 7: 7.750 against 6.817 on 48 x 64 nodes). */
     snprintf(cmd, sizeof cmd,
              "bifurcation --alpha 0.925 --lx 3.6257019 --enskog 0.0529887 --delta 5:8 --grid 32:40 "
              "--max-states 8 --quiet -o %s/ens",

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /*
- * Hydrostatic states of the Enskog gas (vibrogas/hydro.h, docs/hydro.md 6): the discrete 1D
+ * Hydrostatic states of the Enskog gas (vibrogas/hydro.h, docs/hydro.md 7): the discrete 1D
  * state against the shooting solution of the same equations (vg_dense1d_solve, a second
  * method), the particle number, the dilute limit of the branch point (the exact marginal
  * curve), grid convergence of the dense branch point and the bound of the cluster's density.
@@ -123,7 +123,7 @@ int main(void)
         double db = branch_point(alpha, lx, 1e-9, 48, 40, 0.8 * sp.delta_c, 1.2 * sp.delta_c, NULL);
         vg_test_rel(db, sp.delta_c, 1e-4, "nu = 1e-9: branch point = exact Delta_c %g", sp.delta_c);
     }
-    /* The box of the dense validation runs (docs/hydro.md 6): the branch point converges with
+    /* The box of the dense validation runs (docs/hydro.md 7): the branch point converges with
      * the grid, and the cluster's density stays below the area fraction 0.8. */
     {
         const double alpha = 0.925, lx = 3.6257019, nu = 0.0529887;

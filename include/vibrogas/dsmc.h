@@ -86,17 +86,19 @@ typedef struct vg_dsmc_config {
                                   with its own area, particle count and relative-speed bound.
                                   A cell with k = 1 collides as with 0. 0: whole cells.
                                   Default: 0. */
-    int dt_follow;           /**< 1: each step of length dt runs as 2^j sub-steps of dt / 2^j
-                                  (docs/dsmc.md, "Resolution that follows the state"), j
-                                  re-chosen every 16 steps from the collisions of the 16 before:
-                                  over the cells with 20 or more of them, the largest number
-                                  of collisions per particle and sub-step p_max = 2 C_c / O_c
-                                  (C_c collisions, O_c the sum of its particle count over the
-                                  sub-steps) must stay <= 2.5 dt_frac (0.5 at the default, the
-                                  accurate range): j rises by ceil(log2(p_max / (2.5
-                                  dt_frac))) when it does not, and falls by one when 2 p_max
-                                  <= (2/3) 2.5 dt_frac. j <= 20; j = 0 is a plain step. The
-                                  time stays a multiple of dt. 0: plain steps. Default: 0. */
+    int dt_follow;           /**< 1: sub-steps where the state needs them (docs/dsmc.md,
+                                  "Resolution that follows the state"): each cell has a level
+                                  j_c, re-chosen every 16 steps from its collisions of the 16
+                                  before so that its collisions per particle and sub-step stay
+                                  <= 2.5 dt_frac (0.5 at the default, the accurate range; the
+                                  largest level wanted in the 3 x 3 cells around it; j_c <= 10),
+                                  and its particles collide and move in 2^j_c sub-steps of
+                                  dt / 2^j_c, sorted among the sub-stepping cells after each;
+                                  the other cells take plain steps. With Enskog collisions the
+                                  whole box takes 2^j sub-steps instead, j the largest level
+                                  wanted (j <= 20). The time stays a multiple of dt; near the
+                                  reference state every j_c = 0 (plain steps, bit for bit).
+                                  0: plain steps. Default: 0. */
     double enskog_nu;        /**< > 0: the Enskog equation instead of Boltzmann's (docs/dsmc.md,
                                   "Excluded volume"): disks of diameter sigma given by the area
                                   fraction nu of the mean density (sigma = 8 sqrt 2 nu / pi
@@ -193,9 +195,14 @@ VG_API vg_dsmc_info vg_dsmc_info_get(const vg_dsmc *sim);
 VG_API double vg_dsmc_time(const vg_dsmc *sim);
 /** Steps done (of length dt: the sub-steps of dt_follow count as one). */
 VG_API uint64_t vg_dsmc_steps(const vg_dsmc *sim);
-/** Sub-steps per step now, 2^j (1 without dt_follow), and the largest 2^j so far. */
+/** Sub-steps per step now, 2^j (1 without dt_follow), and the largest 2^j so far: of the box
+ *  (Enskog collisions), else of the cell with the most (docs/dsmc.md). */
 VG_API uint64_t vg_dsmc_substeps_now(const vg_dsmc *sim);
 VG_API uint64_t vg_dsmc_substeps_max(const vg_dsmc *sim);
+/** Fewest sub-steps per step now among the cells that overlap [x0, x1] x [y0, y1] (the
+ *  largest local step there): with dt_follow each cell has its own 2^j (docs/dsmc.md), with
+ *  Enskog collisions the whole box takes vg_dsmc_substeps_now; 1 without dt_follow. */
+VG_API uint64_t vg_dsmc_substeps_in(const vg_dsmc *sim, double x0, double y0, double x1, double y1);
 /** Number of simulated particles (constant). */
 VG_API size_t vg_dsmc_n_particles(const vg_dsmc *sim);
 /** Total kinetic energy sum (m/2)|v|^2 over all simulated particles (summed in index order). */
@@ -212,7 +219,8 @@ VG_API double vg_dsmc_dissipated(const vg_dsmc *sim);
 /** Counters and sums since creation, as vg_edmd_stats for the MD engine. */
 typedef struct vg_dsmc_stats {
     uint64_t steps;       /**< Time steps done. */
-    uint64_t substeps;    /**< Sub-steps done (= steps without dt_follow). */
+    uint64_t substeps;    /**< Sub-steps of the box done (= steps unless dt_follow sub-steps the
+                               whole box, with Enskog collisions). */
     uint64_t collisions;  /**< Accepted collisions. */
     uint64_t candidates;  /**< Collision candidates tested. */
     double dissipated;    /**< Energy lost in collisions. */

@@ -73,7 +73,7 @@ typedef struct vg_hydro_params {
     double stretch_y;       /**< b_y >= 0 (0 = uniform); refinement toward y = 0 and y = L_y:
                                  eta = (1 + tanh(b_y (2s - 1))/tanh(b_y))/2, end spacing
                                  b_y/(tanh(b_y) cosh^2(b_y)) of the mean. */
-    double enskog_nu;       /**< 0: the dilute gas. > 0: the Enskog gas (docs/hydro.md 6) at this
+    double enskog_nu;       /**< 0: the dilute gas. > 0: the Enskog gas (docs/hydro.md 7) at this
                                  mean area fraction (equation of state, cooling rate and heat
                                  flux of vg_transport_enskog(); lengths still in lambda_bar of
                                  the mean density); below 0.8. Vibrating wall only. */

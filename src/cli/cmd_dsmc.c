@@ -210,8 +210,11 @@ static void accuracy(const vg_sample *smp, const vg_dsmc *sim, const vg_dsmc_inf
         /* the local mean free path is lambda_bar / n, and with Enskog collisions / chi too */
         const double ne = n[b] * (nu > 0.0 ? vg_dsmc_chi(nu * n[b]) : 1.0);
         mc = fmax(mc, vg_dsmc_partner_side(sim, n[b]) * ne);
-        /* the sub-step at the end of the run (dt_follow) */
-        md = fmax(md, in->dt / (double)vg_dsmc_substeps_now(sim) / vg_dsmc_tau(t[b], ne));
+        /* the bin's longest sub-step at the end of the run (dt_follow) */
+        const double bx = sc->lx / (double)sc->mx, by = sc->ly / (double)sc->my;
+        const double x0 = (double)(b % sc->mx) * bx, y0 = (double)(b / sc->mx) * by;
+        const double sub = (double)vg_dsmc_substeps_in(sim, x0, y0, x0 + bx, y0 + by);
+        md = fmax(md, in->dt / sub / vg_dsmc_tau(t[b], ne));
     }
     free(n);
     rt->max_n = mn;
@@ -271,7 +274,7 @@ static cli_opt *dsmc_options(void *args, size_t *n_opts)
          "path (a dense cluster)",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt-follow", 0, CLI_FLAG, &a->dt_follow, NULL,
-         "run each step as 2^j sub-steps where the densest cells need it (a dense cluster)",
+         "sub-steps (2^j per step) in the cells whose collision rate needs them (a dense cluster)",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt", 0, CLI_DOUBLE, &a->dtf, "F",
          "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,

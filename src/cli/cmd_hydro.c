@@ -121,7 +121,7 @@ typedef struct hy_common {
          CLI_DOUBLE,                                                                                \
          &(c).enskog,                                                                               \
          "NU",                                                                                      \
-         "the Enskog (dense) gas at mean area fraction NU, 0 <= NU < 0.8 (docs/hydro.md 6; "        \
+         "the Enskog (dense) gas at mean area fraction NU, 0 <= NU < 0.8 (docs/hydro.md 7; "        \
          "vibrating wall)",                                                                         \
          CLI_LO_CLOSED | CLI_HI_OPEN,                                                               \
          0.0,                                                                                       \

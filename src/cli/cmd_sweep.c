@@ -230,7 +230,7 @@ static cli_opt *sweep_options(void *args, size_t *n_opts)
          "free path",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt-follow", 0, CLI_FLAG, &a->p.base.dt_follow, NULL,
-         "DSMC sub-steps where the densest cells need them", CLI_ANY, 0, 0, NULL, 0},
+         "DSMC sub-steps in the cells whose collision rate needs them", CLI_ANY, 0, 0, NULL, 0},
         {"enskog", 0, CLI_DOUBLE, &a->p.base.enskog_nu, "NU",
          "DSMC of the Enskog equation, disks at area fraction NU of the mean density (excluded "
          "volume; one thread per case)",

@@ -245,6 +245,16 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->sub_cnt);
     free(s->fol_coll);
     free(s->fol_occ);
+    free(s->cell_lv);
+    free(s->lv_want);
+    free(s->fine_of);
+    free(s->fine_cells);
+    double *fd[8] = {s->fx, s->fy, s->fvx, s->fvy, s->fx2, s->fy2, s->fvx2, s->fvy2};
+    for (int k = 0; k < 8; ++k)
+        free(fd[k]);
+    uint32_t *fu[7] = {s->fslot, s->fid, s->fslot2, s->fid2, s->fbk, s->fcnt, s->fcnt2};
+    for (int k = 0; k < 7; ++k)
+        free(fu[k]);
     free(s->ens_w);
     free(s->ens_vb);
     free(s->ens_rho);
@@ -457,6 +467,26 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         s->fol_coll = alloc_pages(nc * sizeof(uint64_t), 1);
         s->fol_occ = alloc_pages(nc * sizeof(uint64_t), 1);
         sub_ok = sub_ok && s->fol_coll && s->fol_occ;
+        if (!(cfg->enskog_nu > 0.0)) {
+            s->cell_lv = alloc_pages(nc, 1);
+            s->lv_want = alloc_pages(nc, 1);
+            s->fine_of = alloc_pages(nc * sizeof(int32_t), 0);
+            s->fine_cells = alloc_pages(nc * sizeof(uint32_t), 0);
+            double **fd[8] = {&s->fx,  &s->fy,  &s->fvx,  &s->fvy,
+                              &s->fx2, &s->fy2, &s->fvx2, &s->fvy2};
+            for (int k = 0; k < 8; ++k)
+                sub_ok = sub_ok && (*fd[k] = alloc_pages(n * sizeof(double), 0)) != NULL;
+            uint32_t **fu[5] = {&s->fslot, &s->fid, &s->fslot2, &s->fid2, &s->fbk};
+            for (int k = 0; k < 5; ++k)
+                sub_ok = sub_ok && (*fu[k] = alloc_pages(n * sizeof(uint32_t), 0)) != NULL;
+            s->fcnt = alloc_pages((nc + 2) * sizeof(uint32_t), 0);
+            s->fcnt2 = alloc_pages((nc + 2) * sizeof(uint32_t), 0);
+            sub_ok = sub_ok && s->cell_lv && s->lv_want && s->fine_of && s->fine_cells && s->fcnt &&
+                     s->fcnt2;
+            if (s->fine_of)
+                for (size_t c = 0; c < nc; ++c)
+                    s->fine_of[c] = -1;
+        }
     }
     if (!sub_ok || !s->x || !s->y || !s->vx || !s->vy || !s->x2 || !s->y2 || !s->vx2 || !s->vy2 ||
         !scratch_ok || !s->start || !s->start2 || !s->hist || !s->off || !s->thr_block ||
@@ -631,7 +661,21 @@ uint64_t vg_dsmc_steps(const vg_dsmc *s)
 
 uint64_t vg_dsmc_substeps_now(const vg_dsmc *s)
 {
-    return (uint64_t)1 << s->level;
+    return (uint64_t)1 << (s->cell_lv ? s->lv_now : s->level);
+}
+
+uint64_t vg_dsmc_substeps_in(const vg_dsmc *s, double x0, double y0, double x1, double y1)
+{
+    if (!s->cell_lv) return (uint64_t)1 << s->level;
+    const uint32_t a = vg_dsmc_cell_of_(s, fmax(x0, 0.0), fmax(y0, 0.0));
+    const uint32_t b = vg_dsmc_cell_of_(s, fmin(x1, s->lx), fmin(y1, s->ly));
+    uint32_t lo = VG_DSMC_LV_MAX;
+    for (size_t iy = a / s->ncx; iy <= b / s->ncx; ++iy)
+        for (size_t ix = a % s->ncx; ix <= b % s->ncx; ++ix) {
+            const uint32_t l = s->cell_lv[iy * s->ncx + ix];
+            lo = l < lo ? l : lo;
+        }
+    return (uint64_t)1 << lo;
 }
 
 uint64_t vg_dsmc_substeps_max(const vg_dsmc *s)

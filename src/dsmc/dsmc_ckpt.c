@@ -24,6 +24,7 @@
 #define T_RESO VG_CKPT_TAG('D', 'R', 'E', 'S') /* subcells, dt_follow, steps, level, max level */
 #define T_FCOL VG_CKPT_TAG('D', 'F', 'C', 'O') /* dt_follow: collisions per cell in the window */
 #define T_FOCC VG_CKPT_TAG('D', 'F', 'O', 'C') /* dt_follow: particle counts per cell summed */
+#define T_FLEV VG_CKPT_TAG('D', 'F', 'L', 'V') /* dt_follow, local sub-steps: level per cell */
 #define T_ENSK VG_CKPT_TAG('D', 'E', 'N', 'S') /* enskog_nu, virial */
 
 enum { N_CFGD = 9, N_CFGU = 4, N_GEOM = 4, N_CNTS = 4, N_SUMS = 4 };
@@ -53,7 +54,7 @@ vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
     vg_ckpt_add_doubles(w, T_REM, s->rem, s->nc);
     if (c->subcells || c->dt_follow) {
         const uint64_t reso[5] = {(uint64_t)c->subcells, (uint64_t)c->dt_follow, s->nominal,
-                                  s->level, s->level_max};
+                                  s->cell_lv ? s->lv_now : s->level, s->level_max};
         vg_ckpt_add_u64s(w, T_RESO, reso, 5);
     }
     if (c->enskog_nu > 0.0) {
@@ -64,6 +65,7 @@ vg_status vg_dsmc_save_to(const vg_dsmc *s, vg_ckpt_writer *w)
         vg_ckpt_add_u64s(w, T_FCOL, s->fol_coll, s->nc);
         vg_ckpt_add_u64s(w, T_FOCC, s->fol_occ, s->nc);
     }
+    if (s->cell_lv) vg_ckpt_add(w, T_FLEV, s->cell_lv, s->nc);
     return vg_ckpt_add(w, T_STRT, s->start, (s->nc + 1) * sizeof *s->start);
 }
 
@@ -155,6 +157,27 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
                          (rc = vg_ckpt_get_u64s(r, T_FOCC, s->fol_occ, s->nc)) != VG_OK))) {
         vg_dsmc_free(s);
         return rc;
+    }
+    if (s->cell_lv) {
+        /* local sub-steps: the box's step stays dt0, the cells keep their levels */
+        if (!vg_ckpt_has(r, T_FLEV)) {
+            vg_dsmc_free(s);
+            return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: dt_follow run without per-cell levels "
+                                       "(written by a version that sub-stepped the whole box)");
+        }
+        if ((rc = vg_ckpt_get(r, T_FLEV, s->cell_lv, s->nc)) != VG_OK) {
+            vg_dsmc_free(s);
+            return rc;
+        }
+        uint32_t top = 0;
+        for (size_t k = 0; k < s->nc; ++k)
+            top = s->cell_lv[k] > top ? s->cell_lv[k] : top;
+        if (top != reso[3] || top > VG_DSMC_LV_MAX || reso[4] < top || reso[2] != cnts[0]) {
+            vg_dsmc_free(s);
+            return VG_FAIL(VG_EFORMAT, "DSMC checkpoint: invalid per-cell sub-step levels");
+        }
+        vg_dsmc_fine_cells_(s);
+        reso[3] = 0;
     }
     s->step = cnts[0];
     s->nominal = reso[2];

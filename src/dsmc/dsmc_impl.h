@@ -102,6 +102,26 @@ struct vg_dsmc {
     uint64_t *fol_coll, *fol_occ;
     uint32_t level, level_max;
     double dt0, coef0; /* dt and coef of a plain step (dt = dt0 / 2^level) */
+    /* Local sub-steps (dt_follow without Enskog collisions; NULL otherwise, and then the whole
+     * box sub-steps at s->level): per cell its level j_c, the cell's particles colliding and
+     * moving in 2^j_c sub-steps of each step (step.c, substep_cell); lv_want is scratch of
+     * the choice. level stays 0 then, and lv_now is the largest j_c. */
+    uint8_t *cell_lv, *lv_want;
+    uint32_t lv_now;
+    /* The fine pass of local sub-steps (step.c, fine_pass): per cell its index among the fine
+     * cells (level >= 1) or -1, the fine cells in order, and the pass's scratch: the fine
+     * particles (n slots each, two sets), their slots and positions in the order of the cells,
+     * their buckets, bucket offsets (two sets of nc + 2), and the step's sums. */
+    int32_t *fine_of;
+    uint32_t *fine_cells;
+    size_t n_fine;
+    double *fx, *fy, *fvx, *fvy, *fx2, *fy2, *fvx2, *fvy2;
+    uint32_t *fslot, *fid, *fslot2, *fid2, *fbk, *fcnt, *fcnt2;
+    struct {
+        double diss;
+        uint64_t coll, cand;
+        vg_wall_ledger wall;
+    } fine_acc;
 
     /* Enskog collisions (vg_dsmc_config.enskog_nu > 0; NULL when off; step.c, ens_bounds):
      * per cell the 3 x 3 mean count (ens_rho), and over the cells a contact point of one of its
@@ -145,8 +165,15 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out);
  * serial (used once at set-up); swaps the buffers. */
 void vg_dsmc_sort_serial_(vg_dsmc *s);
 
+/* The fine cells of local sub-steps from s->cell_lv (fine_of, fine_cells, n_fine, lv_now). */
+void vg_dsmc_fine_cells_(vg_dsmc *s);
+
 /* Steps of length dt between two choices of the sub-step level (vg_dsmc_config.dt_follow). */
 #define VG_DSMC_FOLLOW 16
+
+/* Largest sub-step level of one cell (local sub-steps): 2^j sub-steps share the random blocks
+ * of a step, 2^(31 - j) each for the candidates and for the impact parameters. */
+#define VG_DSMC_LV_MAX 10
 
 /* Sub-cells per side of a cell holding @p nc particles (1: collide the whole cell). */
 static inline uint32_t vg_dsmc_subcells_(const vg_dsmc *s, double nc)

@@ -138,6 +138,14 @@ typedef struct step_view {
     uint64_t step;         /* step number k (the random streams' counter) */
 } step_view;
 
+/* One sub-step of a cell: its candidate coefficient (coef of the step / 2^j) and the offset of
+ * its random blocks within the cell's stream at this step (k 2^(31 - j) for sub-step k of 2^j;
+ * 0 for a whole step), the wall streams' offset (k 2^(32 - j)) and its length of time. */
+typedef struct sub_step {
+    double coef, dt;
+    uint64_t off, wall_off;
+} sub_step;
+
 /* Candidates per batch of pre-generated words (two words each). */
 #define VG_DSMC_BATCH 64
 
@@ -188,7 +196,7 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
  */
 static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
                           uint32_t k, uint32_t *restrict idx, uint32_t *restrict cnt,
-                          block_acc *acc)
+                          const sub_step *ss, block_acc *acc)
 {
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
     const double *restrict px = w->x + s0, *restrict py = w->y + s0;
@@ -216,10 +224,10 @@ static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, u
         idx[cnt[q]++] = p;
     }
 #undef SUB_OF
-    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = w->step << 32;
+    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = (w->step << 32) + ss->off;
     vg_rng r = {s->seed, stream, base, {0, 0, 0, 0}, 4};
     vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
-    const double coef = s->coef * kd * kd, h = s->half1pa;
+    const double coef = ss->coef * kd * kd, h = s->half1pa;
     double diss = 0.0;
     uint64_t coll = 0, cand = 0;
     uint32_t lo = 0;
@@ -259,14 +267,14 @@ static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, u
 }
 
 static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
-                                uint32_t *sidx, uint32_t *scnt, block_acc *acc)
+                                uint32_t *sidx, uint32_t *scnt, const sub_step *ss, block_acc *acc)
 {
     if (nc < 2) return;
     if (sidx) {
         /* A split cell needs only its sub-cells' own bounds; g_max[c] records the largest. */
         const uint32_t k = vg_dsmc_subcells_(s, (double)nc);
         if (k > 1) {
-            s->gmax[c] = collide_sub(s, w, c, s0, nc, k, sidx, scnt, acc);
+            s->gmax[c] = collide_sub(s, w, c, s0, nc, k, sidx, scnt, ss, acc);
             return;
         }
     }
@@ -286,12 +294,12 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
     double gm = sqrt((xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo));
     if (!(gm > 0.0)) gm = 1e-300; /* all velocities equal: no pair can collide */
     s->gmax[c] = gm;
-    double m = s->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
+    double m = ss->coef * (double)nc * (double)(nc - 1) * gm + s->rem[c];
     /* m >= 0, so truncation is floor (and avoids a libm call on baseline x86-64). */
     uint64_t ncand = (uint64_t)(int64_t)m;
     s->rem[c] = m - (double)ncand;
     if (ncand == 0) return;
-    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = w->step << 32;
+    const uint64_t stream = VG_DSMC_TAG_COLL | (uint64_t)c, base = (w->step << 32) + ss->off;
     vg_rng rb = {s->seed, stream, base + ((uint64_t)1 << 31), {0, 0, 0, 0}, 4};
     double gm2 = gm * gm, diss = 0.0;
     const double h = s->half1pa;
@@ -340,11 +348,12 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
  * position in the order of the cells (its slot less the gaps before its range): the thermal
  * wall's random stream, the same for any thread count.
  */
-static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, uint64_t id, block_acc *acc)
+static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, uint64_t id,
+                       const sub_step *ss, block_acc *acc)
 {
     double x = w->x[i], y = w->y[i], vx = w->vx[i], vy = w->vy[i];
     const double lx = s->lx, ly = s->ly;
-    double tl = s->dt;
+    double tl = ss->dt;
     vg_rng r;
     int have_rng = 0;
     for (int k = 0; k < 10000; ++k) {
@@ -373,6 +382,7 @@ static void move_walls(const vg_dsmc *s, const step_view *w, size_t i, uint64_t 
                 x = 0.0;
                 if (!have_rng && s->wall.kind == VG_WALL_THERMAL) {
                     r = stream_at(s->seed, VG_DSMC_TAG_WALL | id, w->step);
+                    r.counter += ss->wall_off;
                     have_rng = 1;
                 }
                 vg_wall_drive(&s->wall, 1.0, &vx, &vy, have_rng ? &r : NULL, &acc->wall);
@@ -455,7 +465,7 @@ static inline uint32_t file_particle(uint32_t *restrict cell, uint32_t *restrict
  * its pointers and constants in registers (see VG_NOINLINE).
  */
 VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_ctx *rc, size_t p0,
-                                    size_t p1, block_acc *acc)
+                                    size_t p1, const sub_step *ss, block_acc *acc)
 {
     /* No restrict on the particle arrays: move_walls reaches them through w. */
     double *X = w->x, *Y = w->y;
@@ -464,7 +474,7 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
     vg_dsmc_emig *restrict emig = rc->emig;
     const uint32_t clo = rc->clo, span = rc->span;
     uint32_t ne = rc->ne, nlow = rc->nlow;
-    const double dt = s->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
+    const double dt = ss->dt, lx = s->lx, ly = s->ly, idx = s->inv_dx, idy = s->inv_dy;
     const size_t ncx = s->ncx, ncy = s->ncy;
     if (s->periodic) {
         for (size_t i = p0; i < p1; ++i) {
@@ -484,7 +494,7 @@ VG_NOINLINE static void stream_cell(const vg_dsmc *s, const step_view *w, range_
                 X[i] = xn;
                 Y[i] = yn;
             } else {
-                move_walls(s, w, i, (uint64_t)(i - rc->shift), acc);
+                move_walls(s, w, i, (uint64_t)(i - rc->shift), ss, acc);
                 xn = X[i];
                 yn = Y[i];
             }
@@ -706,15 +716,29 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
     const size_t c1 = c0 + VG_DSMC_BLOCK < s->nc ? c0 + VG_DSMC_BLOCK : s->nc;
     const uint32_t *start = w->start;
     const size_t chi = (size_t)rc->clo + rc->span;
+    if (b == 0 && s->n_fine > 0) { /* the fine pass's sums (fine_pass), one block's worth */
+        acc.diss += s->fine_acc.diss;
+        acc.coll += s->fine_acc.coll;
+        acc.cand += s->fine_acc.cand;
+        vg_wall_ledger_add(&acc.wall, &s->fine_acc.wall);
+    }
+    const sub_step whole = {s->coef, s->dt, 0, 0}, file_only = {s->coef, 0.0, 0, 0};
+    /* occupancy per step in units of 2^-VG_DSMC_LV_MAX (local sub-steps, choose_cell_levels) */
+    const int occ_shift = s->cell_lv ? VG_DSMC_LV_MAX : 0;
     for (size_t c = c0; c < c1; ++c) {
         const size_t p0 = start[c], p1 = c + 1 < chi ? start[c + 1] : rc->end;
+        if (s->cell_lv && s->cell_lv[c] > 0) {
+            /* a fine cell: its particles have made the step in fine_pass; file them */
+            stream_cell(s, w, rc, p0, p1, &file_only, &acc);
+            continue;
+        }
         const uint64_t coll0 = acc.coll;
-        if (!ens) collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &acc);
+        if (!ens) collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &whole, &acc);
         if (s->fol_coll) {
             s->fol_coll[c] += acc.coll - coll0;
-            s->fol_occ[c] += p1 - p0;
+            s->fol_occ[c] += (uint64_t)(p1 - p0) << occ_shift;
         }
-        stream_cell(s, w, rc, p0, p1, &acc);
+        stream_cell(s, w, rc, p0, p1, &whole, &acc);
     }
     s->blk_diss[w->blk + b] = acc.diss;
     s->blk_coll[w->blk + b] = acc.coll;
@@ -990,6 +1014,132 @@ static void add_block_sums(vg_dsmc *s, const step_view *w)
 }
 
 /*
+ * Local sub-steps (vg_dsmc_config.dt_follow without Enskog collisions; docs/dsmc.md
+ * "Resolution that follows the state"), run by one thread between two barriers before phase 1.
+ * The fine cells (level j >= 1) and their particles make the whole step here, in 2^J sub-steps
+ * of dt / 2^J (J the largest level): a cell at level j collides at every 2^(J - j)-th sub-step
+ * with the coefficient of a step of dt / 2^j, and after every sub-step all of the fine particles
+ * move and are sorted again among the fine cells, so that each collides with the particles of
+ * the cell it is in at that moment (a particle that leaves the fine cells flies freely until
+ * the step ends, as every particle of a coarse cell does). Then they go back to the slots they
+ * came from, and phase 1 files them under their new cells without moving them (block_collide_move);
+ * the coarse cells collide and move in phase 1 as in a plain step. The particles are gathered in
+ * the order of the cells and the pass is serial, so the result does not depend on the threads.
+ * Random words: a fine cell at level j uses, at its sub-step k', the blocks from k' 2^(31 - j) of
+ * its stream at this step (collide_cell); a particle's thermal wall at fine sub-step k, the blocks
+ * from k 2^(32 - J) of its wall stream.
+ */
+static void fine_pass(vg_dsmc *s, const step_view *w)
+{
+    block_acc acc;
+    memset(&acc, 0, sizeof acc);
+    const size_t nf = s->n_fine;
+    const uint32_t J = s->lv_now, K = (uint32_t)1 << J;
+    uint32_t *restrict cnt = s->fcnt, *restrict cnt2 = s->fcnt2;
+    double *X = s->fx, *Y = s->fy, *VX = s->fvx, *VY = s->fvy;
+    double *X2 = s->fx2, *Y2 = s->fy2, *VX2 = s->fvx2, *VY2 = s->fvy2;
+    uint32_t *slot = s->fslot, *id = s->fid, *slot2 = s->fslot2, *id2 = s->fid2;
+    uint32_t *restrict bk = s->fbk;
+    /* gather the fine cells' particles, in the order of the cells */
+    size_t m = 0;
+    for (int v = 0; v < s->n_threads; ++v) {
+        uint32_t clo, span;
+        range_cells(s, v, &clo, &span);
+        const uint32_t shift = (uint32_t)v * w->gin;
+        for (uint32_t c = clo; c < clo + span; ++c) {
+            const int32_t f = s->fine_of[c];
+            if (f < 0) continue;
+            const uint32_t p0 = w->start[c];
+            const uint32_t p1 = c + 1 < clo + span ? w->start[c + 1] : s->ranges[v].end;
+            cnt[f] = (uint32_t)m;
+            for (uint32_t p = p0; p < p1; ++p, ++m) {
+                X[m] = w->x[p];
+                Y[m] = w->y[p];
+                VX[m] = w->vx[p];
+                VY[m] = w->vy[p];
+                slot[m] = p;
+                id[m] = p - shift;
+            }
+        }
+    }
+    const size_t nfp = m;
+    cnt[nf] = cnt[nf + 1] = (uint32_t)nfp; /* bucket nf: particles outside the fine cells */
+    const double dt = ldexp(s->dt, -(int)J), lx = s->lx, ly = s->ly;
+    for (uint32_t k = 0;; ++k) {
+        step_view fw = *w;
+        fw.x = X;
+        fw.y = Y;
+        fw.vx = VX;
+        fw.vy = VY;
+        for (size_t f = 0; f < nf; ++f) {
+            const uint32_t c = s->fine_cells[f], j = s->cell_lv[c];
+            if (k & ((1u << (J - j)) - 1u)) continue; /* not one of the cell's sub-steps */
+            const sub_step ss = {ldexp(s->coef, -(int)j), 0.0, (uint64_t)(k >> (J - j)) << (31 - j),
+                                 0};
+            const uint32_t a = cnt[f], n_c = cnt[f + 1] - a;
+            const uint64_t coll0 = acc.coll;
+            collide_cell(s, &fw, c, a, n_c, s->sub_idx, s->sub_cnt, &ss, &acc);
+            s->fol_coll[c] += acc.coll - coll0;
+            s->fol_occ[c] += (uint64_t)n_c << (VG_DSMC_LV_MAX - j);
+        }
+        const sub_step sw = {0.0, dt, 0, (uint64_t)k << (32 - J)};
+        for (size_t i = 0; i < nfp; ++i) {
+            if (s->periodic) {
+                X[i] = wrap(X[i] + VX[i] * dt, lx);
+                Y[i] = wrap(Y[i] + VY[i] * dt, ly);
+            } else {
+                const double xn = X[i] + VX[i] * dt, yn = Y[i] + VY[i] * dt;
+                if (xn >= 0.0 && xn <= lx && yn >= 0.0 && yn <= ly) {
+                    X[i] = xn;
+                    Y[i] = yn;
+                } else {
+                    move_walls(s, &fw, i, id[i], &sw, &acc);
+                }
+            }
+            const int32_t f = s->fine_of[vg_dsmc_cell_of_(s, X[i], Y[i])];
+            bk[i] = f < 0 ? (uint32_t)nf : (uint32_t)f;
+        }
+        if (k + 1 == K) break;
+        /* stable counting sort by bucket into the second set */
+        memset(cnt2, 0, (nf + 2) * sizeof *cnt2);
+        for (size_t i = 0; i < nfp; ++i)
+            ++cnt2[bk[i] + 1];
+        for (size_t f = 0; f <= nf; ++f)
+            cnt2[f + 1] += cnt2[f];
+        memcpy(cnt, cnt2, (nf + 2) * sizeof *cnt);
+        for (size_t i = 0; i < nfp; ++i) {
+            const uint32_t d = cnt2[bk[i]]++;
+            X2[d] = X[i];
+            Y2[d] = Y[i];
+            VX2[d] = VX[i];
+            VY2[d] = VY[i];
+            slot2[d] = slot[i];
+            id2[d] = id[i];
+        }
+        double *tp;
+        uint32_t *up;
+        tp = X, X = X2, X2 = tp;
+        tp = Y, Y = Y2, Y2 = tp;
+        tp = VX, VX = VX2, VX2 = tp;
+        tp = VY, VY = VY2, VY2 = tp;
+        up = slot, slot = slot2, slot2 = up;
+        up = id, id = id2, id2 = up;
+    }
+    /* back to the slots they came from (the same set of slots: phase 1 files them) */
+    for (size_t i = 0; i < nfp; ++i) {
+        const uint32_t p = slot[i];
+        w->x[p] = X[i];
+        w->y[p] = Y[i];
+        w->vx[p] = VX[i];
+        w->vy[p] = VY[i];
+    }
+    s->fine_acc.diss = acc.diss;
+    s->fine_acc.coll = acc.coll;
+    s->fine_acc.cand = acc.cand;
+    s->fine_acc.wall = acc.wall;
+}
+
+/*
  * @p nsteps steps (>= 1) with one partition of the cells: one parallel region, and one
  * barrier per step, between phase 1 (collide and stream each range, list its emigrants)
  * and phase 2 (sort each range). No barrier is needed after phase 2: the next step's
@@ -1034,6 +1184,11 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
 #endif
         for (uint64_t k = 0; k < nsteps; ++k) {
             const step_view w = view_of(s, k, nsteps, gap);
+            if (s->n_fine > 0) { /* local sub-steps: every range sorted, then the fine pass */
+                step_barrier(s, nt, spin);
+                if (t == 0) fine_pass(s, &w);
+                step_barrier(s, nt, spin);
+            }
             /* Enskog: the step's collisions first, in one pass (one thread, no gaps). */
             if (s->ens_w && t == 0) ens_pass(s, &w);
             /* Phase 1: collide and stream the blocks of each range, listing its emigrants. */
@@ -1138,8 +1293,83 @@ static void choose_level(vg_dsmc *s)
     s->coef = ldexp(s->coef0, -(int)lv);
 }
 
+/*
+ * The cells' sub-step levels for the next VG_DSMC_FOLLOW steps (local sub-steps), from the
+ * collisions of the last ones: each cell wants the level at which its collisions per particle
+ * and sub-step, p, are at most 2.5 dt_frac (counted once it had 20 collisions), and keeps its
+ * level while p > 2.5 dt_frac / 3 (it drops one level a window below that), the rule of
+ * choose_level per cell; then each cell takes the largest wish of the 3 x 3 cells around it,
+ * so that a dense region moving by a cell within the window finds its cells at its level.
+ */
+static void choose_cell_levels(vg_dsmc *s)
+{
+    const double target = 2.5 * s->cfg.dt_frac;
+    uint8_t *want = s->lv_want, *lv = s->cell_lv;
+    for (size_t c = 0; c < s->nc; ++c) {
+        /* collisions per particle and step (fol_occ counts particle-steps in 2^-LV_MAX) */
+        const double occ = ldexp((double)s->fol_occ[c], -VG_DSMC_LV_MAX);
+        const double p = occ > 0.0 ? 2.0 * (double)s->fol_coll[c] / occ : 0.0;
+        uint32_t j = 0;
+        if (s->fol_coll[c] >= 20 && p > target) j = (uint32_t)ceil(log2(p / target));
+        if (lv[c] > 0) {
+            const uint32_t keep =
+                2.0 * ldexp(p, -(int)lv[c]) > target * (2.0 / 3.0) ? lv[c] : lv[c] - 1u;
+            j = keep > j ? keep : j;
+        }
+        want[c] = (uint8_t)(j > VG_DSMC_LV_MAX ? VG_DSMC_LV_MAX : j);
+        s->fol_coll[c] = s->fol_occ[c] = 0;
+    }
+    const long long ncx = (long long)s->ncx, ncy = (long long)s->ncy;
+    for (long long iy = 0; iy < ncy; ++iy)
+        for (long long ix = 0; ix < ncx; ++ix) {
+            uint32_t m = 0;
+            for (long long dy = -1; dy <= 1; ++dy)
+                for (long long dx = -1; dx <= 1; ++dx) {
+                    long long jx = ix + dx, jy = iy + dy;
+                    if (s->periodic) {
+                        jx = (jx + ncx) % ncx;
+                        jy = (jy + ncy) % ncy;
+                    } else if (jx < 0 || jy < 0 || jx >= ncx || jy >= ncy) {
+                        continue;
+                    }
+                    const uint32_t q = want[jy * ncx + jx];
+                    m = q > m ? q : m;
+                }
+            lv[iy * ncx + ix] = (uint8_t)m;
+        }
+    vg_dsmc_fine_cells_(s);
+}
+
+void vg_dsmc_fine_cells_(vg_dsmc *s)
+{
+    uint32_t top = 0;
+    size_t nf = 0;
+    for (size_t c = 0; c < s->nc; ++c) {
+        const uint32_t l = s->cell_lv[c];
+        top = l > top ? l : top;
+        s->fine_of[c] = l > 0 ? (int32_t)nf : -1;
+        if (l > 0) s->fine_cells[nf++] = (uint32_t)c;
+    }
+    s->n_fine = nf;
+    s->lv_now = top;
+    if (top > s->level_max) s->level_max = top;
+}
+
 vg_status vg_dsmc_advance(vg_dsmc *s, uint64_t nsteps)
 {
+    if (s->cell_lv) { /* local sub-steps: every step is one step of the box */
+        if (nsteps > UINT32_MAX || s->step + nsteps > UINT32_MAX)
+            return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");
+        while (nsteps > 0) {
+            if (s->nominal % VG_DSMC_FOLLOW == 0 && s->nominal > 0) choose_cell_levels(s);
+            const uint64_t left = VG_DSMC_FOLLOW - s->nominal % VG_DSMC_FOLLOW;
+            const uint64_t k = nsteps < left ? nsteps : left;
+            run_substeps(s, k);
+            s->nominal += k;
+            nsteps -= k;
+        }
+        return VG_OK;
+    }
     if (!s->fol_coll) {
         if (nsteps > UINT32_MAX || s->step + nsteps > UINT32_MAX)
             return VG_FAIL(VG_ESTATE, "DSMC step limit 2^32 - 1 reached");

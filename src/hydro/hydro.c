@@ -261,7 +261,7 @@ static void assemble_dilute(const vg_hydro *h, const double *u, double L, double
 /* ------------------------------------------------------------------- the Enskog gas */
 
 /*
- * The Enskog gas (docs/hydro.md 6). With p uniform, n = p/(T p*) and the heat flux
+ * The Enskog gas (docs/hydro.md 7). With p uniform, n = p/(T p*) and the heat flux
  * q = -k_eff kappa0 grad T, the energy balance in the variables of the dilute problem reads
  *     div(k grad u) = 3 L^2 s u^(-1/3),  k = k_eff(nu)/k_eff(0),  s = chi/p*^2
  * (the cooling rate chi zeta* (nT)^2/eta0 over the dilute zeta* p^2/eta0), the vibrating wall
