@@ -11,6 +11,7 @@
 
 #include "vg_test.h"
 #include "vibrogas/dsmc.h"
+#include "vibrogas/rng.h"
 #include "vibrogas/transport.h"
 
 /* <v^4> / <v^2>^2 of the current velocities (total momentum is zero, so v = v - u). */
@@ -53,11 +54,16 @@ static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n,
  * Statistics: the ratio estimator has sd 2/sqrt(N_samples); 40 snapshots of 24000 particles
  * 2 mean free times apart give sd < 0.0015 even if correlated in pairs, so 1% (0.02) is
  * over 10 sd. The count has Poisson sd 0.1%.
+ *
+ * With cells of 1.22 lambda_bar (960 particles each, above VG_DSMC_CLASS_MIN) the collisions go
+ * through the two-class majorant of crowded cells (docs/dsmc.md "Crowded cells"): the rate is
+ * checked to 0.4 % there (4 sd; a bound that misses pairs shows as a deficit: the pair-class
+ * majorant tried before gave -1.4 % at 100 per cell), and the Maxwellian to 1 % as above.
  */
-static void test_maxwellian(void)
+static void test_maxwellian(double cell_frac, double tol_rate)
 {
     const size_t n = 24000;
-    vg_dsmc *sim = periodic_box(1.0, 6.1, 1.0 / 3.0, n, 31337);
+    vg_dsmc *sim = periodic_box(1.0, 6.1, cell_frac, n, 31337);
     if (!sim) return;
     double *vx = malloc(n * sizeof *vx), *vy = malloc(n * sizeof *vy);
     for (size_t i = 0; i < n; ++i) {
@@ -86,9 +92,9 @@ static void test_maxwellian(void)
     vg_test_rel(t, 1.0, 1e-12, "elastic: T stays 1");
     vg_test_rel(rsum / n_snap, 2.0, 0.01, "relaxed to the Maxwellian: <v^4>/<v^2>^2 = 2 (%.5f)",
                 rsum / n_snap);
-    vg_test_rel(rate, sqrt(VG_PI * t / 2.0), 0.01,
-                "collision rate per particle = sqrt(pi T/2) (%.5f vs %.5f)", rate,
-                sqrt(VG_PI * t / 2.0));
+    vg_test_rel(rate, sqrt(VG_PI * t / 2.0), tol_rate,
+                "cells of %.3g lambda: collision rate per particle = sqrt(pi T/2) (%.5f vs %.5f)",
+                cell_frac, rate, sqrt(VG_PI * t / 2.0));
     vg_test(in.dt > 0, "dt resolved");
     vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants");
     vg_dsmc_free(sim);
@@ -163,11 +169,85 @@ static void test_hcs(double alpha, double n_coll_end, uint64_t seed)
     vg_dsmc_free(sim);
 }
 
+/*
+ * Test 3. Crowded cells with a hot minority, where collisions go through the two-class majorant
+ * (docs/dsmc.md "Crowded cells"): 16 cells of 600 particles, 98 % of them cold (T = 0.01) and
+ * 2 % hot (T = 1), elastic, periodic. NTC's range bound is then about 25 mean relative speeds
+ * of the cell. Whatever the majorant, the expected collisions of a step are those of the
+ * Boltzmann kernel, coef sum over ordered pairs (i, j), i != j, of the same cell of |v_i - v_j|
+ * (coef = F_N sigma dt / A_c), up to the changes the step's own collisions make (about 0.04
+ * collisions per particle per step here). Summed over 500 steps from the velocities at the start
+ * of each, against the collisions counted: about 1e5 of them, so the Poisson sd is 0.3 % and the
+ * tolerance 1 % (3 sd; the pair-class majorant tried before missed 1.4 %). Also: the majorant is
+ * in use (fewer than 8 candidates per collision, where NTC would draw about 25) and energy is
+ * conserved.
+ */
+static void test_crowded_hot(void)
+{
+    const size_t n = 9600;
+    vg_dsmc *sim = periodic_box(1.0, 4.0, 1.0, n, 4242);
+    if (!sim) return;
+    const vg_dsmc_info in = vg_dsmc_info_get(sim);
+    vg_test_int((long long)(in.n_cx * in.n_cy), 16, "16 cells of 600 particles");
+    double *vx = malloc(n * sizeof *vx), *vy = malloc(n * sizeof *vy);
+    vg_rng r;
+    vg_rng_init(&r, 99, 0);
+    for (size_t i = 0; i < n; ++i) {
+        const double sd = i % 50 == 0 ? 1.0 : 0.1; /* every 50th particle hot */
+        vx[i] = sd * vg_rng_normal(&r);
+        vy[i] = sd * vg_rng_normal(&r);
+    }
+    vg_test_int(vg_dsmc_set_velocities(sim, vx, vy), VG_OK, "hot minority set");
+    free(vx);
+    free(vy);
+    const double coef = in.fn_sigma * in.dt / (in.cell_dx * in.cell_dy);
+    const double e0 = vg_dsmc_kinetic_energy(sim);
+    double expect = 0.0;
+    const uint64_t c0 = vg_dsmc_collisions(sim), k0 = vg_dsmc_candidates(sim);
+    size_t *cell = malloc(n * sizeof *cell);
+    for (int step = 0; step < 500; ++step) {
+        const double *px, *py, *pvx, *pvy;
+        vg_dsmc_particles(sim, &px, &py, &pvx, &pvy);
+        /* the particles are in cell order: runs of equal cells */
+        for (size_t i = 0; i < n; ++i) {
+            size_t ix = (size_t)(px[i] / in.cell_dx), iy = (size_t)(py[i] / in.cell_dy);
+            ix = ix < in.n_cx ? ix : in.n_cx - 1;
+            iy = iy < in.n_cy ? iy : in.n_cy - 1;
+            cell[i] = iy * in.n_cx + ix;
+        }
+        for (size_t a = 0; a < n;) {
+            size_t b = a;
+            while (b < n && cell[b] == cell[a])
+                ++b;
+            double sum = 0.0;
+            for (size_t i = a; i < b; ++i)
+                for (size_t j = i + 1; j < b; ++j)
+                    sum += sqrt((pvx[i] - pvx[j]) * (pvx[i] - pvx[j]) +
+                                (pvy[i] - pvy[j]) * (pvy[i] - pvy[j]));
+            expect += 2.0 * coef * sum; /* ordered pairs */
+            a = b;
+        }
+        vg_dsmc_step(sim);
+    }
+    free(cell);
+    const double got = (double)(vg_dsmc_collisions(sim) - c0);
+    const double cand = (double)(vg_dsmc_candidates(sim) - k0);
+    vg_test_rel(got, expect, 0.01, "crowded cells, hot minority: %.0f collisions, kernel %.0f", got,
+                expect);
+    vg_test(cand / got < 8.0, "two-class majorant in use: %.2f candidates per collision",
+            cand / got);
+    vg_test_rel(vg_dsmc_kinetic_energy(sim), e0, 1e-12, "energy conserved");
+    vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants");
+    vg_dsmc_free(sim);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
-    test_maxwellian();
+    test_maxwellian(1.0 / 3.0, 0.01);
+    test_maxwellian(1.22, 0.004);
     test_hcs(0.9, 30.0, 901);
     test_hcs(0.7, 24.0, 701);
+    test_crowded_hot();
     return vg_test_summary("test_dsmc_physics");
 }

@@ -17,6 +17,7 @@
  *    of the calls give the same bytes, and a checkpoint in the middle of a choice window
  *    continues bit for bit.
  *  - The elastic blob with sub-steps in part of the box conserves energy and momentum.
+ *  - Crowded cells with a hot minority use the two-class majorant, thread-count independent.
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,6 +27,7 @@
 #include "vg_test.h"
 #include "vibrogas/dsmc.h"
 #include "vibrogas/io.h"
+#include "vibrogas/rng.h"
 
 /* First-step pair collisions of the strip gas, summed over seeds. */
 static double strip_collisions(int subcells, double *expect_mean, double *expect_strips)
@@ -285,6 +287,47 @@ static void test_conservation(void)
     vg_dsmc_free(s);
 }
 
+/* Crowded cells with a hot minority (16 cells of 600, every 50th particle at T = 1, the rest at
+ * T = 0.01; elastic): the two-class majorant of crowded cells is in use (fewer than 8
+ * candidates per collision, where NTC's range bound would draw about 25), 1 and 2 threads give
+ * the same bytes, and energy is conserved. Its rate against the kernel: test_dsmc_physics. */
+static void test_crowded(void)
+{
+    vg_dsmc *s[2] = {NULL, NULL};
+    for (int k = 0; k < 2; ++k) {
+        vg_dsmc_config c = vg_dsmc_config_default();
+        c.wall.kind = VG_WALL_PERIODIC;
+        c.alpha = 1.0;
+        c.lx = c.ly = 4.0;
+        c.cell_frac = 1.0;
+        c.n_particles = 9600;
+        c.seed = 4242;
+        c.n_threads = k + 1;
+        vg_test_int(vg_dsmc_new(&c, &s[k]), VG_OK, "crowded box: %s", vg_errmsg());
+        if (!s[k]) goto done;
+        double vx[9600], vy[9600];
+        vg_rng r;
+        vg_rng_init(&r, 99, 0);
+        for (size_t i = 0; i < 9600; ++i) {
+            const double sd = i % 50 == 0 ? 1.0 : 0.1;
+            vx[i] = sd * vg_rng_normal(&r);
+            vy[i] = sd * vg_rng_normal(&r);
+        }
+        vg_dsmc_set_velocities(s[k], vx, vy);
+    }
+    const double e0 = vg_dsmc_kinetic_energy(s[0]);
+    vg_dsmc_advance(s[0], 40);
+    vg_dsmc_advance(s[1], 40);
+    const double cpc = (double)vg_dsmc_candidates(s[0]) / (double)vg_dsmc_collisions(s[0]);
+    vg_test(cpc < 8.0, "crowded cells: %.2f candidates per collision (two classes)", cpc);
+    vg_test(same_state(s[0], s[1]), "crowded cells: 1 and 2 threads, bit for bit");
+    vg_test_rel(vg_dsmc_kinetic_energy(s[0]), e0, 1e-12, "crowded cells: energy conserved");
+    vg_test_int(vg_dsmc_check(s[0]), VG_OK, "crowded cells: invariants");
+done:
+    vg_dsmc_free(s[0]);
+    vg_dsmc_free(s[1]);
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : ".";
@@ -292,5 +335,6 @@ int main(int argc, char **argv)
     test_substeps();
     test_exact(dir);
     test_conservation();
+    test_crowded();
     return vg_test_summary("test_dsmc_resolve");
 }

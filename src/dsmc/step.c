@@ -146,6 +146,12 @@ typedef struct sub_step {
     uint64_t off, wall_off;
 } sub_step;
 
+/* Cells with more particles than this collide with the two-class majorant (collide_classes)
+ * where it draws fewer candidates than NTC with the cell's range bound: where that bound is
+ * above VG_DSMC_CLASS_GAIN mean relative speeds and the classes halve the candidates. */
+#define VG_DSMC_CLASS_MIN  512
+#define VG_DSMC_CLASS_GAIN 8.0
+
 /* Candidates per batch of pre-generated words (two words each). */
 #define VG_DSMC_BATCH 64
 
@@ -266,6 +272,179 @@ static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, u
     return gbig2 > 0.0 ? sqrt(gbig2) : 1e-300;
 }
 
+/* Swaps particles a and b of a cell (all four arrays). */
+static inline void swap_particles(double *restrict x, double *restrict y, double *restrict vx,
+                                  double *restrict vy, uint32_t a, uint32_t b)
+{
+    double t;
+    t = x[a], x[a] = x[b], x[b] = t;
+    t = y[a], y[a] = y[b], y[b] = t;
+    t = vx[a], vx[a] = vx[b], vx[b] = t;
+    t = vy[a], vy[a] = vy[b], vy[b] = t;
+}
+
+/*
+ * Collisions in a crowded cell (more than VG_DSMC_CLASS_MIN particles) with a two-class
+ * majorant (docs/dsmc.md "Crowded cells"). With c_k = |v_k - u0| (u0 the cell's mean velocity
+ * at the start), every pair has |g| <= c_i + c_j, whatever collisions came before in the step
+ * (triangle inequality). The particles are split into a cold class (c <= c_cut, first in the
+ * cell, N_C of them) and a hot one (N_H), so that pairs are bounded by B_CC = 2 c_cut,
+ * B_CH = c_cut + c_H and B_HH = 2 c_H (c_H a running bound on the hot speeds). Candidates are a
+ * Poisson process over the step of rate coef [N_C (N_C - 1) B_CC + 2 N_C N_H B_CH +
+ * N_H (N_H - 1) B_HH] (NTC's coef N (N - 1) g_max with a bound per class pair), the class pair
+ * drawn by its weight, the two particles uniform in their classes, accepted with |g| / B. After
+ * a collision the two particles' speeds are recomputed and they change class if they crossed
+ * c_cut, so the bounds hold at every moment, and the rate of the rest of the step is that of
+ * the new classes (the process is memoryless): exact, where NTC with the cell's range bound
+ * draws most candidates against the few hot particles. c_cut minimises the initial rate over
+ * c_cut^2 = c_max^2 k / 16, k = 1 .. 16. Returns 0 (and does nothing) when that rate is not
+ * below NTC's with the range bound @p gm, so that the caller runs NTC. Random words: the cell's
+ * stream at this (sub-)step from @p base, one by one (exponential gap, class pair, i, j,
+ * acceptance); impact parameters from @p rb. Particles are reordered inside the cell.
+ */
+static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
+                           double coef, double gm, const double sum[3], uint64_t base, vg_rng *rb,
+                           block_acc *acc)
+{
+    double *restrict x = w->x + s0, *restrict y = w->y + s0;
+    double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
+    const double dn = (double)nc, ux = sum[0] / dn, uy = sum[1] / dn, v2 = sum[2];
+    /* NTC draws gm / <|g|> candidates per collision, <|g|> = sqrt(pi T) for a Maxwellian of the
+     * cell's temperature T; below VG_DSMC_CLASS_GAIN of them it stays the cheaper method */
+    const double tc = 0.5 * (v2 / dn - ux * ux - uy * uy);
+    if (!(gm * gm > VG_DSMC_CLASS_GAIN * VG_DSMC_CLASS_GAIN * VG_PI * tc)) return 0;
+    /* c^2 <= gm^2 (u0 lies in the velocity box): a histogram of c^2 / gm^2 in 64 bins */
+    enum { NB = 64 };
+    uint32_t hist[NB] = {0};
+    const double hk = (double)NB / (gm * gm);
+    for (uint32_t k = 0; k < nc; ++k) {
+        const double c2 = (vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy);
+        const uint32_t b = (uint32_t)(c2 * hk); /* c^2 in [b, b + 1) gm^2 / 64 */
+        ++hist[b < NB ? b : NB - 1];
+    }
+    uint32_t top = NB;
+    while (top > 1 && hist[top - 1] == 0)
+        --top;
+    const double cmax = gm * sqrt((double)top / NB); /* every c is below */
+    /* the cut with the smallest rate, if it halves NTC's (a candidate costs about twice) */
+    double best = 0.5 * coef * dn * (dn - 1.0) * gm, cut = 0.0;
+    uint32_t kcut = 0, below = 0;
+    for (uint32_t k = 1; k <= top; ++k) {
+        below += hist[k - 1];
+        const double cc = gm * sqrt((double)k / NB), a = (double)below, h = dn - a;
+        const double r = coef * (a * (a - 1.0) * 2.0 * cc + 2.0 * a * h * (cc + cmax) +
+                                 h * (h - 1.0) * 2.0 * cmax);
+        if (r < best) {
+            best = r;
+            cut = cc;
+            kcut = k;
+        }
+    }
+    if (cut == 0.0) return 0;
+    /* the cold ones first: histogram bin below kcut, so c < cut */
+    uint32_t nC = 0;
+    for (uint32_t k = 0; k < nc; ++k) {
+        const double c2 = (vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy);
+        if ((uint32_t)(c2 * hk) < kcut) {
+            if (k != nC) swap_particles(x, y, vx, vy, k, nC);
+            ++nC;
+        }
+    }
+    double cH = cmax; /* bound on the hot speeds (and on every speed) */
+    vg_rng r = {s->seed, VG_DSMC_TAG_COLL | (uint64_t)c, base, {0, 0, 0, 0}, 4};
+    const double h = s->half1pa;
+    double t = 0.0, diss = 0.0;
+    uint64_t coll = 0, cand = 0;
+    /* The candidates' times: the gaps are exponential, so the m-th candidate after time t comes
+     * at t - log(U_1 ... U_m) / rate; it lies in the step while the product P stays above
+     * pmin = exp(-(1 - t) rate). One log and one exp per collision, none per candidate. A span
+     * of rate-time above 500 (where pmin would underflow) is walked in pieces of 500: the
+     * process after a piece's end is a new one (memoryless), so its candidate beyond is not
+     * one. */
+    double wcc = 0.0, wch = 0.0, whh = 0.0, tot = 0.0, rate = 0.0, p = 1.0, pmin = 1.0, span = 0.0;
+    int renew = 1;
+    for (;;) {
+        if (renew) {
+            const double a = (double)nC, b = (double)(nc - nC);
+            wcc = a * (a - 1.0) * 2.0 * cut;
+            wch = 2.0 * a * b * (cut + cH);
+            whh = b * (b - 1.0) * 2.0 * cH;
+            tot = wcc + wch + whh;
+            rate = coef * tot;
+            if (!(rate > 0.0) || t >= 1.0) break;
+            span = (1.0 - t) * rate;
+            span = span > 500.0 ? 500.0 : span;
+            pmin = exp(-span);
+            p = 1.0;
+            renew = 0;
+        }
+        p *= ((double)vg_rng_u32_i(&r) + 0.5) * (1.0 / 4294967296.0);
+        if (p <= pmin) { /* past the step's end, or the piece's */
+            if (span < 500.0) break;
+            t += span / rate;
+            renew = 1;
+            continue;
+        }
+        ++cand;
+        const double q = ((double)vg_rng_u32_i(&r) + 0.5) * (1.0 / 4294967296.0) * tot;
+        uint32_t i, j;
+        double bound;
+        if (q < wcc) {
+            i = vg_rng_below_i(&r, nC);
+            j = vg_rng_below_i(&r, nC - 1);
+            j += (j >= i);
+            bound = 2.0 * cut;
+        } else if (q < wcc + wch) {
+            i = vg_rng_below_i(&r, nC);
+            j = nC + vg_rng_below_i(&r, nc - nC);
+            bound = cut + cH;
+        } else {
+            const uint32_t nh = nc - nC;
+            i = nC + vg_rng_below_i(&r, nh);
+            j = vg_rng_below_i(&r, nh - 1);
+            j = nC + j + (j >= i - nC);
+            bound = 2.0 * cH;
+        }
+        const double gx = vx[i] - vx[j], gy = vy[i] - vy[j], g2 = gx * gx + gy * gy;
+        const double u = (double)vg_rng_u32_i(&r) * (1.0 / 4294967296.0);
+        if (u * u * bound * bound >= g2) continue;
+        t -= log(p) / rate; /* the collision's time: the rest of the step has new classes */
+        renew = 1;
+        double bb = ((double)vg_rng_u32_i(rb) + 0.5) * (1.0 / 2147483648.0) - 1.0;
+        double ct = sqrt(1.0 - bb * bb);
+        double f = h * ct;
+        double dx = f * (ct * gx - bb * gy), dy = f * (ct * gy + bb * gx);
+        vx[i] -= dx;
+        vy[i] -= dy;
+        vx[j] += dx;
+        vy[j] += dy;
+        diss += ct * ct * g2;
+        ++coll;
+        /* the two new speeds: their classes and the hot bound */
+        uint32_t pq[2] = {i, j};
+        for (int e = 0; e < 2; ++e) {
+            uint32_t k = pq[e];
+            const double ck = sqrt((vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy));
+            if (k < nC && ck > cut) { /* cold -> hot: swap with the last cold one */
+                --nC;
+                if (k != nC) swap_particles(x, y, vx, vy, k, nC);
+                if (e == 0 && pq[1] == nC) pq[1] = k;
+                k = nC;
+            } else if (k >= nC && ck <= cut) { /* hot -> cold */
+                if (k != nC) swap_particles(x, y, vx, vy, k, nC);
+                if (e == 0 && pq[1] == nC) pq[1] = k;
+                k = nC;
+                ++nC;
+            }
+            if (ck > cH) cH = ck;
+        }
+    }
+    acc->diss += s->diss_k * diss;
+    acc->coll += coll;
+    acc->cand += cand;
+    return 1;
+}
+
 static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
                                 uint32_t *sidx, uint32_t *scnt, const sub_step *ss, block_acc *acc)
 {
@@ -285,11 +464,24 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
      * dense cluster gets a small one, where a running maximum keeps the largest speed the cell
      * ever saw and has most candidates rejected. */
     double xlo = vx[0], xhi = vx[0], ylo = vy[0], yhi = vy[0];
-    for (uint32_t k = 1; k < nc; ++k) {
-        xlo = vx[k] < xlo ? vx[k] : xlo;
-        xhi = vx[k] > xhi ? vx[k] : xhi;
-        ylo = vy[k] < ylo ? vy[k] : ylo;
-        yhi = vy[k] > yhi ? vy[k] : yhi;
+    double sum[3] = {0.0, 0.0, 0.0}; /* crowded cells: sum of v and of |v|^2 (collide_classes) */
+    if (nc > VG_DSMC_CLASS_MIN) {
+        for (uint32_t k = 0; k < nc; ++k) {
+            xlo = vx[k] < xlo ? vx[k] : xlo;
+            xhi = vx[k] > xhi ? vx[k] : xhi;
+            ylo = vy[k] < ylo ? vy[k] : ylo;
+            yhi = vy[k] > yhi ? vy[k] : yhi;
+            sum[0] += vx[k];
+            sum[1] += vy[k];
+            sum[2] += vx[k] * vx[k] + vy[k] * vy[k];
+        }
+    } else {
+        for (uint32_t k = 1; k < nc; ++k) {
+            xlo = vx[k] < xlo ? vx[k] : xlo;
+            xhi = vx[k] > xhi ? vx[k] : xhi;
+            ylo = vy[k] < ylo ? vy[k] : ylo;
+            yhi = vy[k] > yhi ? vy[k] : yhi;
+        }
     }
     double gm = sqrt((xhi - xlo) * (xhi - xlo) + (yhi - ylo) * (yhi - ylo));
     if (!(gm > 0.0)) gm = 1e-300; /* all velocities equal: no pair can collide */
@@ -325,6 +517,9 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
             }
         }
     } else {
+        if (nc > VG_DSMC_CLASS_MIN &&
+            collide_classes(s, w, c, s0, nc, ss->coef, gm, sum, base, &rb, acc))
+            return;
         /* Crowded cell: exact bounded integers (Lemire), words drawn one by one. */
         vg_rng r = {s->seed, stream, base, {0, 0, 0, 0}, 4};
         for (uint64_t k = 0; k < ncand; ++k) {
