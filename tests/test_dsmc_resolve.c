@@ -287,7 +287,7 @@ static void test_conservation(void)
     vg_dsmc_free(s);
 }
 
-/* Crowded cells with a hot minority (16 cells of 600, every 50th particle at T = 1, the rest at
+/* Crowded cells with a hot minority (64 cells of 600, every 50th particle at T = 1, the rest at
  * T = 0.01; elastic): the two-class majorant of crowded cells is in use (fewer than 8
  * candidates per collision, where NTC's range bound would draw about 25), 1 and 2 threads give
  * the same bytes, and energy is conserved. Its rate against the kernel: test_dsmc_physics. */
@@ -298,17 +298,17 @@ static void test_crowded(void)
         vg_dsmc_config c = vg_dsmc_config_default();
         c.wall.kind = VG_WALL_PERIODIC;
         c.alpha = 1.0;
-        c.lx = c.ly = 4.0;
+        c.lx = c.ly = 8.0;
         c.cell_frac = 1.0;
-        c.n_particles = 9600;
+        c.n_particles = 38400;
         c.seed = 4242;
         c.n_threads = k + 1;
         vg_test_int(vg_dsmc_new(&c, &s[k]), VG_OK, "crowded box: %s", vg_errmsg());
         if (!s[k]) goto done;
-        double vx[9600], vy[9600];
+        static double vx[38400], vy[38400];
         vg_rng r;
         vg_rng_init(&r, 99, 0);
-        for (size_t i = 0; i < 9600; ++i) {
+        for (size_t i = 0; i < 38400; ++i) {
             const double sd = i % 50 == 0 ? 1.0 : 0.1;
             vx[i] = sd * vg_rng_normal(&r);
             vy[i] = sd * vg_rng_normal(&r);
@@ -320,6 +320,7 @@ static void test_crowded(void)
     vg_dsmc_advance(s[1], 40);
     const double cpc = (double)vg_dsmc_candidates(s[0]) / (double)vg_dsmc_collisions(s[0]);
     vg_test(cpc < 8.0, "crowded cells: %.2f candidates per collision (two classes)", cpc);
+    vg_test_int(vg_dsmc_info_get(s[1]).n_threads, 2, "crowded cells: two threads (4 blocks)");
     vg_test(same_state(s[0], s[1]), "crowded cells: 1 and 2 threads, bit for bit");
     vg_test_rel(vg_dsmc_kinetic_energy(s[0]), e0, 1e-12, "crowded cells: energy conserved");
     vg_test_int(vg_dsmc_check(s[0]), VG_OK, "crowded cells: invariants");

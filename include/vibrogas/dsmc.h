@@ -132,8 +132,9 @@ typedef struct vg_dsmc_config {
                         Default: 0. */
     int n_threads; /**< OpenMP threads, 0 = automatic: the OpenMP default (and thread
                         limit), at most one thread per 5000 particles, one inside a
-                        parallel region whose nested regions get one thread. Results do
-                        not depend on it. Default: 0. */
+                        parallel region whose nested regions get one thread. Never more
+                        than one per 16 cells (each thread's range keeps a block of cells).
+                        Results do not depend on it. Default: 0. */
 } vg_dsmc_config;
 
 /** The defaults documented above. */

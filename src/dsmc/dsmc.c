@@ -358,6 +358,9 @@ vg_status vg_dsmc_resolve_(const vg_dsmc_config *cfg, vg_dsmc_info *out)
 #endif
     if (info.n_threads < 1) info.n_threads = 1;
     if (cfg->enskog_nu > 0.0) info.n_threads = 1; /* the Enskog pass is serial (step.c) */
+    /* a block of cells at least per range (step.c, partition) */
+    const size_t n_blocks = (info.n_cx * info.n_cy + VG_DSMC_BLOCK - 1) / VG_DSMC_BLOCK;
+    if ((size_t)info.n_threads > n_blocks) info.n_threads = (int)n_blocks;
     *out = info;
     return VG_OK;
 }

@@ -1011,6 +1011,10 @@ static void partition(vg_dsmc *s, int nt)
             }
             ++b;
         }
+        /* every range keeps a block (nt <= n_blocks, vg_dsmc_new): a range without cells would
+         * read the first slot of the next order while its neighbour's sort writes it */
+        const size_t lo = s->thr_block[t - 1] + 1, hi = nb - (size_t)(nt - t);
+        b = b < lo ? lo : (b > hi ? hi : b);
         s->thr_block[t] = b;
     }
     s->thr_block[nt] = nb;
