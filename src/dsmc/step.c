@@ -155,6 +155,23 @@ typedef struct sub_step {
 /* Candidates per batch of pre-generated words (two words each). */
 #define VG_DSMC_BATCH 64
 
+/* The hard-disk collision of the pair (i, j) with relative velocity (gx, gy): the impact
+ * parameter b = sin(theta) uniform in (-1, 1) from @p rb, h = (1 + alpha)/2 (docs/dsmc.md
+ * "Algorithm"). Returns cos^2(theta), which times g^2 is the loss of the dissipation ledger. */
+static inline double disk_collide(double *restrict vx, double *restrict vy, uint32_t i, uint32_t j,
+                                  double gx, double gy, double h, vg_rng *rb)
+{
+    double b = ((double)vg_rng_u32_i(rb) + 0.5) * (1.0 / 2147483648.0) - 1.0;
+    double ct = sqrt(1.0 - b * b);
+    double f = h * ct;
+    double dx = f * (ct * gx - b * gy), dy = f * (ct * gy + b * gx);
+    vx[i] -= dx;
+    vy[i] -= dy;
+    vx[j] += dx;
+    vy[j] += dy;
+    return ct * ct;
+}
+
 /* Accept-and-collide for the candidate pair (i, j); returns 1 if it collided. */
 static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i, uint32_t j,
                            uint32_t wu, double *gm2, double h, double *diss, vg_rng *rb)
@@ -166,15 +183,7 @@ static inline int try_pair(double *restrict vx, double *restrict vy, uint32_t i,
         *gm2 = g2; /* a faster pair than the estimate: raise g_max and accept (Bird) */
     else if (u * u * *gm2 >= g2)
         return 0;
-    double b = ((double)vg_rng_u32_i(rb) + 0.5) * (1.0 / 2147483648.0) - 1.0;
-    double ct = sqrt(1.0 - b * b);
-    double f = h * ct;
-    double dx = f * (ct * gx - b * gy), dy = f * (ct * gy + b * gx);
-    vx[i] -= dx;
-    vy[i] -= dy;
-    vx[j] += dx;
-    vy[j] += dy;
-    *diss += ct * ct * g2;
+    *diss += disk_collide(vx, vy, i, j, gx, gy, h, rb) * g2;
     return 1;
 }
 
@@ -410,15 +419,7 @@ static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, 
         if (u * u * bound * bound >= g2) continue;
         t -= log(p) / rate; /* the collision's time: the rest of the step has new classes */
         renew = 1;
-        double bb = ((double)vg_rng_u32_i(rb) + 0.5) * (1.0 / 2147483648.0) - 1.0;
-        double ct = sqrt(1.0 - bb * bb);
-        double f = h * ct;
-        double dx = f * (ct * gx - bb * gy), dy = f * (ct * gy + bb * gx);
-        vx[i] -= dx;
-        vy[i] -= dy;
-        vx[j] += dx;
-        vy[j] += dy;
-        diss += ct * ct * g2;
+        diss += disk_collide(vx, vy, i, j, gx, gy, h, rb) * g2;
         ++coll;
         /* the two new speeds: their classes and the hot bound */
         uint32_t pq[2] = {i, j};
