@@ -320,7 +320,9 @@ static void test_crowded(void)
     vg_dsmc_advance(s[1], 40);
     const double cpc = (double)vg_dsmc_candidates(s[0]) / (double)vg_dsmc_collisions(s[0]);
     vg_test(cpc < 8.0, "crowded cells: %.2f candidates per collision (two classes)", cpc);
+#ifdef _OPENMP
     vg_test_int(vg_dsmc_info_get(s[1]).n_threads, 2, "crowded cells: two threads (4 blocks)");
+#endif
     vg_test(same_state(s[0], s[1]), "crowded cells: 1 and 2 threads, bit for bit");
     vg_test_rel(vg_dsmc_kinetic_energy(s[0]), e0, 1e-12, "crowded cells: energy conserved");
     vg_test_int(vg_dsmc_check(s[0]), VG_OK, "crowded cells: invariants");
