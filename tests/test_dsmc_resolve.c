@@ -18,6 +18,7 @@
  *    continues bit for bit.
  *  - The elastic blob with sub-steps in part of the box conserves energy and momentum.
  *  - Crowded cells with a hot minority use the two-class majorant, thread-count independent.
+ *  - Sub-steps in the cells at the driving wall (thermal and sawtooth): energy balance, threads.
  */
 #include <math.h>
 #include <stdio.h>
@@ -331,6 +332,57 @@ done:
     vg_dsmc_free(s[1]);
 }
 
+/* A walled box (6 x 6 lambda_bar, alpha = 0.8) with a dense cool layer against the driving wall
+ * (60 n_bar at T = 1/2 in the first quarter): the cells at the wall sub-step, and their
+ * particles meet the wall inside the fine pass. For the thermal and the sawtooth wall, over 200
+ * steps: E(t) - E(0) = wall input - dissipation to rounding, 1 and 2 threads give the same
+ * bytes, and the invariants hold. */
+static void test_wall_substeps(void)
+{
+    double n[64], t[64];
+    for (int b = 0; b < 64; ++b) {
+        n[b] = b % 8 < 2 ? 60.0 : 1.0;
+        t[b] = b % 8 < 2 ? 0.5 : 1.0;
+    }
+    const vg_wall_kind kinds[2] = {VG_WALL_THERMAL, VG_WALL_SAWTOOTH};
+    for (int q = 0; q < 2; ++q) {
+        vg_dsmc *s[2] = {NULL, NULL};
+        for (int k = 0; k < 2; ++k) {
+            vg_dsmc_config c = vg_dsmc_config_default();
+            c.alpha = 0.8;
+            c.lx = c.ly = 6.0;
+            c.ppc = 10.0;
+            c.dt_follow = 1;
+            c.wall.kind = kinds[q];
+            c.init = VG_DSMC_INIT_FIELDS;
+            c.init_n = n;
+            c.init_T = t;
+            c.init_mx = c.init_my = 8;
+            c.seed = 7;
+            c.n_threads = k + 1;
+            vg_test_int(vg_dsmc_new(&c, &s[k]), VG_OK, "wall layer: %s", vg_errmsg());
+        }
+        if (s[0] && s[1]) {
+            const double e0 = vg_dsmc_kinetic_energy(s[0]);
+            vg_dsmc_advance(s[0], 200);
+            vg_dsmc_advance(s[1], 200);
+            const vg_wall_ledger w = vg_dsmc_wall_ledger(s[0]);
+            const double res =
+                vg_dsmc_kinetic_energy(s[0]) - e0 - w.energy + vg_dsmc_dissipated(s[0]);
+            vg_test(vg_dsmc_substeps_max(s[0]) >= 2, "%s wall: the layer sub-steps (up to %llu)",
+                    q ? "sawtooth" : "thermal", (unsigned long long)vg_dsmc_substeps_max(s[0]));
+            vg_test_abs(res, 0.0, 1e-10 * e0, "%s wall: energy balance with sub-steps at the wall",
+                        q ? "sawtooth" : "thermal");
+            vg_test(same_state(s[0], s[1]), "%s wall: 1 and 2 threads, bit for bit",
+                    q ? "sawtooth" : "thermal");
+            vg_test_int(vg_dsmc_check(s[0]), VG_OK, "%s wall: invariants",
+                        q ? "sawtooth" : "thermal");
+        }
+        vg_dsmc_free(s[0]);
+        vg_dsmc_free(s[1]);
+    }
+}
+
 int main(int argc, char **argv)
 {
     const char *dir = argc > 1 ? argv[1] : ".";
@@ -339,5 +391,6 @@ int main(int argc, char **argv)
     test_exact(dir);
     test_conservation();
     test_crowded();
+    test_wall_substeps();
     return vg_test_summary("test_dsmc_resolve");
 }
