@@ -55,10 +55,13 @@ static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n,
  * 2 mean free times apart give sd < 0.0015 even if correlated in pairs, so 1% (0.02) is
  * over 10 sd. The count has Poisson sd 0.1%.
  *
- * With cells of 1.22 lambda_bar (960 particles each, above VG_DSMC_CLASS_MIN) the collisions go
- * through the two-class majorant of crowded cells (docs/dsmc.md "Crowded cells"): the rate is
- * checked to 0.4 % there (4 sd; a bound that misses pairs shows as a deficit: the pair-class
- * majorant tried before gave -1.4 % at 100 per cell), and the Maxwellian to 1 % as above.
+ * With cells of 1.22 lambda_bar (960 particles each, above VG_DSMC_CLASS_MIN) the collisions take
+ * the crowded-cell path of the engine: NTC with exact bounded integers after a range pass that
+ * also sums the velocities. The two-class majorant (docs/dsmc.md "Crowded cells") stays off in a
+ * Maxwellian cell, whose range bound is about five mean relative speeds; test 3 is the one that
+ * uses it. The rate is checked to 0.4 % there (4 sd; a bound that misses pairs shows as a
+ * deficit: the pair-class majorant tried before gave -1.4 % at 100 per cell), and the
+ * Maxwellian to 1 % as above.
  */
 static void test_maxwellian(double cell_frac, double tol_rate)
 {
