@@ -10,10 +10,11 @@
  * and how much of it is physics (accepted collisions per particle and unit time) and how
  * much is method (candidates per accepted collision).
  *
- * --subcells runs both cases with transient sub-cells (vg_dsmc_config.subcells), --dt-follow
- * with sub-steps where the state needs them (dt_follow), --dt F with dt_frac F (default 0.2).
+ * --subcells runs both cases with transient sub-cells (vg_dsmc_config.subcells),
+ * --no-dt-follow with plain steps instead of the default sub-steps where the state needs them
+ * (dt_follow; --dt-follow, the default, is accepted), --dt F with dt_frac F (default 0.2).
  *
- *   bench_cluster [--relax T] [--run T] [--runs R] [--subcells] [--dt-follow] [--dt F]
+ *   bench_cluster [--relax T] [--run T] [--runs R] [--subcells] [--no-dt-follow] [--dt F]
  */
 #include <math.h>
 #include <stdio.h>
@@ -38,7 +39,7 @@ typedef struct meas {
     double sub;  /* largest number of sub-steps per step (dt_follow) */
 } meas;
 
-static int subcells = 0, dt_follow = 0;
+static int subcells = 0, dt_follow = 1;
 static double dt_frac = 0.2;
 
 static int run_case(double delta, const vg_hydro *h, double t_relax, double t_run, meas *m)
@@ -96,12 +97,12 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "--subcells")) {
             subcells = 1;
             --i;
-        } else if (!strcmp(argv[i], "--dt-follow")) {
-            dt_follow = 1;
+        } else if (!strcmp(argv[i], "--dt-follow") || !strcmp(argv[i], "--no-dt-follow")) {
+            dt_follow = argv[i][2] != 'n';
             --i;
         } else if (i + 1 >= argc) {
             fprintf(stderr, "usage: bench_cluster [--relax T] [--run T] [--runs R] [--subcells] "
-                            "[--dt-follow] [--dt F]\n");
+                            "[--no-dt-follow] [--dt F]\n");
             return 2;
         } else if (!strcmp(argv[i], "--dt"))
             dt_frac = atof(argv[i + 1]);
@@ -139,7 +140,8 @@ int main(int argc, char **argv)
     printf("bench_cluster: alpha 0.9, xi* 1.3, ppc 8; start of the clustered case: hydrostatic "
            "state |f1| %.2f, max n/n_bar %.0f (Delta %.3f, stretched to 2.8)%s, dt_frac %g\n",
            o.f1, o.max_n_over_nbar, o.delta, subcells ? ", sub-cells" : "", dt_frac);
-    if (dt_follow) printf("  with sub-steps that follow the state (dt_follow)\n");
+    printf("  %s\n", dt_follow ? "with sub-steps that follow the state (dt_follow, the default)"
+                               : "with plain steps (--no-dt-follow)");
     for (int r = 0; r < runs; ++r) {
         meas hom, clu;
         if (run_case(1.0, NULL, t_relax, t_run, &hom) || run_case(2.8, h, t_relax, t_run, &clu)) {

@@ -36,7 +36,7 @@
 
 #include "vibrogas/dsmc.h"
 
-static int use_cpu = 0, use_thread = 0;
+static int use_cpu = 0, use_thread = 0, plain_steps = 0;
 
 /* Phase-time records of up to 256 boxes (--profile), written by write_profile. */
 typedef struct profile {
@@ -143,6 +143,7 @@ static vg_dsmc *make_box(double n, double ppc, int threads, uint64_t seed, vg_ds
     cfg->n_particles = (size_t)n;
     cfg->seed = seed;
     cfg->n_threads = threads;
+    cfg->dt_follow = !plain_steps;
     vg_dsmc *sim = NULL;
     if (vg_dsmc_new(cfg, &sim) != VG_OK) {
         fprintf(stderr, "bench_dsmc: %s\n", vg_errmsg());
@@ -249,6 +250,7 @@ static void usage(void)
             "usage: bench_dsmc [--particles N] [--ppc P] [--steps S] [--threads T]\n"
             "                  [--warmup W] [--repeat R] [--clock wall|cpu|thread] [--chunk K]\n"
             "                  [--independent free|barrier] [--profile FILE] [--header]\n"
+            "                  [--no-dt-follow]\n"
             "--chunk K: steps per vg_dsmc_advance call (default 4: the interval at which\n"
             "`vibrogas dsmc` samples at dt = 0.25 mean free time; 1 = vg_dsmc_step).\n"
             "--clock thread: the largest CPU time of any thread (run with\n"
@@ -258,7 +260,10 @@ static void usage(void)
             "after every step (barrier) or not (free, --chunk steps per call): the\n"
             "ceiling of a T-thread run.\n"
             "--profile FILE: phase times of every timed step as CSV (microseconds;\n"
-            "bench/sets/dsmc_profile.sh summarises them).\n");
+            "bench/sets/dsmc_profile.sh summarises them).\n"
+            "--no-dt-follow: plain steps instead of the default sub-steps that follow the\n"
+            "state (in this homogeneous box both take plain steps; the option measures the\n"
+            "bookkeeping of the default).\n");
 }
 
 int main(int argc, char **argv)
@@ -279,6 +284,7 @@ int main(int argc, char **argv)
                                  {"chunk", required_argument, 0, 'k'},
                                  {"independent", required_argument, 0, 'i'},
                                  {"profile", required_argument, 0, 'P'},
+                                 {"no-dt-follow", no_argument, 0, 'F'},
                                  {"help", no_argument, 0, 'h'},
                                  {0, 0, 0, 0}};
     int c;
@@ -325,6 +331,9 @@ int main(int argc, char **argv)
             break;
         case 'P':
             pf.path = optarg;
+            break;
+        case 'F':
+            plain_steps = 1;
             break;
         default:
             usage();

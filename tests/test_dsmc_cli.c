@@ -120,6 +120,8 @@ int main(void)
                 "--time with --steps is a usage error");
     vg_test_int(run("--alpha 1 --xi 1 --delta 1 -o x", out, sizeof out), 2,
                 "--xi at alpha = 1 is a usage error");
+    vg_test_int(run("--alpha 0.9 --lx 4 --ly 2 --dt-follow --no-dt-follow -o x", out, sizeof out),
+                2, "--dt-follow with --no-dt-follow is a usage error");
     /* These two errors need the resolved time step, so they are found after the output
      * directory was created and proved writable: it must not be left behind, empty. */
     char gone_top[1024], gone[1100];
@@ -174,6 +176,18 @@ int main(void)
     vg_test(js && strstr(js, "T = kinetic_energy / N") != NULL,
             "run.json says T = kinetic_energy / N");
     vg_test(js && strstr(js, "\"wall\": \"thermal\"") != NULL, "run.json records the wall");
+    vg_test(js && strstr(js, "\"dt_follow\": true") != NULL,
+            "run.json records the default sub-steps");
+    free(js);
+    /* This gas stays near its reference state (no cell collides more than 0.5 times per
+     * particle and step), so plain steps give the same bytes as the default sub-steps. */
+    snprintf(args, sizeof args, "%s --threads 1 --no-dt-follow -o '%s' --force", common, d2);
+    vg_test_int(run(args, out, sizeof out), 0, "run with --no-dt-follow");
+    vg_test(same_file(d1c, d2, "fields.csv"), "fields.csv identical with --no-dt-follow");
+    js = slurp(d2, "run.json", &len);
+    vg_test(js && strstr(js, "\"dt_follow\": false") != NULL &&
+                strstr(js, "\"substeps_max\": 1") != NULL,
+            "run.json records plain steps");
     free(js);
 
     snprintf(args, sizeof args, "%s -o '%s'", common, d1c);

@@ -29,6 +29,10 @@ export OMP_NUM_THREADS=2
 "$vg" md --alpha 0.95 --nu 0.03 --lx 40 --delta 0.5 --wall thermal --time 200 --seed 9 -q -o md_thermal
 "$vg" dsmc --alpha 0.9 --xi 1.0 --delta 2.0 --time 10 --seed 8 --init-from dsmc -q -o dsmc_from
 "$vg" dsmc --alpha 0.9 --lx 6 --ly 6 --time 10 --seed 8 --init-from md -q -o dsmc_from_md
+# The hot start from the MD state sub-steps (up to 4 per step); with plain steps it gives the
+# bytes it gave before sub-steps were the default.
+"$vg" dsmc --alpha 0.9 --lx 6 --ly 6 --time 10 --seed 8 --init-from md --no-dt-follow -q \
+    -o dsmc_from_md_plain
 "$vg" md --alpha 0.9 --nu 0.02 --lx 60 --delta 0.5 --time 50 --seed 6 --init-from md -q -o md_from
 "$vg" sweep --engine dsmc --alpha 0.9 --xi 1.0 --deltas 1.0,2.5 --seeds 2 --t-max 150 --ppc 6 \
     --case-dirs -q -o sweep_dsmc >/dev/null

@@ -61,9 +61,11 @@ static int dsmc_same(const vg_dsmc *a, const vg_dsmc *b)
            memcmp(a->start, b->start, (a->nc + 1) * sizeof(uint32_t)) == 0;
 }
 
-static void dsmc_library_restart(const char *dir, vg_wall_kind kind, const char *what)
+static void dsmc_library_restart(const char *dir, vg_wall_kind kind, int dt_follow,
+                                 const char *what)
 {
     vg_dsmc_config cfg = vg_dsmc_config_default();
+    cfg.dt_follow = dt_follow;
     cfg.alpha = 0.83;
     cfg.lx = 6.5;
     cfg.ly = 3.25;
@@ -88,6 +90,9 @@ static void dsmc_library_restart(const char *dir, vg_wall_kind kind, const char 
     vg_test_int(vg_dsmc_load(path, &c), VG_OK, "%s: loaded: %s", what, vg_errmsg());
     if (c) {
         vg_test(vg_dsmc_steps(c) == (uint64_t)n_steps, "%s: loaded at step %d", what, n_steps);
+        /* without a resolution record (plain steps) the loaded run has plain steps, whatever
+         * the default of vg_dsmc_config */
+        vg_test_int(vg_dsmc_config_get(c)->dt_follow, dt_follow, "%s: dt_follow restored", what);
         for (int i = 0; i < n_steps; ++i)
             vg_dsmc_step(c);
         vg_test(vg_dsmc_collisions(a) > 1000, "%s: the runs collide (%llu collisions)", what,
@@ -398,7 +403,8 @@ static void cli_sweep_resume(const char *dir)
 
 /*
  * A finished sweep case is read back only for the very same case: changing any one field
- * of vg_sweep_case makes resume refuse the old result (VG_EINVAL, "other parameters"),
+ * of vg_sweep_case makes resume refuse the old result (VG_EINVAL, "other parameters", or for
+ * dt_follow alone the hint "--no-dt-follow"),
  * while the stop flag and the resume flag, which are not parameters, change nothing.
  */
 #if UINTPTR_MAX == UINT64_MAX
@@ -446,7 +452,7 @@ static void sweep_case_identity(const char *dir)
     MUT(dt_frac, 0.1);
     MUT(cell_frac, 0.25);
     MUT(subcells, 1);
-    MUT(dt_follow, 1);
+    MUT(dt_follow, 0); /* the default is 1 */
     MUT(enskog_nu, 0.05);
     MUT(strip_lo, 0.7);
     MUT(strip_hi, 0.99);
@@ -468,7 +474,9 @@ static void sweep_case_identity(const char *dir)
     for (size_t i = 0; i < k; ++i) {
         vg_sweep_result r;
         vg_status st = vg_sweep_run_case(&m[i], d, &r);
-        vg_test(st == VG_EINVAL && strstr(vg_errmsg(), "other parameters") != NULL,
+        /* dt_follow alone gets its own message: sweeps made before it was the default. */
+        const char *why = strcmp(name[i], "dt_follow") ? "other parameters" : "--no-dt-follow";
+        vg_test(st == VG_EINVAL && strstr(vg_errmsg(), why) != NULL,
                 "identity: changed %s: old result refused (status %d: %s)", name[i], (int)st,
                 vg_errmsg());
     }
@@ -534,9 +542,10 @@ int main(void)
 
     /* Library level: DSMC with the sawtooth wall, the thermal wall (random draws at the wall)
      * and the periodic box. */
-    dsmc_library_restart(dir, VG_WALL_SAWTOOTH, "dsmc sawtooth");
-    dsmc_library_restart(dir, VG_WALL_THERMAL, "dsmc thermal");
-    dsmc_library_restart(dir, VG_WALL_PERIODIC, "dsmc periodic");
+    dsmc_library_restart(dir, VG_WALL_SAWTOOTH, 0, "dsmc sawtooth, plain steps");
+    dsmc_library_restart(dir, VG_WALL_SAWTOOTH, 1, "dsmc sawtooth");
+    dsmc_library_restart(dir, VG_WALL_THERMAL, 1, "dsmc thermal");
+    dsmc_library_restart(dir, VG_WALL_PERIODIC, 1, "dsmc periodic");
 
     /* A DSMC checkpoint is refused as an EDMD one, and a truncated one is refused untouched. */
     char path[4096], bad[4096];

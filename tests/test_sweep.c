@@ -257,6 +257,10 @@ int main(void)
     snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --alpha 1.5 -o '%s' 2>&1", VG_CLI, dir2);
     vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "alpha out of range exits 2");
     vg_test(strstr(out, "vibrogas: error: --alpha") != NULL, "one-line error names --alpha");
+    snprintf(cmd, sizeof cmd, "'%s' sweep --delta 2:3:0.5 --dt-follow --no-dt-follow -o '%s' 2>&1",
+             VG_CLI, dir2);
+    vg_test_int(vg_test_run(cmd, out, sizeof out), 2, "--dt-follow with --no-dt-follow exits 2");
+    vg_test(strstr(out, "exclude each other") != NULL, "one-line error: %s", out);
     hysteresis();
     atlas();
     plans_together();

@@ -98,7 +98,8 @@ typedef struct vg_dsmc_config {
                                   whole box takes 2^j sub-steps instead, j the largest level
                                   wanted (j <= 20). The time stays a multiple of dt; near the
                                   reference state every j_c = 0 (plain steps, bit for bit).
-                                  0: plain steps. Default: 0. */
+                                  0: plain steps everywhere. Default: 1 (84 bytes per
+                                  particle of scratch). */
     double enskog_nu;        /**< > 0: the Enskog equation instead of Boltzmann's (docs/dsmc.md,
                                   "Excluded volume"): disks of diameter sigma given by the area
                                   fraction nu of the mean density (sigma = 8 sqrt 2 nu / pi

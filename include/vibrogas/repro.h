@@ -84,6 +84,9 @@ typedef struct vg_repro_options {
     uint64_t seed;      /**< base seed; series i uses seed + i. Default 1. */
     double time_factor; /**< multiplies every run length (> 0). Default 1. */
     int resume;         /**< continue an interrupted run (finished cases read back). */
+    int dt_follow;      /**< DSMC sub-steps that follow the state (vg_sweep_case.dt_follow);
+                             0: plain steps, as in runs made before they were the default.
+                             Default 1. */
 } vg_repro_options;
 
 VG_API vg_repro_options vg_repro_options_default(void);

@@ -57,7 +57,7 @@ typedef struct vg_sweep_case {
     double cell_frac; /**< DSMC cell side / smallest mean free path (0 = engine default). */
     int subcells;     /**< DSMC transient sub-cells (vg_dsmc_config.subcells). Default 0. */
     int dt_follow;    /**< DSMC sub-steps that follow the state (vg_dsmc_config.dt_follow).
-                           Default 0. */
+                           Default 1. */
     double enskog_nu; /**< DSMC: the Enskog equation at this mean area fraction
                            (vg_dsmc_config.enskog_nu); 0: Boltzmann. Default 0. */
     double strip_lo;  /**< Order-parameter strip [strip_lo, strip_hi] Lx. Default 0.75. */

@@ -24,7 +24,7 @@ static const char *const engine_names[] = {"dsmc", "md", NULL};
 
 typedef struct atlas_args {
     const char *alphas, *xis, *out, *figdir;
-    int engine, quiet, force, resume;
+    int engine, quiet, force, resume, no_dt_follow;
     size_t seeds, points, bisect;
     double t_max, t_block, ppc, nu;
     uint64_t seed;
@@ -69,6 +69,9 @@ static cli_opt *atlas_options(void *args, size_t *n_opts)
         {"nu", 0, CLI_DOUBLE, &a->nu, "NU", "MD area fraction (default 0.01)",
          CLI_LO_OPEN | CLI_HI_OPEN, 0.0, 0.7, NULL, 0},
         {"seed", 's', CLI_U64, &a->seed, "S", "base seed (default 1)", CLI_ANY, 0, 0, NULL, 0},
+        {"no-dt-follow", 0, CLI_FLAG, &a->no_dt_follow, NULL,
+         "DSMC plain steps of dt in every cell (the default of runs made before sub-steps were)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"figures", 0, CLI_STRING, &a->figdir, "DIR",
          "directory of atlas.gp (default: ./figures, else the source tree's or installed ones)",
          CLI_ANY, 0, 0, NULL, 0},
@@ -160,6 +163,7 @@ static int atlas_plan(cli_ctx *ctx, atlas_args *a, double alpha, double xi, size
     c->mx = c->engine == VG_SWEEP_MD ? 10 : 20;
     c->until_steady = 1;
     c->resume = a->resume;
+    c->dt_follow = !a->no_dt_follow;
     c->stop = &cli_signal_flag;
     const double lo = 0.8 * fmin(w.delta_c, e.delta_c), hi = 1.05 * fmax(w.delta_c, e.delta_c);
     for (size_t i = 0; i < a->points; ++i)
@@ -300,6 +304,7 @@ static int write_runjson(const cli_ctx *ctx, const atlas_args *a, double wall)
     vg_json_num(&j, "t_max", a->t_max);
     vg_json_num(&j, "t_block", a->t_block);
     vg_json_u64(&j, "seed", a->seed);
+    vg_json_bool(&j, "dt_follow", !a->no_dt_follow);
     vg_json_int(&j, "ranks", ctx->mpi_size);
     vg_json_close(&j);
     vg_json_num(&j, "wall_seconds", wall);

@@ -227,7 +227,7 @@ typedef struct dsmc_args {
     double alpha, xi, delta, lx, ly, t_run, transient, cell, dtf, t_init, ppc, series_every, enskog;
     size_t particles, steps, grid[2], sample_every, threads;
     uint64_t seed;
-    int wall, sonine, quiet, init, subcells, dt_follow;
+    int wall, sonine, quiet, init, subcells, dt_follow, no_dt_follow;
     const char *out, *init_fields, *init_from;
     cli_run run;
     cli_opt opts[32];
@@ -274,7 +274,11 @@ static cli_opt *dsmc_options(void *args, size_t *n_opts)
          "path (a dense cluster)",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt-follow", 0, CLI_FLAG, &a->dt_follow, NULL,
-         "sub-steps (2^j per step) in the cells whose collision rate needs them (a dense cluster)",
+         "sub-steps (2^j per step) in the cells whose collision rate needs them (a dense "
+         "cluster; the default)",
+         CLI_ANY, 0, 0, NULL, 0},
+        {"no-dt-follow", 0, CLI_FLAG, &a->no_dt_follow, NULL,
+         "plain steps of dt in every cell (the default of runs made before sub-steps were)",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt", 0, CLI_DOUBLE, &a->dtf, "F",
          "time step / smallest expected mean free time (default 0.2)", CLI_LO_OPEN | CLI_HI_CLOSED,
@@ -353,10 +357,16 @@ static int dsmc_box(dsmc_args *a, int *dimless)
         cli_error("--out DIR is required (see 'vibrogas dsmc --help')");
         return VG_EXIT_USAGE;
     }
-    /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices). */
+    if (a->no_dt_follow && given(a, "dt-follow")) {
+        cli_error("--dt-follow and --no-dt-follow exclude each other");
+        return VG_EXIT_USAGE;
+    }
+    /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices), and 84
+     * more for the sub-steps' scratch (docs/dsmc.md). */
     int rc;
+    const double per = a->no_dt_follow ? 72.0 : 156.0;
     if (given(a, "particles") && (rc = cli_check_memory("--particles", (double)a->particles,
-                                                        72.0 * (double)a->particles)) != VG_EXIT_OK)
+                                                        per * (double)a->particles)) != VG_EXIT_OK)
         return rc;
     if (given(a, "time") && given(a, "steps")) {
         cli_error("give --time or --steps, not both");
@@ -394,7 +404,7 @@ static int dsmc_config(const dsmc_args *a, int read, vg_dsmc_config *cfg, cli_fi
     cfg->cell_frac = a->cell;
     cfg->dt_frac = a->dtf;
     cfg->subcells = a->subcells;
-    cfg->dt_follow = a->dt_follow;
+    cfg->dt_follow = !a->no_dt_follow;
     cfg->enskog_nu = a->enskog;
     cfg->t_init = a->t_init;
     cfg->init = (vg_dsmc_init)a->init;
@@ -485,7 +495,7 @@ static int dsmc_results(cli_ctx *ctx, dsmc_args *a, const vg_dsmc_config *cfg, v
     if (rt.max_dt_over_tau > 0.5)
         cli_warn("dt reached %.3g local mean free times (accurate range <= 0.5); rerun with %s",
                  rt.max_dt_over_tau,
-                 a->dt_follow ? "a smaller --dt" : "--dt-follow or a smaller --dt");
+                 cfg->dt_follow ? "a smaller --dt" : "--dt-follow or a smaller --dt");
     if (status == VG_EXIT_OK) status = cli_write_final(a->out, eng); /* what --init-from reads */
     if (status == VG_EXIT_OK) {
         dsmc_report rp = {ctx,
@@ -540,6 +550,11 @@ static int dsmc_run(cli_ctx *ctx, void *args, int argc, char **argv)
     cli_state_free(&from);
     vg_run_config rcfg;
     if (rc == VG_EXIT_OK) {
+        /* A resumed engine's resolution options are its checkpoint's: a run made before
+         * dt_follow was the default has plain steps whatever its re-read command line says. */
+        const vg_dsmc_config *ec = vg_dsmc_config_get(vg_engine_sim(eng));
+        cfg.subcells = ec->subcells;
+        cfg.dt_follow = ec->dt_follow;
         const vg_dsmc_info in = vg_dsmc_info_get(vg_engine_sim(eng));
         rc = dsmc_schedule(a, &in, &rcfg);
     }

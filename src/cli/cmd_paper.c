@@ -223,6 +223,7 @@ static int write_runjson(const cli_ctx *ctx, const char *out, const vg_repro_pro
     vg_json_num(&j, "dsmc_t_max", pr->dsmc_t_max);
     vg_json_num(&j, "md_t_max", pr->md_t_max);
     vg_json_num(&j, "time_factor", o->time_factor);
+    vg_json_bool(&j, "dt_follow", o->dt_follow);
     vg_json_int(&j, "threads", vg_max_threads());
     vg_json_close(&j);
     vg_json_num(&j, "wall_seconds", wall);
@@ -262,7 +263,7 @@ static void print_tail(const vg_sweep_dc *lin, double wall, const char *profile,
 
 int cmd_paper(cli_ctx *ctx, int argc, char **argv)
 {
-    int quick = 0, full = 0, force = 0, resume = 0, quiet = 0;
+    int quick = 0, full = 0, force = 0, resume = 0, quiet = 0, no_dt_follow = 0;
     const char *out = NULL, *figdir = NULL;
     uint64_t seed = 1;
     double tfac = 1.0;
@@ -282,6 +283,9 @@ int cmd_paper(cli_ctx *ctx, int argc, char **argv)
         {"time-factor", 0, CLI_DOUBLE, &tfac, "F",
          "multiply every run length (default 1; e.g. 0.05 for a smoke test)", CLI_LO_OPEN, 0.0, 0.0,
          NULL, 0},
+        {"no-dt-follow", 0, CLI_FLAG, &no_dt_follow, NULL,
+         "DSMC plain steps of dt in every cell (the default of runs made before sub-steps were)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"quiet", 'q', CLI_FLAG, &quiet, NULL,
          "no progress (series started, their tables, the progress line) on stderr", CLI_ANY, 0, 0,
          NULL, 0},
@@ -326,7 +330,7 @@ int cmd_paper(cli_ctx *ctx, int argc, char **argv)
         return VG_EXIT_RUNTIME;
     }
     if (!figdir) figdir = figures_dir();
-    const vg_repro_options o = {seed, tfac, resume};
+    const vg_repro_options o = {seed, tfac, resume, !no_dt_follow};
     double t0 = now();
     if (!quiet) fprintf(stderr, "vibrogas paper --%s: theory curves\n", pr->name);
     if (vg_repro_theory(data) != VG_OK) {

@@ -177,7 +177,7 @@ vg_status cli_sweep_write_runjson(const cli_ctx *ctx, const char *dir, const vg_
 /* The options of vibrogas sweep: a plan and what resolves it. */
 typedef struct sweep_args {
     vg_sweep_plan p;
-    int engine, quiet, force, hysteresis;
+    int engine, quiet, force, hysteresis, no_dt_follow;
     double xi;
     cli_range delta;
     const char *out, *deltas;
@@ -230,7 +230,12 @@ static cli_opt *sweep_options(void *args, size_t *n_opts)
          "free path",
          CLI_ANY, 0, 0, NULL, 0},
         {"dt-follow", 0, CLI_FLAG, &a->p.base.dt_follow, NULL,
-         "DSMC sub-steps in the cells whose collision rate needs them", CLI_ANY, 0, 0, NULL, 0},
+         "DSMC sub-steps in the cells whose collision rate needs them (the default)", CLI_ANY, 0, 0,
+         NULL, 0},
+        {"no-dt-follow", 0, CLI_FLAG, &a->no_dt_follow, NULL,
+         "DSMC plain steps of dt in every cell (the default of sweeps made before sub-steps "
+         "were)",
+         CLI_ANY, 0, 0, NULL, 0},
         {"enskog", 0, CLI_DOUBLE, &a->p.base.enskog_nu, "NU",
          "DSMC of the Enskog equation, disks at area fraction NU of the mean density (excluded "
          "volume; one thread per case)",
@@ -334,6 +339,13 @@ static int sweep_resolve(cli_ctx *ctx, sweep_args *a)
         return VG_EXIT_USAGE;
     }
     a->p.base.engine = (vg_sweep_engine)a->engine;
+    if (a->no_dt_follow) {
+        if (cli_given(a->opts, a->n_opts, "dt-follow")) {
+            cli_error("--dt-follow and --no-dt-follow exclude each other");
+            return VG_EXIT_USAGE;
+        }
+        a->p.base.dt_follow = 0;
+    }
     if (a->engine == VG_SWEEP_MD && cli_given(a->opts, a->n_opts, "enskog")) {
         cli_error("--enskog is a DSMC option (MD disks have their excluded volume already)");
         return VG_EXIT_USAGE;

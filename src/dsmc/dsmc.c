@@ -27,6 +27,7 @@ vg_dsmc_config vg_dsmc_config_default(void)
     c.ppc = 20.0;
     c.cell_frac = 1.0 / 3.0;
     c.dt_frac = 0.2;
+    c.dt_follow = 1;
     c.t_init = 0.0;
     c.init = VG_DSMC_INIT_UNIFORM;
     c.seed = 0;

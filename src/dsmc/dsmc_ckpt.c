@@ -82,6 +82,7 @@ vg_status vg_dsmc_load_from(vg_ckpt_reader *r, int n_threads, vg_dsmc **out)
         (rc = vg_ckpt_get_doubles(r, T_SUMS, sums, N_SUMS)) != VG_OK)
         return rc;
     vg_dsmc_config c = vg_dsmc_config_default();
+    c.dt_follow = 0; /* without a resolution record both options are off */
     c.alpha = cfgd[0];
     c.lx = cfgd[1];
     c.ly = cfgd[2];

@@ -287,7 +287,7 @@ vg_status vg_repro_profile_check(const vg_repro_profile *p)
 
 vg_repro_options vg_repro_options_default(void)
 {
-    vg_repro_options o = {1, 1.0, 0};
+    vg_repro_options o = {1, 1.0, 0, 1};
     return o;
 }
 
@@ -316,6 +316,7 @@ vg_status vg_repro_plan(const vg_repro_profile *pr, size_t i, const vg_repro_opt
     c->mx = md ? 10 : 20; /* MD: bins of 10 sigma (about 800 disks per case) */
     c->until_steady = 1;
     c->resume = o->resume;
+    c->dt_follow = o->dt_follow;
     c->min_blocks = pr->min_blocks;
     if (o->time_factor < 1.0)
         c->min_blocks = (size_t)fmax(2.0, floor(o->time_factor * (double)pr->min_blocks));

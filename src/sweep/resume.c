@@ -54,12 +54,14 @@ static void case_extra(const vg_sweep_case *c, double x[4])
     x[3] = c->series;
 }
 
-/* DSMC resolution options (subcells, dt_follow), present only when one is on. */
+/* DSMC resolution options (subcells, dt_follow), present only when one is on (MD cases
+ * ignore both, so their key has neither). */
 #define T_CASR VG_CKPT_TAG('C', 'A', 'S', 'R')
 static void case_reso(const vg_sweep_case *c, double x[2])
 {
-    x[0] = c->subcells;
-    x[1] = c->dt_follow;
+    const int dsmc = c->engine == VG_SWEEP_DSMC;
+    x[0] = dsmc ? c->subcells : 0;
+    x[1] = dsmc ? c->dt_follow : 0;
 }
 
 /* DSMC excluded volume (enskog_nu), present only when on. */
@@ -115,9 +117,16 @@ static vg_status case_check(vg_ckpt_reader *r, const vg_sweep_case *c, const cha
     double en2 = 0.0;
     if (vg_ckpt_has(r, T_CASE) && (st = vg_ckpt_get_doubles(r, T_CASE, &en2, 1)) != VG_OK)
         return st;
-    if (memcmp(d, d2, sizeof d) != 0 || memcmp(u, u2, sizeof u) != 0 ||
-        memcmp(x, x2, sizeof x) != 0 || memcmp(ch, ch2, sizeof ch) != 0 ||
-        memcmp(rs, rs2, sizeof rs) != 0 || memcmp(&c->enskog_nu, &en2, sizeof en2) != 0)
+    const int same_but_reso = memcmp(d, d2, sizeof d) == 0 && memcmp(u, u2, sizeof u) == 0 &&
+                              memcmp(x, x2, sizeof x) == 0 && memcmp(ch, ch2, sizeof ch) == 0 &&
+                              memcmp(&c->enskog_nu, &en2, sizeof en2) == 0;
+    if (same_but_reso && rs[0] == rs2[0] && rs[1] != rs2[1])
+        /* Sweeps before dt_follow was the default ran plain steps. */
+        return VG_FAIL(VG_EINVAL,
+                       "'%s' was run %s sub-steps that follow the state; resume it with%s "
+                       "--no-dt-follow, or use another output directory",
+                       path, rs2[1] != 0.0 ? "with" : "without", rs2[1] != 0.0 ? "out" : "");
+    if (!same_but_reso || memcmp(rs, rs2, sizeof rs) != 0)
         return VG_FAIL(VG_EINVAL,
                        "'%s' belongs to a case with other parameters (Delta = %g, seed %llu); "
                        "use another output directory",

@@ -27,6 +27,7 @@ vg_sweep_case vg_sweep_case_default(void)
                        .ppc = 0.0,
                        .dt_frac = 0.0,
                        .cell_frac = 0.0,
+                       .dt_follow = 1,
                        .strip_lo = 0.75,
                        .strip_hi = 1.0,
                        .mx = 20,

@@ -16,5 +16,5 @@ one() { # name, options...
 for ppc in 8 16 32; do
   one "resolved_ppc$ppc" --ppc "$ppc" --dt-follow --subcells
 done
-one plain_ppc32 --ppc 32
+one plain_ppc32 --ppc 32 --no-dt-follow
 one follow_ppc32 --ppc 32 --dt-follow
