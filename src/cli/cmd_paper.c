@@ -271,7 +271,7 @@ int cmd_paper(cli_ctx *ctx, int argc, char **argv)
         {"quick", 0, CLI_FLAG, &quick, NULL, "small runs, about 10 min on 2 cores (default)",
          CLI_ANY, 0, 0, NULL, 0},
         {"full", 0, CLI_FLAG, &full, NULL,
-         "the full set: Fig. 1 at 7 xi values, more points and seeds (about an hour on 2 cores)",
+         "the full set: Fig. 1 at 7 xi values, more points and seeds (about 35 minutes on 2 cores)",
          CLI_ANY, 0, 0, NULL, 0},
         {"out", 'o', CLI_STRING, &out, "DIR", "output directory (required)", CLI_ANY, 0, 0, NULL,
          0},
