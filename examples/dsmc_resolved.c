@@ -29,7 +29,7 @@ int main(void)
     cfg.init_T = t;
     cfg.init_mx = cfg.init_my = 8;
     cfg.subcells = 1;  /* partners from sub-cells where a cell is wider than lambda/2 */
-    cfg.dt_follow = 1; /* sub-steps where a cell collides more than 0.5 times per step */
+    cfg.dt_follow = 1; /* sub-steps where a cell collides more than 0.5 times per step (default) */
     cfg.seed = 11;
     vg_dsmc *sim;
     if (vg_dsmc_new(&cfg, &sim) != VG_OK) {
