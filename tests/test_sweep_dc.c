@@ -92,6 +92,20 @@ static void test_pitchfork(gsl_rng *r)
     vg_test_int(vg_sweep_dc_pitchfork(p, 7, 3.0, 5, &f), VG_OK, "pitchfork on 7 points ok");
     vg_test(!f.found, "one point above threshold: no fit");
     vg_test(vg_sweep_dc_pitchfork(p, n, 3.0, 1, &f) == VG_EINVAL, "max_points 1 rejected");
+    /* A saturated branch: the cases above the onset are all clusters (|f1| 0.91-1.01, with the
+     * large floors of clustered runs), from a DSMC sweep at alpha = 0.9, xi* = 1.3. The line
+     * through |f1|^2 has its root at Delta = -3.2 +- 9.5: no estimate, and the fit's points
+     * are still reported. */
+    const vg_sweep_point sat[5] = {{1.0, 6.31e-5, 1.38e-3, 1.10e-3},
+                                   {1.6, 7.75e-3, 3.89e-3, 3.10e-3},
+                                   {2.2, 0.9121, 6.68e-4, 9.39e-2},
+                                   {2.8, 0.9956, 1.18e-3, 0.1166},
+                                   {3.4, 1.0063, 2.17e-3, 0.1254}};
+    vg_test_int(vg_sweep_dc_pitchfork(sat, 5, 3.0, 5, &f), VG_OK, "saturated branch: fit ok");
+    vg_test(!f.found && isnan(f.value) && isnan(f.err), "saturated branch: no estimate");
+    vg_test(f.n_used == 3 && f.lo == 2.2 && f.hi == 3.4 && f.slope > 0.0,
+            "saturated branch: the three points above are reported (%zu, [%g, %g])", f.n_used, f.lo,
+            f.hi);
 }
 
 /* Zero of a rate: points on s = c (D - D0) + b (D - D0)^2 with Gaussian errors. */

@@ -211,7 +211,10 @@ VG_API vg_status vg_sweep_dc_threshold(const vg_sweep_point *p, size_t n, double
  * Pitchfork fit on the first (lowest-Delta) up to @p max_points consecutive
  * points with |f_1| >= min_ratio*floor that follow the last point below it.
  * Error from the fit covariance (scaled by chi^2/dof when that exceeds 1).
- * found = 0 with fewer than 2 points or a non-positive slope.
+ * found = 0 (value and err NaN) with fewer than 2 points, a non-positive slope, a root
+ * outside the Delta values of @p p, or an error not below the root's value: the data do not
+ * support an estimate. With 2 or more points n_used, lo, hi, slope and chi2_dof describe
+ * the fit in every case.
  */
 VG_API vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ratio,
                                        size_t max_points, vg_sweep_dc *out);

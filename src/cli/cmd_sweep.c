@@ -41,6 +41,14 @@ void cli_sweep_print(FILE *fp, const vg_sweep_summary *s)
     if (s->pitchfork.found)
         fprintf(fp, "Delta_c (pitchfork fit, %zu points) = %.4f +- %.4f\n", s->pitchfork.n_used,
                 s->pitchfork.value, s->pitchfork.err);
+    else if (s->pitchfork.n_used >= 2)
+        fprintf(fp,
+                "Delta_c (pitchfork fit, %zu points in [%g, %g]): no estimate (%s; a saturated "
+                "branch)\n",
+                s->pitchfork.n_used, s->pitchfork.lo, s->pitchfork.hi,
+                s->pitchfork.slope > 0.0 ? "root outside the Delta values measured, or an error "
+                                           "larger than it"
+                                         : "|f1|^2 does not rise");
     else
         fprintf(fp, "Delta_c (pitchfork fit): fewer than 2 points above 3x floor\n");
     if (!s->rate) return;

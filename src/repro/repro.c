@@ -845,8 +845,8 @@ void vg_repro_table_print(FILE *fp, const vg_repro_row *rows, size_t n)
         for (int k = 0; k < 4; ++k) {
             if (d[k]->found)
                 snprintf(b[k], sizeof b[k], "%.3f +- %.3f", d[k]->value, d[k]->err);
-            else
-                snprintf(b[k], sizeof b[k], "not bracketed");
+            else /* the fit: too few points above 3x floor, or none the data support */
+                snprintf(b[k], sizeof b[k], "%s", k < 3 ? "not bracketed" : "no estimate");
         }
         fprintf(fp, "%-34s %7.4f %7.3f %7.3f %17s %17s %17s %17s\n", r->label, r->xi, r->wkb,
                 r->exact, b[0], b[1], b[2], b[3]);

@@ -111,19 +111,26 @@ vg_status vg_sweep_dc_pitchfork(const vg_sweep_point *p, size_t n, double min_ra
         int grc = gsl_fit_wlinear(x, 1, w, 1, y, 1, m, &c0, &c1, &c00, &c01, &c11, &chisq);
         if (grc != GSL_SUCCESS) {
             st = VG_FAIL(VG_EGSL, "dc_pitchfork: gsl_fit_wlinear: %s", gsl_strerror(grc));
-        } else if (c1 > 0.0) {
-            double scale = 1.0;
-            out->chi2_dof = m > 2 ? chisq / (double)(m - 2) : NAN;
-            if (m > 2 && out->chi2_dof > 1.0) scale = out->chi2_dof;
-            double g0 = -1.0 / c1, g1 = c0 / (c1 * c1);
-            double var = scale * (g0 * g0 * c00 + 2.0 * g0 * g1 * c01 + g1 * g1 * c11);
-            out->found = 1;
-            out->value = -c0 / c1;
-            out->err = sqrt(fmax(var, 0.0));
-            out->slope = c1;
+        } else {
+            /* the points used, also when the data do not give an estimate (for the report) */
             out->n_used = m;
             out->lo = x[0];
             out->hi = x[m - 1];
+            out->slope = c1;
+            out->chi2_dof = m > 2 ? chisq / (double)(m - 2) : NAN;
+            double scale = 1.0;
+            if (m > 2 && out->chi2_dof > 1.0) scale = out->chi2_dof;
+            double g0 = -1.0 / c1, g1 = c0 / (c1 * c1);
+            double var = scale * (g0 * g0 * c00 + 2.0 * g0 * g1 * c01 + g1 * g1 * c11);
+            const double v = -c0 / c1, e = sqrt(fmax(var, 0.0));
+            /* An estimate only where the data support one: a rising |f1|^2, a root inside the
+             * Delta values measured and an error below the root's value. A saturated branch
+             * (a cluster at every point above) extrapolates to a root far outside. */
+            if (c1 > 0.0 && v >= s[0].delta && v <= s[n - 1].delta && e < fabs(v)) {
+                out->found = 1;
+                out->value = v;
+                out->err = e;
+            }
         }
     }
     free(s);
