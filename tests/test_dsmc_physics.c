@@ -57,7 +57,7 @@ static vg_dsmc *periodic_box(double alpha, double l, double cell_frac, size_t n,
  *
  * With cells of 1.22 lambda_bar (960 particles each, above VG_DSMC_CLASS_MIN) the collisions take
  * the crowded-cell path of the engine: NTC with exact bounded integers after a range pass that
- * also sums the velocities. The two-class majorant (docs/dsmc.md "Crowded cells") stays off in a
+ * also sums the velocities. The crowded-cell majorant (docs/dsmc.md "Crowded cells") stays off in a
  * Maxwellian cell, whose range bound is about five mean relative speeds; test 3 is the one that
  * uses it. The rate is checked to 0.4 % there (4 sd; a bound that misses pairs shows as a
  * deficit: the pair-class majorant tried before gave -1.4 % at 100 per cell), and the
@@ -173,7 +173,7 @@ static void test_hcs(double alpha, double n_coll_end, uint64_t seed)
 }
 
 /*
- * Test 3. Crowded cells with a hot minority, where collisions go through the two-class majorant
+ * Test 3. Crowded cells with a hot minority, where collisions go through the crowded-cell majorant
  * (docs/dsmc.md "Crowded cells"): 16 cells of 600 particles, 98 % of them cold (T = 0.01) and
  * 2 % hot (T = 1), elastic, periodic. NTC's range bound is then about 25 mean relative speeds
  * of the cell. Whatever the majorant, the expected collisions of a step are those of the
@@ -237,7 +237,7 @@ static void test_crowded_hot(void)
     const double cand = (double)(vg_dsmc_candidates(sim) - k0);
     vg_test_rel(got, expect, 0.01, "crowded cells, hot minority: %.0f collisions, kernel %.0f", got,
                 expect);
-    vg_test(cand / got < 8.0, "two-class majorant in use: %.2f candidates per collision",
+    vg_test(cand / got < 8.0, "crowded-cell majorant in use: %.2f candidates per collision",
             cand / got);
     vg_test_rel(vg_dsmc_kinetic_energy(sim), e0, 1e-12, "energy conserved");
     vg_test_int(vg_dsmc_check(sim), VG_OK, "invariants");

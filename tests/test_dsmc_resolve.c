@@ -17,7 +17,7 @@
  *    of the calls give the same bytes, and a checkpoint in the middle of a choice window
  *    continues bit for bit.
  *  - The elastic blob with sub-steps in part of the box conserves energy and momentum.
- *  - Crowded cells with a hot minority use the two-class majorant, thread-count independent.
+ *  - Crowded cells with a hot minority use the crowded-cell majorant, thread-count independent.
  *  - Sub-steps in the cells at the driving wall (thermal and sawtooth): energy balance, threads.
  */
 #include <math.h>
@@ -289,7 +289,7 @@ static void test_conservation(void)
 }
 
 /* Crowded cells with a hot minority (64 cells of 600, every 50th particle at T = 1, the rest at
- * T = 0.01; elastic): the two-class majorant of crowded cells is in use (fewer than 8
+ * T = 0.01; elastic): the crowded-cell majorant is in use (fewer than 3
  * candidates per collision, where NTC's range bound would draw about 25), 1 and 2 threads give
  * the same bytes, and energy is conserved. Its rate against the kernel: test_dsmc_physics. */
 static void test_crowded(void)
@@ -320,7 +320,7 @@ static void test_crowded(void)
     vg_dsmc_advance(s[0], 40);
     vg_dsmc_advance(s[1], 40);
     const double cpc = (double)vg_dsmc_candidates(s[0]) / (double)vg_dsmc_collisions(s[0]);
-    vg_test(cpc < 8.0, "crowded cells: %.2f candidates per collision (two classes)", cpc);
+    vg_test(cpc < 3.0, "crowded cells: %.2f candidates per collision (two classes gave 4.2)", cpc);
 #ifdef _OPENMP
     vg_test_int(vg_dsmc_info_get(s[1]).n_threads, 2, "crowded cells: two threads (4 blocks)");
 #endif

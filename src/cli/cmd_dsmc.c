@@ -361,10 +361,11 @@ static int dsmc_box(dsmc_args *a, int *dimless)
         cli_error("--dt-follow and --no-dt-follow exclude each other");
         return VG_EXIT_USAGE;
     }
-    /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices), and 84
-     * more for the sub-steps' scratch (docs/dsmc.md). */
+    /* About 72 bytes per particle (two copies of x, y, vx, vy and two 32-bit indices), 8 per
+     * thread for the crowded cells' level map, and 84 more for the sub-steps' scratch
+     * (docs/dsmc.md); one thread counted. */
     int rc;
-    const double per = a->no_dt_follow ? 72.0 : 156.0;
+    const double per = a->no_dt_follow ? 80.0 : 164.0;
     if (given(a, "particles") && (rc = cli_check_memory("--particles", (double)a->particles,
                                                         per * (double)a->particles)) != VG_EXIT_OK)
         return rc;

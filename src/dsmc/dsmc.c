@@ -243,6 +243,7 @@ void vg_dsmc_free(vg_dsmc *s)
     free(s->gmax);
     free(s->rem);
     free(s->sub_idx);
+    free(s->lev_map);
     free(s->sub_cnt);
     free(s->fol_coll);
     free(s->fol_occ);
@@ -448,11 +449,12 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
     s->blk_coll = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
     s->blk_cand = alloc_pages(2 * s->n_blocks * sizeof(uint64_t), 1);
     s->sub_k = 2.0 * fmax(info.cell_dx, info.cell_dy) * (double)nc / (double)n;
-    int sub_ok = 1;
+    s->lev_map = alloc_pages(nt * 2 * n * sizeof(uint32_t), 0);
+    int sub_ok = s->lev_map != NULL;
     if (cfg->subcells) {
         s->sub_idx = alloc_pages(nt * n * sizeof(uint32_t), 0);
         s->sub_cnt = alloc_pages(nt * (VG_DSMC_SUBMAX * VG_DSMC_SUBMAX + 1) * sizeof(uint32_t), 0);
-        sub_ok = s->sub_idx && s->sub_cnt;
+        sub_ok = sub_ok && s->sub_idx && s->sub_cnt;
     }
     if (cfg->enskog_nu > 0.0) {
         s->ens_sigma = info.sigma;
@@ -464,8 +466,8 @@ vg_status vg_dsmc_new(const vg_dsmc_config *cfg, vg_dsmc **out)
         s->ens_diss = alloc_pages(s->n_blocks * sizeof(double), 1);
         s->ens_coll = alloc_pages(s->n_blocks * sizeof(uint64_t), 1);
         s->ens_cand = alloc_pages(s->n_blocks * sizeof(uint64_t), 1);
-        sub_ok = s->ens_w && s->ens_vb && s->ens_rho && s->ens_tmp && s->ens_diss && s->ens_coll &&
-                 s->ens_cand;
+        sub_ok = sub_ok && s->ens_w && s->ens_vb && s->ens_rho && s->ens_tmp && s->ens_diss &&
+                 s->ens_coll && s->ens_cand;
     }
     if (cfg->dt_follow) {
         s->fol_coll = alloc_pages(nc * sizeof(uint64_t), 1);

@@ -95,6 +95,9 @@ struct vg_dsmc {
      * a cell's particles grouped by sub-cell (n each) and the sub-cell counts
      * (VG_DSMC_SUBMAX^2 + 1 each). */
     uint32_t *sub_idx, *sub_cnt;
+    /* Per range, the crowded-cell majorant's slot -> particle and particle -> slot maps
+     * (collide_levels; 2 n each). */
+    uint32_t *lev_map;
     double sub_k; /* 2 max(dx, dy) n_cells / N: k = ceil(sub_k N_c) before the caps */
 
     /* Sub-steps (vg_dsmc_config.dt_follow; NULL when off): per cell, collisions and summed

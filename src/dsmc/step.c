@@ -146,9 +146,10 @@ typedef struct sub_step {
     uint64_t off, wall_off;
 } sub_step;
 
-/* Cells with more particles than this collide with the two-class majorant (collide_classes)
- * where it draws fewer candidates than NTC with the cell's range bound: where that bound is
- * above VG_DSMC_CLASS_GAIN mean relative speeds and the classes halve the candidates. */
+/* Cells with more particles than this collide with the majorant of per-particle bounds
+ * (collide_levels) where it draws fewer candidates than NTC with the cell's range bound: where
+ * that bound is above VG_DSMC_CLASS_GAIN mean relative speeds and the majorant halves the
+ * candidates. */
 #define VG_DSMC_CLASS_MIN  512
 #define VG_DSMC_CLASS_GAIN 8.0
 
@@ -281,85 +282,109 @@ static double collide_sub(vg_dsmc *s, const step_view *w, size_t c, size_t s0, u
     return gbig2 > 0.0 ? sqrt(gbig2) : 1e-300;
 }
 
-/* Swaps particles a and b of a cell (all four arrays). */
-static inline void swap_particles(double *restrict x, double *restrict y, double *restrict vx,
-                                  double *restrict vy, uint32_t a, uint32_t b)
+/* Speed levels of the crowded-cell majorant (collide_levels): level L holds the particles with
+ * c^2 in [2^(e0 + L), 2^(e0 + L + 1)), level 0 also the slower ones, the top level also the
+ * faster ones: 2^(VG_DSMC_NLEV / 2) = 4096 in speed from the fastest down. */
+#define VG_DSMC_NLEV 24
+
+/* The binary exponent of c2 > 0 (a normal number: ilogb's value, without the call). */
+static inline int exponent_of(double c2)
 {
-    double t;
-    t = x[a], x[a] = x[b], x[b] = t;
-    t = y[a], y[a] = y[b], y[b] = t;
-    t = vx[a], vx[a] = vx[b], vx[b] = t;
-    t = vy[a], vy[a] = vy[b], vy[b] = t;
+    uint64_t b;
+    memcpy(&b, &c2, sizeof b);
+    return (int)((b >> 52) & 0x7ff) - 1023;
+}
+
+static inline uint32_t speed_level(double c2, int e0)
+{
+    if (!(c2 >= 0x1p-1022)) return 0; /* zero or subnormal: below every level's bound */
+    const int e = exponent_of(c2) - e0;
+    return e <= 0 ? 0u : e >= VG_DSMC_NLEV - 1 ? (uint32_t)(VG_DSMC_NLEV - 1) : (uint32_t)e;
+}
+
+/* Moves the particle at slot k of a cell's level map (ix: slot -> particle, ps: particle ->
+ * slot) from level lf to level lt by swaps across the level boundaries st[] (each swap shifts
+ * one boundary by one slot). */
+static void move_level(uint32_t *restrict ix, uint32_t *restrict ps, uint32_t *st, uint32_t k,
+                       uint32_t lf, uint32_t lt)
+{
+    while (lf < lt) { /* up: to the last slot of its level, which becomes the next's first */
+        const uint32_t q = st[lf + 1] - 1, a = ix[k], b = ix[q];
+        ix[k] = b, ix[q] = a, ps[b] = k, ps[a] = q;
+        k = q;
+        --st[++lf];
+    }
+    while (lf > lt) { /* down: to the first slot, which becomes the level below's last */
+        const uint32_t q = st[lf], a = ix[k], b = ix[q];
+        ix[k] = b, ix[q] = a, ps[b] = k, ps[a] = q;
+        k = q;
+        ++st[lf--];
+    }
 }
 
 /*
- * Collisions in a crowded cell (more than VG_DSMC_CLASS_MIN particles) with a two-class
- * majorant (docs/dsmc.md "Crowded cells"). With c_k = |v_k - u0| (u0 the cell's mean velocity
- * at the start), every pair has |g| <= c_i + c_j, whatever collisions came before in the step
- * (triangle inequality). The particles are split into a cold class (c <= c_cut, first in the
- * cell, N_C of them) and a hot one (N_H), so that pairs are bounded by B_CC = 2 c_cut,
- * B_CH = c_cut + c_H and B_HH = 2 c_H (c_H a running bound on the hot speeds). Candidates are a
- * Poisson process over the step of rate coef [N_C (N_C - 1) B_CC + 2 N_C N_H B_CH +
- * N_H (N_H - 1) B_HH] (NTC's coef N (N - 1) g_max with a bound per class pair), the class pair
- * drawn by its weight, the two particles uniform in their classes, accepted with |g| / B. After
- * a collision the two particles' speeds are recomputed and they change class if they crossed
- * c_cut, so the bounds hold at every moment, and the rate of the rest of the step is that of
- * the new classes (the process is memoryless): exact, where NTC with the cell's range bound
- * draws most candidates against the few hot particles. c_cut minimises the initial rate over
- * c_cut^2 = c_max^2 k / 16, k = 1 .. 16. Returns 0 (and does nothing) when that rate is not
- * below NTC's with the range bound @p gm, so that the caller runs NTC. Random words: the cell's
- * stream at this (sub-)step from @p base, one by one (exponential gap, class pair, i, j,
- * acceptance); impact parameters from @p rb. Particles are reordered inside the cell.
+ * Collisions in a crowded cell (more than VG_DSMC_CLASS_MIN particles) with a majorant of
+ * per-particle bounds (docs/dsmc.md "Crowded cells"). With c_k = |v_k - u0| (u0 the cell's mean
+ * velocity at the start), every pair has |g| <= c_i + c_j, whatever collisions came before in
+ * the step (triangle inequality). Each particle gets the bound U_k >= c_k of its speed level
+ * (levels a factor sqrt 2 apart in c; speed_level), and the pairs are bounded by
+ * B_ij = U_i + U_j. Candidates are a Poisson process over the step of rate
+ * coef sum_{i != j} B_ij = 2 coef (N - 1) S, S = sum_k U_k (NTC's coef N (N - 1) g_max with a
+ * bound per pair): the first particle drawn with probability U_a / S (its level by weight
+ * n_L U_L, then uniform in the level), the second uniform among the others, so that an
+ * unordered pair comes with probability (U_a + U_b) / ((N - 1) S); accepted with |g| / B_ab.
+ * After a collision the two particles' speeds are recomputed and they move to their new
+ * levels (the top level's bound grows with the fastest speed), so the bounds hold at every
+ * moment, and the rate of the rest of the step is that of the new levels (the process is
+ * memoryless): exact. Where NTC's range bound is set by a few hot particles, most pairs are
+ * bounded by their own speeds instead. Returns 0 (and does nothing) when the initial rate is
+ * not below half of NTC's with the range bound @p gm (a candidate costs about twice), so that
+ * the caller runs NTC. Random words: the cell's stream at this (sub-)step from @p base, one by
+ * one (exponential gap, level, slot in the level, partner, acceptance); impact parameters from
+ * @p rb. The levels are kept in @p map (2 nc words: slot -> particle, particle -> slot); the
+ * particles stay where they are.
  */
-static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
-                           double coef, double gm, const double sum[3], uint64_t base, vg_rng *rb,
-                           block_acc *acc)
+static int collide_levels(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
+                          double coef, double gm, const double sum[3], uint64_t base, vg_rng *rb,
+                          uint32_t *map, block_acc *acc)
 {
-    double *restrict x = w->x + s0, *restrict y = w->y + s0;
+    enum { NL = VG_DSMC_NLEV };
     double *restrict vx = w->vx + s0, *restrict vy = w->vy + s0;
     const double dn = (double)nc, ux = sum[0] / dn, uy = sum[1] / dn, v2 = sum[2];
     /* NTC draws gm / <|g|> candidates per collision, <|g|> = sqrt(pi T) for a Maxwellian of the
      * cell's temperature T; below VG_DSMC_CLASS_GAIN of them it stays the cheaper method */
     const double tc = 0.5 * (v2 / dn - ux * ux - uy * uy);
     if (!(gm * gm > VG_DSMC_CLASS_GAIN * VG_DSMC_CLASS_GAIN * VG_PI * tc)) return 0;
-    /* c^2 <= gm^2 (u0 lies in the velocity box): a histogram of c^2 / gm^2 in 64 bins */
-    enum { NB = 64 };
-    uint32_t hist[NB] = {0};
-    const double hk = (double)NB / (gm * gm);
+#define C2(k) ((vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy))
+    double cm2 = 0.0;
     for (uint32_t k = 0; k < nc; ++k) {
-        const double c2 = (vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy);
-        const uint32_t b = (uint32_t)(c2 * hk); /* c^2 in [b, b + 1) gm^2 / 64 */
-        ++hist[b < NB ? b : NB - 1];
+        const double c2 = C2(k);
+        cm2 = c2 > cm2 ? c2 : cm2;
     }
-    uint32_t top = NB;
-    while (top > 1 && hist[top - 1] == 0)
-        --top;
-    const double cmax = gm * sqrt((double)top / NB); /* every c is below */
-    /* the cut with the smallest rate, if it halves NTC's (a candidate costs about twice) */
-    double best = 0.5 * coef * dn * (dn - 1.0) * gm, cut = 0.0;
-    uint32_t kcut = 0, below = 0;
-    for (uint32_t k = 1; k <= top; ++k) {
-        below += hist[k - 1];
-        const double cc = gm * sqrt((double)k / NB), a = (double)below, h = dn - a;
-        const double r = coef * (a * (a - 1.0) * 2.0 * cc + 2.0 * a * h * (cc + cmax) +
-                                 h * (h - 1.0) * 2.0 * cmax);
-        if (r < best) {
-            best = r;
-            cut = cc;
-            kcut = k;
+    if (!(cm2 > 1e-280)) return 0; /* (and so every level's bound is a normal number) */
+    const int e0 = exponent_of(cm2) - (NL - 1); /* the fastest particle in the top level */
+    uint32_t *restrict ix = map, *restrict ps = map + nc;
+    uint32_t st[NL + 1] = {0};
+    for (uint32_t k = 0; k < nc; ++k) {
+        ps[k] = speed_level(C2(k), e0); /* the level, until it is replaced by the slot */
+        ++st[ps[k] + 1];
+    }
+    double U[NL], cum[NL], S = 0.0;
+    for (int l = 0; l < NL; ++l) {
+        U[l] = sqrt(ldexp(1.0, e0 + l + 1)); /* c^2 < 2^(e0 + l + 1) in level l */
+        S += (double)st[l + 1] * U[l];
+        st[l + 1] += st[l];
+    }
+    if (!(2.0 * coef * (dn - 1.0) * S < 0.5 * coef * dn * (dn - 1.0) * gm)) return 0;
+    {
+        uint32_t nxt[NL];
+        memcpy(nxt, st, sizeof nxt);
+        for (uint32_t k = 0; k < nc; ++k) {
+            const uint32_t q = nxt[ps[k]]++;
+            ix[q] = k;
+            ps[k] = q;
         }
     }
-    if (cut == 0.0) return 0;
-    /* the cold ones first: histogram bin below kcut, so c < cut */
-    uint32_t nC = 0;
-    for (uint32_t k = 0; k < nc; ++k) {
-        const double c2 = (vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy);
-        if ((uint32_t)(c2 * hk) < kcut) {
-            if (k != nC) swap_particles(x, y, vx, vy, k, nC);
-            ++nC;
-        }
-    }
-    double cH = cmax; /* bound on the hot speeds (and on every speed) */
     vg_rng r = {s->seed, VG_DSMC_TAG_COLL | (uint64_t)c, base, {0, 0, 0, 0}, 4};
     const double h = s->half1pa;
     double t = 0.0, diss = 0.0;
@@ -370,16 +395,14 @@ static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, 
      * of rate-time above 500 (where pmin would underflow) is walked in pieces of 500: the
      * process after a piece's end is a new one (memoryless), so its candidate beyond is not
      * one. */
-    double wcc = 0.0, wch = 0.0, whh = 0.0, tot = 0.0, rate = 0.0, p = 1.0, pmin = 1.0, span = 0.0;
+    double rate = 0.0, p = 1.0, pmin = 1.0, span = 0.0;
     int renew = 1;
     for (;;) {
         if (renew) {
-            const double a = (double)nC, b = (double)(nc - nC);
-            wcc = a * (a - 1.0) * 2.0 * cut;
-            wch = 2.0 * a * b * (cut + cH);
-            whh = b * (b - 1.0) * 2.0 * cH;
-            tot = wcc + wch + whh;
-            rate = coef * tot;
+            S = 0.0;
+            for (int l = 0; l < NL; ++l)
+                cum[l] = S += (double)(st[l + 1] - st[l]) * U[l];
+            rate = 2.0 * coef * (dn - 1.0) * S;
             if (!(rate > 0.0) || t >= 1.0) break;
             span = (1.0 - t) * rate;
             span = span > 500.0 ? 500.0 : span;
@@ -395,51 +418,39 @@ static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, 
             continue;
         }
         ++cand;
-        const double q = ((double)vg_rng_u32_i(&r) + 0.5) * (1.0 / 4294967296.0) * tot;
-        uint32_t i, j;
-        double bound;
-        if (q < wcc) {
-            i = vg_rng_below_i(&r, nC);
-            j = vg_rng_below_i(&r, nC - 1);
-            j += (j >= i);
-            bound = 2.0 * cut;
-        } else if (q < wcc + wch) {
-            i = vg_rng_below_i(&r, nC);
-            j = nC + vg_rng_below_i(&r, nc - nC);
-            bound = cut + cH;
-        } else {
-            const uint32_t nh = nc - nC;
-            i = nC + vg_rng_below_i(&r, nh);
-            j = vg_rng_below_i(&r, nh - 1);
-            j = nC + j + (j >= i - nC);
-            bound = 2.0 * cH;
+        /* the first particle's level: the first with cum > q (a level with particles) */
+        const double q = ((double)vg_rng_u32_i(&r) + 0.5) * (1.0 / 4294967296.0) * S;
+        uint32_t lo = 0, hi = NL - 1;
+        while (lo < hi) {
+            const uint32_t mid = (lo + hi) / 2;
+            if (cum[mid] > q)
+                hi = mid;
+            else
+                lo = mid + 1;
         }
+        while (st[lo + 1] == st[lo]) /* rounding of q near a level's end: the next one */
+            lo = lo + 1 < NL ? lo + 1 : 0;
+        const uint32_t i = ix[st[lo] + vg_rng_below_i(&r, st[lo + 1] - st[lo])];
+        uint32_t j = vg_rng_below_i(&r, nc - 1);
+        j += (j >= i);
+        const uint32_t li = lo, lj = speed_level(C2(j), e0);
+        const double bound = U[li] + U[lj];
         const double gx = vx[i] - vx[j], gy = vy[i] - vy[j], g2 = gx * gx + gy * gy;
         const double u = (double)vg_rng_u32_i(&r) * (1.0 / 4294967296.0);
         if (u * u * bound * bound >= g2) continue;
-        t -= log(p) / rate; /* the collision's time: the rest of the step has new classes */
+        t -= log(p) / rate; /* the collision's time: the rest of the step has new levels */
         renew = 1;
         diss += disk_collide(vx, vy, i, j, gx, gy, h, rb) * g2;
         ++coll;
-        /* the two new speeds: their classes and the hot bound */
-        uint32_t pq[2] = {i, j};
-        for (int e = 0; e < 2; ++e) {
-            uint32_t k = pq[e];
-            const double ck = sqrt((vx[k] - ux) * (vx[k] - ux) + (vy[k] - uy) * (vy[k] - uy));
-            if (k < nC && ck > cut) { /* cold -> hot: swap with the last cold one */
-                --nC;
-                if (k != nC) swap_particles(x, y, vx, vy, k, nC);
-                if (e == 0 && pq[1] == nC) pq[1] = k;
-                k = nC;
-            } else if (k >= nC && ck <= cut) { /* hot -> cold */
-                if (k != nC) swap_particles(x, y, vx, vy, k, nC);
-                if (e == 0 && pq[1] == nC) pq[1] = k;
-                k = nC;
-                ++nC;
-            }
-            if (ck > cH) cH = ck;
-        }
+        /* the two new speeds: their levels and the top level's bound */
+        const double ci2 = C2(i), cj2 = C2(j);
+        const uint32_t ni = speed_level(ci2, e0), nj = speed_level(cj2, e0);
+        if (ni == NL - 1 && ci2 > U[NL - 1] * U[NL - 1]) U[NL - 1] = sqrt(ci2);
+        if (nj == NL - 1 && cj2 > U[NL - 1] * U[NL - 1]) U[NL - 1] = sqrt(cj2);
+        move_level(ix, ps, st, ps[i], li, ni);
+        move_level(ix, ps, st, ps[j], lj, nj);
     }
+#undef C2
     acc->diss += s->diss_k * diss;
     acc->coll += coll;
     acc->cand += cand;
@@ -447,7 +458,8 @@ static int collide_classes(vg_dsmc *s, const step_view *w, size_t c, size_t s0, 
 }
 
 static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t s0, uint32_t nc,
-                                uint32_t *sidx, uint32_t *scnt, const sub_step *ss, block_acc *acc)
+                                uint32_t *sidx, uint32_t *scnt, uint32_t *lmap, const sub_step *ss,
+                                block_acc *acc)
 {
     if (nc < 2) return;
     if (sidx) {
@@ -465,7 +477,7 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
      * dense cluster gets a small one, where a running maximum keeps the largest speed the cell
      * ever saw and has most candidates rejected. */
     double xlo = vx[0], xhi = vx[0], ylo = vy[0], yhi = vy[0];
-    double sum[3] = {0.0, 0.0, 0.0}; /* crowded cells: sum of v and of |v|^2 (collide_classes) */
+    double sum[3] = {0.0, 0.0, 0.0}; /* crowded cells: sum of v and of |v|^2 (collide_levels) */
     if (nc > VG_DSMC_CLASS_MIN) {
         for (uint32_t k = 0; k < nc; ++k) {
             xlo = vx[k] < xlo ? vx[k] : xlo;
@@ -519,7 +531,7 @@ static inline void collide_cell(vg_dsmc *s, const step_view *w, size_t c, size_t
         }
     } else {
         if (nc > VG_DSMC_CLASS_MIN &&
-            collide_classes(s, w, c, s0, nc, ss->coef, gm, sum, base, &rb, acc))
+            collide_levels(s, w, c, s0, nc, ss->coef, gm, sum, base, &rb, lmap, acc))
             return;
         /* Crowded cell: exact bounded integers (Lemire), words drawn one by one. */
         vg_rng r = {s->seed, stream, base, {0, 0, 0, 0}, 4};
@@ -623,6 +635,7 @@ typedef struct range_ctx {
     uint32_t ne, nlow;     /* emigrants so far, and how many of them go to cells before clo */
     uint32_t shift;        /* gap slots before the range's particles (slot - shift = position) */
     uint32_t *sidx, *scnt; /* the range's sub-cell scratch (NULL: sub-cells off) */
+    uint32_t *lmap;        /* the range's crowded-cell level map (collide_levels) */
 } range_ctx;
 
 /* Files particle i (new position xn, yn) under its new cell cn: a stayer gets its rank in
@@ -929,7 +942,9 @@ VG_NOINLINE static void block_collide_move(vg_dsmc *s, const step_view *w, size_
             continue;
         }
         const uint64_t coll0 = acc.coll;
-        if (!ens) collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, &whole, &acc);
+        if (!ens)
+            collide_cell(s, w, c, p0, (uint32_t)(p1 - p0), rc->sidx, rc->scnt, rc->lmap, &whole,
+                         &acc);
         if (s->fol_coll) {
             s->fol_coll[c] += acc.coll - coll0;
             s->fol_occ[c] += (uint64_t)(p1 - p0) << occ_shift;
@@ -1278,7 +1293,7 @@ static void fine_pass(vg_dsmc *s, const step_view *w)
                                  0};
             const uint32_t a = cnt[f], n_c = cnt[f + 1] - a;
             const uint64_t coll0 = acc.coll;
-            collide_cell(s, &fw, c, a, n_c, s->sub_idx, s->sub_cnt, &ss, &acc);
+            collide_cell(s, &fw, c, a, n_c, s->sub_idx, s->sub_cnt, s->lev_map, &ss, &acc);
             s->fol_coll[c] += acc.coll - coll0;
             s->fol_occ[c] += (uint64_t)n_c << (VG_DSMC_LV_MAX - j);
         }
@@ -1405,6 +1420,7 @@ static void run_chunk(vg_dsmc *s, uint64_t nsteps)
                 rc.ne = rc.nlow = 0;
                 rc.shift = (uint32_t)v * w.gin;
                 rc.sidx = s->sub_idx ? s->sub_idx + (size_t)v * s->n : NULL;
+                rc.lmap = s->lev_map + (size_t)v * 2 * s->n;
                 rc.scnt = s->sub_cnt
                               ? s->sub_cnt + (size_t)v * (VG_DSMC_SUBMAX * VG_DSMC_SUBMAX + 1)
                               : NULL;
