@@ -81,6 +81,7 @@ vg_add_test(test_edmd_driven LABELS slow TIMEOUT 300)
 vg_add_test(test_sweep LABELS regression threads cli TIMEOUT 300)
 vg_add_test(test_sweep_rates LABELS regression TIMEOUT 300)
 vg_add_test(test_edmd_restart LABELS restart)
+vg_add_test(test_edmd_simd LABELS invariant)
 vg_add_test(test_paper LABELS cli slow TIMEOUT 300)
 
 # Seeded runs of both engines and of two sweeps give the recorded bytes (test_identity.sh).

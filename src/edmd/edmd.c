@@ -4,6 +4,9 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "../rng/rng_inline.h"
 #include "edmd_impl.h"
@@ -159,17 +162,19 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
     return meet ? s->now + dt : INFINITY;
 }
 
-/* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i. */
-static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
+/* The cells (cx + dx, cy + dy) of i's cell (cx, cy), dx in [dx0, dx1], dy in [dy0, dy1] (at most
+ * 3 x 3), row by row, that exist (walled boxes) or their periodic images: each one's first disk
+ * in hd and the image shift in (shx, shy). Returns their number. */
+static inline __attribute__((always_inline)) int block_cells(const vg_edmd *s, uint32_t i, int dx0,
+                                                             int dx1, int dy0, int dy1,
+                                                             uint32_t hd[9], double shx[9],
+                                                             double shy[9])
 {
-    edmd_particle *p = &s->p[i];
-    edmd_cold *pc = &s->c[i];
     uint32_t ucx, ucy;
-    cell_xy(s, p->cell, &ucx, &ucy);
+    cell_xy(s, s->p[i].cell, &ucx, &ucy);
     int cx = (int)ucx, cy = (int)ucy;
     int ncx = (int)s->ncx, ncy = (int)s->ncy;
-    double best = pc->t_cand;
-    uint32_t bj = pc->cand;
+    int nb = 0;
     for (int dy = dy0; dy <= dy1; ++dy) {
         int jy = cy + dy;
         double sy = 0;
@@ -194,22 +199,176 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
                 jx -= ncx;
                 sx = s->lx;
             }
-            for (uint32_t j = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx]; j != NONE;
-                 j = s->p[j].next) {
-                if (j == i) continue;
-                double t = pair_time(s, p, &s->p[j], sx, sy);
-                if (t < best) {
-                    best = t;
-                    bj = j;
-                }
-            }
+            hd[nb] = s->head[(uint32_t)jy * s->ncx + (uint32_t)jx];
+            shx[nb] = sx;
+            shy[nb] = sy;
+            nb++;
         }
     }
+    return nb;
+}
+
+/* Keeps (t, j) as i's candidate if it differs from the kept one. */
+static inline void keep_candidate(vg_edmd *s, uint32_t i, double best, uint32_t bj)
+{
+    edmd_cold *pc = &s->c[i];
     if (bj != pc->cand || best != pc->t_cand) {
         pc->t_cand = best;
         pc->cand = bj;
         if (bj != NONE) pc->cand_count = s->p[bj].count;
     }
+}
+
+/* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i,
+ * pair by pair: for the row of three cells after a crossing, which holds about three disks in
+ * a dilute gas, too few for the buffered scan below to pay (docs/benchmarks.md). */
+static void scan_row(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
+{
+    const edmd_particle *p = &s->p[i];
+    double best = s->c[i].t_cand;
+    uint32_t bj = s->c[i].cand;
+    uint32_t hd[9];
+    double shx[9], shy[9];
+    int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
+    for (int m = 0; m < nb; ++m)
+        for (uint32_t j = hd[m]; j != NONE; j = s->p[j].next) {
+            if (j == i) continue;
+            double t = pair_time(s, p, &s->p[j], shx[m], shy[m]);
+            if (t < best) {
+                best = t;
+                bj = j;
+            }
+        }
+    keep_candidate(s, i, best, bj);
+}
+
+/*
+ * Contact times of p (at the current time) with gathered partners, whose positions at the
+ * current time (image shifts included) and velocities are in (qx, qy, qvx, qvy): t[k], or
+ * INFINITY if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation
+ * (docs/md.md).
+ *
+ * Written without early exits and over a local array: in a dilute gas the receding (b >= 0)
+ * and missing (D < 0) outcomes are about equally likely, so branches on them were mispredicted
+ * about half the time, and the cell lists' lengths (about one disk per cell) are as
+ * unpredictable. Gathering the partners first (scan_block) and computing the times in one
+ * counted loop lets the square roots and divisions of successive pairs overlap
+ * (docs/benchmarks.md). The times are those of the branching form: receding or missing pairs never
+ * meet, and touching or overlapping (c <= 0) approaching pairs collide now (round-off).
+ */
+#define SCAN_CHUNK 64
+typedef struct scan_buf {
+    double qx[SCAN_CHUNK], qy[SCAN_CHUNK], qvx[SCAN_CHUNK], qvy[SCAN_CHUNK];
+    uint32_t id[SCAN_CHUNK];
+    uint32_t n;
+} scan_buf;
+
+/* Contact times t[0..n) of the buffered partners, one pair at a time. */
+static void pair_times_scalar(const edmd_particle *p, double now, const scan_buf *b, uint32_t k,
+                              uint32_t n, double *t)
+{
+    const double px = p->x, py = p->y, pvx = p->vx, pvy = p->vy;
+    for (; k < n; ++k) {
+        double rx = px - b->qx[k];
+        double ry = py - b->qy[k];
+        double vx = pvx - b->qvx[k], vy = pvy - b->qvy[k];
+        double bb = rx * vx + ry * vy;
+        double c = rx * rx + ry * ry - 1.0;
+        double v2 = vx * vx + vy * vy;
+        double d = bb * bb - v2 * c;
+        double dt = c / (sqrt(d > 0 ? d : 0.0) - bb);
+        dt = c > 0 ? dt : 0.0;
+        int meet = (bb < 0) & ((c <= 0) | (d >= 0));
+        t[k] = meet ? now + dt : INFINITY;
+    }
+}
+
+#if defined(__SSE2__)
+#define VG_EDMD_SSE2 1
+/* The same times two pairs per instruction (SSE2, baseline on x86-64). Every operation is the
+ * scalar one, lane by lane, and IEEE rounds each alike, so the times are the same bit for bit
+ * (no fused multiply-adds: -ffp-contract=off). Reads the buffer up to n rounded up to 2
+ * (scan_flush pads it). */
+static inline void pair_times_sse2(const edmd_particle *p, double now, const scan_buf *b,
+                                   uint32_t n, double *t)
+{
+    const __m128d vpx = _mm_set1_pd(p->x), vpy = _mm_set1_pd(p->y), vpvx = _mm_set1_pd(p->vx),
+                  vpvy = _mm_set1_pd(p->vy), vnow = _mm_set1_pd(now), one = _mm_set1_pd(1.0),
+                  zero = _mm_setzero_pd(), inf = _mm_set1_pd(INFINITY);
+    for (uint32_t k = 0; k < n; k += 2) {
+        __m128d rx = _mm_sub_pd(vpx, _mm_loadu_pd(b->qx + k));
+        __m128d ry = _mm_sub_pd(vpy, _mm_loadu_pd(b->qy + k));
+        __m128d vx = _mm_sub_pd(vpvx, _mm_loadu_pd(b->qvx + k));
+        __m128d vy = _mm_sub_pd(vpvy, _mm_loadu_pd(b->qvy + k));
+        __m128d bb = _mm_add_pd(_mm_mul_pd(rx, vx), _mm_mul_pd(ry, vy));
+        __m128d c = _mm_sub_pd(_mm_add_pd(_mm_mul_pd(rx, rx), _mm_mul_pd(ry, ry)), one);
+        __m128d v2 = _mm_add_pd(_mm_mul_pd(vx, vx), _mm_mul_pd(vy, vy));
+        __m128d d = _mm_sub_pd(_mm_mul_pd(bb, bb), _mm_mul_pd(v2, c));
+        /* max(d, 0) gives +0 for d = -0 or NaN, as d > 0 ? d : 0 does */
+        __m128d dt = _mm_div_pd(c, _mm_sub_pd(_mm_sqrt_pd(_mm_max_pd(d, zero)), bb));
+        dt = _mm_and_pd(_mm_cmpgt_pd(c, zero), dt); /* c > 0 ? dt : +0 */
+        __m128d meet = _mm_and_pd(_mm_cmplt_pd(bb, zero),
+                                  _mm_or_pd(_mm_cmple_pd(c, zero), _mm_cmpge_pd(d, zero)));
+        __m128d tt = _mm_add_pd(vnow, dt);
+        _mm_storeu_pd(t + k, _mm_or_pd(_mm_and_pd(meet, tt), _mm_andnot_pd(meet, inf)));
+    }
+}
+#endif
+
+/* Picks the earliest contact of the buffered partners into (*best, *bj): the first strict
+ * minimum in scan order, as a pair-by-pair scan would. Empties the buffer. */
+static inline __attribute__((always_inline)) void
+scan_flush(const vg_edmd *s, const edmd_particle *p, scan_buf *b, double *best, uint32_t *bj)
+{
+    double t[SCAN_CHUNK];
+    const uint32_t n = b->n;
+#ifdef VG_EDMD_SSE2
+    if (s->simd) {
+        if (n & 1u) b->qx[n] = b->qy[n] = b->qvx[n] = b->qvy[n] = 0.0;
+        pair_times_sse2(p, s->now, b, n, t);
+    } else
+#endif
+        pair_times_scalar(p, s->now, b, 0, n, t);
+    double bt = *best;
+    uint32_t bi = *bj;
+    for (uint32_t k = 0; k < n; ++k) {
+        int better = t[k] < bt;
+        bt = better ? t[k] : bt;
+        bi = better ? b->id[k] : bi;
+    }
+    *best = bt;
+    *bj = bi;
+    b->n = 0;
+}
+
+/* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i:
+ * gathers the partners, then computes their times in counted loops (scan_flush). */
+static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
+{
+    const edmd_particle *p = &s->p[i];
+    double best = s->c[i].t_cand;
+    uint32_t bj = s->c[i].cand;
+    const double now = s->now;
+    uint32_t hd[9];
+    double shx[9], shy[9];
+    int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
+    scan_buf b;
+    b.n = 0;
+    for (int m = 0; m < nb; ++m)
+        for (uint32_t j = hd[m]; j != NONE; j = s->p[j].next) {
+            if (j == i) continue;
+            const edmd_particle *q = &s->p[j];
+            double dtq = now - q->t;
+            uint32_t k = b.n++;
+            b.qx[k] = q->x + q->vx * dtq + shx[m];
+            b.qy[k] = q->y + q->vy * dtq + shy[m];
+            b.qvx[k] = q->vx;
+            b.qvy[k] = q->vy;
+            b.id[k] = j;
+            if (b.n == SCAN_CHUNK) scan_flush(s, p, &b, &best, &bj);
+        }
+    if (b.n) scan_flush(s, p, &b, &best, &bj);
+    keep_candidate(s, i, best, bj);
 }
 
 static inline void schedule(vg_edmd *s, uint32_t i)
@@ -332,16 +491,16 @@ static void cross(vg_edmd *s, uint32_t i)
      * candidate stays correct (a stale one is redone when it comes up). */
     switch (type) {
     case EV_CROSS_XP:
-        scan_block(s, i, 1, 1, -1, 1);
+        scan_row(s, i, 1, 1, -1, 1);
         break;
     case EV_CROSS_XM:
-        scan_block(s, i, -1, -1, -1, 1);
+        scan_row(s, i, -1, -1, -1, 1);
         break;
     case EV_CROSS_YP:
-        scan_block(s, i, -1, 1, 1, 1);
+        scan_row(s, i, -1, 1, 1, 1);
         break;
     default:
-        scan_block(s, i, -1, 1, -1, -1);
+        scan_row(s, i, -1, 1, -1, -1);
         break;
     }
     schedule(s, i);
@@ -778,6 +937,9 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->n = (uint32_t)c.n_particles;
     s->periodic = periodic;
     s->reorder = c.reorder < 0 ? s->n >= 32768 : c.reorder > 0;
+#ifdef VG_EDMD_SSE2
+    s->simd = 1;
+#endif
     s->lx = c.lx;
     s->ly = c.ly;
     s->ncx = (uint32_t)ncx_d;
