@@ -41,6 +41,7 @@ void vg_cal_reset(vg_cal *c, double t0, double w)
     c->t0 = t0;
     c->w = w > 0 ? w : 1.0;
     c->cur = 0;
+    c->cur_slot = 0;
 }
 
 uint32_t vg_cal_size(const vg_cal *c)
@@ -187,9 +188,11 @@ static void place(vg_cal *c, uint32_t id)
     uint64_t b = bucket_of(c, t);
     if (b <= c->cur)
         heap_push(c, id, t);
-    else if (b - c->cur < c->nb)
-        list_push(c, (uint32_t)(b % c->nb), id);
-    else
+    else if (b - c->cur < c->nb) {
+        /* slot b mod nb, from the current bucket's slot without a division */
+        uint32_t slot = c->cur_slot + (uint32_t)(b - c->cur);
+        list_push(c, slot >= c->nb ? slot - c->nb : slot, id);
+    } else
         list_push(c, c->nb, id);
 }
 
@@ -242,16 +245,20 @@ static void refill(vg_cal *c)
                 tmin = fmin(tmin, c->e[i].key);
             if (!isfinite(tmin)) return; /* only never-happening events left */
             uint64_t b = bucket_of(c, tmin);
-            if (b > c->cur + 1) c->cur = b - 1;
+            if (b > c->cur + 1) {
+                c->cur = b - 1;
+                c->cur_slot = (uint32_t)(c->cur % c->nb);
+            }
             force = 1;
         }
         c->cur++;
+        c->cur_slot = c->cur_slot + 1 == c->nb ? 0 : c->cur_slot + 1;
         /* Each time the window has moved on by a full cycle, re-file the overflow. */
-        if (c->cur % c->nb == 0 || force) {
+        if (c->cur_slot == 0 || force) {
             refile_overflow(c);
             force = 0;
         }
-        uint32_t b = (uint32_t)(c->cur % c->nb);
+        uint32_t b = c->cur_slot;
         uint32_t i = c->head[b];
         c->head[b] = CAL_NONE;
         while (i != CAL_NONE) {

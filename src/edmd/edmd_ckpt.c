@@ -155,6 +155,7 @@ vg_status vg_edmd_load_from(vg_ckpt_reader *r, vg_edmd **out)
     s->view = clk[4];
     s->next_sync = cnt[0];
     s->cal.cur = cnt[1];
+    s->cal.cur_slot = (uint32_t)(s->cal.cur % s->cal.nb);
     s->cal.n_heap = (uint32_t)cnt[2];
     s->cal.n_in_slots = (uint32_t)cnt[3];
     vg_edmd_stats *t = &s->st;

@@ -45,6 +45,7 @@ typedef struct vg_cal {
     double w;            /* bucket width */
     double t0;           /* time origin of bucket 0 */
     uint64_t cur; /* absolute index of the current bucket: keys with index <= cur are in the heap */
+    uint32_t cur_slot; /* cur % nb */
 } vg_cal;
 
 #define CAL_NONE    UINT32_MAX
