@@ -651,6 +651,15 @@ vg_status vg_edmd_step(vg_edmd *s)
     if (t > s->now) s->now = t;
     if (s->now > s->view) s->view = s->now;
     s->st.events++;
+    /* The next event is most often the heap's second or third entry: start fetching their
+     * records now, so that at large N their cache misses overlap this event's work (+16 %
+     * collisions/s at N = 1e6, docs/benchmarks.md). */
+    for (uint32_t k = 2; k <= 3 && k <= s->cal.n_heap; ++k) {
+        uint32_t id = s->cal.heap[k].id;
+        __builtin_prefetch(&s->p[id]);
+        __builtin_prefetch(&s->c[id]);
+        __builtin_prefetch(&s->cal.e[id]);
+    }
     edmd_particle *p = &s->p[i];
     edmd_cold *pc = &s->c[i];
     vg_status rc = VG_OK;
