@@ -230,6 +230,9 @@ static void scan_row(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
     uint32_t hd[9];
     double shx[9], shy[9];
     int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
+    if (s->big)
+        for (int m = 0; m < nb; ++m) /* the lists' first disks, together (large N, cache misses) */
+            __builtin_prefetch(&s->p[hd[m] != NONE ? hd[m] : i]);
     for (int m = 0; m < nb; ++m)
         for (uint32_t j = hd[m]; j != NONE; j = s->p[j].next) {
             if (j == i) continue;
@@ -352,6 +355,9 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
     uint32_t hd[9];
     double shx[9], shy[9];
     int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
+    if (s->big)
+        for (int m = 0; m < nb; ++m) /* the lists' first disks, together (large N, cache misses) */
+            __builtin_prefetch(&s->p[hd[m] != NONE ? hd[m] : i]);
     scan_buf b;
     b.n = 0;
     for (int m = 0; m < nb; ++m)
@@ -946,6 +952,7 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->n = (uint32_t)c.n_particles;
     s->periodic = periodic;
     s->reorder = c.reorder < 0 ? s->n >= 32768 : c.reorder > 0;
+    s->big = s->n >= 32768;
 #ifdef VG_EDMD_SSE2
     s->simd = 1;
 #endif

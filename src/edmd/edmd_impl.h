@@ -118,6 +118,7 @@ struct vg_edmd {
     double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
     int periodic;
     int reorder; /* renumber in cell order at each sync */
+    int big;     /* N >= 32768: the records do not fit in cache (scans prefetch) */
     int simd;    /* pair times four at a time (AVX, when the CPU has it) */
     vg_cal cal;
     double now;  /* dynamics clock: time of the last event (local; absolute = t_base + now) */
