@@ -136,8 +136,9 @@ static void predict_own(vg_edmd *s, uint32_t i)
 }
 
 /*
- * Contact time of p (at the current time) with j, whose image is shifted by (sx, sy); INFINITY
- * if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation (docs/md.md).
+ * Contact time now + dt of a pair at separation (rx, ry) and relative velocity (vx, vy) at the
+ * current time; INFINITY if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation
+ * (docs/md.md).
  *
  * Written without early exits: in a dilute gas the receding (b >= 0) and missing (D < 0)
  * outcomes are about equally likely, and the branches on them were mispredicted about half
@@ -145,13 +146,8 @@ static void predict_own(vg_edmd *s, uint32_t i)
  * The times are those of the branching form: receding or missing pairs never meet, and
  * touching or overlapping (c <= 0) approaching pairs collide now (round-off).
  */
-static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
-                               double sx, double sy)
+static inline double contact_time(double rx, double ry, double vx, double vy, double now)
 {
-    double dtq = s->now - q->t;
-    double rx = p->x - (q->x + q->vx * dtq + sx);
-    double ry = p->y - (q->y + q->vy * dtq + sy);
-    double vx = p->vx - q->vx, vy = p->vy - q->vy;
     double b = rx * vx + ry * vy;
     double c = rx * rx + ry * ry - 1.0;
     double v2 = vx * vx + vy * vy;
@@ -159,12 +155,23 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
     double dt = c / (sqrt(d > 0 ? d : 0.0) - b);
     dt = c > 0 ? dt : 0.0;
     int meet = (b < 0) & ((c <= 0) | (d >= 0));
-    return meet ? s->now + dt : INFINITY;
+    return meet ? now + dt : INFINITY;
+}
+
+/* Contact time of p with q (image shifted by (sx, sy)), both brought to the current time. */
+static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const edmd_particle *q,
+                               double sx, double sy)
+{
+    double dtq = s->now - q->t;
+    double rx = p->x - (q->x + q->vx * dtq + sx);
+    double ry = p->y - (q->y + q->vy * dtq + sy);
+    return contact_time(rx, ry, p->vx - q->vx, p->vy - q->vy, s->now);
 }
 
 /* The cells (cx + dx, cy + dy) of i's cell (cx, cy), dx in [dx0, dx1], dy in [dy0, dy1] (at most
  * 3 x 3), row by row, that exist (walled boxes) or their periodic images: each one's first disk
- * in hd and the image shift in (shx, shy). Returns their number. */
+ * in hd and the image shift in (shx, shy). Returns their number. At N >= 32768 it starts
+ * fetching those disks (+3.5 % collisions/s at N = 1e6, nu = 0.1; 3 % slower at N = 1e4). */
 static inline __attribute__((always_inline)) int block_cells(const vg_edmd *s, uint32_t i, int dx0,
                                                              int dx1, int dy0, int dy1,
                                                              uint32_t hd[9], double shx[9],
@@ -205,6 +212,9 @@ static inline __attribute__((always_inline)) int block_cells(const vg_edmd *s, u
             nb++;
         }
     }
+    if (s->big) /* the lists' first disks, together: at large N each is a cache miss */
+        for (int m = 0; m < nb; ++m)
+            __builtin_prefetch(&s->p[hd[m] != NONE ? hd[m] : i]);
     return nb;
 }
 
@@ -230,9 +240,6 @@ static void scan_row(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
     uint32_t hd[9];
     double shx[9], shy[9];
     int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
-    if (s->big)
-        for (int m = 0; m < nb; ++m) /* the lists' first disks, together (large N, cache misses) */
-            __builtin_prefetch(&s->p[hd[m] != NONE ? hd[m] : i]);
     for (int m = 0; m < nb; ++m)
         for (uint32_t j = hd[m]; j != NONE; j = s->p[j].next) {
             if (j == i) continue;
@@ -267,23 +274,12 @@ typedef struct scan_buf {
 } scan_buf;
 
 /* Contact times t[0..n) of the buffered partners, one pair at a time. */
-static void pair_times_scalar(const edmd_particle *p, double now, const scan_buf *b, uint32_t k,
-                              uint32_t n, double *t)
+static void pair_times_scalar(const edmd_particle *p, double now, const scan_buf *b, uint32_t n,
+                              double *t)
 {
-    const double px = p->x, py = p->y, pvx = p->vx, pvy = p->vy;
-    for (; k < n; ++k) {
-        double rx = px - b->qx[k];
-        double ry = py - b->qy[k];
-        double vx = pvx - b->qvx[k], vy = pvy - b->qvy[k];
-        double bb = rx * vx + ry * vy;
-        double c = rx * rx + ry * ry - 1.0;
-        double v2 = vx * vx + vy * vy;
-        double d = bb * bb - v2 * c;
-        double dt = c / (sqrt(d > 0 ? d : 0.0) - bb);
-        dt = c > 0 ? dt : 0.0;
-        int meet = (bb < 0) & ((c <= 0) | (d >= 0));
-        t[k] = meet ? now + dt : INFINITY;
-    }
+    for (uint32_t k = 0; k < n; ++k)
+        t[k] = contact_time(p->x - b->qx[k], p->y - b->qy[k], p->vx - b->qvx[k], p->vy - b->qvy[k],
+                            now);
 }
 
 #if defined(__SSE2__)
@@ -331,7 +327,7 @@ scan_flush(const vg_edmd *s, const edmd_particle *p, scan_buf *b, double *best, 
         pair_times_sse2(p, s->now, b, n, t);
     } else
 #endif
-        pair_times_scalar(p, s->now, b, 0, n, t);
+        pair_times_scalar(p, s->now, b, n, t);
     double bt = *best;
     uint32_t bi = *bj;
     for (uint32_t k = 0; k < n; ++k) {
@@ -355,9 +351,6 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
     uint32_t hd[9];
     double shx[9], shy[9];
     int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
-    if (s->big)
-        for (int m = 0; m < nb; ++m) /* the lists' first disks, together (large N, cache misses) */
-            __builtin_prefetch(&s->p[hd[m] != NONE ? hd[m] : i]);
     scan_buf b;
     b.n = 0;
     for (int m = 0; m < nb; ++m)
