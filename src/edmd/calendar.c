@@ -181,11 +181,10 @@ static void list_remove(vg_cal *c, uint32_t id)
     if (b != c->nb) c->n_in_slots--;
 }
 
-/* Files id (absent) by its key: heap if in the current bucket or earlier, else its bucket. */
-static void place(vg_cal *c, uint32_t id)
+/* Files id (absent) with key t in bucket b = bucket_of(c, t): heap if in the current bucket or
+ * earlier, else its bucket. */
+static void place_at(vg_cal *c, uint32_t id, double t, uint64_t b)
 {
-    double t = c->e[id].key;
-    uint64_t b = bucket_of(c, t);
     if (b <= c->cur)
         heap_push(c, id, t);
     else if (b - c->cur < c->nb) {
@@ -196,12 +195,20 @@ static void place(vg_cal *c, uint32_t id)
         list_push(c, c->nb, id);
 }
 
+/* Files id (absent) by its key. */
+static void place(vg_cal *c, uint32_t id)
+{
+    double t = c->e[id].key;
+    place_at(c, id, t, bucket_of(c, t));
+}
+
 void vg_cal_set(vg_cal *c, uint32_t id, double t)
 {
     uint32_t l = c->e[id].loc;
     c->e[id].key = t;
+    const uint64_t b = bucket_of(c, t); /* once: the division is on every event's path */
     if (l != CAL_NONE && l != CAL_IN_LIST) {
-        if (bucket_of(c, t) <= c->cur) { /* stays in the heap: move it */
+        if (b <= c->cur) { /* stays in the heap: move it */
             double told = c->heap[l].t;
             c->heap[l].t = t;
             if (t < told)
@@ -215,7 +222,7 @@ void vg_cal_set(vg_cal *c, uint32_t id, double t)
     } else if (l == CAL_IN_LIST) {
         list_remove(c, id);
     }
-    place(c, id);
+    place_at(c, id, t, b);
 }
 
 /* Moves the overflow list's entries that now fall inside the window into buckets or the heap. */
