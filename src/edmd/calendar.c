@@ -12,7 +12,7 @@ vg_status vg_cal_init(vg_cal *c, uint32_t n, uint32_t nb)
     c->nb = nb ? nb : 1;
     /* Zeroed: checkpoints write these arrays whole, unused entries and padding included. */
     c->e = calloc((size_t)n, sizeof *c->e);
-    c->heap = calloc((size_t)n + 1, sizeof *c->heap);
+    c->heap = calloc((size_t)n + 2, sizeof *c->heap);
     c->head = malloc(((size_t)c->nb + 1) * sizeof *c->head);
     if (!c->e || !c->heap || !c->head) {
         vg_cal_clear(c);
@@ -114,7 +114,8 @@ static void sift_down(vg_cal *c, uint32_t k)
     for (;;) {
         uint32_t l = k << 1;
         if (l > n) break;
-        if (l < n && c->heap[l + 1].t < c->heap[l].t) ++l;
+        /* the smaller child, without a branch (slot n + 1 exists: the array has n + 2) */
+        l += (l < n) & (c->heap[l + 1].t < c->heap[l].t);
         if (!(c->heap[l].t < x.t)) break;
         c->heap[k] = c->heap[l];
         c->e[c->heap[k].id].loc = k;
