@@ -21,6 +21,10 @@ static void one(const char *what, vg_edmd_config c, double t_end)
         return;
     }
     int simd = a->simd;
+#if defined(__SSE2__)
+    /* the comparison below means something only if the engine uses the vector times */
+    vg_test(simd, "%s: the engine uses the SSE2 times on this machine", what);
+#endif
     b->simd = 0; /* the scalar times */
     vg_test_int(vg_edmd_run_until(a, t_end), VG_OK, "%s: run (%s)", what, vg_errmsg());
     vg_test_int(vg_edmd_run_until(b, t_end), VG_OK, "%s: scalar run (%s)", what, vg_errmsg());
@@ -34,8 +38,8 @@ static void one(const char *what, vg_edmd_config c, double t_end)
     vg_test(x.events == y.events && x.collisions == y.collisions && x.stale == y.stale &&
                 !memcmp(sa, sb, 4 * n * sizeof *sa),
             "%s: %s times give the scalar collision sequence (%llu and %llu events)", what,
-            simd ? "SSE2" : "scalar (no SSE2 here)", (unsigned long long)x.events,
-            (unsigned long long)y.events);
+            simd ? "SSE2" : "scalar (no SSE2 here: only two runs agreeing)",
+            (unsigned long long)x.events, (unsigned long long)y.events);
     free(sa);
     vg_edmd_free(a);
     vg_edmd_free(b);

@@ -253,18 +253,11 @@ static void scan_row(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
 }
 
 /*
- * Contact times of p (at the current time) with gathered partners, whose positions at the
- * current time (image shifts included) and velocities are in (qx, qy, qvx, qvy): t[k], or
- * INFINITY if they do not meet. Uses dt = c / (-b + sqrt(D)), free of cancellation
- * (docs/md.md).
- *
- * Written without early exits and over a local array: in a dilute gas the receding (b >= 0)
- * and missing (D < 0) outcomes are about equally likely, so branches on them were mispredicted
- * about half the time, and the cell lists' lengths (about one disk per cell) are as
- * unpredictable. Gathering the partners first (scan_block) and computing the times in one
- * counted loop lets the square roots and divisions of successive pairs overlap
- * (docs/benchmarks.md). The times are those of the branching form: receding or missing pairs never
- * meet, and touching or overlapping (c <= 0) approaching pairs collide now (round-off).
+ * The buffer of a full re-prediction: the partners' positions at the current time (image
+ * shifts included), velocities and labels. Gathering them first and computing their times in
+ * one counted loop lets the square roots and divisions of successive pairs overlap, where the
+ * cell lists' unpredictable lengths (about one disk per cell) interrupted a pair-by-pair scan
+ * (docs/md.md "Pair scans", docs/benchmarks.md).
  */
 #define SCAN_CHUNK 64
 typedef struct scan_buf {
@@ -340,9 +333,9 @@ scan_flush(const vg_edmd *s, const edmd_particle *p, scan_buf *b, double *best, 
     b->n = 0;
 }
 
-/* Scans the cells (cx + dx, cy + dy) for dx in [dx0, dx1], dy in [dy0, dy1] for candidates of i:
- * gathers the partners, then computes their times in counted loops (scan_flush). */
-static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy1)
+/* Scans i's 3 x 3 block of cells for candidates (a full re-prediction): gathers the partners,
+ * then computes their times in counted loops (scan_flush). */
+static void scan_block(vg_edmd *s, uint32_t i)
 {
     const edmd_particle *p = &s->p[i];
     double best = s->c[i].t_cand;
@@ -350,7 +343,7 @@ static void scan_block(vg_edmd *s, uint32_t i, int dx0, int dx1, int dy0, int dy
     const double now = s->now;
     uint32_t hd[9];
     double shx[9], shy[9];
-    int nb = block_cells(s, i, dx0, dx1, dy0, dy1, hd, shx, shy);
+    int nb = block_cells(s, i, -1, 1, -1, 1, hd, shx, shy);
     scan_buf b;
     b.n = 0;
     for (int m = 0; m < nb; ++m)
@@ -382,7 +375,7 @@ static void predict_all(vg_edmd *s, uint32_t i)
     edmd_cold *pc = &s->c[i];
     pc->t_cand = INFINITY;
     pc->cand = NONE;
-    scan_block(s, i, -1, 1, -1, 1);
+    scan_block(s, i);
     predict_own(s, i);
     schedule(s, i);
 }
@@ -669,7 +662,7 @@ vg_status vg_edmd_step(vg_edmd *s)
             advance(s, p);
             pc->t_cand = INFINITY;
             pc->cand = NONE;
-            scan_block(s, i, -1, 1, -1, 1);
+            scan_block(s, i);
             schedule(s, i);
             s->st.stale++;
         } else {
@@ -895,7 +888,7 @@ static void predict_everything(vg_edmd *s)
     for (uint32_t i = 0; i < s->n; ++i) {
         edmd_particle *p = &s->p[i];
         advance(s, p);
-        scan_block(s, i, -1, 1, -1, 1);
+        scan_block(s, i);
         predict_own(s, i);
     }
     rebuild_calendar(s);

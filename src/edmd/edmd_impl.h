@@ -119,7 +119,7 @@ struct vg_edmd {
     int periodic;
     int reorder; /* renumber in cell order at each sync */
     int big;     /* N >= 32768: the records do not fit in cache (scans prefetch) */
-    int simd;    /* pair times four at a time (AVX, when the CPU has it) */
+    int simd;    /* full re-predictions two pairs per instruction (SSE2; 0: scalar, for tests) */
     vg_cal cal;
     double now;  /* dynamics clock: time of the last event (local; absolute = t_base + now) */
     double view; /* time that state queries report (>= now; set by run_until) */
