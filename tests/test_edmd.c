@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: GPL-3.0-or-later */
 /* MD engine: config checks, conservation laws, hard-disk equation of state, walls, collapse,
- * determinism. */
+ * determinism, independence of the cell side. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -262,6 +262,104 @@ static void test_collapse(void)
     vg_edmd_free(s);
 }
 
+/*
+ * The collision sequence does not depend on the cell side (docs/md.md "Cells": pairs are
+ * predicted within 3 x 3 cells, crossings scan the new row, and the argument that this is
+ * exact holds for any side >= sigma). The same state run with the automatic side, the
+ * smallest (sigma), two in between and a third of the shorter side must make the same
+ * collisions, wall contacts and dissipation, and end in the same state up to round-off.
+ * The cell side only changes where a disk's lazy position is brought forward (at its
+ * crossings), so the states differ by rounding, amplified by the collisions (under one per
+ * disk here: differences of about 1e-11 sigma). A crossing scan that missed a partner in one
+ * geometry would show as a different collision count and states apart by a sigma. Boxes: a
+ * periodic elastic gas at nu = 0.1 (N = 2500) and a sawtooth-driven inelastic one at
+ * nu = 0.05.
+ */
+static void test_cell_independence(vg_wall_kind kind)
+{
+    vg_edmd_config c = vg_edmd_config_default();
+    c.wall.kind = kind;
+    c.reorder = 0; /* the state arrays keep one numbering */
+    if (kind == VG_WALL_PERIODIC) {
+        c.alpha = 1.0;
+        c.n_particles = 2500;
+        c.lx = c.ly = sqrt(2500 * 3.14159265358979 / (4 * 0.1)); /* nu = 0.1 */
+    } else {
+        c.alpha = 0.9;
+        c.lx = 30.0;
+        c.ly = 600.0;
+        c.nu = 0.05;
+    }
+    c.seed = 7;
+    /* Short runs: the rounding differences grow about tenfold per unit of time (2e-11 sigma
+     * after 4.3, 2e-7 after 9.6 in the sawtooth box), and the runs must end before they
+     * reach the tolerance. */
+    const double t_end = kind == VG_WALL_PERIODIC ? 3.0 : 4.5;
+    const double sides[] = {0.0, 1.0, 1.7, 4.3, fmin(c.lx, c.ly) / 3.0};
+    const int ns = (int)(sizeof sides / sizeof sides[0]);
+    vg_edmd *ref = make(&c);
+    if (!ref) return;
+    const size_t n = vg_edmd_n_particles(ref);
+    double *s0 = malloc(8 * n * sizeof *s0);
+    if (!s0) {
+        vg_edmd_free(ref);
+        return;
+    }
+    double *s1 = s0 + 4 * n;
+    vg_edmd_state(ref, s0, s0 + n, s0 + 2 * n, s0 + 3 * n);
+    vg_test_int(vg_edmd_set_state(ref, s0, s0 + n, s0 + 2 * n, s0 + 3 * n), VG_OK,
+                "initial state set");
+    vg_test_int(vg_edmd_run_until(ref, t_end), VG_OK, "%s: reference run", vg_wall_kind_name(kind));
+    const vg_edmd_stats sr = vg_edmd_stats_get(ref);
+    double *sref = malloc(4 * n * sizeof *sref);
+    if (!sref) {
+        free(s0);
+        vg_edmd_free(ref);
+        return;
+    }
+    vg_edmd_state(ref, sref, sref + n, sref + 2 * n, sref + 3 * n);
+    vg_test(sr.collisions > n / 3 && sr.crossings > n, "%s: %llu collisions, %llu crossings",
+            vg_wall_kind_name(kind), (unsigned long long)sr.collisions,
+            (unsigned long long)sr.crossings);
+    for (int k = 1; k < ns; ++k) {
+        vg_edmd_config ck = c;
+        ck.cell_size = sides[k];
+        vg_edmd *s = make(&ck);
+        if (!s) continue;
+        vg_test_int(vg_edmd_set_state(s, s0, s0 + n, s0 + 2 * n, s0 + 3 * n), VG_OK,
+                    "same initial state");
+        vg_test_int(vg_edmd_run_until(s, t_end), VG_OK, "%s, cells of %.2f sigma: run",
+                    vg_wall_kind_name(kind), sides[k]);
+        const vg_edmd_stats st = vg_edmd_stats_get(s);
+        vg_edmd_state(s, s1, s1 + n, s1 + 2 * n, s1 + 3 * n);
+        double dmax = 0.0;
+        for (size_t i = 0; i < 4 * n; ++i) {
+            double d = fabs(s1[i] - sref[i]);
+            if (i < 2 * n) { /* positions: periodic images are the same point */
+                const double l = i < n ? c.lx : c.ly;
+                d = fmin(d, fabs(d - l));
+            }
+            dmax = fmax(dmax, d);
+        }
+        vg_test_int((long long)st.collisions, (long long)sr.collisions,
+                    "%s, cells of %.2f sigma (%llu crossings against %llu): same collisions",
+                    vg_wall_kind_name(kind), sides[k], (unsigned long long)st.crossings,
+                    (unsigned long long)sr.crossings);
+        vg_test_int((long long)st.drive.hits, (long long)sr.drive.hits,
+                    "%s, cells of %.2f sigma: same wall contacts", vg_wall_kind_name(kind),
+                    sides[k]);
+        vg_test(dmax < 1e-8, "%s, cells of %.2f sigma: same state within 1e-8 (largest %.2g)",
+                vg_wall_kind_name(kind), sides[k], dmax);
+        vg_test(fabs(st.dissipated - sr.dissipated) <= 1e-10 * (1.0 + sr.dissipated),
+                "%s, cells of %.2f sigma: same dissipation (%.12g)", vg_wall_kind_name(kind),
+                sides[k], st.dissipated);
+        vg_edmd_free(s);
+    }
+    free(sref);
+    free(s0);
+    vg_edmd_free(ref);
+}
+
 /* Same seed, same trajectory; run_until in many pieces gives the same state as one call. */
 static void test_determinism(void)
 {
@@ -368,5 +466,7 @@ int main(void)
     test_thermal_equilibrium();
     test_collapse();
     test_determinism();
+    test_cell_independence(VG_WALL_PERIODIC);
+    test_cell_independence(VG_WALL_SAWTOOTH);
     return vg_test_summary("test_edmd");
 }
