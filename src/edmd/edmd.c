@@ -170,7 +170,7 @@ static inline double pair_time(const vg_edmd *s, const edmd_particle *p, const e
 
 /* The cells (cx + dx, cy + dy) of i's cell (cx, cy), dx in [dx0, dx1], dy in [dy0, dy1] (at most
  * 3 x 3), row by row, that exist (walled boxes) or their periodic images: each one's first disk
- * in hd and the image shift in (shx, shy). Returns their number. At N >= 32768 it starts
+ * in hd and the image shift in (shx, shy). Returns their number. At N >= VG_EDMD_BIG_N it starts
  * fetching those disks (+3.5 % collisions/s at N = 1e6, nu = 0.1; 3 % slower at N = 1e4). */
 static inline __attribute__((always_inline)) int block_cells(const vg_edmd *s, uint32_t i, int dx0,
                                                              int dx1, int dy0, int dy1,
@@ -937,8 +937,8 @@ vg_status vg_edmd_new(const vg_edmd_config *cfg, vg_edmd **out)
     s->cfg = c;
     s->n = (uint32_t)c.n_particles;
     s->periodic = periodic;
-    s->reorder = c.reorder < 0 ? s->n >= 32768 : c.reorder > 0;
-    s->big = s->n >= 32768;
+    s->big = s->n >= VG_EDMD_BIG_N;
+    s->reorder = c.reorder < 0 ? s->big : c.reorder > 0;
 #ifdef VG_EDMD_SSE2
     s->simd = 1;
 #endif

@@ -104,6 +104,10 @@ typedef struct edmd_cold {
     uint32_t cand_count; /* partner's counter when predicted */
 } edmd_cold;
 
+/* From this many disks on the records no longer fit in cache: the automatic renumbering in
+ * cell order (vg_edmd_config.reorder) and the scans' prefetches (big) start here. */
+#define VG_EDMD_BIG_N 32768u
+
 /* The simulation (src/edmd/edmd.c; edmd_ckpt.c saves and restores it). */
 struct vg_edmd {
     vg_edmd_config cfg;
@@ -118,7 +122,7 @@ struct vg_edmd {
     double lo_x, hi_x, lo_y, hi_y; /* range of disk centres (walls) */
     int periodic;
     int reorder; /* renumber in cell order at each sync */
-    int big;     /* N >= 32768: the records do not fit in cache (scans prefetch) */
+    int big;     /* N >= VG_EDMD_BIG_N: the records do not fit in cache (scans prefetch) */
     int simd;    /* full re-predictions two pairs per instruction (SSE2; 0: scalar, for tests) */
     vg_cal cal;
     double now;  /* dynamics clock: time of the last event (local; absolute = t_base + now) */
